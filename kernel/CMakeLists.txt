@@ -1,0 +1,8 @@
+# The kernel: plain C11, GSL, libm; never Lua.
+add_library(tt_kernel STATIC
+  status.c
+  mesh.c
+)
+target_include_directories(tt_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tt_kernel PUBLIC GSL::gsl m)
+set_target_properties(tt_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,44 @@
+/*
+** build.h: mesh builders. The geodesic icosphere and the hydra body plan
+** (MODEL.md section 6). Every builder returns a mesh that passes
+** tt_mesh_check with geometry on: every tether in [1, sqrt 3), every vertex
+** pair at distance >= 1, degrees in [3, 9], no folded hinge.
+*/
+#ifndef TT_BUILD_H
+#define TT_BUILD_H
+
+#include "mesh.h"
+
+/*
+** Geodesic icosphere of frequency nu >= 1 (every icosahedron face cut into
+** nu^2 triangles, vertices projected to the sphere): N = 10 nu^2 + 2.
+** Scaled so the shortest edge has length 1.02 (all edges in [1, sqrt 3)).
+** Subdivision level L is frequency 2^L. The radius is written to *radius
+** when radius is not NULL. Tags are TT_TAG_NONE.
+*/
+int tt_build_icosphere(int nu, tt_mesh **out, double *radius);
+
+/* Options of the body plan; tt_hydra_defaults fills them. */
+typedef struct tt_hydra_opts {
+  int n;               /* approximate vertex count (>= 200) */
+  double length_ratio; /* cylinder length over radius, L / R (default 1.5) */
+  /* outputs, written by tt_build_hydra */
+  double radius;       /* R, in a0 */
+  double length;       /* L, in a0 */
+  double z_cap;        /* z of the cap's base (top of the cylinder) */
+  double z_foot;       /* z of the foot's rim (bottom of the cylinder) */
+  int apex;            /* index of the head apex vertex (top of the cap) */
+} tt_hydra_opts;
+
+void tt_hydra_defaults(tt_hydra_opts *o);
+
+/*
+** The hydra body plan: a cylinder of radius R and length L along +z, a
+** hemispherical cap on top, a nearly flat disc at the bottom, built as a
+** surface of revolution from rings of vertices. R is chosen from o->n and
+** o->length_ratio. Vertices are tagged TT_TAG_APEX (the top vertex),
+** TT_TAG_CAP, TT_TAG_CYLINDER or TT_TAG_FOOT.
+*/
+int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out);
+
+#endif
