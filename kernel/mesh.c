@@ -35,8 +35,9 @@ static tt_mesh *mesh_alloc(int nv, int nf, int ne) {
   m->f_he = malloc(sizeof(int) * (size_t)nf);
   m->deg = calloc((size_t)nv, sizeof(int));
   m->tag = calloc((size_t)nv, 1);
+  m->ring = malloc(sizeof(int) * TT_DEG_MAX * (size_t)nv);
   if (!m->x || !m->he_to || !m->he_next || !m->he_face || !m->v_he ||
-      !m->f_he || !m->deg || !m->tag) {
+      !m->f_he || !m->deg || !m->tag || !m->ring) {
     tt_mesh_free(m);
     return NULL;
   }
@@ -91,11 +92,15 @@ int tt_mesh_new(int nv, const double *x, int nf, const int *faces,
       }
       m->f_he[f] = slot_he[3 * f];
     }
-    /* every vertex used, and a single umbrella around it */
+    /* every vertex used, a single umbrella around it, degree in range */
     for (int v = 0; v < nv && st == TT_OK; v++) {
-      if (m->deg[v] == 0) { st = TT_ETOPO; break; }
+      if (m->deg[v] == 0 || m->deg[v] > TT_DEG_MAX) { st = TT_ETOPO; break; }
       int h0 = m->v_he[v], h = h0, n = 0;
-      do { n++; h = tt_he_rot(m, h); } while (h != h0 && n <= m->deg[v]);
+      do {
+        if (n < TT_DEG_MAX) TT_RING(m, v)[n] = h;
+        n++;
+        h = tt_he_rot(m, h);
+      } while (h != h0 && n <= m->deg[v]);
       if (n != m->deg[v]) st = TT_ETOPO;
     }
   }
@@ -119,6 +124,7 @@ int tt_mesh_clone(const tt_mesh *m, tt_mesh **out) {
   memcpy(c->f_he, m->f_he, sizeof(int) * (size_t)m->nf);
   memcpy(c->deg, m->deg, sizeof(int) * (size_t)m->nv);
   memcpy(c->tag, m->tag, (size_t)m->nv);
+  memcpy(c->ring, m->ring, sizeof(int) * TT_DEG_MAX * (size_t)m->nv);
   *out = c;
   return TT_OK;
 }
@@ -126,12 +132,12 @@ int tt_mesh_clone(const tt_mesh *m, tt_mesh **out) {
 void tt_mesh_free(tt_mesh *m) {
   if (!m) return;
   free(m->x); free(m->he_to); free(m->he_next); free(m->he_face);
-  free(m->v_he); free(m->f_he); free(m->deg); free(m->tag);
+  free(m->v_he); free(m->f_he); free(m->deg); free(m->tag); free(m->ring);
   free(m);
 }
 
 size_t tt_mesh_bytes(const tt_mesh *m) {
-  return sizeof *m + (size_t)m->nv * (3 * sizeof(double) + 2 * sizeof(int) + 1)
+  return sizeof *m + (size_t)m->nv * (3 * sizeof(double) + (2 + TT_DEG_MAX) * sizeof(int) + 1)
        + (size_t)m->ne * 6 * sizeof(int) + (size_t)m->nf * sizeof(int);
 }
 
@@ -148,26 +154,35 @@ void tt_mesh_faces(const tt_mesh *m, int *faces) {
 }
 
 int tt_mesh_find_he(const tt_mesh *m, int a, int b) {
-  int h0 = m->v_he[a], h = h0;
-  do {
-    if (m->he_to[h] == b) return h;
-    h = tt_he_rot(m, h);
-  } while (h != h0);
+  const int *r = TT_RING(m, a);
+  for (int k = 0; k < m->deg[a]; k++)
+    if (m->he_to[r[k]] == b) return r[k];
   return -1;
 }
 
 int tt_mesh_ring(const tt_mesh *m, int v, int *nb) {
-  int h0 = m->v_he[v], h = h0, n = 0;
-  do {
-    if (n < TT_DEG_MAX) nb[n] = m->he_to[h];
-    n++;
-    h = tt_he_rot(m, h);
-  } while (h != h0);
-  return n;
+  const int *r = TT_RING(m, v);
+  for (int k = 0; k < m->deg[v]; k++) nb[k] = m->he_to[r[k]];
+  return m->deg[v];
 }
 
 /* ---------------------------------------------------------------- */
 /* flip                                                              */
+
+static void ring_remove(tt_mesh *m, int v, int h) {
+  int *r = TT_RING(m, v), n = m->deg[v], k = 0;
+  while (r[k] != h) k++;
+  for (; k < n - 1; k++) r[k] = r[k + 1];
+  m->deg[v] = n - 1;
+}
+
+static void ring_insert_after(tt_mesh *m, int v, int after, int h) {
+  int *r = TT_RING(m, v), n = m->deg[v], k = 0;
+  while (r[k] != after) k++;
+  for (int j = n; j > k + 1; j--) r[j] = r[j - 1];
+  r[k + 1] = h;
+  m->deg[v] = n + 1;
+}
 
 void tt_mesh_flip(tt_mesh *m, int e) {
   int h = 2 * e, t = h ^ 1;
@@ -185,9 +200,12 @@ void tt_mesh_flip(tt_mesh *m, int e) {
   m->he_next[t] = t2; m->he_next[t2] = h1; m->he_next[h1] = t;
   m->he_face[h1] = f2;
   m->f_he[f1] = h; m->f_he[f2] = t;
-  if (m->v_he[a] == h) m->v_he[a] = t1;
-  if (m->v_he[b] == t) m->v_he[b] = h1;
-  m->deg[a]--; m->deg[b]--; m->deg[c]++; m->deg[d]++;
+  ring_remove(m, a, h);
+  ring_remove(m, b, t);
+  ring_insert_after(m, c, h2, t);  /* c: ..., c->a, c->d, c->b, ... */
+  ring_insert_after(m, d, t2, h);  /* d: ..., d->b, d->c, d->a, ... */
+  m->v_he[a] = TT_RING(m, a)[0]; m->v_he[b] = TT_RING(m, b)[0];
+  m->v_he[c] = TT_RING(m, c)[0]; m->v_he[d] = TT_RING(m, d)[0];
 }
 
 /* ---------------------------------------------------------------- */
@@ -287,6 +305,15 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
     else if (n < TT_DEG_MIN || n > TT_DEG_MAX)
       st = fail(msg, len, TT_ETOPO, "vertex %d has degree %d, outside [%d, %d]",
                 v, n, TT_DEG_MIN, TT_DEG_MAX);
+    else {
+      const int *r = TT_RING(m, v);
+      for (int k = 0; k < n; k++)
+        if (r[k] < 0 || r[k] >= nh || tt_he_from(m, r[k]) != v ||
+            (k > 0 && tt_he_rot(m, r[k - 1]) != r[k]) || (k == 0 && r[0] != m->v_he[v])) {
+          st = fail(msg, len, TT_ETOPO, "vertex %d: ring entry %d is out of order", v, k);
+          break;
+        }
+    }
   }
   free(cnt); free(mark);
   if (st != TT_OK || !geom) return st;

@@ -31,10 +31,13 @@ typedef struct tt_mesh {
   int *v_he;           /* nv: one half-edge leaving each vertex */
   int *f_he;           /* nf: one half-edge of each face */
   int *deg;            /* nv: vertex degrees */
+  int *ring;           /* TT_DEG_MAX nv: the half-edges leaving each vertex,
+                          counter-clockwise, first one v_he[v] */
   unsigned char *tag;  /* nv: TT_TAG_* */
 } tt_mesh;
 
 #define TT_TWIN(h) ((h) ^ 1)
+#define TT_RING(m, v) ((m)->ring + TT_DEG_MAX * (v))
 #define TT_EDGE(h) ((h) >> 1)
 
 /* tail vertex of half-edge h */
@@ -54,7 +57,8 @@ static inline int tt_he_rot(const tt_mesh *m, int h) {
 ** Build a mesh from nv positions (3 nv doubles) and nf triangles (3 nf
 ** vertex indices, counter-clockwise from outside). Fails with TT_ETOPO
 ** unless the faces form a closed, consistently oriented 2-manifold of
-** Euler characteristic 2. Geometric constraints are not checked here.
+** Euler characteristic 2 with every degree at most TT_DEG_MAX.
+** Geometric constraints are not checked here.
 */
 int tt_mesh_new(int nv, const double *x, int nf, const int *faces,
                 tt_mesh **out);

@@ -4,6 +4,7 @@
 */
 #include "test.h"
 
+#include <gsl/gsl_errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -16,6 +17,7 @@ static const entry tests[] = {
 };
 
 int main(int argc, char **argv) {
+  gsl_set_error_handler_off();
   int n = (int)(sizeof tests / sizeof tests[0]), failed = 0, ran = 0;
   for (int i = 0; i < n; i++) {
     int want = argc < 2;

@@ -6,6 +6,9 @@
 #define TT_TEST_H
 
 #include <math.h>
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 #include <stdio.h>
 
 #define ASSERT(c) do { if (!(c)) { \

@@ -1,0 +1,143 @@
+/*
+** energy.c: the energy terms. Units: k_B T; lengths in a0.
+**   bending    A_v kappa_v / 2 (2H_v)^2
+**   anisotropy A_v kpar_v / 2 (H_par - cpar_v)^2 + A_v kperp_v / 2 (H_perp - cperp_v)^2
+**   alignment  -eps_LL cos^2 phi_ij per bond, phi_ij after parallel
+**              transport along the chord (MODEL.md section 3)
+**   volume     K_V / (2 V0) (V - V0)^2;  pressure -dP V
+*/
+#include "energy.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const tt_term terms[] = {
+  {"aniso", TT_TERM_ANISO, 1, "anisotropic bending kpar/2 (H_par-cpar)^2 + kperp/2 (H_perp-cperp)^2"},
+  {"ll", TT_TERM_LL, 1, "Lebwohl-Lasher alignment -eps_LL cos^2(phi_ij)"},
+  {"volume", TT_TERM_VOLUME, 0, "volume constraint K_V/(2 V0) (V-V0)^2"},
+  {"pressure", TT_TERM_PRESSURE, 0, "pressure -dP V"},
+};
+
+const tt_term *tt_energy_terms(int *n) {
+  *n = (int)(sizeof terms / sizeof terms[0]);
+  return terms;
+}
+
+unsigned tt_energy_term_bit(const char *name) {
+  for (size_t i = 0; i < sizeof terms / sizeof terms[0]; i++)
+    if (strcmp(terms[i].name, name) == 0) return terms[i].bit;
+  return 0;
+}
+
+/* ---------------------------------------------------------------- */
+/* vertex kernels                                                    */
+
+static void vertex_bend(const tt_sim *s, int v, double e[3]) {
+  double h2 = tt_geom_2h(&s->g, s->m, v);
+  e[0] = 0.5 * s->kappa[v] * h2 * h2 * s->g.vn[TT_VN * v + 3];
+}
+
+static void vertex_bend_aniso(const tt_sim *s, int v, double e[3]) {
+  double h2, hpar;
+  tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * v, &h2, &hpar);
+  double a = 0.5 * s->g.vn[TT_VN * v + 3];
+  double dpar = hpar - s->cpar[v], dperp = h2 - hpar - s->cperp[v];
+  e[0] = a * s->kappa[v] * h2 * h2;
+  e[1] = a * s->kpar[v] * dpar * dpar;
+  e[2] = a * s->kperp[v] * dperp * dperp;
+}
+
+tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
+  static const tt_vertex_energy_fn table[2] = {vertex_bend, vertex_bend_aniso};
+  return table[(t & TT_TERM_ANISO) != 0];
+}
+
+/* ---------------------------------------------------------------- */
+/* bonds and globals                                                 */
+
+/*
+** cos phi = (n_i.z_i)(n_j.z_j) + (m_i.z_i)(m_j.z_j), z = P r / |P r|,
+** m = N x n. Since n and m are tangent, n.P r = n.r, so only the norms of
+** the projected chords are needed: cos^2 phi = num^2 / (|P_i r|^2 |P_j r|^2).
+*/
+double tt_energy_bond(const tt_sim *s, int e) {
+  if (!(s->terms & TT_TERM_LL)) return 0;
+  const tt_mesh *m = s->m;
+  int i = m->he_to[2 * e + 1], j = m->he_to[2 * e];
+  const double *xi = m->x + 3 * i, *xj = m->x + 3 * j;
+  const double *ni = s->dir + 3 * i, *nj = s->dir + 3 * j;
+  const double *Ni = s->g.vn + TT_VN * i, *Nj = s->g.vn + TT_VN * j;
+  double r0 = xj[0] - xi[0], r1 = xj[1] - xi[1], r2 = xj[2] - xi[2];
+  double mi0 = Ni[1] * ni[2] - Ni[2] * ni[1], mi1 = Ni[2] * ni[0] - Ni[0] * ni[2],
+         mi2 = Ni[0] * ni[1] - Ni[1] * ni[0];
+  double mj0 = Nj[1] * nj[2] - Nj[2] * nj[1], mj1 = Nj[2] * nj[0] - Nj[0] * nj[2],
+         mj2 = Nj[0] * nj[1] - Nj[1] * nj[0];
+  double rr = r0 * r0 + r1 * r1 + r2 * r2;
+  double ri = Ni[0] * r0 + Ni[1] * r1 + Ni[2] * r2;
+  double rj = Nj[0] * r0 + Nj[1] * r1 + Nj[2] * r2;
+  double num = (ni[0] * r0 + ni[1] * r1 + ni[2] * r2) * (nj[0] * r0 + nj[1] * r1 + nj[2] * r2)
+             + (mi0 * r0 + mi1 * r1 + mi2 * r2) * (mj0 * r0 + mj1 * r1 + mj2 * r2);
+  double den = (rr - ri * ri) * (rr - rj * rj);
+  double c2 = den > 0 ? num * num / den : 1.0;
+  return -s->eps_ll * c2;
+}
+
+void tt_energy_global(const tt_sim *s, double vol, double e[2]) {
+  e[0] = e[1] = 0;
+  if ((s->terms & TT_TERM_VOLUME) && s->v0 > 0) {
+    double d = vol - s->v0;
+    e[0] = 0.5 * s->kv / s->v0 * d * d;
+  }
+  if (s->terms & TT_TERM_PRESSURE) e[1] = -s->dp * vol;
+}
+
+/* ---------------------------------------------------------------- */
+/* full recomputation                                                */
+
+void tt_energy_refresh(tt_sim *s) {
+  const tt_mesh *m = s->m;
+  tt_geom_update(&s->g, m);
+  for (int k = 0; k < TT_NENERGY; k++) s->e[k] = 0;
+  for (int v = 0; v < m->nv; v++) {
+    double e[3] = {0, 0, 0};
+    s->vertex_energy(s, v, e);
+    s->eb[v] = e[0];
+    s->e[TT_E_BEND] += e[0];
+    if (s->ea) {
+      s->ea[2 * v] = e[1]; s->ea[2 * v + 1] = e[2];
+      s->e[TT_E_PAR] += e[1]; s->e[TT_E_PERP] += e[2];
+    }
+  }
+  if (s->ell)
+    for (int e = 0; e < m->ne; e++) {
+      s->ell[e] = tt_energy_bond(s, e);
+      s->e[TT_E_LL] += s->ell[e];
+    }
+  s->area = tt_geom_area(&s->g, m);
+  s->volume = tt_geom_volume(m);
+  double gl[2];
+  tt_energy_global(s, s->volume, gl);
+  s->e[TT_E_VOLUME] = gl[0];
+  s->e[TT_E_PRESSURE] = gl[1];
+}
+
+int tt_energy_full(const tt_sim *s, double out[TT_NENERGY]) {
+  tt_sim t = *s;  /* shallow copy reading fresh geometry */
+  if (tt_geom_init(&t.g, s->m) != TT_OK) return TT_ENOMEM;
+  for (int k = 0; k < TT_NENERGY; k++) out[k] = 0;
+  for (int v = 0; v < s->m->nv; v++) {
+    double e[3] = {0, 0, 0};
+    t.vertex_energy(&t, v, e);
+    out[TT_E_BEND] += e[0]; out[TT_E_PAR] += e[1]; out[TT_E_PERP] += e[2];
+  }
+  if (s->terms & TT_TERM_LL)
+    for (int e = 0; e < s->m->ne; e++) out[TT_E_LL] += tt_energy_bond(&t, e);
+  double gl[2];
+  tt_energy_global(&t, tt_geom_volume(s->m), gl);
+  out[TT_E_VOLUME] = gl[0];
+  out[TT_E_PRESSURE] = gl[1];
+  tt_geom_destroy(&t.g);
+  return TT_OK;
+}

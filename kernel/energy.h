@@ -1,0 +1,42 @@
+/*
+** energy.h: the Hamiltonian of MODEL.md section 3, term by term. Vertex
+** terms (isotropic bending, and anisotropic bending when directors exist)
+** are evaluated by one kernel chosen from a static table by the terms
+** that are on, so a scene pays only for what it uses; the Lebwohl-Lasher
+** term is a bond energy with chord parallel transport; volume and
+** pressure are global. Moves use these pieces for local deltas;
+** tt_energy_full recomputes everything from positions alone.
+*/
+#ifndef TT_ENERGY_H
+#define TT_ENERGY_H
+
+#include "sim.h"
+
+/* a switchable term, by name (the names Lua uses) */
+typedef struct tt_term {
+  const char *name;
+  unsigned bit;
+  int nematic;       /* needs directors */
+  const char *what;
+} tt_term;
+
+/* the table of switchable terms; *n gets its length */
+const tt_term *tt_energy_terms(int *n);
+/* bit of the term called name, or 0 */
+unsigned tt_energy_term_bit(const char *name);
+
+/* the vertex kernel for a set of terms */
+tt_vertex_energy_fn tt_energy_vertex_fn(unsigned terms);
+
+/* LL energy of edge e from cached normals and directors (0 without LL) */
+double tt_energy_bond(const tt_sim *s, int e);
+/* volume and pressure energies at volume vol into e[0], e[1] */
+void tt_energy_global(const tt_sim *s, double vol, double e[2]);
+
+/* recompute geometry, per-vertex and per-bond caches and the totals */
+void tt_energy_refresh(tt_sim *s);
+/* total of every component from scratch (fresh geometry, no caches);
+** TT_ENOMEM if scratch space cannot be had */
+int tt_energy_full(const tt_sim *s, double e[TT_NENERGY]);
+
+#endif

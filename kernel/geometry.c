@@ -1,0 +1,203 @@
+/*
+** geometry.c: face, edge and vertex caches and the vertex shape operator
+** S_v = (1/A_v) sum_e (N_v.N_e) h_e (P_v b_e)(P_v b_e)^T of MODEL.md
+** section 2. Edge curvature uses |N_f1 - N_f2|, never acos, so flat
+** hinges give exactly zero.
+*/
+#include "geometry.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+int tt_geom_init(tt_geom *g, const tt_mesh *m) {
+  g->fn = malloc(sizeof(double) * TT_FN * (size_t)m->nf);
+  g->ed = malloc(sizeof(double) * TT_ED * (size_t)m->ne);
+  g->vn = malloc(sizeof(double) * TT_VN * (size_t)m->nv);
+  if (!g->fn || !g->ed || !g->vn) { tt_geom_destroy(g); return TT_ENOMEM; }
+  tt_geom_update(g, m);
+  return TT_OK;
+}
+
+void tt_geom_destroy(tt_geom *g) {
+  free(g->fn); free(g->ed); free(g->vn);
+  g->fn = g->ed = g->vn = NULL;
+}
+
+void tt_geom_face(tt_geom *g, const tt_mesh *m, int f) {
+  int h = m->f_he[f];
+  const double *a = m->x + 3 * m->he_to[h ^ 1];
+  const double *b = m->x + 3 * m->he_to[h];
+  const double *c = m->x + 3 * m->he_to[m->he_next[h]];
+  double u0 = b[0] - a[0], u1 = b[1] - a[1], u2 = b[2] - a[2];
+  double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
+  double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
+  double l = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+  double *r = g->fn + TT_FN * f;
+  double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
+  r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
+}
+
+/*
+** The sign of h_e: MODEL.md takes it from (N_f1 - N_f2).(x_k - x_l), k and
+** l the opposite vertices; for every hinge the constraints allow (face
+** normals at less than 120 degrees) that has the sign of
+** (N_f1 x N_f2).(x_b - x_a), which needs no further vertex.
+*/
+void tt_geom_edge(tt_geom *g, const tt_mesh *m, int e) {
+  int h = 2 * e, t = h ^ 1;
+  const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
+  const double *n1 = g->fn + TT_FN * m->he_face[h];
+  const double *n2 = g->fn + TT_FN * m->he_face[t];
+  double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
+  double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
+  double is = 1.0 / sqrt(s0 * s0 + s1 * s1 + s2 * s2);
+  s0 *= is; s1 *= is; s2 *= is;
+  double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
+  double rl = sqrt(r0 * r0 + r1 * r1 + r2 * r2), ir = 1.0 / rl;
+  r0 *= ir; r1 *= ir; r2 *= ir;
+  double side = r0 * (n1[1] * n2[2] - n1[2] * n2[1]) + r1 * (n1[2] * n2[0] - n1[0] * n2[2])
+              + r2 * (n1[0] * n2[1] - n1[1] * n2[0]);
+  double he = 0.5 * rl * sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  double *q = g->ed + TT_ED * e;
+  q[0] = s0; q[1] = s1; q[2] = s2;
+  q[3] = r1 * s2 - r2 * s1;
+  q[4] = r2 * s0 - r0 * s2;
+  q[5] = r0 * s1 - r1 * s0;
+  q[6] = side < 0 ? -he : he;
+  q[7] = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+}
+
+void tt_geom_vertex(tt_geom *g, const tt_mesh *m, int v) {
+  double s0 = 0, s1 = 0, s2 = 0, a = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *f = g->fn + TT_FN * m->he_face[r[k]];
+    s0 += f[3] * f[0]; s1 += f[3] * f[1]; s2 += f[3] * f[2];
+    a += f[3];
+  }
+  double il = 1.0 / sqrt(s0 * s0 + s1 * s1 + s2 * s2);
+  double *o = g->vn + TT_VN * v;
+  o[0] = s0 * il; o[1] = s1 * il; o[2] = s2 * il; o[3] = a / 3.0;
+}
+
+void tt_geom_update(tt_geom *g, const tt_mesh *m) {
+  for (int f = 0; f < m->nf; f++) tt_geom_face(g, m, f);
+  for (int e = 0; e < m->ne; e++) tt_geom_edge(g, m, e);
+  for (int v = 0; v < m->nv; v++) tt_geom_vertex(g, m, v);
+}
+
+/* ---------------------------------------------------------------- */
+/* shape operator                                                    */
+
+double tt_geom_2h(const tt_geom *g, const tt_mesh *m, int v) {
+  const double *nv = g->vn + TT_VN * v;
+  double tr = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *q = g->ed + TT_ED * (r[k] >> 1);
+    double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
+    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
+    tr += w * q[6] * (1.0 - nb * nb);
+  }
+  return tr / nv[3];
+}
+
+void tt_geom_2h_par(const tt_geom *g, const tt_mesh *m, int v,
+                    const double n[3], double *h2, double *hpar) {
+  const double *nv = g->vn + TT_VN * v;
+  double tr = 0, par = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *q = g->ed + TT_ED * (r[k] >> 1);
+    double w = (nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2]) * q[6];
+    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
+    double db = n[0] * q[3] + n[1] * q[4] + n[2] * q[5];
+    tr += w * (1.0 - nb * nb);
+    par += w * db * db;
+  }
+  *h2 = tr / nv[3];
+  *hpar = par / nv[3];
+}
+
+void tt_geom_shape(const tt_geom *g, const tt_mesh *m, int v, double s[6]) {
+  const double *nv = g->vn + TT_VN * v;
+  for (int i = 0; i < 6; i++) s[i] = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *q = g->ed + TT_ED * (r[k] >> 1);
+    double w = (nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2]) * q[6];
+    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
+    double p0 = q[3] - nb * nv[0], p1 = q[4] - nb * nv[1], p2 = q[5] - nb * nv[2];
+    s[0] += w * p0 * p0; s[1] += w * p1 * p1; s[2] += w * p2 * p2;
+    s[3] += w * p0 * p1; s[4] += w * p0 * p2; s[5] += w * p1 * p2;
+  }
+  for (int i = 0; i < 6; i++) s[i] /= nv[3];
+}
+
+/* quadratic form t^T S u of the packed symmetric S */
+static double sform(const double s[6], const double t[3], const double u[3]) {
+  return t[0] * (s[0] * u[0] + s[3] * u[1] + s[4] * u[2])
+       + t[1] * (s[3] * u[0] + s[1] * u[1] + s[5] * u[2])
+       + t[2] * (s[4] * u[0] + s[5] * u[1] + s[2] * u[2]);
+}
+
+void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v,
+                       double *c1, double *c2, double t1[3], double t2[3],
+                       double *hm, double *kg) {
+  double s[6];
+  tt_geom_shape(g, m, v, s);
+  const double *n = g->vn + TT_VN * v;
+  /* tangent basis: e1 from the axis least aligned with n */
+  double a[3] = {0, 0, 0};
+  int i = fabs(n[0]) < fabs(n[1]) ? (fabs(n[0]) < fabs(n[2]) ? 0 : 2)
+                                  : (fabs(n[1]) < fabs(n[2]) ? 1 : 2);
+  a[i] = 1;
+  double d = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+  double e1[3] = {a[0] - d * n[0], a[1] - d * n[1], a[2] - d * n[2]};
+  double l = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  e1[0] /= l; e1[1] /= l; e1[2] /= l;
+  double e2[3] = {n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2],
+                  n[0] * e1[1] - n[1] * e1[0]};
+  double saa = sform(s, e1, e1), sbb = sform(s, e2, e2), sab = sform(s, e1, e2);
+  double mean = 0.5 * (saa + sbb), half = 0.5 * (saa - sbb);
+  double disc = sqrt(half * half + sab * sab);
+  if (c1) *c1 = mean + disc;
+  if (c2) *c2 = mean - disc;
+  if (hm) *hm = mean;
+  if (kg) {  /* K = ((tr S)^2 - tr S^2) / 2, no eigen-decomposition */
+    double tr = s[0] + s[1] + s[2];
+    double tr2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2]
+               + 2 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+    *kg = 0.5 * (tr * tr - tr2);
+  }
+  if (t1 || t2) {
+    double th = 0.5 * atan2(2 * sab, saa - sbb), c = cos(th), sn = sin(th);
+    double u[3] = {c * e1[0] + sn * e2[0], c * e1[1] + sn * e2[1], c * e1[2] + sn * e2[2]};
+    if (t1) { t1[0] = u[0]; t1[1] = u[1]; t1[2] = u[2]; }
+    if (t2) {
+      t2[0] = n[1] * u[2] - n[2] * u[1];
+      t2[1] = n[2] * u[0] - n[0] * u[2];
+      t2[2] = n[0] * u[1] - n[1] * u[0];
+    }
+  }
+}
+
+double tt_geom_area(const tt_geom *g, const tt_mesh *m) {
+  double a = 0;
+  for (int f = 0; f < m->nf; f++) a += g->fn[TT_FN * f + 3];
+  return a;
+}
+
+double tt_geom_volume(const tt_mesh *m) {
+  double v = 0;
+  for (int f = 0; f < m->nf; f++) {
+    int h = m->f_he[f];
+    const double *a = m->x + 3 * m->he_to[h ^ 1];
+    const double *b = m->x + 3 * m->he_to[h];
+    const double *c = m->x + 3 * m->he_to[m->he_next[h]];
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
+       + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return v / 6.0;
+}

@@ -1,0 +1,410 @@
+/*
+** moves.c: vertex shift, director rotation, link flip and the sweep.
+**
+** Every move works in place: it records the old value of each cache row
+** it is about to overwrite in an undo record, recomputes faces, then edge
+** hinges, then vertex normals and areas (carrying directors along by the
+** minimal rotation from the old normal to the new), then energies, and
+** on rejection writes the old rows back. Checks run cheapest first:
+** tether lengths before geometry, hinges before energy, self-avoidance
+** (a cell-list query) only for a move the energy test has accepted.
+*/
+#include "moves.h"
+#include "energy.h"
+#include "status.h"
+
+#include <math.h>
+#include <string.h>
+
+#define MAXV (TT_DEG_MAX + 1)
+#define MAXF TT_DEG_MAX
+#define MAXE (2 * TT_DEG_MAX)
+#define MAXB (MAXV * TT_DEG_MAX)
+
+typedef struct undo {
+  int nf, ne, nv, nb;
+  int f[MAXF], e[MAXE], v[MAXV], b[MAXB];
+  double fn[MAXF * TT_FN], ed[MAXE * TT_ED], vn[MAXV * TT_VN];
+  double eb[MAXV], ea[2 * MAXV], dir[3 * MAXV], ell[MAXB];
+} undo;
+
+/* ---------------------------------------------------------------- */
+/* undo records                                                      */
+
+static void redo_face(tt_sim *s, undo *u, int f) {
+  memcpy(u->fn + TT_FN * u->nf, s->g.fn + TT_FN * f, sizeof(double) * TT_FN);
+  u->f[u->nf++] = f;
+  tt_geom_face(&s->g, s->m, f);
+}
+
+/* recompute edge e; returns 0 if its hinge is folded */
+static int redo_edge(tt_sim *s, undo *u, int e) {
+  memcpy(u->ed + TT_ED * u->ne, s->g.ed + TT_ED * e, sizeof(double) * TT_ED);
+  u->e[u->ne++] = e;
+  tt_geom_edge(&s->g, s->m, e);
+  return s->g.ed[TT_ED * e + 7] >= TT_HINGE_MIN;
+}
+
+/*
+** Rotate n (tangent to a) by the minimal rotation taking unit a to unit
+** b: n' = n - (b.n) / (1 + a.b) (a + b). Exact rotation for n . a = 0.
+*/
+static void transport(double *n, const double *a, const double *b) {
+  double c = (b[0] * n[0] + b[1] * n[1] + b[2] * n[2]) /
+             (1.0 + a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+  n[0] -= c * (a[0] + b[0]);
+  n[1] -= c * (a[1] + b[1]);
+  n[2] -= c * (a[2] + b[2]);
+}
+
+/* recompute the normal and area of v, carry its director, return the
+** change of its vertex energies into de[3] */
+static void redo_vertex(tt_sim *s, undo *u, int v, double de[3]) {
+  int k = u->nv++;
+  double *old = u->vn + TT_VN * k;
+  memcpy(old, s->g.vn + TT_VN * v, sizeof(double) * TT_VN);
+  u->v[k] = v;
+  u->eb[k] = s->eb[v];
+  tt_geom_vertex(&s->g, s->m, v);
+  double e[3] = {0, 0, 0};
+  if (s->dir) {
+    double *n = s->dir + 3 * v;
+    memcpy(u->dir + 3 * k, n, sizeof(double) * 3);
+    u->ea[2 * k] = s->ea[2 * v];
+    u->ea[2 * k + 1] = s->ea[2 * v + 1];
+    if (!s->pinned[v]) transport(n, old, s->g.vn + TT_VN * v);
+    s->vertex_energy(s, v, e);
+    de[1] += e[1] - s->ea[2 * v];
+    de[2] += e[2] - s->ea[2 * v + 1];
+    s->ea[2 * v] = e[1];
+    s->ea[2 * v + 1] = e[2];
+  } else {
+    s->vertex_energy(s, v, e);
+  }
+  de[0] += e[0] - s->eb[v];
+  s->eb[v] = e[0];
+}
+
+/* stamp for the bond set of one move */
+static unsigned next_stamp(tt_sim *s) {
+  if (++s->stamp == 0) {
+    memset(s->emark, 0, sizeof(unsigned) * (size_t)s->m->ne);
+    s->stamp = 1;
+  }
+  return s->stamp;
+}
+
+/* add the bonds of v to the undo record (each once per stamp) */
+static void collect_bonds(tt_sim *s, undo *u, int v, unsigned stamp) {
+  const tt_mesh *m = s->m;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    int e = r[k] >> 1;
+    if (s->emark[e] != stamp) {
+      s->emark[e] = stamp;
+      u->ell[u->nb] = s->ell[e];
+      u->b[u->nb++] = e;
+    }
+  }
+}
+
+/* recompute the collected bonds; return the LL energy change */
+static double redo_bonds(tt_sim *s, const undo *u) {
+  double d = 0;
+  for (int i = 0; i < u->nb; i++) {
+    int e = u->b[i];
+    s->ell[e] = tt_energy_bond(s, e);
+    d += s->ell[e] - u->ell[i];
+  }
+  return d;
+}
+
+static void restore(tt_sim *s, const undo *u) {
+  for (int i = 0; i < u->nf; i++)
+    memcpy(s->g.fn + TT_FN * u->f[i], u->fn + TT_FN * i, sizeof(double) * TT_FN);
+  for (int i = 0; i < u->ne; i++)
+    memcpy(s->g.ed + TT_ED * u->e[i], u->ed + TT_ED * i, sizeof(double) * TT_ED);
+  for (int i = 0; i < u->nv; i++) {
+    int v = u->v[i];
+    memcpy(s->g.vn + TT_VN * v, u->vn + TT_VN * i, sizeof(double) * TT_VN);
+    s->eb[v] = u->eb[i];
+    if (s->dir) {
+      memcpy(s->dir + 3 * v, u->dir + 3 * i, sizeof(double) * 3);
+      s->ea[2 * v] = u->ea[2 * i];
+      s->ea[2 * v + 1] = u->ea[2 * i + 1];
+    }
+  }
+  for (int i = 0; i < u->nb; i++) s->ell[u->b[i]] = u->ell[i];
+}
+
+static int metropolis(tt_sim *s, double de) {
+  if (de <= 0) return 1;
+  double x = s->beta * de;
+  if (x > 745.0) return 0;  /* exp(-x) is below the smallest double */
+  return gsl_rng_uniform(s->rng) < exp(-x);
+}
+
+/* add per-term changes to the running totals */
+static void commit(tt_sim *s, const double de[TT_NENERGY]) {
+  for (int k = 0; k < TT_NENERGY; k++) s->e[k] += de[k];
+}
+
+static double sum(const double de[TT_NENERGY]) {
+  double t = 0;
+  for (int k = 0; k < TT_NENERGY; k++) t += de[k];
+  return t;
+}
+
+/* volume and pressure change for a volume change dv */
+static void global_delta(tt_sim *s, double dv, double de[TT_NENERGY]) {
+  double g[2];
+  tt_energy_global(s, s->volume + dv, g);
+  de[TT_E_VOLUME] = g[0] - s->e[TT_E_VOLUME];
+  de[TT_E_PRESSURE] = g[1] - s->e[TT_E_PRESSURE];
+}
+
+#define TRACK_VOLUME (TT_TERM_VOLUME | TT_TERM_PRESSURE)
+
+static double triple(const double *a, const double *b, const double *c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
+       + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+
+/* ---------------------------------------------------------------- */
+/* vertex shift                                                      */
+
+int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out) {
+  tt_mesh *m = s->m;
+  if (s->pinned[v]) return TT_REJ_PINNED;
+  const int *hs = TT_RING(m, v);
+  int nb[TT_DEG_MAX], d = m->deg[v];
+  for (int k = 0; k < d; k++) {
+    int j = nb[k] = m->he_to[hs[k]];
+    const double *xj = m->x + 3 * j;
+    double dx = y[0] - xj[0], dy = y[1] - xj[1], dz = y[2] - xj[2];
+    double l2 = dx * dx + dy * dy + dz * dz;
+    if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2) return TT_REJ_TETHER;
+  }
+
+  undo u;
+  u.nf = u.ne = u.nv = u.nb = 0;
+  double *xv = m->x + 3 * v, xold[3] = {xv[0], xv[1], xv[2]};
+  double dv = 0;
+  if (s->terms & TRACK_VOLUME) {
+    double c[3] = {0, 0, 0};
+    for (int k = 0; k < d; k++) {
+      const double *p = m->x + 3 * nb[k], *q = m->x + 3 * nb[(k + 1) % d];
+      c[0] += p[1] * q[2] - p[2] * q[1];
+      c[1] += p[2] * q[0] - p[0] * q[2];
+      c[2] += p[0] * q[1] - p[1] * q[0];
+    }
+    dv = ((y[0] - xold[0]) * c[0] + (y[1] - xold[1]) * c[1] + (y[2] - xold[2]) * c[2]) / 6.0;
+  }
+  xv[0] = y[0]; xv[1] = y[1]; xv[2] = y[2];
+  int rej = TT_REJ_HINGE;
+  for (int k = 0; k < d; k++) redo_face(s, &u, m->he_face[hs[k]]);
+  for (int k = 0; k < d; k++)
+    if (!redo_edge(s, &u, hs[k] >> 1) || !redo_edge(s, &u, m->he_next[hs[k]] >> 1))
+      goto reject;
+  double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0};
+  unsigned stamp = s->ell ? next_stamp(s) : 0;
+  if (s->ell) collect_bonds(s, &u, v, stamp);
+  redo_vertex(s, &u, v, de);
+  for (int k = 0; k < d; k++) {
+    if (s->ell) collect_bonds(s, &u, nb[k], stamp);
+    redo_vertex(s, &u, nb[k], de);
+  }
+  if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
+  if (s->terms & TRACK_VOLUME) global_delta(s, dv, de);
+  double dE = sum(de);
+  rej = TT_REJ_ENERGY;
+  if (!force && !metropolis(s, dE)) goto reject;
+  rej = TT_REJ_BEAD;
+  if (tt_cells_clash(&s->cells, m->x, y, v)) goto reject;
+  tt_cells_move(&s->cells, v, y);
+  commit(s, de);
+  s->volume += dv;
+  if (de_out) *de_out = dE;
+  return TT_ACCEPT;
+reject:
+  xv[0] = xold[0]; xv[1] = xold[1]; xv[2] = xold[2];
+  restore(s, &u);
+  return rej;
+}
+
+/* ---------------------------------------------------------------- */
+/* director rotation                                                 */
+
+int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
+  if (!s->dir) return TT_REJ_PINNED;
+  if (s->pinned[v]) return TT_REJ_PINNED;
+  undo u;
+  u.nf = u.ne = u.nv = u.nb = 0;
+  double *n = s->dir + 3 * v;
+  const double *N = s->g.vn + TT_VN * v;
+  double old[3] = {n[0], n[1], n[2]}, oa = s->ea[2 * v], ob = s->ea[2 * v + 1];
+  double c = cos(ang), sn = sin(ang);
+  double mx = N[1] * n[2] - N[2] * n[1], my = N[2] * n[0] - N[0] * n[2],
+         mz = N[0] * n[1] - N[1] * n[0];
+  n[0] = c * old[0] + sn * mx;
+  n[1] = c * old[1] + sn * my;
+  n[2] = c * old[2] + sn * mz;
+  double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0}, e[3] = {0, 0, 0};
+  s->vertex_energy(s, v, e);
+  de[TT_E_PAR] = e[1] - oa;
+  de[TT_E_PERP] = e[2] - ob;
+  if (s->terms & TT_TERM_LL) {
+    collect_bonds(s, &u, v, next_stamp(s));
+    de[TT_E_LL] = redo_bonds(s, &u);
+  }
+  double dE = sum(de);
+  if (!force && !metropolis(s, dE)) {
+    memcpy(n, old, sizeof old);
+    restore(s, &u);
+    return TT_REJ_ENERGY;
+  }
+  s->ea[2 * v] = e[1];
+  s->ea[2 * v + 1] = e[2];
+  commit(s, de);
+  if (de_out) *de_out = dE;
+  return TT_ACCEPT;
+}
+
+/* ---------------------------------------------------------------- */
+/* link flip                                                         */
+
+typedef struct topo {  /* the topology entries a flip writes */
+  int h[6], to[6], next[6], face[6];
+  int f_he[2], v_he[4], deg[4], ring[4][TT_DEG_MAX];
+} topo;
+
+int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
+  tt_mesh *m = s->m;
+  int h = 2 * e, t = h ^ 1;
+  int h1 = m->he_next[h], h2 = m->he_next[h1];
+  int t1 = m->he_next[t], t2 = m->he_next[t1];
+  int c = m->he_to[h1], d = m->he_to[t1];
+  const double *xc = m->x + 3 * c, *xd = m->x + 3 * d;
+  double dx = xc[0] - xd[0], dy = xc[1] - xd[1], dz = xc[2] - xd[2];
+  double l2 = dx * dx + dy * dy + dz * dz;
+  if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2) return TT_REJ_TETHER;
+  int a = m->he_to[t], b = m->he_to[h];
+  if (s->pinned[a] | s->pinned[b] | s->pinned[c] | s->pinned[d]) return TT_REJ_PINNED;
+  if (m->deg[a] <= TT_DEG_MIN || m->deg[b] <= TT_DEG_MIN ||
+      m->deg[c] >= TT_DEG_MAX || m->deg[d] >= TT_DEG_MAX) return TT_REJ_DEGREE;
+  if (tt_mesh_find_he(m, c, d) >= 0) return TT_REJ_EXISTS;
+
+  int f1 = m->he_face[h], f2 = m->he_face[t];
+  int vs[4] = {a, b, c, d};
+  topo tp;
+  int hh[6] = {h, h1, h2, t, t1, t2};
+  for (int i = 0; i < 6; i++) {
+    tp.h[i] = hh[i];
+    tp.to[i] = m->he_to[hh[i]];
+    tp.next[i] = m->he_next[hh[i]];
+    tp.face[i] = m->he_face[hh[i]];
+  }
+  tp.f_he[0] = m->f_he[f1]; tp.f_he[1] = m->f_he[f2];
+  for (int i = 0; i < 4; i++) {
+    tp.v_he[i] = m->v_he[vs[i]];
+    tp.deg[i] = m->deg[vs[i]];
+    memcpy(tp.ring[i], TT_RING(m, vs[i]), sizeof tp.ring[i]);
+  }
+
+  undo u;
+  u.nf = u.ne = u.nv = u.nb = 0;
+  double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0};
+  unsigned stamp = s->ell ? next_stamp(s) : 0;
+  if (s->ell)
+    for (int i = 0; i < 4; i++) collect_bonds(s, &u, vs[i], stamp);
+  double dv = 0;
+  if (s->terms & TRACK_VOLUME) {
+    const double *xa = m->x + 3 * a, *xb = m->x + 3 * b;
+    dv = (triple(xc, xa, xd) + triple(xd, xb, xc) - triple(xa, xb, xc) - triple(xb, xa, xd)) / 6.0;
+  }
+  tt_mesh_flip(m, e);
+  int rej = TT_REJ_HINGE;
+  redo_face(s, &u, f1);
+  redo_face(s, &u, f2);
+  if (!redo_edge(s, &u, e) || !redo_edge(s, &u, h1 >> 1) || !redo_edge(s, &u, h2 >> 1) ||
+      !redo_edge(s, &u, t1 >> 1) || !redo_edge(s, &u, t2 >> 1))
+    goto reject;
+  for (int i = 0; i < 4; i++) redo_vertex(s, &u, vs[i], de);
+  if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
+  if (s->terms & TRACK_VOLUME) global_delta(s, dv, de);
+  double dE = sum(de);
+  rej = TT_REJ_ENERGY;
+  if (!force && !metropolis(s, dE)) goto reject;
+  commit(s, de);
+  s->volume += dv;
+  if (de_out) *de_out = dE;
+  return TT_ACCEPT;
+reject:
+  for (int i = 0; i < 6; i++) {
+    m->he_to[tp.h[i]] = tp.to[i];
+    m->he_next[tp.h[i]] = tp.next[i];
+    m->he_face[tp.h[i]] = tp.face[i];
+  }
+  m->f_he[f1] = tp.f_he[0]; m->f_he[f2] = tp.f_he[1];
+  for (int i = 0; i < 4; i++) {
+    m->v_he[vs[i]] = tp.v_he[i];
+    m->deg[vs[i]] = tp.deg[i];
+    memcpy(TT_RING(m, vs[i]), tp.ring[i], sizeof tp.ring[i]);
+  }
+  restore(s, &u);
+  return rej;
+}
+
+/* ---------------------------------------------------------------- */
+/* sweep                                                             */
+
+static long quota(double w, int n) {
+  double q = w * n;
+  return q > 0 ? (long)(q + 0.5) : 0;
+}
+
+void tt_sweep(tt_sim *s) {
+  tt_mesh *m = s->m;
+  gsl_rng *r = s->rng;
+  long want[TT_NMOVE], done[TT_NMOVE] = {0, 0, 0};
+  want[TT_MOVE_SHIFT] = s->nmovable ? quota(s->weight[TT_MOVE_SHIFT], m->nv) : 0;
+  want[TT_MOVE_ROTATE] = s->dir && s->nmovable ? quota(s->weight[TT_MOVE_ROTATE], m->nv) : 0;
+  want[TT_MOVE_FLIP] = quota(s->weight[TT_MOVE_FLIP], m->ne);
+  long total = want[0] + want[1] + want[2];
+  for (long i = 0; i < total; i++) {
+    /* the kind furthest behind its share, least (done + 1/2) / want,
+    ** compared without division */
+    int k = -1;
+    for (int j = 0; j < TT_NMOVE; j++) {
+      if (done[j] >= want[j]) continue;
+      if (k < 0 || (2 * done[j] + 1) * want[k] < (2 * done[k] + 1) * want[j]) k = j;
+    }
+    done[k]++;
+    int res;
+    if (k == TT_MOVE_SHIFT) {
+      int v = s->movable[gsl_rng_uniform_int(r, (unsigned long)s->nmovable)];
+      const double *x = m->x + 3 * v;
+      double y[3];
+      for (int c = 0; c < 3; c++)
+        y[c] = x[c] + s->sigma * (2.0 * gsl_rng_uniform(r) - 1.0);
+      res = tt_move_shift(s, v, y, 0, NULL);
+    } else if (k == TT_MOVE_ROTATE) {
+      int v = s->movable[gsl_rng_uniform_int(r, (unsigned long)s->nmovable)];
+      res = tt_move_rotate(s, v, s->sigma_phi * (2.0 * gsl_rng_uniform(r) - 1.0), 0, NULL);
+    } else {
+      res = tt_move_flip(s, (int)gsl_rng_uniform_int(r, (unsigned long)m->ne), 0, NULL);
+    }
+    s->att[k]++;
+    s->acc[k] += res == TT_ACCEPT;
+  }
+  s->sweeps++;
+}
+
+long tt_sweeps(tt_sim *s, long n, const volatile int *cancel) {
+  long i = 0;
+  for (; i < n; i++) {
+    if (cancel && *cancel) break;
+    tt_sweep(s);
+  }
+  return i;
+}

@@ -1,0 +1,139 @@
+/*
+** sim.c: life cycle of the simulation state, term switching (directors
+** and anisotropic arrays exist only while a nematic term is on), pinning
+** and director setting.
+*/
+#include "sim.h"
+#include "energy.h"
+#include "status.h"
+
+#include <gsl/gsl_randist.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void tt_sim_free(tt_sim *s) {
+  if (!s) return;
+  tt_mesh_free(s->m);
+  tt_geom_destroy(&s->g);
+  tt_cells_destroy(&s->cells);
+  if (s->rng) gsl_rng_free(s->rng);
+  free(s->kappa); free(s->kpar); free(s->kperp); free(s->cpar); free(s->cperp);
+  free(s->dir); free(s->pinned); free(s->eb); free(s->ea); free(s->ell);
+  free(s->emark); free(s->movable);
+  free(s);
+}
+
+int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out) {
+  *out = NULL;
+  if (!m) return TT_EINVAL;
+  int st = tt_mesh_check(m, 1, NULL, 0);
+  if (st != TT_OK) { tt_mesh_free(m); return st; }
+  tt_sim *s = calloc(1, sizeof *s);
+  if (!s) { tt_mesh_free(m); return TT_ENOMEM; }
+  s->m = m;
+  int nv = m->nv;
+  s->kappa = malloc(sizeof(double) * (size_t)nv);
+  s->pinned = calloc((size_t)nv, 1);
+  s->eb = malloc(sizeof(double) * (size_t)nv);
+  s->emark = calloc((size_t)m->ne, sizeof(unsigned));
+  s->movable = malloc(sizeof(int) * (size_t)nv);
+  s->rng = gsl_rng_alloc(gsl_rng_mt19937);
+  if (!s->kappa || !s->pinned || !s->eb || !s->emark || !s->movable || !s->rng ||
+      tt_geom_init(&s->g, m) != TT_OK || tt_cells_init(&s->cells, nv, m->x) != TT_OK) {
+    tt_sim_free(s);
+    return TT_ENOMEM;
+  }
+  gsl_rng_set(s->rng, seed);
+  for (int v = 0; v < nv; v++) { s->kappa[v] = 10.0; s->movable[v] = v; }
+  s->nmovable = nv;
+  s->beta = 1.0;
+  s->sigma = 0.1;
+  s->sigma_phi = 0.5;
+  for (int k = 0; k < TT_NMOVE; k++) s->weight[k] = 1.0;
+  s->vertex_energy = tt_energy_vertex_fn(0);
+  tt_energy_refresh(s);
+  *out = s;
+  return TT_OK;
+}
+
+size_t tt_sim_bytes(const tt_sim *s) {
+  size_t nv = (size_t)s->m->nv, ne = (size_t)s->m->ne, nf = (size_t)s->m->nf;
+  size_t b = sizeof *s + tt_mesh_bytes(s->m) + tt_cells_bytes(&s->cells);
+  b += sizeof(double) * (TT_FN * nf + TT_ED * ne + TT_VN * nv);
+  b += nv * (2 * sizeof(double) + 1 + sizeof(int)) + ne * sizeof(unsigned);
+  if (s->dir) b += nv * sizeof(double) * (3 + 4 + 2);
+  if (s->ell) b += ne * sizeof(double);
+  return b;
+}
+
+/* a random unit vector in the tangent plane of v */
+static void random_tangent(tt_sim *s, int v, double d[3]) {
+  const double *n = s->g.vn + TT_VN * v;
+  for (;;) {
+    double r[3];
+    gsl_ran_dir_3d(s->rng, &r[0], &r[1], &r[2]);
+    double p = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+    for (int k = 0; k < 3; k++) r[k] -= p * n[k];
+    double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    if (l > 1e-3) {
+      for (int k = 0; k < 3; k++) d[k] = r[k] / l;
+      return;
+    }
+  }
+}
+
+int tt_sim_set_terms(tt_sim *s, unsigned terms) {
+  if (terms & ~TT_TERM_ALL) return TT_EINVAL;
+  size_t nv = (size_t)s->m->nv, ne = (size_t)s->m->ne;
+  int nem = (terms & TT_TERM_NEMATIC) != 0;
+  if (nem && !s->dir) {
+    double *dir = malloc(sizeof(double) * 3 * nv);
+    double *kpar = calloc(nv, sizeof(double)), *kperp = calloc(nv, sizeof(double));
+    double *cpar = calloc(nv, sizeof(double)), *cperp = calloc(nv, sizeof(double));
+    double *ea = calloc(2 * nv, sizeof(double)), *ell = calloc(ne, sizeof(double));
+    if (!dir || !kpar || !kperp || !cpar || !cperp || !ea || !ell) {
+      free(dir); free(kpar); free(kperp); free(cpar); free(cperp); free(ea); free(ell);
+      return TT_ENOMEM;
+    }
+    s->dir = dir; s->kpar = kpar; s->kperp = kperp; s->cpar = cpar;
+    s->cperp = cperp; s->ea = ea; s->ell = ell;
+    for (size_t v = 0; v < nv; v++) random_tangent(s, (int)v, s->dir + 3 * v);
+  } else if (!nem && s->dir) {
+    free(s->dir); free(s->kpar); free(s->kperp); free(s->cpar); free(s->cperp);
+    free(s->ea); free(s->ell);
+    s->dir = s->kpar = s->kperp = s->cpar = s->cperp = s->ea = s->ell = NULL;
+  }
+  s->terms = terms;
+  s->vertex_energy = tt_energy_vertex_fn(terms);
+  tt_energy_refresh(s);
+  return TT_OK;
+}
+
+int tt_sim_pin(tt_sim *s, int v, int pinned) {
+  if (v < 0 || v >= s->m->nv) return TT_EINVAL;
+  s->pinned[v] = pinned != 0;
+  s->nmovable = 0;
+  for (int w = 0; w < s->m->nv; w++)
+    if (!s->pinned[w]) s->movable[s->nmovable++] = w;
+  return TT_OK;
+}
+
+int tt_sim_set_director(tt_sim *s, int v, const double d[3]) {
+  if (!s->dir || v < 0 || v >= s->m->nv) return TT_EINVAL;
+  const double *n = s->g.vn + TT_VN * v;
+  double p = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+  double r[3] = {d[0] - p * n[0], d[1] - p * n[1], d[2] - p * n[2]};
+  double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  if (!(l > 1e-9)) return TT_EINVAL;
+  for (int k = 0; k < 3; k++) s->dir[3 * v + k] = r[k] / l;
+  return TT_OK;
+}
+
+void tt_sim_refresh(tt_sim *s) { tt_energy_refresh(s); }
+
+double tt_sim_energy(const tt_sim *s) {
+  double e = 0;
+  for (int k = 0; k < TT_NENERGY; k++) e += s->e[k];
+  return e;
+}

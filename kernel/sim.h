@@ -1,0 +1,99 @@
+/*
+** sim.h: the simulation state. A tt_sim owns a mesh, its geometry caches,
+** the hashed cell list, the random generator, the per-vertex parameters,
+** the directors (only when a nematic term is on), the energy caches with
+** their running totals, and the move settings and counters. Its
+** lifecycle and parameter setters live in sim.c; the energy in energy.c;
+** the moves and the sweep in moves.c.
+*/
+#ifndef TT_SIM_H
+#define TT_SIM_H
+
+#include <gsl/gsl_rng.h>
+#include <stddef.h>
+
+#include "cells.h"
+#include "geometry.h"
+#include "mesh.h"
+
+/* energy terms beyond isotropic bending (always on; kappa may be 0) */
+enum {
+  TT_TERM_ANISO = 1u << 0,    /* kpar/2 (H_par - cpar)^2 + kperp/2 (H_perp - cperp)^2 */
+  TT_TERM_LL = 1u << 1,       /* -eps_LL sum cos^2 phi_ij */
+  TT_TERM_VOLUME = 1u << 2,   /* K_V / (2 V0) (V - V0)^2 */
+  TT_TERM_PRESSURE = 1u << 3, /* -dP V */
+  TT_TERM_ALL = 15u
+};
+#define TT_TERM_NEMATIC (TT_TERM_ANISO | TT_TERM_LL)
+
+/* components of the energy, in k_B T */
+enum { TT_E_BEND, TT_E_PAR, TT_E_PERP, TT_E_LL, TT_E_VOLUME, TT_E_PRESSURE,
+       TT_NENERGY };
+
+enum { TT_MOVE_SHIFT, TT_MOVE_ROTATE, TT_MOVE_FLIP, TT_NMOVE };
+
+typedef struct tt_sim tt_sim;
+typedef void (*tt_vertex_energy_fn)(const tt_sim *s, int v, double e[3]);
+
+struct tt_sim {
+  tt_mesh *m;
+  tt_geom g;
+  tt_cells cells;
+  gsl_rng *rng;
+  unsigned terms;
+  tt_vertex_energy_fn vertex_energy; /* chosen from the terms that are on */
+
+  /* per-vertex parameters; the anisotropic ones only with TT_TERM_ANISO */
+  double *kappa, *kpar, *kperp, *cpar, *cperp;
+  double *dir;              /* 3 nv unit tangent directors, or NULL */
+  unsigned char *pinned;    /* nv: no shift, no rotation, no flip */
+  double eps_ll;            /* Lebwohl-Lasher coupling */
+  double kv, v0, dp;        /* volume modulus, target volume, pressure */
+  double beta;              /* 1 / temperature (k_B T = 1 / beta) */
+
+  /* energy caches and running totals */
+  double *eb;               /* nv: bending energy of each vertex */
+  double *ea;               /* 2 nv: H_par and H_perp energies, or NULL */
+  double *ell;              /* ne: LL energy of each bond, or NULL */
+  double e[TT_NENERGY];     /* running totals */
+  double area, volume;      /* running totals */
+
+  /* moves */
+  double sigma;             /* shift: half width of the cube (a0) */
+  double sigma_phi;         /* rotation: half width of the angle (rad) */
+  double weight[TT_NMOVE];  /* attempts per sweep: shift, rotate per N, flip per N_L */
+  long long att[TT_NMOVE], acc[TT_NMOVE];
+  long long sweeps;
+
+  /* scratch */
+  unsigned *emark;          /* ne: stamps for de-duplicating bonds */
+  unsigned stamp;
+  int *movable;             /* unpinned vertices */
+  int nmovable;
+};
+
+/* Take ownership of mesh m (also on failure) and build the state around
+** it: kappa = 10 on every vertex, no other term, beta = 1, sigma = 0.1,
+** sigma_phi = 0.5, weights 1, a gsl_rng_mt19937 seeded with seed. The
+** mesh must pass tt_mesh_check with geometry on (else TT_EGEOM). */
+int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out);
+void tt_sim_free(tt_sim *s);
+size_t tt_sim_bytes(const tt_sim *s);
+
+/* Switch the terms on (the set given; others off). Turning a nematic term
+** on allocates directors (random tangent unit vectors from the sim's
+** generator) and the anisotropic parameter arrays (zero); turning all
+** nematic terms off frees them. Recomputes every energy. */
+int tt_sim_set_terms(tt_sim *s, unsigned terms);
+/* Mark vertex v pinned or free (updates the movable list). */
+int tt_sim_pin(tt_sim *s, int v, int pinned);
+/* Set the director of v to the tangent projection of d (renormalized);
+** TT_EINVAL if there are no directors or d is along the normal. */
+int tt_sim_set_director(tt_sim *s, int v, const double d[3]);
+/* After changing per-vertex parameters or global coefficients directly,
+** recompute caches and totals (full recomputation). */
+void tt_sim_refresh(tt_sim *s);
+/* total energy from the running totals */
+double tt_sim_energy(const tt_sim *s);
+
+#endif

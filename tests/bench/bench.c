@@ -1,0 +1,131 @@
+/*
+** bench.c: speed of the sweep, in nanoseconds per vertex per sweep (the
+** time of one sweep divided by N). For each case and size: build an
+** icosphere, tune the shift step (and rotation step) for the target
+** acceptance, warm up, then time 5 runs and print the median, min and max,
+** acceptance per move kind, and memory (kernel bytes per vertex and the
+** process's peak resident set). Not a test: it prints figures.
+**
+**   tt_bench [--quick] [case ...]      cases: helfrich (default: all)
+*/
+#define _POSIX_C_SOURCE 200809L
+#include "build.h"
+#include "energy.h"
+#include "moves.h"
+#include "sim.h"
+#include "status.h"
+
+#include <gsl/gsl_errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+typedef struct bcase {
+  const char *name;
+  const char *what;
+  void (*setup)(tt_sim *s);
+} bcase;
+
+static void setup_helfrich(tt_sim *s) {
+  for (int v = 0; v < s->m->nv; v++) s->kappa[v] = 20.0;
+  tt_sim_refresh(s);
+}
+
+static const bcase cases[] = {
+  {"helfrich", "kappa 20; sweep = N shifts + N_L flips", setup_helfrich},
+};
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp_d(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double rate(const tt_sim *s, int k, const long long *a0, const long long *t0) {
+  long long t = s->att[k] - t0[k];
+  return t ? (double)(s->acc[k] - a0[k]) / (double)t : 0.0;
+}
+
+/* tune sigma (and sigma_phi) towards the target acceptance */
+static void tune(tt_sim *s, int rounds, int sweeps) {
+  for (int r = 0; r < rounds; r++) {
+    long long a0[TT_NMOVE], t0[TT_NMOVE];
+    memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
+    tt_sweeps(s, sweeps, NULL);
+    double as = rate(s, TT_MOVE_SHIFT, a0, t0);
+    s->sigma *= as > 0.02 ? as / 0.5 : 0.5;
+    if (s->sigma > 0.5) s->sigma = 0.5;
+    if (s->dir) {
+      double ar = rate(s, TT_MOVE_ROTATE, a0, t0);
+      s->sigma_phi *= ar > 0.02 ? ar / 0.4 : 0.5;
+      if (s->sigma_phi > 3.14159) s->sigma_phi = 3.14159;
+    }
+  }
+}
+
+static int run_case(const bcase *c, int nu, int quick) {
+  tt_mesh *m;
+  int st = tt_build_icosphere(nu, &m, NULL);
+  tt_sim *s;
+  if (st || (st = tt_sim_new(m, 2024, &s))) {
+    fprintf(stderr, "bench: cannot build N = %d: %s\n", 10 * nu * nu + 2, tt_strerror(st));
+    return 1;
+  }
+  c->setup(s);
+  int n = s->m->nv;
+  tune(s, quick ? 4 : 10, quick ? 20 : 50);
+  tt_sweeps(s, quick ? 20 : 100, NULL);  /* warm up at the tuned steps */
+  long sweeps = quick ? 10 : (n < 4000 ? 200 : 60);
+  double t[5];
+  long long a0[TT_NMOVE], t0[TT_NMOVE];
+  memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
+  for (int r = 0; r < 5; r++) {
+    double t1 = now();
+    tt_sweeps(s, sweeps, NULL);
+    t[r] = (now() - t1) / (double)sweeps / n * 1e9;
+  }
+  qsort(t, 5, sizeof t[0], cmp_d);
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  printf("%-9s N=%-6d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "
+         "acc shift %.3f rot %.3f flip %.3f  sigma %.3f  kernel %4.0f B/vertex  peak RSS %ld KiB\n",
+         c->name, n, t[2], t[0], t[4], rate(s, TT_MOVE_SHIFT, a0, t0),
+         rate(s, TT_MOVE_ROTATE, a0, t0), rate(s, TT_MOVE_FLIP, a0, t0), s->sigma,
+         (double)tt_sim_bytes(s) / n, ru.ru_maxrss);
+  tt_sim_free(s);
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  gsl_set_error_handler_off();
+  int quick = 0, ncase = (int)(sizeof cases / sizeof cases[0]), want = 0, bad = 0;
+  for (int a = 1; a < argc; a++) {
+    if (strcmp(argv[a], "--quick") == 0) { quick = 1; continue; }
+    int found = 0;
+    for (int i = 0; i < ncase; i++) found |= strcmp(argv[a], cases[i].name) == 0;
+    if (!found) {
+      fprintf(stderr, "tt_bench: unknown case '%s' (cases:", argv[a]);
+      for (int i = 0; i < ncase; i++) fprintf(stderr, " %s", cases[i].name);
+      fprintf(stderr, ")\n");
+      return 2;
+    }
+    want++;
+  }
+  printf("# one sweep = N shift attempts + N rotation attempts (with directors) + N_L flip attempts\n");
+  for (int i = 0; i < ncase; i++) {
+    int sel = !want;
+    for (int a = 1; a < argc; a++) sel |= strcmp(argv[a], cases[i].name) == 0;
+    if (!sel) continue;
+    printf("# %s: %s\n", cases[i].name, cases[i].what);
+    bad |= run_case(&cases[i], 14, quick);  /* N = 1962 */
+    bad |= run_case(&cases[i], 28, quick);  /* N = 7842 */
+  }
+  return bad;
+}

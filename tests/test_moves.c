@@ -1,0 +1,190 @@
+/*
+** test_moves.c: the Monte Carlo moves keep every invariant, keep the
+** running energy equal to a full recomputation, undo bit for bit, are
+** reversible, and make runs reproducible from a seed.
+*/
+#include "test.h"
+#include "build.h"
+#include "energy.h"
+#include "fixtures.h"
+#include "moves.h"
+#include "sim.h"
+#include "status.h"
+
+#include <gsl/gsl_rng.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int sphere_sim(int nu, unsigned long seed, double kappa, tt_sim **out) {
+  tt_mesh *m;
+  int st = tt_build_icosphere(nu, &m, NULL);
+  if (st) return st;
+  st = tt_sim_new(m, seed, out);
+  if (st) return st;
+  for (int v = 0; v < (*out)->m->nv; v++) (*out)->kappa[v] = kappa;
+  tt_sim_refresh(*out);
+  return TT_OK;
+}
+
+/* 10^5 sweeps at kappa = 10 (N = 162, sigma 0.1): every invariant holds by
+** brute force, and the kernel's own checker agrees. */
+int test_moves_invariants_sweeps(void) {
+  tt_sim *s;
+  ASSERT_OK(sphere_sim(4, 7, 10.0, &s));
+  for (int block = 0; block < 10; block++) {
+    tt_sweeps(s, 10000, NULL);
+    ASSERT(fx_brute_check(s->m) == 0);
+  }
+  char msg[256];
+  ASSERT_OK(tt_mesh_check(s->m, 1, msg, sizeof msg));
+  double as = (double)s->acc[TT_MOVE_SHIFT] / s->att[TT_MOVE_SHIFT];
+  double af = (double)s->acc[TT_MOVE_FLIP] / s->att[TT_MOVE_FLIP];
+  printf("acceptance: shift %.3f flip %.3f; drift %.3g\n", as, af, fx_energy_drift(s));
+  ASSERT(s->att[TT_MOVE_SHIFT] == 100000LL * 162);
+  ASSERT(s->att[TT_MOVE_FLIP] == 100000LL * 480);
+  ASSERT(as > 0.05 && as < 0.99 && af > 0.01);
+  ASSERT(fx_energy_drift(s) < 1e-9);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* 10^6 flip attempts on N = 362: in 100 blocks, one sweep of shifts to
+** keep the surface fluctuating (a regular icosphere admits no flip), then
+** 10^4 flip attempts. Invariants hold by brute force. */
+int test_moves_invariants_flips(void) {
+  tt_sim *s;
+  ASSERT_OK(sphere_sim(6, 11, 10.0, &s));
+  s->weight[TT_MOVE_FLIP] = 0;
+  long acc = 0;
+  for (int block = 0; block < 100; block++) {
+    tt_sweep(s);
+    for (long i = 0; i < 10000; i++) {
+      int e = (int)gsl_rng_uniform_int(s->rng, (unsigned long)s->m->ne);
+      acc += tt_move_flip(s, e, 0, NULL) == TT_ACCEPT;
+    }
+  }
+  printf("flip attempts: %ld of 10^6 accepted\n", acc);
+  ASSERT(acc > 1000);
+  ASSERT(fx_brute_check(s->m) == 0);
+  ASSERT(fx_energy_drift(s) < 1e-9);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* Running energy against full recomputation after 10^4 sweeps, with the
+** volume and pressure terms on too (N = 642). */
+int test_moves_energy_running(void) {
+  tt_sim *s;
+  ASSERT_OK(sphere_sim(8, 3, 20.0, &s));
+  s->kv = 50; s->v0 = 0.9 * tt_geom_volume(s->m); s->dp = 0.01;
+  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_VOLUME | TT_TERM_PRESSURE));
+  tt_sweeps(s, 10000, NULL);
+  double e[TT_NENERGY];
+  ASSERT_OK(tt_energy_full(s, e));
+  for (int k = 0; k < TT_NENERGY; k++)
+    ASSERT_NEAR(s->e[k], e[k], 1e-9 * (fabs(e[k]) + 1e-300) + 1e-12);
+  ASSERT(fx_energy_drift(s) < 1e-9);
+  ASSERT_REL(s->volume, tt_geom_volume(s->m), 1e-9);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* A rejected proposal of any kind leaves every array bit for bit as it
+** was; an accepted move followed by its exact inverse restores positions
+** and topology, and the two energy changes cancel to 1e-12. */
+int test_moves_reversible(void) {
+  tt_sim *s;
+  ASSERT_OK(sphere_sim(6, 5, 20.0, &s));
+  s->kv = 10; s->v0 = tt_geom_volume(s->m); s->dp = 0.1;
+  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_VOLUME | TT_TERM_PRESSURE));
+  tt_sweeps(s, 200, NULL);  /* a fluctuating start */
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 99);
+  int nv = s->m->nv, nf = s->m->nf, rejected = 0, shifts = 0, flips = 0;
+  int *f0 = malloc(sizeof(int) * 3 * (size_t)nf), *f1 = malloc(sizeof(int) * 3 * (size_t)nf);
+  ASSERT(f0 && f1);
+  for (int it = 0; it < 3000; it++) {
+    fx_snap snap;
+    ASSERT_OK(fx_snapshot(s, &snap));
+    double d1 = 0, d2 = 0;
+    if (it % 2 == 0) {
+      int v = (int)gsl_rng_uniform_int(r, (unsigned long)nv);
+      double *x = s->m->x + 3 * v, x0[3] = {x[0], x[1], x[2]}, y[3];
+      for (int k = 0; k < 3; k++) y[k] = x0[k] + 0.15 * (2 * gsl_rng_uniform(r) - 1);
+      if (tt_move_shift(s, v, y, it % 4 == 0, &d1) == TT_ACCEPT) {
+        ASSERT(tt_move_shift(s, v, x0, 1, &d2) == TT_ACCEPT);
+        ASSERT_NEAR(d1 + d2, 0.0, 1e-12 * (1 + fabs(d1)));
+        ASSERT(memcmp(s->m->x, snap.bytes, sizeof(double) * 3 * (size_t)nv) == 0);
+        shifts++;
+      } else {
+        ASSERT(fx_snap_diff(s, &snap) == -1);
+        rejected++;
+      }
+    } else {
+      int e = (int)gsl_rng_uniform_int(r, (unsigned long)s->m->ne);
+      fx_canonical_faces(s->m, f0);
+      if (tt_move_flip(s, e, it % 4 == 1, &d1) == TT_ACCEPT) {
+        ASSERT(tt_move_flip(s, e, 1, &d2) == TT_ACCEPT);  /* flips back */
+        ASSERT_NEAR(d1 + d2, 0.0, 1e-12 * (1 + fabs(d1)));
+        fx_canonical_faces(s->m, f1);
+        ASSERT(memcmp(f0, f1, sizeof(int) * 3 * (size_t)nf) == 0);
+        ASSERT(memcmp(s->m->x, snap.bytes, sizeof(double) * 3 * (size_t)nv) == 0);
+        flips++;
+      } else {
+        ASSERT(fx_snap_diff(s, &snap) == -1);
+        rejected++;
+      }
+    }
+    fx_snap_free(&snap);
+  }
+  printf("reversible: %d shifts, %d flips undone by their inverse, %d rejections restored\n",
+         shifts, flips, rejected);
+  ASSERT(shifts > 100 && flips > 50 && rejected > 100);
+  ASSERT(fx_energy_drift(s) < 1e-9);
+  free(f0); free(f1);
+  gsl_rng_free(r);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* Same seed, same build: identical final positions and topology after 300
+** sweeps; another seed: different positions. */
+int test_moves_seed(void) {
+  tt_sim *a, *b, *c;
+  ASSERT_OK(sphere_sim(6, 42, 10.0, &a));
+  ASSERT_OK(sphere_sim(6, 42, 10.0, &b));
+  ASSERT_OK(sphere_sim(6, 43, 10.0, &c));
+  tt_sweeps(a, 300, NULL);
+  tt_sweeps(b, 300, NULL);
+  tt_sweeps(c, 300, NULL);
+  size_t nx = sizeof(double) * 3 * (size_t)a->m->nv;
+  ASSERT(memcmp(a->m->x, b->m->x, nx) == 0);
+  ASSERT(memcmp(a->m->he_to, b->m->he_to, sizeof(int) * 2 * (size_t)a->m->ne) == 0);
+  ASSERT(a->e[TT_E_BEND] == b->e[TT_E_BEND]);
+  ASSERT(memcmp(a->m->x, c->m->x, nx) != 0);
+  tt_sim_free(a); tt_sim_free(b); tt_sim_free(c);
+  return 0;
+}
+
+/* A steep drop in temperature (beta = 1e6) with flips only relaxes
+** without breaking anything; beta near zero accepts almost every shift
+** that the hard constraints allow. */
+int test_moves_temperature(void) {
+  tt_sim *s;
+  ASSERT_OK(sphere_sim(4, 9, 10.0, &s));
+  s->beta = 1e6;
+  double e0 = tt_sim_energy(s);
+  tt_sweeps(s, 200, NULL);
+  ASSERT(tt_sim_energy(s) <= e0 + 1e-9);
+  s->beta = 1e-9;
+  long a0 = s->acc[TT_MOVE_SHIFT], t0 = s->att[TT_MOVE_SHIFT];
+  tt_sweeps(s, 200, NULL);
+  double acc = (double)(s->acc[TT_MOVE_SHIFT] - a0) / (double)(s->att[TT_MOVE_SHIFT] - t0);
+  printf("beta 1e-9: shift acceptance %.3f\n", acc);
+  ASSERT(acc > 0.5);
+  ASSERT(fx_brute_check(s->m) == 0);
+  ASSERT(fx_energy_drift(s) < 1e-9);
+  tt_sim_free(s);
+  return 0;
+}
