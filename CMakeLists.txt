@@ -7,6 +7,7 @@ endif()
 
 option(TT_WERROR "Treat warnings as errors" OFF)
 option(TT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TT_NATIVE "Optimize for the building machine's processor (-march=native)" ON)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -21,8 +22,16 @@ if(TT_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# -O2 keeps floating point strict (no -ffast-math): same seed, same bits.
+# -O2 keeps floating point strict (no -ffast-math; ISO C11 mode leaves
+# FMA contraction off): the same seed gives the same bits on the same build.
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+if(TT_NATIVE AND NOT TT_SANITIZE)
+  include(CheckCCompilerFlag)
+  check_c_compiler_flag(-march=native TT_HAVE_MARCH_NATIVE)
+  if(TT_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 
 find_package(GSL REQUIRED)
 

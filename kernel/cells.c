@@ -72,16 +72,26 @@ void tt_cells_move(tt_cells *c, int v, const double p[3]) {
 
 int tt_cells_clash(const tt_cells *c, const double *x, const double p[3],
                    int skip) {
-  unsigned base = hash3(cube(p[0]) - 1, cube(p[1]) - 1, cube(p[2]) - 1, ~0u);
-  for (unsigned i = 0; i < 3; i++)
-    for (unsigned j = 0; j < 3; j++)
-      for (unsigned k = 0; k < 3; k++)
-        for (int w = c->head[(base + i * HX + j * HY + k * HZ) & c->mask]; w >= 0;
-             w = c->next[w]) {
-          const double *q = x + 3 * w;
-          double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
-          if (dx * dx + dy * dy + dz * dz < 1.0 && w != skip) return 1;
-        }
+  /* along each axis: the cube of p and the neighbour on p's nearer side */
+  long ic[3];
+  unsigned step[3];
+  static const unsigned hk[3] = {HX, HY, HZ};
+  for (int a = 0; a < 3; a++) {
+    double u = p[a] * (1.0 / TT_CELL), f = floor(u);
+    int up = u - f >= 0.5;
+    ic[a] = (long)f - !up;
+    step[a] = hk[a];
+  }
+  unsigned base = hash3(ic[0], ic[1], ic[2], ~0u);
+  for (unsigned n = 0; n < 8; n++) {
+    unsigned b = base + ((n & 1) ? step[0] : 0) + ((n & 2) ? step[1] : 0) +
+                 ((n & 4) ? step[2] : 0);
+    for (int w = c->head[b & c->mask]; w >= 0; w = c->next[w]) {
+      const double *q = x + 3 * w;
+      double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
+      if (dx * dx + dy * dy + dz * dz < 1.0 && w != skip) return 1;
+    }
+  }
   return 0;
 }
 

@@ -1,16 +1,17 @@
 /*
 ** cells.h: the hashed cell list behind self-avoidance. Space is cut into
-** cubes of side TT_CELL (>= the bead diameter 1, so any pair closer than 1
-** lies in neighbouring cubes); cube coordinates are hashed into a table of
-** 2^k buckets, each a doubly linked list threaded through per-vertex
-** arrays. Unbounded: the surface may go anywhere, nothing to outgrow.
+** cubes of side TT_CELL = 2 (twice the bead diameter: the unit ball around
+** a point meets at most 2 cubes along each axis, so a query probes 8
+** cubes, never 27); cube coordinates are hashed into a table of 2^k
+** buckets, each a doubly linked list threaded through per-vertex arrays.
+** Unbounded: the surface may go anywhere, nothing to outgrow.
 */
 #ifndef TT_CELLS_H
 #define TT_CELLS_H
 
 #include <stddef.h>
 
-#define TT_CELL 1.0
+#define TT_CELL 2.0
 
 typedef struct tt_cells {
   int nv;

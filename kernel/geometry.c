@@ -49,23 +49,24 @@ void tt_geom_edge(tt_geom *g, const tt_mesh *m, int e) {
   const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
   const double *n1 = g->fn + TT_FN * m->he_face[h];
   const double *n2 = g->fn + TT_FN * m->he_face[t];
+  /* unit normals: |N1 + N2|^2 = 2 + 2c (c >= -1/2 on allowed hinges) */
+  double c = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
   double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
-  double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
-  double is = 1.0 / sqrt(s0 * s0 + s1 * s1 + s2 * s2);
-  s0 *= is; s1 *= is; s2 *= is;
   double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
-  double rl = sqrt(r0 * r0 + r1 * r1 + r2 * r2), ir = 1.0 / rl;
-  r0 *= ir; r1 *= ir; r2 *= ir;
-  double side = r0 * (n1[1] * n2[2] - n1[2] * n2[1]) + r1 * (n1[2] * n2[0] - n1[0] * n2[2])
-              + r2 * (n1[0] * n2[1] - n1[1] * n2[0]);
-  double he = 0.5 * rl * sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+  double rr = r0 * r0 + r1 * r1 + r2 * r2;
+  double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
+  double is = 1.0 / sqrt(2.0 + 2.0 * c);
+  double he = 0.5 * sqrt(rr * (d0 * d0 + d1 * d1 + d2 * d2));
+  /* B = R x S has length |R| |S|; D.B = -2 (N1 x N2).R: negative on a
+  ** convex hinge */
+  double b0 = r1 * s2 - r2 * s1, b1 = r2 * s0 - r0 * s2, b2 = r0 * s1 - r1 * s0;
+  double side = -(d0 * b0 + d1 * b1 + d2 * b2);
+  double ib = is / sqrt(rr);
   double *q = g->ed + TT_ED * e;
-  q[0] = s0; q[1] = s1; q[2] = s2;
-  q[3] = r1 * s2 - r2 * s1;
-  q[4] = r2 * s0 - r0 * s2;
-  q[5] = r0 * s1 - r1 * s0;
+  q[0] = s0 * is; q[1] = s1 * is; q[2] = s2 * is;
+  q[3] = b0 * ib; q[4] = b1 * ib; q[5] = b2 * ib;
   q[6] = side < 0 ? -he : he;
-  q[7] = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+  q[7] = c;
 }
 
 void tt_geom_vertex(tt_geom *g, const tt_mesh *m, int v) {
