@@ -57,6 +57,15 @@ static void transport(double *n, const double *a, const double *b) {
   n[2] -= c * (a[2] + b[2]);
 }
 
+/* n = the unit tangent projection of the frozen direction p on normal N
+** (p itself if it stands along N, which pinning never produces) */
+static void project(double *n, const double *p, const double *N) {
+  double c = p[0] * N[0] + p[1] * N[1] + p[2] * N[2];
+  double q0 = p[0] - c * N[0], q1 = p[1] - c * N[1], q2 = p[2] - c * N[2];
+  double l = sqrt(q0 * q0 + q1 * q1 + q2 * q2);
+  if (l > 0) { n[0] = q0 / l; n[1] = q1 / l; n[2] = q2 / l; }
+}
+
 /* recompute the normal and area of v, carry its director, return the
 ** change of its vertex energies into de[3] */
 static void redo_vertex(tt_sim *s, undo *u, int v, double de[3]) {
@@ -73,6 +82,7 @@ static void redo_vertex(tt_sim *s, undo *u, int v, double de[3]) {
     u->ea[2 * k] = s->ea[2 * v];
     u->ea[2 * k + 1] = s->ea[2 * v + 1];
     if (!s->pinned[v]) transport(n, old, s->g.vn + TT_VN * v);
+    else project(n, s->pin_dir + 3 * v, s->g.vn + TT_VN * v);
     s->vertex_energy(s, v, e);
     de[1] += e[1] - s->ea[2 * v];
     de[2] += e[2] - s->ea[2 * v + 1];
@@ -365,6 +375,7 @@ static long quota(double w, int n) {
 
 void tt_sweep(tt_sim *s) {
   tt_mesh *m = s->m;
+  tt_sim_update_movable(s);
   gsl_rng *r = s->rng;
   long want[TT_NMOVE], done[TT_NMOVE] = {0, 0, 0};
   want[TT_MOVE_SHIFT] = s->nmovable ? quota(s->weight[TT_MOVE_SHIFT], m->nv) : 0;

@@ -19,7 +19,7 @@ void tt_sim_free(tt_sim *s) {
   tt_cells_destroy(&s->cells);
   if (s->rng) gsl_rng_free(s->rng);
   free(s->kappa); free(s->kpar); free(s->kperp); free(s->cpar); free(s->cperp);
-  free(s->dir); free(s->pinned); free(s->eb); free(s->ea); free(s->ell);
+  free(s->dir); free(s->pin_dir); free(s->pinned); free(s->label); free(s->eb); free(s->ea); free(s->ell);
   free(s->emark); free(s->movable);
   free(s);
 }
@@ -35,17 +35,22 @@ int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out) {
   int nv = m->nv;
   s->kappa = malloc(sizeof(double) * (size_t)nv);
   s->pinned = calloc((size_t)nv, 1);
+  s->label = malloc(sizeof(int) * (size_t)nv);
   s->eb = malloc(sizeof(double) * (size_t)nv);
   s->emark = calloc((size_t)m->ne, sizeof(unsigned));
   s->movable = malloc(sizeof(int) * (size_t)nv);
   s->rng = gsl_rng_alloc(gsl_rng_mt19937);
-  if (!s->kappa || !s->pinned || !s->eb || !s->emark || !s->movable || !s->rng ||
+  if (!s->kappa || !s->pinned || !s->label || !s->eb || !s->emark || !s->movable || !s->rng ||
       tt_geom_init(&s->g, m) != TT_OK || tt_cells_init(&s->cells, nv, m->x) != TT_OK) {
     tt_sim_free(s);
     return TT_ENOMEM;
   }
   gsl_rng_set(s->rng, seed);
-  for (int v = 0; v < nv; v++) { s->kappa[v] = 10.0; s->movable[v] = v; }
+  for (int v = 0; v < nv; v++) {
+    s->kappa[v] = 10.0;
+    s->movable[v] = v;
+    s->label[v] = m->tag[v];
+  }
   s->nmovable = nv;
   s->beta = 1.0;
   s->sigma = 0.1;
@@ -61,7 +66,7 @@ size_t tt_sim_bytes(const tt_sim *s) {
   size_t nv = (size_t)s->m->nv, ne = (size_t)s->m->ne, nf = (size_t)s->m->nf;
   size_t b = sizeof *s + tt_mesh_bytes(s->m) + tt_cells_bytes(&s->cells);
   b += sizeof(double) * (TT_FN * nf + TT_ED * ne + TT_VN * nv);
-  b += nv * (2 * sizeof(double) + 1 + sizeof(int)) + ne * sizeof(unsigned);
+  b += nv * (2 * sizeof(double) + 1 + 2 * sizeof(int)) + ne * sizeof(unsigned);
   if (s->dir) b += nv * sizeof(double) * (3 + 4 + 2);
   if (s->ell) b += ne * sizeof(double);
   return b;
@@ -92,17 +97,23 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
     double *kpar = calloc(nv, sizeof(double)), *kperp = calloc(nv, sizeof(double));
     double *cpar = calloc(nv, sizeof(double)), *cperp = calloc(nv, sizeof(double));
     double *ea = calloc(2 * nv, sizeof(double)), *ell = calloc(ne, sizeof(double));
-    if (!dir || !kpar || !kperp || !cpar || !cperp || !ea || !ell) {
+    double *pin = malloc(sizeof(double) * 3 * nv);
+    if (!dir || !kpar || !kperp || !cpar || !cperp || !ea || !ell || !pin) {
       free(dir); free(kpar); free(kperp); free(cpar); free(cperp); free(ea); free(ell);
+      free(pin);
       return TT_ENOMEM;
     }
     s->dir = dir; s->kpar = kpar; s->kperp = kperp; s->cpar = cpar;
-    s->cperp = cperp; s->ea = ea; s->ell = ell;
-    for (size_t v = 0; v < nv; v++) random_tangent(s, (int)v, s->dir + 3 * v);
+    s->cperp = cperp; s->ea = ea; s->ell = ell; s->pin_dir = pin;
+    for (size_t v = 0; v < nv; v++) {
+      random_tangent(s, (int)v, s->dir + 3 * v);
+      memcpy(pin + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
+    }
   } else if (!nem && s->dir) {
     free(s->dir); free(s->kpar); free(s->kperp); free(s->cpar); free(s->cperp);
-    free(s->ea); free(s->ell);
+    free(s->ea); free(s->ell); free(s->pin_dir);
     s->dir = s->kpar = s->kperp = s->cpar = s->cperp = s->ea = s->ell = NULL;
+    s->pin_dir = NULL;
   }
   s->terms = terms;
   s->vertex_energy = tt_energy_vertex_fn(terms);
@@ -113,10 +124,17 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
 int tt_sim_pin(tt_sim *s, int v, int pinned) {
   if (v < 0 || v >= s->m->nv) return TT_EINVAL;
   s->pinned[v] = pinned != 0;
+  if (pinned && s->dir) memcpy(s->pin_dir + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
+  s->movable_stale = 1;
+  return TT_OK;
+}
+
+void tt_sim_update_movable(tt_sim *s) {
+  if (!s->movable_stale) return;
   s->nmovable = 0;
   for (int w = 0; w < s->m->nv; w++)
     if (!s->pinned[w]) s->movable[s->nmovable++] = w;
-  return TT_OK;
+  s->movable_stale = 0;
 }
 
 int tt_sim_set_director(tt_sim *s, int v, const double d[3]) {
@@ -127,6 +145,7 @@ int tt_sim_set_director(tt_sim *s, int v, const double d[3]) {
   double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   if (!(l > 1e-9)) return TT_EINVAL;
   for (int k = 0; k < 3; k++) s->dir[3 * v + k] = r[k] / l;
+  if (s->pinned[v]) memcpy(s->pin_dir + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
   return TT_OK;
 }
 

@@ -46,7 +46,12 @@ struct tt_sim {
   /* per-vertex parameters; the anisotropic ones only with TT_TERM_ANISO */
   double *kappa, *kpar, *kperp, *cpar, *cperp;
   double *dir;              /* 3 nv unit tangent directors, or NULL */
+  double *pin_dir;          /* 3 nv: frozen directions of pinned vertices
+                               (with directors); a pinned director is the
+                               tangent projection of its frozen direction */
   unsigned char *pinned;    /* nv: no shift, no rotation, no flip */
+  int *label;               /* nv: zone label that travels with the vertex
+                               (starts as the build tag; set from Lua) */
   double eps_ll;            /* Lebwohl-Lasher coupling */
   double kv, v0, dp;        /* volume modulus, target volume, pressure */
   double beta;              /* 1 / temperature (k_B T = 1 / beta) */
@@ -70,6 +75,7 @@ struct tt_sim {
   unsigned stamp;
   int *movable;             /* unpinned vertices */
   int nmovable;
+  int movable_stale;        /* pins changed: rebuild movable before a sweep */
 };
 
 /* Take ownership of mesh m (also on failure) and build the state around
@@ -85,11 +91,17 @@ size_t tt_sim_bytes(const tt_sim *s);
 ** generator) and the anisotropic parameter arrays (zero); turning all
 ** nematic terms off frees them. Recomputes every energy. */
 int tt_sim_set_terms(tt_sim *s, unsigned terms);
-/* Mark vertex v pinned or free (updates the movable list). */
+/* Mark vertex v pinned or free. A pinned vertex keeps its position, its
+** connectivity (no flip touches it) and, with directors, its frozen
+** direction (its current director at the time of pinning). */
 int tt_sim_pin(tt_sim *s, int v, int pinned);
 /* Set the director of v to the tangent projection of d (renormalized);
-** TT_EINVAL if there are no directors or d is along the normal. */
+** for a pinned vertex d also becomes its frozen direction. TT_EINVAL if
+** there are no directors or d is along the normal. Call tt_sim_refresh
+** after setting directors. */
 int tt_sim_set_director(tt_sim *s, int v, const double d[3]);
+/* rebuild the list of movable vertices if pins changed (sweeps do it) */
+void tt_sim_update_movable(tt_sim *s);
 /* After changing per-vertex parameters or global coefficients directly,
 ** recompute caches and totals (full recomputation). */
 void tt_sim_refresh(tt_sim *s);
