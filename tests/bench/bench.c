@@ -6,7 +6,7 @@
 ** acceptance per move kind, and memory (kernel bytes per vertex and the
 ** process's peak resident set). Not a test: it prints figures.
 **
-**   tt_bench [--quick] [case ...]      cases: helfrich (default: all)
+**   tt_bench [--quick] [case ...]      cases: helfrich, full (default: all)
 */
 #define _POSIX_C_SOURCE 200809L
 #include "build.h"
@@ -33,8 +33,20 @@ static void setup_helfrich(tt_sim *s) {
   tt_sim_refresh(s);
 }
 
+/* the paper's values: kappa 10, kpar 20, kperp 30, cperp 1, eps_LL 6 */
+static void setup_full(tt_sim *s) {
+  tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL);
+  for (int v = 0; v < s->m->nv; v++) {
+    s->kappa[v] = 10.0; s->kpar[v] = 20.0; s->kperp[v] = 30.0; s->cperp[v] = 1.0;
+  }
+  s->eps_ll = 6.0;
+  tt_sim_refresh(s);
+}
+
 static const bcase cases[] = {
   {"helfrich", "kappa 20; sweep = N shifts + N_L flips", setup_helfrich},
+  {"full", "kappa 10, kpar 20, kperp 30, cperp 1, eps_LL 6; sweep = N shifts + N rotations + N_L flips",
+   setup_full},
 };
 
 static double now(void) {
