@@ -14,6 +14,8 @@
 
 #include "mesh.h"
 
+#include <math.h>
+
 /* layout of the cache rows */
 #define TT_FN 4  /* face:   n[3], area */
 #define TT_ED 8  /* edge:   N_e[3], b_e[3], h_e, N_f1.N_f2 */
@@ -30,18 +32,6 @@ void tt_geom_destroy(tt_geom *g);
 /* recompute every cache from positions and topology */
 void tt_geom_update(tt_geom *g, const tt_mesh *m);
 
-/* one cache row from the current positions (and, for edges and vertices,
-** the current face rows) */
-void tt_geom_face(tt_geom *g, const tt_mesh *m, int f);
-void tt_geom_edge(tt_geom *g, const tt_mesh *m, int e);
-void tt_geom_vertex(tt_geom *g, const tt_mesh *m, int v);
-
-/* 2H = tr S_v from the cached rows */
-double tt_geom_2h(const tt_geom *g, const tt_mesh *m, int v);
-/* 2H and H_par = n^T S n for the unit tangent director n; H_perp is
-** 2H - H_par */
-void tt_geom_2h_par(const tt_geom *g, const tt_mesh *m, int v,
-                    const double n[3], double *h2, double *hpar);
 /* the shape operator S_v as a symmetric 3x3 (xx, yy, zz, xy, xz, yz) */
 void tt_geom_shape(const tt_geom *g, const tt_mesh *m, int v, double s[6]);
 /* principal curvatures c1 >= c2, directions t1, t2 (may be NULL), mean
@@ -53,5 +43,102 @@ void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v,
 /* total area and enclosed volume (1/6 sum a.(b x c)) from scratch */
 double tt_geom_area(const tt_geom *g, const tt_mesh *m);
 double tt_geom_volume(const tt_mesh *m);
+
+/* ---------------------------------------------------------------- */
+/* the rows the moves recompute: inline, they are the hot path       */
+
+/* one cache row from the current positions (and, for edges and vertices,
+** the current face rows) */
+static inline void tt_geom_face(tt_geom *g, const tt_mesh *m, int f) {
+  int h = m->f_he[f];
+  const double *a = m->x + 3 * m->he_to[h ^ 1];
+  const double *b = m->x + 3 * m->he_to[h];
+  const double *c = m->x + 3 * m->he_to[m->he_next[h]];
+  double u0 = b[0] - a[0], u1 = b[1] - a[1], u2 = b[2] - a[2];
+  double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
+  double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
+  double l = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+  double *r = g->fn + TT_FN * f;
+  double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
+  r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
+}
+
+/*
+** The sign of h_e: MODEL.md takes it from (N_f1 - N_f2).(x_k - x_l), k and
+** l the opposite vertices; for every hinge the constraints allow (face
+** normals at less than 120 degrees) that has the sign of
+** (N_f1 x N_f2).(x_b - x_a), which needs no further vertex.
+*/
+static inline void tt_geom_edge(tt_geom *g, const tt_mesh *m, int e) {
+  int h = 2 * e, t = h ^ 1;
+  const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
+  const double *n1 = g->fn + TT_FN * m->he_face[h];
+  const double *n2 = g->fn + TT_FN * m->he_face[t];
+  /* unit normals: |N1 + N2|^2 = 2 + 2c (c >= -1/2 on allowed hinges) */
+  double c = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+  double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
+  double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
+  double rr = r0 * r0 + r1 * r1 + r2 * r2;
+  double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
+  double is = 1.0 / sqrt(2.0 + 2.0 * c);
+  double he = 0.5 * sqrt(rr * (d0 * d0 + d1 * d1 + d2 * d2));
+  /* B = R x S has length |R| |S|; D.B = -2 (N1 x N2).R: negative on a
+  ** convex hinge */
+  double b0 = r1 * s2 - r2 * s1, b1 = r2 * s0 - r0 * s2, b2 = r0 * s1 - r1 * s0;
+  double side = -(d0 * b0 + d1 * b1 + d2 * b2);
+  double ib = is / sqrt(rr);
+  double *q = g->ed + TT_ED * e;
+  q[0] = s0 * is; q[1] = s1 * is; q[2] = s2 * is;
+  q[3] = b0 * ib; q[4] = b1 * ib; q[5] = b2 * ib;
+  q[6] = side < 0 ? -he : he;
+  q[7] = c;
+}
+
+static inline void tt_geom_vertex(tt_geom *g, const tt_mesh *m, int v) {
+  double s0 = 0, s1 = 0, s2 = 0, a = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *f = g->fn + TT_FN * m->he_face[r[k]];
+    s0 += f[3] * f[0]; s1 += f[3] * f[1]; s2 += f[3] * f[2];
+    a += f[3];
+  }
+  double il = 1.0 / sqrt(s0 * s0 + s1 * s1 + s2 * s2);
+  double *o = g->vn + TT_VN * v;
+  o[0] = s0 * il; o[1] = s1 * il; o[2] = s2 * il; o[3] = a / 3.0;
+}
+
+/* 2H = tr S_v from the cached rows */
+static inline double tt_geom_2h(const tt_geom *g, const tt_mesh *m, int v) {
+  const double *nv = g->vn + TT_VN * v;
+  double tr = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *q = g->ed + TT_ED * (r[k] >> 1);
+    double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
+    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
+    tr += w * q[6] * (1.0 - nb * nb);
+  }
+  return tr / nv[3];
+}
+
+/* 2H and H_par = n^T S n for the unit tangent director n; H_perp is
+** 2H - H_par */
+static inline void tt_geom_2h_par(const tt_geom *g, const tt_mesh *m, int v,
+                    const double n[3], double *h2, double *hpar) {
+  const double *nv = g->vn + TT_VN * v;
+  double tr = 0, par = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *q = g->ed + TT_ED * (r[k] >> 1);
+    double w = (nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2]) * q[6];
+    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
+    double db = n[0] * q[3] + n[1] * q[4] + n[2] * q[5];
+    tr += w * (1.0 - nb * nb);
+    par += w * db * db;
+  }
+  *h2 = tr / nv[3];
+  *hpar = par / nv[3];
+}
+
 
 #endif
