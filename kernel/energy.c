@@ -59,29 +59,45 @@ tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
 
 /*
 ** cos phi = (n_i.z_i)(n_j.z_j) + (m_i.z_i)(m_j.z_j), z = P r / |P r|,
-** m = N x n. Since n and m are tangent, n.P r = n.r, so only the norms of
-** the projected chords are needed: cos^2 phi = num^2 / (|P_i r|^2 |P_j r|^2).
+** m = N x n. Since (n, m) is an orthonormal basis of the tangent plane,
+** P_i r has components u_i = (n_i.r, m_i.r) in it and |P_i r| = |u_i|:
+** cos^2 phi = (u_i.u_j)^2 / (|u_i|^2 |u_j|^2), with no square root.
 */
-double tt_energy_bond(const tt_sim *s, int e) {
-  if (!(s->terms & TT_TERM_LL)) return 0;
-  const tt_mesh *m = s->m;
-  int i = m->he_to[2 * e + 1], j = m->he_to[2 * e];
-  const double *xi = m->x + 3 * i, *xj = m->x + 3 * j;
-  const double *ni = s->dir + 3 * i, *nj = s->dir + 3 * j;
-  const double *Ni = s->g.vn + TT_VN * i, *Nj = s->g.vn + TT_VN * j;
+static inline double bond_c2(const double *xi, const double *xj, const double *ni,
+                             const double *nj, const double *Ni, const double *Nj) {
   double r0 = xj[0] - xi[0], r1 = xj[1] - xi[1], r2 = xj[2] - xi[2];
   double mi0 = Ni[1] * ni[2] - Ni[2] * ni[1], mi1 = Ni[2] * ni[0] - Ni[0] * ni[2],
          mi2 = Ni[0] * ni[1] - Ni[1] * ni[0];
   double mj0 = Nj[1] * nj[2] - Nj[2] * nj[1], mj1 = Nj[2] * nj[0] - Nj[0] * nj[2],
          mj2 = Nj[0] * nj[1] - Nj[1] * nj[0];
-  double rr = r0 * r0 + r1 * r1 + r2 * r2;
-  double ri = Ni[0] * r0 + Ni[1] * r1 + Ni[2] * r2;
-  double rj = Nj[0] * r0 + Nj[1] * r1 + Nj[2] * r2;
-  double num = (ni[0] * r0 + ni[1] * r1 + ni[2] * r2) * (nj[0] * r0 + nj[1] * r1 + nj[2] * r2)
-             + (mi0 * r0 + mi1 * r1 + mi2 * r2) * (mj0 * r0 + mj1 * r1 + mj2 * r2);
-  double den = (rr - ri * ri) * (rr - rj * rj);
-  double c2 = den > 0 ? num * num / den : 1.0;
-  return -s->eps_ll * c2;
+  double ai = ni[0] * r0 + ni[1] * r1 + ni[2] * r2, bi = mi0 * r0 + mi1 * r1 + mi2 * r2;
+  double aj = nj[0] * r0 + nj[1] * r1 + nj[2] * r2, bj = mj0 * r0 + mj1 * r1 + mj2 * r2;
+  double num = ai * aj + bi * bj;
+  double den = (ai * ai + bi * bi) * (aj * aj + bj * bj);
+  return den > 0 ? num * num / den : 1.0;
+}
+
+double tt_energy_bond(const tt_sim *s, int e) {
+  if (!(s->terms & TT_TERM_LL)) return 0;
+  const tt_mesh *m = s->m;
+  int i = m->he_to[2 * e + 1], j = m->he_to[2 * e];
+  return -s->eps_ll * bond_c2(m->x + 3 * i, m->x + 3 * j, s->dir + 3 * i, s->dir + 3 * j,
+                              s->g.vn + TT_VN * i, s->g.vn + TT_VN * j);
+}
+
+double tt_energy_bonds(tt_sim *s, const int *e, const double *old, int n) {
+  const int *to = s->m->he_to;
+  const double *x = s->m->x, *dir = s->dir, *vn = s->g.vn;
+  double eps = s->eps_ll, d = 0;
+  double *ell = s->ell;
+  for (int k = 0; k < n; k++) {
+    int i = to[2 * e[k] + 1], j = to[2 * e[k]];
+    double v = -eps * bond_c2(x + 3 * i, x + 3 * j, dir + 3 * i, dir + 3 * j,
+                              vn + TT_VN * i, vn + TT_VN * j);
+    ell[e[k]] = v;
+    d += v - old[k];
+  }
+  return d;
 }
 
 void tt_energy_global(const tt_sim *s, double vol, double e[2]) {

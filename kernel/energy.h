@@ -30,6 +30,9 @@ tt_vertex_energy_fn tt_energy_vertex_fn(unsigned terms);
 
 /* LL energy of edge e from cached normals and directors (0 without LL) */
 double tt_energy_bond(const tt_sim *s, int e);
+/* recompute the LL energies of the n bonds e[] into s->ell (LL on);
+** returns the change against old[] */
+double tt_energy_bonds(tt_sim *s, const int *e, const double *old, int n);
 /* volume and pressure energies at volume vol into e[0], e[1] */
 void tt_energy_global(const tt_sim *s, double vol, double e[2]);
 

@@ -120,13 +120,7 @@ static void collect_bonds(tt_sim *s, undo *u, int v, unsigned stamp) {
 
 /* recompute the collected bonds; return the LL energy change */
 static double redo_bonds(tt_sim *s, const undo *u) {
-  double d = 0;
-  for (int i = 0; i < u->nb; i++) {
-    int e = u->b[i];
-    s->ell[e] = tt_energy_bond(s, e);
-    d += s->ell[e] - u->ell[i];
-  }
-  return d;
+  return tt_energy_bonds(s, u->b, u->ell, u->nb);
 }
 
 static void restore(tt_sim *s, const undo *u) {
