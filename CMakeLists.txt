@@ -37,4 +37,5 @@ find_package(GSL REQUIRED)
 
 enable_testing()
 add_subdirectory(kernel)
+add_subdirectory(bindings)
 add_subdirectory(tests)

@@ -1,6 +1,7 @@
 # The kernel: plain C11, GSL, libm; never Lua.
 add_library(tt_kernel STATIC
   status.c
+  fileio.c
   mesh.c
   build.c
   geometry.c
@@ -8,7 +9,26 @@ add_library(tt_kernel STATIC
   energy.c
   sim.c
   moves.c
+  activity.c
 )
 target_include_directories(tt_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tt_kernel PUBLIC GSL::gsl m)
 set_target_properties(tt_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Frames (.vtu/.pvd), checkpoints and PNG pictures. zlib compresses the
+# binary frames and gives the checkpoints' CRC-32 (both work without it);
+# cairo draws the pictures (tt_render_png fails cleanly without it).
+target_sources(tt_kernel PRIVATE vtu.c checkpoint.c render.c)
+find_package(ZLIB)
+if(ZLIB_FOUND)
+  target_compile_definitions(tt_kernel PRIVATE TT_HAVE_ZLIB)
+  target_link_libraries(tt_kernel PUBLIC ZLIB::ZLIB)
+endif()
+find_package(PkgConfig)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+endif()
+if(CAIRO_FOUND)
+  target_compile_definitions(tt_kernel PRIVATE TT_HAVE_CAIRO)
+  target_link_libraries(tt_kernel PUBLIC PkgConfig::CAIRO)
+endif()

@@ -59,4 +59,49 @@ void tt_hydra_defaults(tt_hydra_opts *o);
 */
 int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out);
 
+/* Options of the sphere with grafted tubes; tt_graft_defaults fills them. */
+#define TT_GRAFT_K_MAX 12
+typedef struct tt_graft_opts {
+  double radius;       /* body sphere radius, a0 (default 10; the nearest
+                          icosphere is used, see body_radius) */
+  int k;               /* number of tubes, 0 .. TT_GRAFT_K_MAX (default 1) */
+  double tube_radius;  /* r, a0 (default 2.5) */
+  double tube_length;  /* geodesic length of each tube from its first ring to
+                          its tip, cylinder plus quarter circle pi r / 2, a0
+                          (default 12) */
+  /* outputs, written by tt_build_tubes */
+  double body_radius;              /* radius of the icosphere used */
+  double axis[TT_GRAFT_K_MAX][3];  /* unit axis of each tube */
+  double base[TT_GRAFT_K_MAX][3];  /* centre of each tube's first ring */
+  double rim[TT_GRAFT_K_MAX];      /* mean distance from the axis of the
+                                      body's rim ring the tube is stitched to */
+  int tip[TT_GRAFT_K_MAX];         /* index of each tube's tip vertex */
+} tt_graft_opts;
+
+void tt_graft_defaults(tt_graft_opts *o);
+
+/*
+** A sphere with k cylindrical tubes grafted on (test meshes with known
+** protrusions). The body is the icosphere whose radius is nearest
+** o->radius; tube t stands on icosahedron corner c_t (the order 0, 9, 2,
+** 3, ... puts the first three pairwise 116.6 degrees apart, later ones
+** may sit on adjacent corners, 63.4 degrees apart). The lattice around
+** c_t is cut out up to the first ring of graph distance d whose vertices
+** all lie at least r from the axis (a pentagon, the rim); the tube is a
+** surface of revolution about the axis: its first ring, radius r, sits
+** just above the rim (every rim vertex at least 1.05 from it), a cylinder
+** follows, then a hemispherical tip closed by one apex vertex. Rings are
+** stitched by the zipper of the body plan. The tube's length is the arc
+** length of that profile from its first ring to the apex: tube_length =
+** cylinder length + pi r / 2. The rim-to-first-ring collar adds about one
+** a0 below the first ring. Tags: body TT_TAG_NONE, tube walls
+** TT_TAG_CYLINDER, tip caps TT_TAG_CAP, tip vertices TT_TAG_APEX.
+** TT_EINVAL unless radius in [4, 200], k in [0, TT_GRAFT_K_MAX],
+** tube_radius in [1.5, radius / 2], tube_length >= pi r / 2 + 1 (and at
+** most 1000), or if the cut-outs of two tubes would touch; TT_EGEOM if
+** the result fails tt_mesh_check with geometry on (not seen over the
+** tested range). On any error *out is NULL and the outputs are untouched.
+*/
+int tt_build_tubes(tt_graft_opts *o, tt_mesh **out);
+
 #endif

@@ -3,10 +3,10 @@
 ** topological edge flip, one-ring queries and the invariant checker.
 */
 #include "mesh.h"
+#include "fileio.h"
 #include "status.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,6 +41,7 @@ static tt_mesh *mesh_alloc(int nv, int nf, int ne) {
     tt_mesh_free(m);
     return NULL;
   }
+  for (size_t i = 0; i < TT_DEG_MAX * (size_t)nv; i++) m->ring[i] = -1;  /* unused slots */
   return m;
 }
 
@@ -173,6 +174,7 @@ static void ring_remove(tt_mesh *m, int v, int h) {
   int *r = TT_RING(m, v), n = m->deg[v], k = 0;
   while (r[k] != h) k++;
   for (; k < n - 1; k++) r[k] = r[k + 1];
+  r[n - 1] = -1;
   m->deg[v] = n - 1;
 }
 
@@ -211,15 +213,6 @@ void tt_mesh_flip(tt_mesh *m, int e) {
 /* ---------------------------------------------------------------- */
 /* invariant checker                                                 */
 
-static int fail(char *msg, size_t len, int st, const char *fmt, ...) {
-  if (msg && len) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-  }
-  return st;
-}
 
 static double dist2(const double *p, const double *q) {
   double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
@@ -250,30 +243,30 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
   int nv = m->nv, nf = m->nf, ne = m->ne, nh = 2 * ne;
   if (msg && len) msg[0] = 0;
   if (nv - ne + nf != 2)
-    return fail(msg, len, TT_ETOPO, "Euler characteristic %d, not 2",
+    return tt_msg(msg, len, TT_ETOPO, "Euler characteristic %d, not 2",
                 nv - ne + nf);
   if (3 * nf != 2 * ne)
-    return fail(msg, len, TT_ETOPO, "3 faces != 2 edges (%d faces, %d edges)",
+    return tt_msg(msg, len, TT_ETOPO, "3 faces != 2 edges (%d faces, %d edges)",
                 nf, ne);
   for (int h = 0; h < nh; h++) {
     int n1 = m->he_next[h];
     if (n1 < 0 || n1 >= nh || m->he_to[h] < 0 || m->he_to[h] >= nv ||
         m->he_face[h] < 0 || m->he_face[h] >= nf)
-      return fail(msg, len, TT_ETOPO, "half-edge %d has an index out of range", h);
+      return tt_msg(msg, len, TT_ETOPO, "half-edge %d has an index out of range", h);
     if (m->he_next[m->he_next[n1]] != h)
-      return fail(msg, len, TT_ETOPO, "face of half-edge %d is not a triangle", h);
+      return tt_msg(msg, len, TT_ETOPO, "face of half-edge %d is not a triangle", h);
     if (m->he_face[n1] != m->he_face[h])
-      return fail(msg, len, TT_ETOPO, "half-edge %d and its next lie in different faces", h);
+      return tt_msg(msg, len, TT_ETOPO, "half-edge %d and its next lie in different faces", h);
     if (tt_he_from(m, n1) != m->he_to[h])
-      return fail(msg, len, TT_ETOPO, "half-edge %d: next does not start at its head", h);
+      return tt_msg(msg, len, TT_ETOPO, "half-edge %d: next does not start at its head", h);
     if (m->he_face[h] == m->he_face[h ^ 1])
-      return fail(msg, len, TT_ETOPO, "edge %d has the same face on both sides", h >> 1);
+      return tt_msg(msg, len, TT_ETOPO, "edge %d has the same face on both sides", h >> 1);
     if (m->he_to[h] == m->he_to[h ^ 1])
-      return fail(msg, len, TT_ETOPO, "edge %d is a loop", h >> 1);
+      return tt_msg(msg, len, TT_ETOPO, "edge %d is a loop", h >> 1);
   }
   for (int f = 0; f < nf; f++)
     if (m->he_face[m->f_he[f]] != f)
-      return fail(msg, len, TT_ETOPO, "face %d: its half-edge lies in another face", f);
+      return tt_msg(msg, len, TT_ETOPO, "face %d: its half-edge lies in another face", f);
   int *cnt = calloc((size_t)nv, sizeof(int));
   int *mark = malloc(sizeof(int) * (size_t)nv);
   if (!cnt || !mark) { free(cnt); free(mark); return TT_ENOMEM; }
@@ -282,14 +275,14 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
   for (int v = 0; v < nv; v++) mark[v] = -1;
   for (int v = 0; v < nv && st == TT_OK; v++) {
     if (tt_he_from(m, m->v_he[v]) != v) {
-      st = fail(msg, len, TT_ETOPO, "vertex %d: its half-edge does not leave it", v);
+      st = tt_msg(msg, len, TT_ETOPO, "vertex %d: its half-edge does not leave it", v);
       break;
     }
     int h0 = m->v_he[v], h = h0, n = 0;
     do {
       int w = m->he_to[h];
       if (mark[w] == v) {
-        st = fail(msg, len, TT_ETOPO, "duplicate edge %d-%d", v, w);
+        st = tt_msg(msg, len, TT_ETOPO, "duplicate edge %d-%d", v, w);
         break;
       }
       mark[w] = v;
@@ -298,19 +291,19 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
     } while (h != h0 && n <= cnt[v]);
     if (st != TT_OK) break;
     if (n != cnt[v])
-      st = fail(msg, len, TT_ETOPO, "vertex %d is not a single umbrella (%d of %d edges on its ring)",
+      st = tt_msg(msg, len, TT_ETOPO, "vertex %d is not a single umbrella (%d of %d edges on its ring)",
                 v, n, cnt[v]);
     else if (m->deg[v] != n)
-      st = fail(msg, len, TT_ETOPO, "vertex %d: stored degree %d, actual %d", v, m->deg[v], n);
+      st = tt_msg(msg, len, TT_ETOPO, "vertex %d: stored degree %d, actual %d", v, m->deg[v], n);
     else if (n < TT_DEG_MIN || n > TT_DEG_MAX)
-      st = fail(msg, len, TT_ETOPO, "vertex %d has degree %d, outside [%d, %d]",
+      st = tt_msg(msg, len, TT_ETOPO, "vertex %d has degree %d, outside [%d, %d]",
                 v, n, TT_DEG_MIN, TT_DEG_MAX);
     else {
       const int *r = TT_RING(m, v);
       for (int k = 0; k < n; k++)
         if (r[k] < 0 || r[k] >= nh || tt_he_from(m, r[k]) != v ||
             (k > 0 && tt_he_rot(m, r[k - 1]) != r[k]) || (k == 0 && r[0] != m->v_he[v])) {
-          st = fail(msg, len, TT_ETOPO, "vertex %d: ring entry %d is out of order", v, k);
+          st = tt_msg(msg, len, TT_ETOPO, "vertex %d: ring entry %d is out of order", v, k);
           break;
         }
     }
@@ -319,19 +312,19 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
   if (st != TT_OK || !geom) return st;
   for (int v = 0; v < 3 * nv; v++)
     if (!isfinite(m->x[v]))
-      return fail(msg, len, TT_EGEOM, "vertex %d has a non-finite coordinate", v / 3);
+      return tt_msg(msg, len, TT_EGEOM, "vertex %d has a non-finite coordinate", v / 3);
   for (int e = 0; e < ne; e++) {
     int a = m->he_to[2 * e + 1], b = m->he_to[2 * e];
     double l2 = dist2(m->x + 3 * a, m->x + 3 * b);
     if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2)
-      return fail(msg, len, TT_EGEOM, "tether %d-%d has length %.6f, outside [1, sqrt 3)",
+      return tt_msg(msg, len, TT_EGEOM, "tether %d-%d has length %.6f, outside [1, sqrt 3)",
                   a, b, sqrt(l2));
     double n1[3], n2[3];
     face_normal(m, m->he_face[2 * e], n1);
     face_normal(m, m->he_face[2 * e + 1], n2);
     double dot = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
     if (dot < TT_HINGE_MIN)
-      return fail(msg, len, TT_EGEOM, "hinge %d-%d folded: face normals dot %.4f < %.2f",
+      return tt_msg(msg, len, TT_EGEOM, "hinge %d-%d folded: face normals dot %.4f < %.2f",
                   a, b, dot, TT_HINGE_MIN);
   }
   xkey *ord = malloc(sizeof *ord * (size_t)nv);
@@ -344,7 +337,7 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
       const double *q = m->x + 3 * ord[j].v;
       if (q[0] - p[0] >= 1.0) break;
       if (dist2(p, q) < TT_BEAD2) {
-        st = fail(msg, len, TT_EGEOM, "vertices %d and %d are %.6f apart, closer than 1",
+        st = tt_msg(msg, len, TT_EGEOM, "vertices %d and %d are %.6f apart, closer than 1",
                   ord[i].v, ord[j].v, sqrt(dist2(p, q)));
         break;
       }

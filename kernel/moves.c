@@ -141,6 +141,14 @@ static void restore(tt_sim *s, const undo *u) {
   for (int i = 0; i < u->nb; i++) s->ell[u->b[i]] = u->ell[i];
 }
 
+/* change of total area over the faces recomputed so far */
+static double area_delta(const tt_sim *s, const undo *u) {
+  double d = 0;
+  for (int i = 0; i < u->nf; i++)
+    d += s->g.fn[TT_FN * u->f[i] + 3] - u->fn[TT_FN * i + 3];
+  return d;
+}
+
 static int metropolis(tt_sim *s, double de) {
   if (de <= 0) return 1;
   double x = s->beta * de;
@@ -228,6 +236,7 @@ int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out
   tt_cells_move(&s->cells, v, y);
   commit(s, de);
   s->volume += dv;
+  s->area += area_delta(s, &u);
   if (de_out) *de_out = dE;
   return TT_ACCEPT;
 reject:
@@ -341,6 +350,7 @@ int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
   if (!force && !metropolis(s, dE)) goto reject;
   commit(s, de);
   s->volume += dv;
+  s->area += area_delta(s, &u);
   if (de_out) *de_out = dE;
   return TT_ACCEPT;
 reject:

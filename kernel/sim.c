@@ -156,3 +156,8 @@ double tt_sim_energy(const tt_sim *s) {
   for (int k = 0; k < TT_NENERGY; k++) e += s->e[k];
   return e;
 }
+
+double tt_sim_volume(const tt_sim *s) {
+  if (s->terms & (TT_TERM_VOLUME | TT_TERM_PRESSURE)) return s->volume;
+  return tt_geom_volume(s->m);
+}

@@ -61,7 +61,10 @@ struct tt_sim {
   double *ea;               /* 2 nv: H_par and H_perp energies, or NULL */
   double *ell;              /* ne: LL energy of each bond, or NULL */
   double e[TT_NENERGY];     /* running totals */
-  double area, volume;      /* running totals */
+  double area;              /* running total of the area */
+  double volume;            /* running total of the volume, kept only while
+                               a volume or pressure term is on: read it with
+                               tt_sim_volume */
 
   /* moves */
   double sigma;             /* shift: half width of the cube (a0) */
@@ -107,5 +110,7 @@ void tt_sim_update_movable(tt_sim *s);
 void tt_sim_refresh(tt_sim *s);
 /* total energy from the running totals */
 double tt_sim_energy(const tt_sim *s);
+/* enclosed volume: the running total when it is kept, else computed */
+double tt_sim_volume(const tt_sim *s);
 
 #endif

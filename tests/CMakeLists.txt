@@ -7,6 +7,8 @@ add_executable(tt_tests
   test_moves.c
   test_nematic.c
   test_build.c
+  test_activity.c
+  test_extremes.c
 )
 target_link_libraries(tt_tests PRIVATE tt_kernel)
 
@@ -21,3 +23,27 @@ endforeach()
 # Benchmark program (prints figures; run by scripts/bench, not by ctest).
 add_executable(tt_bench bench/bench.c)
 target_link_libraries(tt_bench PRIVATE tt_kernel)
+
+# Frames, checkpoints and pictures (test_io.c) write into the build tree;
+# the VTK read-back of the frames runs when /usr/bin/python3 has vtk
+# (Debian python3-vtk9), after io_vtk_frames has written them.
+target_sources(tt_tests PRIVATE test_io.c)
+target_compile_definitions(tt_tests PRIVATE TT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+execute_process(COMMAND /usr/bin/python3 -c "import vtk"
+                RESULT_VARIABLE tt_python_vtk OUTPUT_QUIET ERROR_QUIET)
+set_tests_properties(io_vtk_frames PROPERTIES FIXTURES_SETUP io_frames)
+if(tt_python_vtk EQUAL 0)
+  add_test(NAME vtk_readback
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readback.py
+                   ${CMAKE_CURRENT_BINARY_DIR}/io_frames)
+  set_tests_properties(vtk_readback PROPERTIES LABELS unit FIXTURES_REQUIRED io_frames)
+else()
+  message(STATUS "python3 cannot import vtk: vtk_readback test not registered")
+endif()
+
+# Speed against accuracy (run by scripts/tradeoff, not by ctest).
+add_executable(tt_tradeoff bench/tradeoff.c fixtures.c)
+target_include_directories(tt_tradeoff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tt_tradeoff PRIVATE tt_kernel)
+add_executable(tt_pay bench/pay.c)
+target_link_libraries(tt_pay PRIVATE tt_kernel)

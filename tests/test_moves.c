@@ -86,6 +86,7 @@ int test_moves_energy_running(void) {
     ASSERT_NEAR(s->e[k], e[k], 1e-9 * (fabs(e[k]) + 1e-300) + 1e-12);
   ASSERT(fx_energy_drift(s) < 1e-9);
   ASSERT_REL(s->volume, tt_geom_volume(s->m), 1e-9);
+  ASSERT_REL(s->area, tt_geom_area(&s->g, s->m), 1e-9);
   tt_sim_free(s);
   return 0;
 }

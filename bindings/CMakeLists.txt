@@ -1,0 +1,51 @@
+# The Lua layer: the C module `tentacle` (tentacle.so, for stock lua5.4's
+# require "tentacle") and the host program `tentacle` with the same API
+# built in. Lua 5.4 from find_package(Lua) or, failing that, pkg-config.
+find_package(Lua 5.4 QUIET)
+if(LUA_FOUND AND LUA_VERSION_STRING VERSION_GREATER_EQUAL 5.4
+   AND LUA_VERSION_STRING VERSION_LESS 5.5)
+  set(TT_LUA_INCLUDE ${LUA_INCLUDE_DIR})
+  set(TT_LUA_LIBS ${LUA_LIBRARIES})
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TT_LUA REQUIRED lua5.4)
+  set(TT_LUA_INCLUDE ${TT_LUA_INCLUDE_DIRS})
+  set(TT_LUA_LIBS ${TT_LUA_LINK_LIBRARIES})
+endif()
+
+set(tt_lua_sources ltentacle.c lsel.c lparams.c)
+
+# the binding code, compiled once (position independent) for both targets
+add_library(tt_lua OBJECT ${tt_lua_sources})
+target_include_directories(tt_lua PUBLIC ${TT_LUA_INCLUDE})
+target_link_libraries(tt_lua PUBLIC tt_kernel)
+target_compile_definitions(tt_lua PRIVATE TT_VERSION="${PROJECT_VERSION}")
+set_target_properties(tt_lua PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      C_VISIBILITY_PRESET hidden)
+
+# require "tentacle" from stock lua5.4 (LUA_CPATH=<build>/bindings/?.so);
+# Lua's own symbols come from the interpreter, so liblua is not linked
+add_library(tentacle_module MODULE $<TARGET_OBJECTS:tt_lua>)
+target_link_libraries(tentacle_module PRIVATE tt_kernel)
+set_target_properties(tentacle_module PROPERTIES OUTPUT_NAME tentacle PREFIX "")
+target_link_options(tentacle_module PRIVATE -Wl,--exclude-libs,ALL)
+
+# the host program
+add_executable(tentacle tentacle.c $<TARGET_OBJECTS:tt_lua>)
+target_include_directories(tentacle PRIVATE ${TT_LUA_INCLUDE})
+target_link_libraries(tentacle PRIVATE tt_kernel ${TT_LUA_LIBS} m)
+target_compile_definitions(tentacle PRIVATE TT_VERSION="${PROJECT_VERSION}")
+set_target_properties(tentacle PROPERTIES ENABLE_EXPORTS ON)
+
+# Lua tests (tests/lua/*.lua) under the stock interpreter, label "lua"
+find_program(TT_LUA_INTERPRETER NAMES lua5.4 lua)
+if(TT_LUA_INTERPRETER)
+  file(GLOB tt_lua_tests ${PROJECT_SOURCE_DIR}/tests/lua/test_*.lua)
+  foreach(t ${tt_lua_tests})
+    get_filename_component(name ${t} NAME_WE)
+    add_test(NAME lua_${name} COMMAND ${TT_LUA_INTERPRETER} ${t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(lua_${name} PROPERTIES LABELS lua
+      ENVIRONMENT "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so;LUA_PATH=${PROJECT_SOURCE_DIR}/tests/lua/?.lua\\;${PROJECT_SOURCE_DIR}/protocols/?.lua;TENTACLE_HOST=$<TARGET_FILE:tentacle>;TENTACLE_SRC=${PROJECT_SOURCE_DIR};TENTACLE_TMP=${CMAKE_CURRENT_BINARY_DIR}/lua-tmp")
+  endforeach()
+endif()

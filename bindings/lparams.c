@@ -1,0 +1,721 @@
+/*
+** lparams.c: protocol parameters and the run record. A protocol declares
+** its parameters once with tentacle.params{...}; the values come from
+** name=value arguments (the host's, or stock lua's global `arg`), are
+** type- and range-checked by name, and are written with the seed, the
+** version and the protocol file to <out>/params.json before anything
+** runs. `tentacle params FILE` lists the declarations instead of running.
+** Also a small JSON writer for the records of a run.
+*/
+#define _POSIX_C_SOURCE 200809L
+
+#include "ltt.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#define REC "tentacle.record"  /* registry: the run record table */
+
+static int stop_token;  /* its address is the "listing done" error value */
+
+/* ====================================================================== */
+/* JSON                                                                    */
+
+static void json_string(FILE *f, const char *s, size_t n) {
+  fputc('"', f);
+  for (size_t i = 0; i < n; i++) {
+    unsigned char c = (unsigned char)s[i];
+    if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
+    else if (c == '\n') fputs("\\n", f);
+    else if (c == '\t') fputs("\\t", f);
+    else if (c < 0x20) fprintf(f, "\\u%04x", c);
+    else fputc(c, f);
+  }
+  fputc('"', f);
+}
+
+static int key_less(lua_State *L, int a, int b) {
+  return lua_compare(L, a, b, LUA_OPLT);
+}
+
+static void json_value(lua_State *L, FILE *f, int idx, int depth);
+
+/* the table at idx: an array if its keys are exactly 1..n (n > 0), else
+** an object with its string keys sorted */
+static void json_table(lua_State *L, FILE *f, int idx, int depth) {
+  if (depth > 32) luaL_error(L, "json: tables nested too deeply");
+  lua_Integer n = (lua_Integer)lua_rawlen(L, idx), keys = 0;
+  lua_pushnil(L);
+  while (lua_next(L, idx)) { keys++; lua_pop(L, 1); }
+  if (n > 0 && keys == n) {
+    fputc('[', f);
+    for (lua_Integer i = 1; i <= n; i++) {
+      if (i > 1) fputs(", ", f);
+      lua_rawgeti(L, idx, i);
+      json_value(L, f, lua_gettop(L), depth + 1);
+      lua_pop(L, 1);
+    }
+    fputc(']', f);
+    return;
+  }
+  /* sorted string keys */
+  lua_createtable(L, (int)keys, 0);
+  int kt = lua_gettop(L);
+  lua_Integer nk = 0;
+  lua_pushnil(L);
+  while (lua_next(L, idx)) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) != LUA_TSTRING) luaL_error(L, "json: object keys must be strings");
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, kt, ++nk);
+  }
+  for (lua_Integer i = 2; i <= nk; i++)  /* insertion sort */
+    for (lua_Integer j = i; j > 1; j--) {
+      lua_rawgeti(L, kt, j);
+      lua_rawgeti(L, kt, j - 1);
+      int less = key_less(L, -2, -1);
+      if (!less) { lua_pop(L, 2); break; }
+      lua_rawseti(L, kt, j);
+      lua_rawseti(L, kt, j - 1);
+    }
+  fputc('{', f);
+  for (lua_Integer i = 1; i <= nk; i++) {
+    fprintf(f, "%s\n%*s", i > 1 ? "," : "", 2 * (depth + 1), "");
+    lua_rawgeti(L, kt, i);
+    size_t len;
+    const char *k = lua_tolstring(L, -1, &len);
+    json_string(f, k, len);
+    fputs(": ", f);
+    lua_rawget(L, idx);
+    json_value(L, f, lua_gettop(L), depth + 1);
+    lua_pop(L, 1);
+  }
+  if (nk) fprintf(f, "\n%*s}", 2 * depth, "");
+  else fputc('}', f);
+  lua_pop(L, 1);
+}
+
+static void json_value(lua_State *L, FILE *f, int idx, int depth) {
+  switch (lua_type(L, idx)) {
+    case LUA_TNIL: fputs("null", f); break;
+    case LUA_TBOOLEAN: fputs(lua_toboolean(L, idx) ? "true" : "false", f); break;
+    case LUA_TNUMBER:
+      if (lua_isinteger(L, idx)) fprintf(f, LUA_INTEGER_FMT, lua_tointeger(L, idx));
+      else {
+        double x = lua_tonumber(L, idx);
+        if (isfinite(x)) fprintf(f, "%.17g", x); else fputs("null", f);
+      }
+      break;
+    case LUA_TSTRING: {
+      size_t n;
+      const char *s = lua_tolstring(L, idx, &n);
+      json_string(f, s, n);
+      break;
+    }
+    case LUA_TTABLE: json_table(L, f, idx, depth); break;
+    default: luaL_error(L, "json: cannot encode a %s value", luaL_typename(L, idx));
+  }
+}
+
+/* write the value at idx to path through path.tmp and a rename; on
+** failure returns 0 with errno set */
+static int json_write(lua_State *L, const char *path, int idx) {
+  idx = lua_absindex(L, idx);
+  const char *tmp = lua_pushfstring(L, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (!f) { lua_pop(L, 1); return 0; }
+  json_value(L, f, idx, 0);
+  fputc('\n', f);
+  int ok = !ferror(f);
+  ok &= fclose(f) == 0;
+  ok = ok && rename(tmp, path) == 0;
+  lua_pop(L, 1);
+  return ok;
+}
+
+/*
+** tentacle.write_json(path, value) -> true, or nil and a message. Tables
+** with keys 1..n become arrays, others objects with sorted keys;
+** non-finite numbers become null. Written to path.tmp, then renamed.
+*/
+static int l_write_json(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  luaL_checkany(L, 2);
+  if (!json_write(L, path, 2)) return luaL_fileresult(L, 0, path);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/* ====================================================================== */
+/* directories                                                             */
+
+/* mkdir -p; 0 on failure with errno set */
+static int mkdir_p(const char *path) {
+  char buf[4096];
+  size_t n = strlen(path);
+  if (n == 0 || n >= sizeof buf) { errno = ENAMETOOLONG; return 0; }
+  memcpy(buf, path, n + 1);
+  for (size_t i = 1; i <= n; i++) {
+    if (buf[i] != '/' && buf[i] != '\0') continue;
+    char c = buf[i];
+    buf[i] = '\0';
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST) return 0;
+    buf[i] = c;
+  }
+  struct stat st;
+  if (stat(path, &st) != 0) return 0;
+  if (!S_ISDIR(st.st_mode)) { errno = ENOTDIR; return 0; }
+  return 1;
+}
+
+/*
+** tentacle.mkdir(path) -> true, or nil and a message (like mkdir -p)
+*/
+static int l_mkdir(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  if (!mkdir_p(path)) return luaL_fileresult(L, 0, path);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/* ====================================================================== */
+/* declarations                                                            */
+
+static const char *const type_names[] = {"number", "integer", "string", "boolean", NULL};
+enum { P_NUMBER, P_INTEGER, P_STRING, P_BOOLEAN };
+
+/* the host table's field k (a string), or NULL without a host */
+static const char *host_field(lua_State *L, const char *k) {
+  const char *r = NULL;
+  if (lua_getfield(L, LUA_REGISTRYINDEX, LTT_HOST) == LUA_TTABLE) {
+    lua_getfield(L, -1, k);
+    r = lua_tostring(L, -1);
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  return r;  /* the host table anchors the string */
+}
+
+/* push the command-line arguments (a list of strings): the host's, or
+** stock lua's global arg[1..n] */
+static void push_args(lua_State *L) {
+  if (lua_getfield(L, LUA_REGISTRYINDEX, LTT_HOST) == LUA_TTABLE) {
+    lua_getfield(L, -1, "args");
+    lua_remove(L, -2);
+    if (lua_istable(L, -1)) return;
+    lua_pop(L, 1);
+  } else {
+    lua_pop(L, 1);
+  }
+  lua_newtable(L);
+  if (lua_getglobal(L, "arg") == LUA_TTABLE) {
+    for (lua_Integer i = 1;; i++) {
+      if (lua_rawgeti(L, -1, i) != LUA_TSTRING) { lua_pop(L, 1); break; }
+      lua_rawseti(L, -3, i);
+    }
+  }
+  lua_pop(L, 1);
+}
+
+/* the script path: the host's, or arg[0] */
+static const char *script_path(lua_State *L) {
+  const char *p = host_field(L, "script");
+  if (p) return p;
+  const char *r = "?";
+  if (lua_getglobal(L, "arg") == LUA_TTABLE && lua_rawgeti(L, -1, 0) == LUA_TSTRING) {
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, "tentacle.script");
+    r = lua_tostring(L, -1);
+  }
+  lua_pop(L, 2);
+  return r;
+}
+
+/* the value at idx as text into a new string on the stack */
+static const char *value_text(lua_State *L, int idx) {
+  if (lua_isnil(L, idx)) return lua_pushliteral(L, "-");
+  return luaL_tolstring(L, idx, NULL);
+}
+
+/* check value at vi against declaration table d (at di); raise naming
+** the parameter; what is "default" or "value" */
+static void check_range(lua_State *L, int di, int vi, const char *name, int type) {
+  if (type == P_NUMBER || type == P_INTEGER) {
+    double x = lua_tonumber(L, vi);
+    if (!isfinite(x)) luaL_error(L, "parameter '%s' must be finite", name);
+    lua_getfield(L, di, "min");
+    lua_getfield(L, di, "max");
+    lua_getfield(L, di, "above");
+    int hmin = !lua_isnil(L, -3), hmax = !lua_isnil(L, -2), habove = !lua_isnil(L, -1);
+    double lo = hmin ? lua_tonumber(L, -3) : habove ? lua_tonumber(L, -1) : -HUGE_VAL;
+    double hi = hmax ? lua_tonumber(L, -2) : HUGE_VAL;
+    lua_pop(L, 3);
+    int bad = (hmin && x < lo) || (hmax && x > hi) || (habove && !(x > lo));
+    if (bad) {
+      const char *a = isinf(lo) ? "-inf" : ltt_push_num(L, lo);
+      const char *b = isinf(hi) ? "inf" : ltt_push_num(L, hi);
+      luaL_error(L, "parameter '%s' must be in %s%s, %s], got %s", name, habove ? "(" : "[",
+                 a, b, ltt_push_num(L, x));
+    }
+  } else if (type == P_STRING) {
+    if (lua_getfield(L, di, "choices") == LUA_TTABLE) {
+      int ok = 0;
+      lua_Integer n = (lua_Integer)lua_rawlen(L, -1);
+      for (lua_Integer i = 1; i <= n && !ok; i++) {
+        lua_rawgeti(L, -1, i);
+        ok = lua_rawequal(L, -1, vi);
+        lua_pop(L, 1);
+      }
+      if (!ok) {
+        int ct = lua_gettop(L);
+        luaL_Buffer b;
+        luaL_buffinit(L, &b);
+        for (lua_Integer i = 1; i <= n; i++) {
+          if (i > 1) luaL_addstring(&b, ", ");
+          lua_rawgeti(L, ct, i);
+          luaL_addvalue(&b);
+        }
+        luaL_pushresult(&b);
+        luaL_error(L, "parameter '%s' must be one of %s, got '%s'", name, lua_tostring(L, -1),
+                   lua_tostring(L, vi));
+      }
+    }
+    lua_pop(L, 1);
+  }
+}
+
+/* the type of the value at vi matches type */
+static int type_ok(lua_State *L, int vi, int type) {
+  switch (type) {
+    case P_NUMBER: return lua_type(L, vi) == LUA_TNUMBER;
+    case P_INTEGER: return lua_isinteger(L, vi);
+    case P_STRING: return lua_type(L, vi) == LUA_TSTRING;
+    default: return lua_type(L, vi) == LUA_TBOOLEAN;
+  }
+}
+
+/* normalize declaration entry i (table at ei) into a new table
+** {name, type, default, unit, doc, min, max, above, choices} on top */
+static void parse_decl(lua_State *L, int ei, lua_Integer i) {
+  static const char *const named[] = {"min", "max", "above", "choices", NULL};
+  if (!lua_istable(L, ei))
+    luaL_error(L, "params: entry %I must be a table {name, type, default, unit, description}", i);
+  lua_pushnil(L);
+  while (lua_next(L, ei)) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) == LUA_TNUMBER) {
+      lua_Integer k = lua_tointeger(L, -1);
+      if (k >= 1 && k <= 5) continue;
+    }
+    const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+    int ok = 0;
+    for (int j = 0; k && named[j]; j++) ok |= strcmp(k, named[j]) == 0;
+    if (!ok)
+      luaL_error(L, "params: entry %I: unknown field '%s' (fields: 1-5, min, max, above, choices)",
+                 i, k ? k : luaL_typename(L, -1));
+  }
+  lua_createtable(L, 0, 9);
+  int d = lua_gettop(L);
+  if (lua_rawgeti(L, ei, 1) != LUA_TSTRING)
+    luaL_error(L, "params: entry %I: name (field 1) must be a string", i);
+  const char *name = lua_tostring(L, -1);
+  lua_setfield(L, d, "name");
+  lua_getfield(L, d, "name");
+  name = lua_tostring(L, -1);
+  lua_pop(L, 1);
+  lua_rawgeti(L, ei, 2);
+  const char *tn = lua_tostring(L, -1);
+  int type = -1;
+  for (int j = 0; tn && type_names[j]; j++)
+    if (strcmp(tn, type_names[j]) == 0) type = j;
+  if (type < 0)
+    luaL_error(L, "params: '%s': invalid type '%s' (number, integer, string, boolean)", name,
+               tn ? tn : luaL_typename(L, -1));
+  lua_setfield(L, d, "type");
+  lua_rawgeti(L, ei, 3);
+  if (!type_ok(L, lua_gettop(L), type))
+    luaL_error(L, "params: '%s': default must be a %s", name, type_names[type]);
+  lua_setfield(L, d, "default");
+  for (int j = 4; j <= 5; j++) {
+    int t = lua_rawgeti(L, ei, j);
+    if (t != LUA_TSTRING && t != LUA_TNIL)
+      luaL_error(L, "params: '%s': %s (field %d) must be a string", name,
+                 j == 4 ? "unit" : "description", j);
+    lua_setfield(L, d, j == 4 ? "unit" : "doc");
+  }
+  for (int j = 0; j < 3; j++) {
+    int t = lua_getfield(L, ei, named[j]);
+    if (t != LUA_TNIL && (t != LUA_TNUMBER || (type != P_NUMBER && type != P_INTEGER)))
+      luaL_error(L, "params: '%s': '%s' must be a number (number and integer parameters only)",
+                 name, named[j]);
+    lua_setfield(L, d, named[j]);
+  }
+  int t = lua_getfield(L, ei, "choices");
+  if (t != LUA_TNIL && (t != LUA_TTABLE || type != P_STRING))
+    luaL_error(L, "params: '%s': 'choices' must be a list of strings (string parameters only)",
+               name);
+  lua_setfield(L, d, "choices");
+  lua_getfield(L, d, "default");
+  check_range(L, d, lua_gettop(L), name, type);
+  lua_pop(L, 1);
+}
+
+/* parse text s as a value of the given type onto the stack; 0 if it is not */
+static int parse_value(lua_State *L, const char *s, int type) {
+  switch (type) {
+    case P_STRING: lua_pushstring(L, s); return 1;
+    case P_BOOLEAN:
+      if (!strcmp(s, "true") || !strcmp(s, "1") || !strcmp(s, "yes") || !strcmp(s, "on")) {
+        lua_pushboolean(L, 1); return 1;
+      }
+      if (!strcmp(s, "false") || !strcmp(s, "0") || !strcmp(s, "no") || !strcmp(s, "off")) {
+        lua_pushboolean(L, 0); return 1;
+      }
+      return 0;
+    default:
+      if (lua_stringtonumber(L, s) == 0) return 0;
+      if (type == P_INTEGER && !lua_isinteger(L, -1)) {
+        lua_Number x = lua_tonumber(L, -1);
+        lua_Integer k;
+        lua_pop(L, 1);
+        if (!lua_numbertointeger(x, &k) || (lua_Number)k != x) return 0;
+        lua_pushinteger(L, k);
+      }
+      return 1;
+  }
+}
+
+/* print the declarations (list at di) as a table */
+static void list_params(lua_State *L, int di, const char *protocol, const char *about) {
+  printf("%s%s%s\n\n", protocol, about ? ": " : "", about ? about : "");
+  printf("  %-16s %-8s %-12s %-10s %-22s %s\n", "name", "type", "default", "unit", "range",
+         "description");
+  lua_Integer n = (lua_Integer)lua_rawlen(L, di);
+  for (lua_Integer i = 1; i <= n; i++) {
+    lua_rawgeti(L, di, i);
+    int d = lua_gettop(L);
+    lua_getfield(L, d, "name");
+    lua_getfield(L, d, "type");
+    lua_getfield(L, d, "default");
+    const char *def = value_text(L, -1);
+    lua_getfield(L, d, "unit");
+    lua_getfield(L, d, "doc");
+    /* range */
+    luaL_Buffer b;
+    luaL_buffinit(L, &b);
+    lua_getfield(L, d, "choices");
+    int has_choices = lua_istable(L, -1);
+    lua_pop(L, 1);
+    if (has_choices) {
+      lua_getfield(L, d, "choices");
+      lua_Integer nc = (lua_Integer)lua_rawlen(L, -1);
+      lua_pop(L, 1);
+      for (lua_Integer j = 1; j <= nc; j++) {
+        lua_getfield(L, d, "choices");
+        lua_rawgeti(L, -1, j);
+        lua_remove(L, -2);
+        if (j > 1) luaL_addchar(&b, '|');
+        luaL_addvalue(&b);
+      }
+    } else {
+      const char *ks[3] = {"min", "above", "max"};
+      double v[3];
+      int h[3];
+      for (int j = 0; j < 3; j++) {
+        lua_getfield(L, d, ks[j]);
+        h[j] = !lua_isnil(L, -1);
+        v[j] = lua_tonumber(L, -1);
+        lua_pop(L, 1);
+      }
+      if (h[0] || h[1] || h[2]) {
+        lua_pushfstring(L, "%s", h[1] && !h[0] ? "(" : "[");
+        luaL_addvalue(&b);
+        if (h[0] || h[1]) ltt_push_num(L, h[0] ? v[0] : v[1]);
+        else lua_pushliteral(L, "-inf");
+        luaL_addvalue(&b);
+        luaL_addstring(&b, ", ");
+        if (h[2]) ltt_push_num(L, v[2]);
+        else lua_pushliteral(L, "inf");
+        luaL_addvalue(&b);
+        luaL_addchar(&b, ']');
+      }
+    }
+    luaL_pushresult(&b);
+    printf("  %-16s %-8s %-12s %-10s %-22s %s\n", lua_tostring(L, d + 1), lua_tostring(L, d + 2),
+           def, lua_isnil(L, d + 5) ? "" : lua_tostring(L, d + 5), lua_tostring(L, -1),
+           lua_isnil(L, d + 6) ? "" : lua_tostring(L, d + 6));
+    lua_settop(L, d - 1);
+  }
+  fflush(stdout);
+}
+
+/* the base name of path without its extension, pushed */
+static const char *push_basename(lua_State *L, const char *path) {
+  const char *b = strrchr(path, '/');
+  b = b ? b + 1 : path;
+  const char *dot = strrchr(b, '.');
+  size_t n = dot && dot != b ? (size_t)(dot - b) : strlen(b);
+  lua_pushlstring(L, b, n);
+  return lua_tostring(L, -1);
+}
+
+/* write the record in the registry to <out>/params.json */
+static void write_record(lua_State *L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, REC);
+  lua_getfield(L, -1, "out");
+  const char *path = lua_pushfstring(L, "%s/params.json", lua_tostring(L, -1));
+  if (!json_write(L, path, -3))
+    luaL_error(L, "cannot write %s: %s", path, strerror(errno));
+  lua_pop(L, 3);
+}
+
+/*
+** tentacle.params{protocol = name, about = text,
+**   {name, type, default, unit, description, min =, max =, above =,
+**    choices = {...}}, ...} -> table of values by name.
+** type is number, integer, string or boolean; min/max are inclusive
+** bounds, above an exclusive lower bound, choices the allowed strings.
+** 'seed' (integer, default 1) and 'out' (string, default
+** out/<protocol>) are added unless declared. Values come from name=value
+** arguments; an undeclared name or an out-of-range value raises by
+** name. Creates the out directory and writes out/params.json (protocol,
+** file, version, seed, start time, arguments, every parameter with value,
+** type, unit, default). With `tentacle params FILE` it prints the
+** declarations and ends the script instead.
+*/
+static int l_params(lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_settop(L, 1);
+  if (lua_getfield(L, LUA_REGISTRYINDEX, REC) != LUA_TNIL)
+    return luaL_error(L, "params: parameters are already declared");
+  lua_pop(L, 1);
+  /* top-level keys */
+  lua_pushnil(L);
+  while (lua_next(L, 1)) {
+    lua_pop(L, 1);
+    if (lua_isinteger(L, -1)) continue;
+    const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+    if (!k || (strcmp(k, "protocol") && strcmp(k, "about")))
+      return luaL_argerror(L, 1, lua_pushfstring(L, "unknown option '%s'",
+                                                 k ? k : luaL_typename(L, -1)));
+  }
+  const char *script = script_path(L);
+  lua_getfield(L, 1, "protocol");  /* 2 */
+  if (lua_isnil(L, 2)) { lua_pop(L, 1); push_basename(L, script); }
+  if (lua_type(L, 2) != LUA_TSTRING) return luaL_argerror(L, 1, "'protocol' must be a string");
+  const char *protocol = lua_tostring(L, 2);
+  lua_getfield(L, 1, "about");  /* 3 */
+  const char *about = lua_tostring(L, 3);
+
+  /* declarations: list at 4, by name at 5 */
+  lua_newtable(L);
+  lua_newtable(L);
+  lua_Integer n = (lua_Integer)lua_rawlen(L, 1), nd = 0;
+  for (lua_Integer i = 1; i <= n; i++) {
+    lua_rawgeti(L, 1, i);
+    parse_decl(L, lua_gettop(L), i);
+    lua_getfield(L, -1, "name");
+    if (lua_rawget(L, 5) != LUA_TNIL) {
+      lua_getfield(L, -2, "name");
+      return luaL_error(L, "params: parameter '%s' declared twice", lua_tostring(L, -1));
+    }
+    lua_pop(L, 1);
+    lua_getfield(L, -1, "name");
+    lua_pushvalue(L, -2);
+    lua_rawset(L, 5);
+    lua_rawseti(L, 4, ++nd);
+    lua_pop(L, 1);
+  }
+  /* seed and out unless declared */
+  lua_getfield(L, 5, "seed");
+  if (lua_isnil(L, -1)) {
+    lua_createtable(L, 0, 7);
+    lua_pushliteral(L, "seed"); lua_setfield(L, -2, "name");
+    lua_pushliteral(L, "integer"); lua_setfield(L, -2, "type");
+    lua_pushinteger(L, 1); lua_setfield(L, -2, "default");
+    lua_pushliteral(L, "1"); lua_setfield(L, -2, "unit");
+    lua_pushliteral(L, "seed of the random generator"); lua_setfield(L, -2, "doc");
+    lua_pushinteger(L, 0); lua_setfield(L, -2, "min");
+    lua_pushinteger(L, 4294967295LL); lua_setfield(L, -2, "max");
+    lua_pushvalue(L, -1); lua_setfield(L, 5, "seed");
+    lua_rawseti(L, 4, ++nd);
+  }
+  lua_pop(L, 1);
+  lua_getfield(L, 5, "out");
+  if (lua_isnil(L, -1)) {
+    lua_createtable(L, 0, 5);
+    lua_pushliteral(L, "out"); lua_setfield(L, -2, "name");
+    lua_pushliteral(L, "string"); lua_setfield(L, -2, "type");
+    lua_pushfstring(L, "out/%s", protocol); lua_setfield(L, -2, "default");
+    lua_pushliteral(L, "path"); lua_setfield(L, -2, "unit");
+    lua_pushliteral(L, "output directory"); lua_setfield(L, -2, "doc");
+    lua_pushvalue(L, -1); lua_setfield(L, 5, "out");
+    lua_rawseti(L, 4, ++nd);
+  }
+  lua_pop(L, 1);
+
+  const char *mode = host_field(L, "mode");
+  if (mode && strcmp(mode, "params") == 0) {
+    list_params(L, 4, protocol, about);
+    lua_pushlightuserdata(L, &stop_token);
+    return lua_error(L);
+  }
+
+  /* values: defaults, then arguments (at 6) */
+  lua_newtable(L);  /* 6: values */
+  for (lua_Integer i = 1; i <= nd; i++) {
+    lua_rawgeti(L, 4, i);
+    lua_getfield(L, -1, "name");
+    lua_getfield(L, -2, "default");
+    lua_rawset(L, 6);
+    lua_pop(L, 1);
+  }
+  push_args(L);  /* 7 */
+  lua_newtable(L);  /* 8: names given */
+  lua_Integer na = (lua_Integer)lua_rawlen(L, 7);
+  for (lua_Integer i = 1; i <= na; i++) {
+    lua_rawgeti(L, 7, i);
+    const char *a = lua_tostring(L, -1);
+    const char *eq = a ? strchr(a, '=') : NULL;
+    if (!eq || eq == a)
+      return luaL_error(L, "argument '%s': expected name=value", a ? a : "?");
+    lua_pushlstring(L, a, (size_t)(eq - a));
+    const char *name = lua_tostring(L, -1);
+    int top = lua_gettop(L);
+    if (lua_getfield(L, 5, name) == LUA_TNIL) {
+      luaL_Buffer b;
+      luaL_buffinit(L, &b);
+      for (lua_Integer j = 1; j <= nd; j++) {
+        lua_rawgeti(L, 4, j);
+        lua_getfield(L, -1, "name");
+        lua_remove(L, -2);
+        if (j > 1) luaL_addstring(&b, ", ");
+        luaL_addvalue(&b);
+      }
+      luaL_pushresult(&b);
+      return luaL_error(L, "unknown parameter '%s' (known: %s)", name, lua_tostring(L, -1));
+    }
+    int d = lua_gettop(L);
+    if (lua_getfield(L, 8, name) != LUA_TNIL)
+      return luaL_error(L, "parameter '%s' given twice", name);
+    lua_pop(L, 1);
+    lua_getfield(L, d, "type");
+    int type = luaL_checkoption(L, -1, NULL, type_names);
+    lua_pop(L, 1);
+    if (!parse_value(L, eq + 1, type))
+      return luaL_error(L, "parameter '%s': %s expected, got '%s'", name, type_names[type],
+                        eq + 1);
+    check_range(L, d, lua_gettop(L), name, type);
+    lua_setfield(L, 6, name);
+    lua_pushboolean(L, 1);
+    lua_setfield(L, 8, name);
+    lua_settop(L, top - 1);
+    lua_pop(L, 1);
+  }
+
+  /* the out directory and the record */
+  lua_getfield(L, 6, "out");
+  const char *out = lua_tostring(L, -1);
+  if (!mkdir_p(out))
+    return luaL_error(L, "cannot create output directory '%s': %s", out, strerror(errno));
+  lua_createtable(L, 0, 10);  /* the record */
+  int r = lua_gettop(L);
+  lua_pushvalue(L, 2); lua_setfield(L, r, "protocol");
+  lua_pushstring(L, script); lua_setfield(L, r, "file");
+  lua_pushliteral(L, TT_VERSION); lua_setfield(L, r, "version");
+  lua_getfield(L, 6, "seed"); lua_setfield(L, r, "seed");
+  lua_pushvalue(L, -2); lua_setfield(L, r, "out");
+  lua_pushvalue(L, 7); lua_setfield(L, r, "args");
+  char when[32];
+  time_t now = time(NULL);
+  struct tm tmv;
+  strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime_r(&now, &tmv));
+  lua_pushstring(L, when); lua_setfield(L, r, "started");
+  lua_newtable(L);  /* params */
+  for (lua_Integer i = 1; i <= nd; i++) {
+    lua_rawgeti(L, 4, i);
+    int d = lua_gettop(L);
+    lua_createtable(L, 0, 5);
+    lua_getfield(L, d, "name");
+    lua_rawget(L, 6);
+    lua_setfield(L, -2, "value");
+    const char *f[4] = {"type", "unit", "default", "doc"};
+    for (int j = 0; j < 4; j++) {
+      lua_getfield(L, d, f[j]);
+      lua_setfield(L, -2, j == 3 ? "description" : f[j]);
+    }
+    lua_getfield(L, d, "name");
+    lua_insert(L, -2);
+    lua_rawset(L, -4);
+    lua_pop(L, 1);
+  }
+  lua_setfield(L, r, "params");
+  lua_newtable(L);
+  lua_setfield(L, r, "derived");
+  lua_pushvalue(L, r);
+  lua_setfield(L, LUA_REGISTRYINDEX, REC);
+  write_record(L);
+  lua_pushvalue(L, 6);
+  return 1;
+}
+
+/*
+** tentacle.record{name = value, ...}: add derived values (numbers,
+** strings, booleans or plain tables) to the "derived" section of
+** params.json and rewrite it
+*/
+static int l_record(lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  if (lua_getfield(L, LUA_REGISTRYINDEX, REC) != LUA_TTABLE)
+    return luaL_error(L, "record: call tentacle.params first");
+  lua_getfield(L, -1, "derived");
+  lua_pushnil(L);
+  while (lua_next(L, 1)) {
+    if (lua_type(L, -2) != LUA_TSTRING)
+      return luaL_argerror(L, 1, "keys must be strings");
+    lua_pushvalue(L, -2);
+    lua_insert(L, -2);
+    lua_settable(L, -4);
+  }
+  lua_pop(L, 2);
+  write_record(L);
+  return 0;
+}
+
+/*
+** tentacle.run_info() -> {protocol, file, version, seed, out, started}
+** of the run declared by tentacle.params, or nil before it
+*/
+static int l_run_info(lua_State *L) {
+  if (lua_getfield(L, LUA_REGISTRYINDEX, REC) != LUA_TTABLE) {
+    lua_pushnil(L);
+    return 1;
+  }
+  lua_createtable(L, 0, 6);
+  const char *f[6] = {"protocol", "file", "version", "seed", "out", "started"};
+  for (int i = 0; i < 6; i++) {
+    lua_getfield(L, -2, f[i]);
+    lua_setfield(L, -2, f[i]);
+  }
+  return 1;
+}
+
+static const luaL_Reg funcs[] = {
+  {"params", l_params},
+  {"record", l_record},
+  {"run_info", l_run_info},
+  {"mkdir", l_mkdir},
+  {"write_json", l_write_json},
+  {NULL, NULL}
+};
+
+void ltt_params_open(lua_State *L) {
+  luaL_setfuncs(L, funcs, 0);
+  lua_pushlightuserdata(L, &stop_token);
+  lua_setfield(L, LUA_REGISTRYINDEX, LTT_STOP);
+}

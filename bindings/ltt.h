@@ -1,0 +1,66 @@
+/*
+** ltt.h: internals shared by the files of the Lua module `tentacle`
+** (ltentacle.c: the module and the Sim type; lsel.c: selections;
+** lparams.c: declared protocol parameters and the run record). Nothing
+** here is exported from tentacle.so: only luaopen_tentacle is.
+*/
+#ifndef LTT_H
+#define LTT_H
+
+#include <lua.h>
+#include <lauxlib.h>
+
+#define LTT_EXPORT __attribute__((visibility("default")))
+
+#define LTT_SIM "tentacle.Sim"
+#define LTT_SEL "tentacle.Selection"
+/* registry keys */
+#define LTT_HOST "tentacle.host"  /* table set by the host: mode, script, args */
+#define LTT_STOP "tentacle.stop"  /* light userdata: "listing done" error value */
+
+LTT_EXPORT int luaopen_tentacle(lua_State *L);
+
+/* ---- selections (lsel.c) ---- */
+
+/* a set of vertices of an nv-vertex mesh: one byte per vertex */
+typedef struct ltt_sel {
+  int nv;
+  int count;
+  unsigned char in[];
+} ltt_sel;
+
+/* push a new empty selection of nv vertices */
+ltt_sel *ltt_sel_push(lua_State *L, int nv);
+/* argument arg must be a selection of nv vertices */
+ltt_sel *ltt_sel_check(lua_State *L, int arg, int nv);
+/* recount after writing in[] directly */
+void ltt_sel_recount(ltt_sel *sel);
+/* register the metatable */
+void ltt_sel_open(lua_State *L);
+
+/* ---- options tables (ltentacle.c) ---- */
+
+/* raise "bad argument #arg to 'fn' (unknown option 'k')" unless every key
+** of the table at arg is a string in names (NULL-terminated) */
+void ltt_opt_keys(lua_State *L, int arg, const char *const names[]);
+/* field k of the options table at arg: number within [lo, hi] (def if
+** absent); error names the option and the range */
+double ltt_opt_number(lua_State *L, int arg, const char *k, double def,
+                      double lo, double hi);
+lua_Integer ltt_opt_integer(lua_State *L, int arg, const char *k,
+                            lua_Integer def, lua_Integer lo, lua_Integer hi);
+int ltt_opt_boolean(lua_State *L, int arg, const char *k, int def);
+/* 1 if field k is present (not nil) */
+int ltt_opt_has(lua_State *L, int arg, const char *k);
+
+/* push x as text: an integer when it is one, inf/-inf, else %.14g */
+const char *ltt_push_num(lua_State *L, double x);
+
+/* ---- parameters and the run record (lparams.c) ---- */
+
+/* the cancel flag set by SIGINT / SIGTERM during a stage */
+extern volatile int ltt_interrupt;
+/* add params, record, run_info, mkdir, json to the module table on top */
+void ltt_params_open(lua_State *L);
+
+#endif

@@ -1,0 +1,151 @@
+/*
+** tentacle.c: the host program. Runs a protocol script with the
+** `tentacle` module built in (require "tentacle" finds it preloaded):
+**   tentacle run PROTOCOL.lua [name=value ...]
+**   tentacle params PROTOCOL.lua
+**   tentacle --help | --version
+** GSL's abort-on-error handler is switched off; the script runs under
+** lua_pcall with a traceback message handler, so an error prints
+** file:line, the message and a traceback and exits 1, leaving whatever
+** was written intact. After SIGINT / SIGTERM during a stage the script
+** finishes its outputs and the program exits 130.
+*/
+#include "ltt.h"
+
+#include <gsl/gsl_errno.h>
+#include <lualib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *progname = "tentacle";
+
+static void usage(FILE *f) {
+  fprintf(f,
+          "usage: %s run PROTOCOL.lua [name=value ...]   run a protocol\n"
+          "       %s params PROTOCOL.lua                 list its parameters\n"
+          "       %s --help | --version\n"
+          "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
+          "DIR/params.json with its parameters, seed and version. The script's\n"
+          "directory is searched first by require (for protocols/hydra.lua).\n",
+          progname, progname, progname);
+}
+
+/* message handler: the error with a traceback (once), objects with
+** __tostring converted, the "listing done" value passed through */
+static int msghandler(lua_State *L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, LTT_STOP);
+  int stop = lua_rawequal(L, 1, -1);
+  lua_pop(L, 1);
+  if (stop) return 1;
+  const char *msg = lua_tostring(L, 1);
+  if (!msg) {
+    if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
+    msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+  }
+  if (strstr(msg, "\nstack traceback:")) return 1;  /* a stage callback's, already */
+  luaL_traceback(L, L, msg, 1);
+  return 1;
+}
+
+/* registry[LTT_HOST] = {mode, script, args = {...}}; global arg as lua.c */
+static void set_host(lua_State *L, const char *mode, const char *script, int argc,
+                     char **argv) {
+  lua_createtable(L, 0, 3);
+  lua_pushstring(L, mode);
+  lua_setfield(L, -2, "mode");
+  lua_pushstring(L, script);
+  lua_setfield(L, -2, "script");
+  lua_createtable(L, argc, 0);
+  for (int i = 0; i < argc; i++) {
+    lua_pushstring(L, argv[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setfield(L, -2, "args");
+  lua_setfield(L, LUA_REGISTRYINDEX, LTT_HOST);
+  lua_createtable(L, argc, 1);
+  lua_pushstring(L, script);
+  lua_rawseti(L, -2, 0);
+  for (int i = 0; i < argc; i++) {
+    lua_pushstring(L, argv[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setglobal(L, "arg");
+}
+
+/* package.path = "<script dir>/?.lua;" .. package.path */
+static void add_script_dir(lua_State *L, const char *script) {
+  const char *slash = strrchr(script, '/');
+  lua_getglobal(L, "package");
+  if (slash) lua_pushlstring(L, script, (size_t)(slash - script));
+  else lua_pushliteral(L, ".");
+  lua_getfield(L, -2, "path");
+  lua_pushfstring(L, "%s/?.lua;%s", lua_tostring(L, -2), lua_tostring(L, -1));
+  lua_setfield(L, -4, "path");
+  lua_pop(L, 3);
+}
+
+/* 0 ok, 1 script error, 130 interrupted */
+static int run_script(lua_State *L, const char *mode, const char *script, int argc,
+                      char **argv) {
+  luaL_openlibs(L);
+  luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
+  lua_pop(L, 1);
+  set_host(L, mode, script, argc, argv);
+  add_script_dir(L, script);
+  lua_pushcfunction(L, msghandler);
+  int h = lua_gettop(L);
+  if (luaL_loadfile(L, script) != LUA_OK) {
+    fprintf(stderr, "%s: %s\n", progname, lua_tostring(L, -1));
+    return 1;
+  }
+  if (lua_pcall(L, 0, 0, h) != LUA_OK) {
+    lua_getfield(L, LUA_REGISTRYINDEX, LTT_STOP);
+    int stop = lua_rawequal(L, -1, -2);
+    lua_pop(L, 1);
+    if (stop) return 0;
+    fprintf(stderr, "%s: %s\n", progname, lua_tostring(L, -1));
+    return 1;
+  }
+  lua_getglobal(L, "package");
+  lua_getfield(L, -1, "loaded");
+  lua_getfield(L, -1, "tentacle");
+  lua_getfield(L, -1, "interrupted");
+  lua_call(L, 0, 1);
+  int interrupted = lua_toboolean(L, -1);
+  lua_pop(L, 4);
+  if (interrupted) {
+    fprintf(stderr, "%s: interrupted; outputs finished\n", progname);
+    return 130;
+  }
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  gsl_set_error_handler_off();
+  if (argc < 2) { usage(stderr); return 2; }
+  const char *cmd = argv[1];
+  if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+    usage(stdout);
+    return 0;
+  }
+  if (!strcmp(cmd, "--version") || !strcmp(cmd, "-v")) {
+    printf("tentacle %s (%s)\n", TT_VERSION, LUA_RELEASE);
+    return 0;
+  }
+  int run = !strcmp(cmd, "run"), params = !strcmp(cmd, "params");
+  if ((!run && !params) || argc < 3 || (params && argc > 3)) {
+    fprintf(stderr, "%s: %s\n", progname,
+            !run && !params ? "unknown command" : "wrong number of arguments");
+    usage(stderr);
+    return 2;
+  }
+  lua_State *L = luaL_newstate();
+  if (!L) {
+    fprintf(stderr, "%s: cannot create a Lua state: not enough memory\n", progname);
+    return 1;
+  }
+  int status = run_script(L, run ? "run" : "params", argv[2], argc - 3, argv + 3);
+  lua_close(L);
+  return status;
+}

@@ -1,0 +1,194 @@
+/*
+** activity.c: the non-equilibrium '+'/'-' switching of MODEL.md section 5
+** (contract in activity.h). The zone is an index list plus per-vertex
+** member and state bytes, so N+ is kept exact by counting every switch.
+** A switch rewrites cperp of one vertex and recomputes that vertex's
+** energy with the sim's vertex kernel, so the perp energy cache and its
+** running total stay equal to a full recomputation. The rates ignore the
+** energy on purpose.
+*/
+#include "activity.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double tt_activity_logistic(double x) {
+  if (x > 0) {  /* e^-x <= 1: no overflow; exactly 0 once e^-x underflows */
+    double e = exp(-x);
+    return e / (1.0 + e);
+  }
+  return 1.0 / (1.0 + exp(x));  /* x <= 0 (NaN falls here and stays NaN) */
+}
+
+void tt_activity_free(tt_activity *a) {
+  if (!a) return;
+  free(a->zone);
+  free(a->member);
+  free(a->state);
+  free(a->c_on);
+  free(a);
+}
+
+/* cperp of v becomes c and its vertex energies are recomputed */
+static void set_cperp(tt_sim *s, int v, double c) {
+  s->cperp[v] = c;
+  double e[3] = {0, 0, 0};
+  s->vertex_energy(s, v, e);
+  s->e[TT_E_PERP] += e[2] - s->ea[2 * v + 1];
+  s->ea[2 * v + 1] = e[2];
+}
+
+/* TT_OK if zone holds n distinct indices of an nv-vertex mesh; mark
+** (nv bytes, zeroed by the caller) gets 1 for each */
+static int check_zone(const int *zone, int n, int nv, unsigned char *mark) {
+  if (!zone || n <= 0 || n > nv) return TT_EINVAL;
+  for (int i = 0; i < n; i++) {
+    int v = zone[i];
+    if (v < 0 || v >= nv || mark[v]) return TT_EINVAL;
+    mark[v] = 1;
+  }
+  return TT_OK;
+}
+
+int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out) {
+  *out = NULL;
+  if (!s || !(s->terms & TT_TERM_ANISO) || !s->cperp || !s->ea) return TT_EINVAL;
+  int nv = s->m->nv;
+  tt_activity *a = calloc(1, sizeof *a);
+  if (!a) return TT_ENOMEM;
+  a->nv = nv;
+  a->member = calloc((size_t)nv, 1);
+  a->state = calloc((size_t)nv, 1);
+  a->c_on = malloc(sizeof(double) * (size_t)nv);
+  a->zone = malloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
+  if (!a->member || !a->state || !a->c_on || !a->zone) {
+    tt_activity_free(a);
+    return TT_ENOMEM;
+  }
+  if (check_zone(zone, n, nv, a->member) != TT_OK) {
+    tt_activity_free(a);
+    return TT_EINVAL;
+  }
+  memcpy(a->zone, zone, sizeof(int) * (size_t)n);
+  a->n = n;
+  for (int v = 0; v < nv; v++) a->c_on[v] = 1.0;
+  a->nplus = 0;
+  a->n0plus = 0;
+  a->mu = 10.0 / n;
+  a->f_switch = 0.1;
+  a->local = 1;
+  for (int i = 0; i < n; i++) set_cperp(s, zone[i], 0.0);
+  *out = a;
+  return TT_OK;
+}
+
+int tt_activity_set(tt_activity *a, tt_sim *s, int v, int active) {
+  if (v < 0 || v >= a->nv || !a->member[v]) return TT_EINVAL;
+  unsigned char want = active != 0;
+  if (a->state[v] != want) {
+    a->state[v] = want;
+    a->nplus += want ? 1 : -1;
+  }
+  set_cperp(s, v, want ? a->c_on[v] : 0.0);
+  return TT_OK;
+}
+
+int tt_activity_randomize(tt_activity *a, tt_sim *s, int k) {
+  if (k < 0 || k > a->n) return TT_EINVAL;
+  int *pick = malloc(sizeof(int) * (size_t)a->n);
+  if (!pick) return TT_ENOMEM;
+  memcpy(pick, a->zone, sizeof(int) * (size_t)a->n);
+  /* partial Fisher-Yates: the first k entries are a uniform k-subset */
+  for (int i = 0; i < k; i++) {
+    int j = i + (int)gsl_rng_uniform_int(s->rng, (unsigned long)(a->n - i));
+    int t = pick[i]; pick[i] = pick[j]; pick[j] = t;
+  }
+  for (int i = 0; i < a->n; i++) tt_activity_set(a, s, pick[i], i < k);
+  free(pick);
+  return TT_OK;
+}
+
+int tt_activity_set_zone(tt_activity *a, tt_sim *s, const int *zone, int n) {
+  unsigned char *mark = calloc((size_t)a->nv, 1);
+  int *z = malloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
+  if (!mark || !z) { free(mark); free(z); return TT_ENOMEM; }
+  if (check_zone(zone, n, a->nv, mark) != TT_OK) {
+    free(mark); free(z);
+    return TT_EINVAL;
+  }
+  memcpy(z, zone, sizeof(int) * (size_t)n);
+  for (int i = 0; i < a->n; i++) {  /* leavers become inactive, cperp 0 */
+    int v = a->zone[i];
+    if (mark[v]) continue;
+    if (a->state[v]) a->nplus--;
+    a->state[v] = 0;
+    set_cperp(s, v, 0.0);
+  }
+  for (int i = 0; i < n; i++) {  /* joiners start inactive */
+    int v = z[i];
+    if (a->member[v]) continue;
+    a->state[v] = 0;
+    set_cperp(s, v, 0.0);
+  }
+  free(a->member);
+  free(a->zone);
+  a->member = mark;
+  a->zone = z;
+  a->n = n;
+  return TT_OK;
+}
+
+/* n+ and n of vertex v */
+static void neighbours(const tt_activity *a, const tt_sim *s, int v, int *np, int *nn) {
+  const tt_mesh *m = s->m;
+  const int *r = TT_RING(m, v);
+  int d = m->deg[v], c = 0;
+  for (int k = 0; k < d; k++) c += a->state[m->he_to[r[k]]];
+  *np = c;
+  *nn = d;
+}
+
+/* mu (A - A0) */
+static double drive(const tt_activity *a) {
+  double A = 2.0 * a->nplus - a->n, A0 = 2.0 * a->n0plus - a->n;
+  return a->mu * (A - A0);
+}
+
+double tt_activity_p_on(const tt_activity *a, const tt_sim *s, int v) {
+  if (v < 0 || v >= a->nv || !a->member[v]) return 0.0;
+  double p = (double)a->nplus / a->n * tt_activity_logistic(drive(a));
+  if (a->local) {
+    int np, nn;
+    neighbours(a, s, v, &np, &nn);
+    p *= (double)np / nn;
+  }
+  return p;
+}
+
+double tt_activity_p_off(const tt_activity *a, const tt_sim *s, int v) {
+  if (v < 0 || v >= a->nv || !a->member[v]) return 0.0;
+  double p = (double)(a->n - a->nplus) / a->n * tt_activity_logistic(-drive(a));
+  if (a->local) {
+    int np, nn;
+    neighbours(a, s, v, &np, &nn);
+    p *= (double)(nn - np) / nn;
+  }
+  return p;
+}
+
+void tt_activity_step(tt_activity *a, tt_sim *s) {
+  double q = a->f_switch * a->n;
+  long tries = q > 0 ? (long)(q + 0.5) : 0;
+  for (long i = 0; i < tries; i++) {
+    int v = a->zone[gsl_rng_uniform_int(s->rng, (unsigned long)a->n)];
+    int on = a->state[v];
+    double p = on ? tt_activity_p_off(a, s, v) : tt_activity_p_on(a, s, v);
+    a->tries++;
+    if (gsl_rng_uniform(s->rng) < p) {
+      tt_activity_set(a, s, v, !on);
+      if (on) a->off++; else a->on++;
+    }
+  }
+}

@@ -1,0 +1,68 @@
+/*
+** fileio.c: messages and atomic file commits (see fileio.h).
+*/
+#define _POSIX_C_SOURCE 200809L
+#include "fileio.h"
+#include "status.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int tt_msg(char *msg, size_t len, int st, const char *fmt, ...) {
+  if (msg && len) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, len, fmt, ap);
+    va_end(ap);
+  }
+  return st;
+}
+
+/* fsync the directory holding path, so the rename itself is durable */
+static void sync_dir(const char *path) {
+  const char *slash = strrchr(path, '/');
+  char *dir;
+  if (!slash) dir = strdup(".");
+  else if (slash == path) dir = strdup("/");
+  else {
+    dir = malloc((size_t)(slash - path) + 1);
+    if (dir) { memcpy(dir, path, (size_t)(slash - path)); dir[slash - path] = 0; }
+  }
+  if (!dir) return;
+  int fd = open(dir, O_RDONLY);
+  if (fd >= 0) { (void)fsync(fd); close(fd); }
+  free(dir);
+}
+
+int tt_file_commit(const char *path, const void *data, size_t n, char *msg, size_t len) {
+  size_t pl = strlen(path);
+  char *tmp = malloc(pl + 5);
+  if (!tmp) return tt_msg(msg, len, TT_ENOMEM, "%s: out of memory", path);
+  memcpy(tmp, path, pl);
+  memcpy(tmp + pl, ".tmp", 5);
+  int st = TT_OK;
+  FILE *f = fopen(tmp, "wb");
+  if (!f) {
+    st = tt_msg(msg, len, TT_EIO, "%s: cannot open for writing: %s", tmp, strerror(errno));
+  } else if (fwrite(data, 1, n, f) != n || fflush(f) != 0 || fsync(fileno(f)) != 0) {
+    st = tt_msg(msg, len, TT_EIO, "%s: write failed: %s", tmp, strerror(errno));
+    fclose(f);
+    remove(tmp);
+  } else if (fclose(f) != 0) {
+    st = tt_msg(msg, len, TT_EIO, "%s: close failed: %s", tmp, strerror(errno));
+    remove(tmp);
+  } else if (rename(tmp, path) != 0) {
+    st = tt_msg(msg, len, TT_EIO, "%s: cannot rename %s into place: %s", path, tmp,
+                strerror(errno));
+    remove(tmp);
+  } else {
+    sync_dir(path);
+  }
+  free(tmp);
+  return st;
+}

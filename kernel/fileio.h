@@ -1,0 +1,23 @@
+/*
+** fileio.h: what the kernel's writers share: error messages into a
+** caller's buffer, and the atomic commit of a file (PATH.tmp, fsync,
+** rename over PATH, fsync the directory), so a crash at any moment leaves
+** either the old file or the new one, never a torn one.
+*/
+#ifndef TT_FILEIO_H
+#define TT_FILEIO_H
+
+#include <stddef.h>
+
+/* format into msg (len bytes, may be 0) and return st */
+int tt_msg(char *msg, size_t len, int st, const char *fmt, ...)
+#if defined(__GNUC__)
+  __attribute__((format(printf, 4, 5)))
+#endif
+  ;
+
+/* write n bytes of data to path atomically; TT_EIO or TT_ENOMEM with a
+** message naming the file on failure */
+int tt_file_commit(const char *path, const void *data, size_t n, char *msg, size_t len);
+
+#endif

@@ -1,0 +1,232 @@
+/*
+** test_activity.c: the activity switching of MODEL.md section 5. The
+** logistic is exact at its limits, the rates match the formula on
+** constructed neighbourhoods, the mean-field limit keeps <N+> at N0+, and
+** switching keeps the running energy equal to a full recomputation.
+*/
+#include "test.h"
+#include "activity.h"
+#include "build.h"
+#include "fixtures.h"
+#include "moves.h"
+#include "sim.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+/* icosphere sim with the anisotropic (and optionally LL) term on */
+static int nematic_sphere(int nu, unsigned long seed, unsigned terms, tt_sim **out) {
+  tt_mesh *m;
+  int st = tt_build_icosphere(nu, &m, NULL);
+  if (st) return st;
+  st = tt_sim_new(m, seed, out);
+  if (st) return st;
+  tt_sim *s = *out;
+  st = tt_sim_set_terms(s, terms);
+  if (st) return st;
+  for (int v = 0; s->kpar && v < s->m->nv; v++) {
+    s->kpar[v] = 20;
+    s->kperp[v] = 30;
+  }
+  s->eps_ll = 6;
+  tt_sim_refresh(s);
+  return TT_OK;
+}
+
+static double L(double x) { return 1.0 / (1.0 + exp(x)); }
+
+int test_activity_logistic(void) {
+  ASSERT(tt_activity_logistic(0.0) == 0.5);
+  ASSERT(tt_activity_logistic(1e4) == 0.0);
+  ASSERT(tt_activity_logistic(-1e4) == 1.0);
+  ASSERT(tt_activity_logistic(INFINITY) == 0.0);
+  ASSERT(tt_activity_logistic(-INFINITY) == 1.0);
+  ASSERT(tt_activity_logistic(800.0) == 0.0);
+  ASSERT(tt_activity_logistic(-800.0) == 1.0);
+  ASSERT(isnan(tt_activity_logistic(NAN)));
+  for (double x = -40; x <= 40; x += 0.37) {
+    double l = tt_activity_logistic(x);
+    ASSERT(!isnan(l) && l >= 0 && l <= 1);
+    ASSERT_REL(l, L(x), 1e-14);
+    ASSERT_NEAR(l + tt_activity_logistic(-x), 1.0, 1e-15);
+  }
+  /* far tail: e^-x / (1 + e^-x), no cancellation */
+  ASSERT_REL(tt_activity_logistic(600.0), exp(-600.0), 1e-14);
+  return 0;
+}
+
+/* rates on a constructed neighbourhood: vertex 0 of the icosphere (an
+** icosahedron corner, degree 5) with chosen neighbours active, and a zone
+** that leaves one neighbour out (non-members are never active) */
+int test_activity_rates(void) {
+  tt_sim *s;
+  ASSERT_OK(nematic_sphere(3, 3, TT_TERM_ANISO, &s));
+  int nv = s->m->nv, nb[TT_DEG_MAX];
+  int d = tt_mesh_ring(s->m, 0, nb);
+  ASSERT(d == 5);
+  /* zone: every vertex except nb[4] */
+  int *zone = malloc(sizeof(int) * (size_t)nv), n = 0;
+  for (int v = 0; v < nv; v++)
+    if (v != nb[4]) zone[n++] = v;
+  tt_activity *a;
+  ASSERT_OK(tt_activity_new(s, zone, n, &a));
+  ASSERT(a->n == nv - 1 && a->nplus == 0 && a->local == 1);
+  ASSERT_REL(a->mu, 10.0 / n, 1e-15);
+  ASSERT(tt_activity_set(a, s, nb[4], 1) == TT_EINVAL);
+  ASSERT_OK(tt_activity_set(a, s, nb[0], 1));
+  ASSERT_OK(tt_activity_set(a, s, nb[2], 1));
+  /* 10 more active vertices far from vertex 0 */
+  int extra = 0;
+  for (int i = 0; i < n && extra < 10; i++) {
+    int v = zone[i], near = v == 0;
+    for (int k = 0; k < d; k++) near |= v == nb[k];
+    if (!near) { ASSERT_OK(tt_activity_set(a, s, v, 1)); extra++; }
+  }
+  ASSERT(a->nplus == 12);
+  double mus[3] = {10.0 / n, 0.3, 50.0};
+  double n0s[3] = {0.9 * n, 5.0, 12.0};
+  for (int im = 0; im < 3; im++)
+    for (int in = 0; in < 3; in++) {
+      a->mu = mus[im];
+      a->n0plus = n0s[in];
+      double A = 12.0 - (n - 12.0), A0 = 2 * n0s[in] - n;
+      double x = mus[im] * (A - A0);
+      double pon = 12.0 / n * L(x) * 2.0 / 5.0;
+      double poff = (n - 12.0) / n * L(-x) * 3.0 / 5.0;
+      ASSERT_REL(tt_activity_p_on(a, s, 0), pon, 1e-12);
+      ASSERT_REL(tt_activity_p_off(a, s, 0), poff, 1e-12);
+      /* nb[1] has vertex 0 and nb[0], nb[2] around it: count its own ring */
+      int r[TT_DEG_MAX], dr = tt_mesh_ring(s->m, nb[1], r), np = 0;
+      for (int k = 0; k < dr; k++) np += a->state[r[k]];
+      ASSERT_REL(tt_activity_p_on(a, s, nb[1]), 12.0 / n * L(x) * np / dr, 1e-12);
+      a->local = 0;
+      ASSERT_REL(tt_activity_p_on(a, s, 0), 12.0 / n * L(x), 1e-12);
+      ASSERT_REL(tt_activity_p_off(a, s, 0), (n - 12.0) / n * L(-x), 1e-12);
+      a->local = 1;
+    }
+  /* a vertex with no active neighbour never turns on, one outside the
+  ** zone has zero rates */
+  ASSERT(tt_activity_p_on(a, s, nb[4]) == 0.0 && tt_activity_p_off(a, s, nb[4]) == 0.0);
+  /* saturated logistic: mu (A - A0) = +-1e4 gives exact 0 and full rates */
+  a->n0plus = 0;
+  a->mu = 1e4 / (12.0 - (n - 12.0) + n);  /* mu (A - A0) = 1e4 */
+  ASSERT(tt_activity_p_on(a, s, 0) == 0.0);
+  ASSERT_REL(tt_activity_p_off(a, s, 0), (n - 12.0) / n * 3.0 / 5.0, 1e-15);
+  a->mu = -a->mu;
+  ASSERT_REL(tt_activity_p_on(a, s, 0), 12.0 / n * 2.0 / 5.0, 1e-15);
+  ASSERT(tt_activity_p_off(a, s, 0) == 0.0);
+  a->mu = INFINITY;
+  ASSERT(tt_activity_p_on(a, s, 0) == 0.0 && !isnan(tt_activity_p_off(a, s, 0)));
+  /* cperp follows the state */
+  a->c_on[nb[0]] = 1.5;
+  ASSERT_OK(tt_activity_set(a, s, nb[0], 1));
+  ASSERT(s->cperp[nb[0]] == 1.5 && s->cperp[nb[1]] == 0.0);
+  ASSERT_OK(tt_activity_set(a, s, nb[0], 0));
+  ASSERT(s->cperp[nb[0]] == 0.0 && a->nplus == 11);
+  tt_activity_free(a);
+  free(zone);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* local = 0: the global factor alone holds <N+> at N0+ (within 2%) */
+int test_activity_mean_field(void) {
+  tt_sim *s;
+  ASSERT_OK(nematic_sphere(4, 5, TT_TERM_ANISO, &s));
+  int nv = s->m->nv;
+  int *zone = malloc(sizeof(int) * (size_t)nv);
+  for (int v = 0; v < nv; v++) zone[v] = v;
+  tt_activity *a;
+  ASSERT_OK(tt_activity_new(s, zone, nv, &a));
+  double targets[2] = {0.3 * nv, 0.75 * nv};
+  for (int t = 0; t < 2; t++) {
+    a->local = 0;
+    a->n0plus = targets[t];
+    ASSERT_OK(tt_activity_randomize(a, s, (int)lround(targets[t])));
+    double sum = 0;
+    long count = 0;
+    for (int step = 0; step < 40000; step++) {
+      if (step % 2000 == 0) tt_sweep(s);  /* the surface moves a little too */
+      tt_activity_step(a, s);
+      if (step >= 1000) { sum += a->nplus; count++; }
+    }
+    double mean = sum / count;
+    printf("N0+ = %.2f, <N+> = %.3f\n", targets[t], mean);
+    ASSERT_REL(mean, targets[t], 0.02);
+  }
+  ASSERT(a->tries == 2 * 40000LL * (long)lround(0.1 * nv));
+  tt_activity_free(a);
+  free(zone);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* after many switches interleaved with sweeps the running totals equal a
+** full recomputation, N+ equals the count of active states and cperp
+** follows the states; re-zoning keeps the same invariants */
+int test_activity_energy(void) {
+  tt_sim *s;
+  ASSERT_OK(nematic_sphere(4, 9, TT_TERM_ANISO | TT_TERM_LL, &s));
+  int nv = s->m->nv, *zone = malloc(sizeof(int) * (size_t)nv), n = 0;
+  for (int v = 0; v < nv; v++)
+    if (s->m->x[3 * v + 2] > -1.0) zone[n++] = v;
+  tt_activity *a;
+  ASSERT_OK(tt_activity_new(s, zone, n, &a));
+  for (int v = 0; v < nv; v++) a->c_on[v] = 1.0 + 0.001 * v;
+  a->n0plus = 0.6 * n;
+  a->f_switch = 0.5;
+  ASSERT_OK(tt_activity_randomize(a, s, n / 2));
+  ASSERT(a->nplus == n / 2);
+  for (int it = 0; it < 400; it++) {
+    tt_sweep(s);
+    tt_activity_step(a, s);
+    if (it == 200) {  /* a geometric zone re-applied: z > 0 */
+      n = 0;
+      for (int v = 0; v < nv; v++)
+        if (s->m->x[3 * v + 2] > 0) zone[n++] = v;
+      ASSERT_OK(tt_activity_set_zone(a, s, zone, n));
+      ASSERT(a->n == n);
+    }
+  }
+  ASSERT(a->on > 100 && a->off > 100);
+  int count = 0;
+  for (int v = 0; v < nv; v++) {
+    count += a->state[v];
+    ASSERT(!a->state[v] || a->member[v]);
+    ASSERT(s->cperp[v] == (a->state[v] ? a->c_on[v] : 0.0));
+  }
+  ASSERT(count == a->nplus);
+  double drift = fx_energy_drift(s);
+  printf("on %lld off %lld drift %.3g\n", a->on, a->off, drift);
+  ASSERT(drift < 1e-9);
+  tt_activity_free(a);
+  free(zone);
+  tt_sim_free(s);
+  return 0;
+}
+
+int test_activity_rejects(void) {
+  tt_sim *s;
+  tt_activity *a = (tt_activity *)1;
+  ASSERT_OK(nematic_sphere(2, 1, 0, &s));  /* no anisotropic term */
+  int zone[3] = {0, 1, 2}, dup[3] = {0, 1, 1}, bad[2] = {0, 100000};
+  ASSERT(tt_activity_new(s, zone, 3, &a) == TT_EINVAL && a == NULL);
+  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO));
+  ASSERT(tt_activity_new(s, zone, 0, &a) == TT_EINVAL);
+  ASSERT(tt_activity_new(s, dup, 3, &a) == TT_EINVAL);
+  ASSERT(tt_activity_new(s, bad, 2, &a) == TT_EINVAL);
+  ASSERT_OK(tt_activity_new(s, zone, 3, &a));
+  ASSERT(tt_activity_randomize(a, s, 4) == TT_EINVAL);
+  ASSERT(tt_activity_randomize(a, s, -1) == TT_EINVAL);
+  ASSERT(tt_activity_set_zone(a, s, dup, 3) == TT_EINVAL);
+  ASSERT(a->n == 3);
+  ASSERT_OK(tt_activity_randomize(a, s, 3));
+  ASSERT(a->nplus == 3);
+  ASSERT_OK(tt_activity_set_zone(a, s, zone + 1, 2));  /* 0 leaves */
+  ASSERT(a->nplus == 2 && a->state[0] == 0 && s->cperp[0] == 0.0);
+  tt_activity_free(a);
+  tt_activity_free(NULL);
+  tt_sim_free(s);
+  return 0;
+}
