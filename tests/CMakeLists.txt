@@ -47,3 +47,6 @@ target_include_directories(tt_tradeoff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tt_tradeoff PRIVATE tt_kernel)
 add_executable(tt_pay bench/pay.c)
 target_link_libraries(tt_pay PRIVATE tt_kernel)
+
+# Defect charges, tubes and the tube builder (test_analysis.c).
+target_sources(tt_tests PRIVATE test_analysis.c)

@@ -983,7 +983,7 @@ static void write_all(const cfg *c) {
   fprintf(sm, "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   fprintf(pd, "# N_sphere cpu_s_per_sweep_helfrich sphereH_rms_reg sphereH_rms_dis ellH_rms_reg ellH_rms_dis "
               "N_cyl cpu_s_cyl c1_rms_reg c1_rms_dis sphereE_reg sphereE_dis tubeE_reg tubeE_dis "
-              "sphereH_fluct_mean cpu_s_per_sweep_full\n");
+              "sphereH_fluct_mean cpu_s_per_sweep_full sphereH_mean_reg sphereH_mean_dis\n");
   for (int k = 0;; k++) {
     const geo_row *sr = find_geo("sphere", "regular", "H", k), *sd = find_geo("sphere", "disordered", "H", k),
                   *sf = find_geo("sphere", "fluctuated", "H", k), *er = find_geo("ellipsoid", "regular", "H", k),
@@ -1007,11 +1007,12 @@ static void write_all(const cfg *c) {
             upct(c9, 32, qr ? qr->rms : NAN), upct(c10, 32, qd ? qd->rms : NAN),
             pct(c11, 32, esr ? esr->rel : NAN), pct(c12, 32, esd ? esd->rel : NAN),
             pct(c13, 32, etr ? etr->rel : NAN), pct(b1, 32, etd ? etd->rel : NAN));
-    fprintf(pd, "%d %.6g %.6g %.6g %.6g %.6g %d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n", n, ch,
+    fprintf(pd, "%d %.6g %.6g %.6g %.6g %.6g %d %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n", n, ch,
             sr ? sr->rms : NAN, sd ? sd->rms : NAN, er ? er->rms : NAN, ed ? ed->rms : NAN, nc,
             nc ? cost_at("Helfrich", nc) : NAN, cr ? cr->rms : NAN, cd ? cd->rms : NAN,
             esr ? fabs(esr->rel) : NAN, esd ? fabs(esd->rel) : NAN, etr ? fabs(etr->rel) : NAN,
-            etd ? fabs(etd->rel) : NAN, sf ? fabs(sf->mean) : NAN, cf);
+            etd ? fabs(etd->rel) : NAN, sf ? fabs(sf->mean) : NAN, cf, sr ? fabs(sr->mean) : NAN,
+            sd ? fabs(sd->mean) : NAN);
   }
   fclose(sm);
   fclose(pd);
