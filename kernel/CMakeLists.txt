@@ -32,3 +32,6 @@ if(CAIRO_FOUND)
   target_compile_definitions(tt_kernel PRIVATE TT_HAVE_CAIRO)
   target_link_libraries(tt_kernel PUBLIC PkgConfig::CAIRO)
 endif()
+
+# Defect charges and tubes (analysis.c).
+target_sources(tt_kernel PRIVATE analysis.c)

@@ -9,7 +9,12 @@
 ** to the apex; rings of vertices sit at equal arc-length steps along it, each
 ** with as many vertices as its circumference allows, and neighbouring rings
 ** are stitched by a zipper. The radius is found by bisection on the exact
-** vertex count. Nothing here prints or keeps state between calls.
+** vertex count. The sphere with grafted tubes cuts a pentagonal hole
+** around icosahedron corners of an icosphere and stitches in, ring by
+** ring, a flare that follows the hole's smoothed rim and turns circular,
+** a cylinder and a hemispherical tip; it checks its result and retries
+** with other collar settings. Nothing here prints or keeps state between
+** calls.
 */
 #include "build.h"
 #include "status.h"
@@ -368,12 +373,15 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
 
 #define GR_R_MIN 4.0       /* body radius range */
 #define GR_R_MAX 200.0
-#define GR_TR_MIN 1.5      /* least tube radius */
+#define GR_TR_MIN 2.0      /* least tube radius */
+#define GR_TR_MAX 0.35     /* most tube radius over body radius */
 #define GR_LEN_MAX 1000.0  /* most tube length */
 #define GR_FLARE_H 1.05    /* rise per flare ring */
 #define GR_FLARE_DR 0.5    /* most inward step per flare ring */
-#define GR_NMODE 5         /* Fourier modes kept of the rim's shape (a
-                              pentagon: modes 0 and 5) */
+#define GR_NS 720          /* samples along a ring */
+#define GR_GAP_MIN 0.2     /* the rim clears the tube radius by this much */
+#define GR_NMODE 15        /* most Fourier modes kept of the rim's shape
+                              (a pentagon: modes 0, 5, 10, 15) */
 
 /* icosahedron corners in the order tubes take them: 0, 9, 2 are pairwise
 ** 116.6 degrees apart, 3 is antipodal to 0 */
@@ -439,8 +447,11 @@ typedef struct {
   double *az, *p, *z;  /* ... their azimuths, distances from the axis
                           and heights */
   double pmean;    /* mean rim distance from the axis */
-  double fc[GR_NMODE + 1], fs[GR_NMODE + 1];  /* the rim's distance from
-                                                  the axis, smoothed */
+  double fc[2][GR_NMODE + 1], fs[2][GR_NMODE + 1];  /* the rim's distance
+                                              from the axis and height,
+                                              smoothed */
+  int nmode;       /* modes kept (a third of the rim's vertices at most) */
+  double dz;       /* height of the first ring above the smoothed rim */
   double r;        /* tube radius */
   double clear;    /* least distance of a rim vertex from the first ring */
   double gap;      /* the first ring runs this far inside the rim */
@@ -464,9 +475,9 @@ static void gr_cyl(const gr_tube *t, const double *x, double *z, double *p,
   if (az) *az = atan2(xw, xu);
 }
 
-/* distance of the rim from the axis at azimuth ang, linear in azimuth
-** between rim vertices */
-static double gr_rim_p(const gr_tube *t, double ang) {
+/* distance from the axis (what = 0) or height (what = 1) of the rim at
+** azimuth ang, linear in azimuth between rim vertices */
+static double gr_rim_at(const gr_tube *t, int what, double ang) {
   int n = t->nrim, i = 0;
   while (i < n && t->az[i] <= ang) i++;
   int i0 = (i + n - 1) % n, i1 = i % n;
@@ -475,46 +486,61 @@ static double gr_rim_p(const gr_tube *t, double ang) {
   double b = ang;
   while (b < a0) b += 2 * BUILD_PI;
   double u = (b - a0) / (a1 - a0);
-  return (1 - u) * t->p[i0] + u * t->p[i1];
+  const double *v = what ? t->z : t->p;
+  return (1 - u) * v[i0] + u * v[i1];
 }
 
-/* the smoothed rim: Fourier modes 0..GR_NMODE of gr_rim_p */
+/* the smoothed rim: Fourier modes 0..nmode of its distance from the axis
+** and of its height */
 static void gr_rim_smooth(gr_tube *t) {
   enum { NS = 360 };
-  for (int q = 0; q <= GR_NMODE; q++) t->fc[q] = t->fs[q] = 0;
+  t->nmode = t->nrim / 3 < GR_NMODE ? t->nrim / 3 : GR_NMODE;
+  for (int w = 0; w < 2; w++)
+    for (int q = 0; q <= GR_NMODE; q++) t->fc[w][q] = t->fs[w][q] = 0;
   for (int i = 0; i < NS; i++) {
     double ang = -BUILD_PI + 2 * BUILD_PI * (i + 0.5) / NS;
-    double p = gr_rim_p(t, ang);
-    for (int q = 0; q <= GR_NMODE; q++) {
-      t->fc[q] += p * cos(q * ang) * (q ? 2.0 : 1.0) / NS;
-      t->fs[q] += p * sin(q * ang) * (q ? 2.0 : 1.0) / NS;
+    for (int w = 0; w < 2; w++) {
+      double v = gr_rim_at(t, w, ang);
+      for (int q = 0; q <= t->nmode; q++) {
+        t->fc[w][q] += v * cos(q * ang) * (q ? 2.0 : 1.0) / NS;
+        t->fs[w][q] += v * sin(q * ang) * (q ? 2.0 : 1.0) / NS;
+      }
     }
   }
 }
 
+static double gr_smooth_at(const gr_tube *t, int what, double ang) {
+  double v = 0;
+  for (int q = 0; q <= t->nmode; q++)
+    v += t->fc[what][q] * cos(q * ang) + t->fs[what][q] * sin(q * ang);
+  return v;
+}
+
 /*
-** The first ring at azimuth ang: radius gap inside the smoothed rim
-** but never below r; height the least that keeps every rim vertex at
-** least clear away.
+** The first ring at azimuth ang: gap inside the smoothed rim (but never
+** below r), dz above the smoothed rim's height.
 */
 static void gr_first(const gr_tube *t, double ang, double *rho, double *z) {
-  double p = 0;
-  for (int q = 0; q <= GR_NMODE; q++)
-    p += t->fc[q] * cos(q * ang) + t->fs[q] * sin(q * ang);
-  *rho = fmax(t->r, p - t->gap);
-  double zmin = -INFINITY;
-  for (int q = 0; q < t->nrim; q++) {
-    double dx = *rho * cos(ang) - t->p[q] * cos(t->az[q]);
-    double dy = *rho * sin(ang) - t->p[q] * sin(t->az[q]);
-    double c2 = t->clear * t->clear - dx * dx - dy * dy;
-    if (c2 > 0) zmin = fmax(zmin, t->z[q] + sqrt(c2));
+  *rho = fmax(t->r, gr_smooth_at(t, 0, ang) - t->gap);
+  *z = gr_smooth_at(t, 1, ang) + t->dz;
+}
+
+/* the least dz that keeps every rim vertex at least clear from the first
+** ring (checked at GR_NS azimuths) */
+static double gr_first_dz(const gr_tube *t) {
+  double dz = -INFINITY;
+  for (int i = 0; i < GR_NS; i++) {
+    double ang = -BUILD_PI + 2 * BUILD_PI * i / GR_NS;
+    double rho = fmax(t->r, gr_smooth_at(t, 0, ang) - t->gap);
+    double zs = gr_smooth_at(t, 1, ang);
+    for (int q = 0; q < t->nrim; q++) {
+      double dx = rho * cos(ang) - t->p[q] * cos(t->az[q]);
+      double dy = rho * sin(ang) - t->p[q] * sin(t->az[q]);
+      double c2 = t->clear * t->clear - dx * dx - dy * dy;
+      if (c2 > 0) dz = fmax(dz, t->z[q] + sqrt(c2) - zs);
+    }
   }
-  if (zmin == -INFINITY) {  /* no rim vertex within reach: the rim's level */
-    int i = 0;
-    while (i < t->nrim - 1 && t->az[i] < ang) i++;
-    zmin = t->z[i];
-  }
-  *z = zmin;
+  return dz;
 }
 
 /* the cylinder and tip profile at arc length s from the cylinder's start
@@ -571,7 +597,7 @@ static int gr_rim(const tt_mesh *m, int corner, double r, int *dist,
       gr_cyl(t, m->x + 3 * queue[j], &z, &p, NULL);
       pmin = fmin(pmin, p);
     }
-    if (d == 0 || pmin < r) { i = j; continue; }
+    if (d == 0 || pmin < r + GR_GAP_MIN) { i = j; continue; }
     int n = j - i;
     t->d = d;
     t->nrim = n;
@@ -592,6 +618,7 @@ static int gr_rim(const tt_mesh *m, int corner, double r, int *dist,
       t->pmean += t->p[q] / n;
     }
     gr_rim_smooth(t);
+    t->dz = gr_first_dz(t);
     /* the first ring at the rim's azimuths and half-way between them */
     double zmin = INFINITY, zmax = -INFINITY, dmax = 0;
     t->r0mean = 0;
@@ -635,11 +662,8 @@ static void gr_flare_at(const gr_tube *t, int j, double ang, double *x) {
     x[c] = z * t->a[c] + cu * t->u[c] + cw * t->w[c];
 }
 
-#define GR_NS 720  /* samples of a flare ring's perimeter */
-
-/* perimeter of flare ring j seen along the axis (so height wiggles do not
-** shorten the chords), sampled from azimuth phase; the cumulative length
-** at each sample into cum (GR_NS + 1) when not NULL */
+/* perimeter of flare ring j sampled from azimuth phase; the cumulative
+** length at each sample into cum (GR_NS + 1) when not NULL */
 static double gr_flare_perimeter(const gr_tube *t, int j, double phase,
                                  double *cum) {
   double prev[3], cur[3], l = 0;
@@ -647,12 +671,9 @@ static double gr_flare_perimeter(const gr_tube *t, int j, double phase,
   if (cum) cum[0] = 0;
   for (int i = 1; i <= GR_NS; i++) {
     gr_flare_at(t, j, phase + 2 * BUILD_PI * i / GR_NS, cur);
-    double d[3], da = 0;
-    for (int c = 0; c < 3; c++) {
-      d[c] = cur[c] - prev[c];
-      da += d[c] * t->a[c];
-    }
-    l += sqrt(fmax(0, d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - da * da));
+    l += sqrt((cur[0] - prev[0]) * (cur[0] - prev[0]) +
+              (cur[1] - prev[1]) * (cur[1] - prev[1]) +
+              (cur[2] - prev[2]) * (cur[2] - prev[2]));
     if (cum) cum[i] = l;
     memcpy(prev, cur, sizeof cur);
   }
@@ -761,7 +782,7 @@ static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
   for (int t = 0; t < k; t++) {
     gr_tube *tu = &tb[t];
     tu->lcyl = L - tu->lfl - 0.5 * BUILD_PI * r;
-    if (tu->lcyl < 0) { st = TT_EINVAL; goto done; }
+    if (tu->lcyl < 1) { st = TT_EINVAL; goto done; }
     double sc = tu->lcyl + 0.5 * BUILD_PI * r;
     tu->K = (int)floor(sc / hmin);
     if (tu->K < 2) tu->K = 2;
@@ -823,6 +844,7 @@ static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
       int on = t < k;
       o->tip[t] = on ? tip[t] : -1;
       o->rim[t] = on ? tb[t].pmean : 0;
+      o->flare[t] = on ? tb[t].lfl : 0;
       for (int c = 0; c < 3; c++) {
         o->axis[t][c] = on ? tb[t].a[c] : 0;
         o->base[t][c] = on ? tb[t].zc * tb[t].a[c] : 0;
@@ -846,7 +868,8 @@ int tt_build_tubes(tt_graft_opts *o, tt_mesh **out) {
   *out = NULL;
   if (!o || !(o->radius >= GR_R_MIN && o->radius <= GR_R_MAX) || o->k < 0 ||
       o->k > TT_GRAFT_K_MAX ||
-      !(o->tube_radius >= GR_TR_MIN && o->tube_radius <= 0.5 * o->radius) ||
+      !(o->tube_radius >= GR_TR_MIN &&
+        o->tube_radius <= GR_TR_MAX * o->radius) ||
       !(o->tube_length >= 0.5 * BUILD_PI * o->tube_radius &&
         o->tube_length <= GR_LEN_MAX))
     return TT_EINVAL;

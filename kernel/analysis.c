@@ -1,0 +1,584 @@
+/*
+** analysis.c: face charges of the director field by integer-counted
+** wraps, defects by union-find over charged faces, tubes by hysteresis
+** thresholds on the smoothed principal curvatures, one-ring and two-ring
+** Dijkstra from the base ring, and the band circumference of the
+** piecewise-linear distance field. Scratch is allocated per call and
+** freed on every path.
+*/
+#include "analysis.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define AN_PI 3.14159265358979323846
+
+static double dot3(const double *a, const double *b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static double dist3(const double *a, const double *b) {
+  double d0 = a[0] - b[0], d1 = a[1] - b[1], d2 = a[2] - b[2];
+  return sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+}
+
+/* a tangent frame at a vertex of unit normal n: e1 from the axis least
+** aligned with n, e2 = n x e1 (so angles run counter-clockwise about n) */
+static void an_frame(const double *n, double e1[3], double e2[3]) {
+  double a[3] = {0, 0, 0};
+  int i = fabs(n[0]) < fabs(n[1]) ? (fabs(n[0]) < fabs(n[2]) ? 0 : 2)
+                                  : (fabs(n[1]) < fabs(n[2]) ? 1 : 2);
+  a[i] = 1;
+  double d = dot3(a, n);
+  for (int k = 0; k < 3; k++) e1[k] = a[k] - d * n[k];
+  double l = sqrt(dot3(e1, e1));
+  for (int k = 0; k < 3; k++) e1[k] /= l;
+  e2[0] = n[1] * e1[2] - n[2] * e1[1];
+  e2[1] = n[2] * e1[0] - n[0] * e1[2];
+  e2[2] = n[0] * e1[1] - n[1] * e1[0];
+}
+
+/* ---------------------------------------------------------------- */
+/* face charges                                                      */
+
+int tt_face_charges(const tt_sim *s, signed char *q, int *total) {
+  if (!s || !q || !s->dir) return TT_EINVAL;
+  const tt_mesh *m = s->m;
+  const int nv = m->nv, ne = m->ne, nf = m->nf;
+  double *fr = malloc(sizeof(double) * 7 * (size_t)nv);  /* e1, e2, theta */
+  double *om = malloc(sizeof(double) * (size_t)ne);
+  int *ke = malloc(sizeof(int) * (size_t)ne);
+  if (!fr || !om || !ke) { free(fr); free(om); free(ke); return TT_ENOMEM; }
+  /* the director's angle in each vertex's frame */
+  for (int v = 0; v < nv; v++) {
+    double *f = fr + 7 * v;
+    const double *n = s->dir + 3 * v;
+    an_frame(s->g.vn + TT_VN * v, f, f + 3);
+    f[6] = atan2(dot3(n, f + 3), dot3(n, f));
+  }
+  /* per edge i -> j (the even half-edge's direction): the connection
+  ** angle omega (i's frame angle phi arrives at j as phi + omega) and the
+  ** half-turns k that wrap the nematic difference into [-pi/2, pi/2) */
+  int st = TT_OK;
+  for (int e = 0; e < ne && st == TT_OK; e++) {
+    int i = m->he_to[2 * e + 1], j = m->he_to[2 * e];
+    const double *xi = m->x + 3 * i, *xj = m->x + 3 * j;
+    const double *ni = s->g.vn + TT_VN * i, *nj = s->g.vn + TT_VN * j;
+    const double *fi = fr + 7 * i, *fj = fr + 7 * j;
+    double r[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
+    double rr = dot3(r, r), ri = dot3(r, ni), rj = dot3(r, nj);
+    double zi[3], zj[3];
+    for (int k = 0; k < 3; k++) { zi[k] = r[k] - ri * ni[k]; zj[k] = r[k] - rj * nj[k]; }
+    if (!(dot3(zi, zi) > 1e-12 * rr && dot3(zj, zj) > 1e-12 * rr)) {
+      st = TT_EGEOM;
+      break;
+    }
+    double alpha = atan2(dot3(zi, fi + 3), dot3(zi, fi));
+    double beta = atan2(dot3(zj, fj + 3), dot3(zj, fj));
+    om[e] = beta - alpha;
+    double d = fj[6] - fi[6] - om[e];
+    ke[e] = -(int)floor((d + 0.5 * AN_PI) / AN_PI);
+  }
+  int sum = 0, bad = 0;
+  for (int f = 0; f < nf && st == TT_OK; f++) {
+    int h = m->f_he[f], kf = 0;
+    double hol = 0;
+    for (int c = 0; c < 3; c++, h = m->he_next[h]) {
+      int sg = h & 1 ? -1 : 1;
+      hol += sg * om[h >> 1];
+      kf += sg * ke[h >> 1];
+    }
+    /* full turns that wrap the holonomy into (-pi, pi] */
+    int mf = (int)floor((AN_PI - hol) / (2 * AN_PI));
+    int qf = kf + 2 * mf;
+    bad |= qf < -1 || qf > 1;
+    q[f] = (signed char)qf;
+    sum += qf;
+  }
+  free(fr); free(om); free(ke);
+  if (st != TT_OK) return st;
+  if (total) *total = sum;
+  return bad || sum != 4 ? TT_EGEOM : TT_OK;
+}
+
+/* ---------------------------------------------------------------- */
+/* defects                                                           */
+
+static int uf_find(int *p, int a) {
+  while (p[a] != a) { p[a] = p[p[a]]; a = p[a]; }
+  return a;
+}
+
+typedef struct { double x; int i; } an_key;
+
+static int an_key_cmp(const void *pa, const void *pb) {
+  const an_key *a = pa, *b = pb;
+  if (a->x != b->x) return a->x < b->x ? -1 : 1;
+  return (a->i > b->i) - (a->i < b->i);
+}
+
+static void face_centroid(const tt_mesh *m, int f, double c[3]) {
+  int h = m->f_he[f];
+  const double *a = m->x + 3 * tt_he_from(m, h), *b = m->x + 3 * m->he_to[h];
+  const double *d = m->x + 3 * m->he_to[m->he_next[h]];
+  for (int k = 0; k < 3; k++) c[k] = (a[k] + b[k] + d[k]) / 3;
+}
+
+int tt_defects(const tt_sim *s, const signed char *q, double link,
+               tt_defect *out, int max, int *n) {
+  if (!s || !q || !n || !(link > 0) || max < 0 || (max > 0 && !out))
+    return TT_EINVAL;
+  const tt_mesh *m = s->m;
+  int nc = 0;
+  for (int f = 0; f < m->nf; f++) nc += q[f] != 0;
+  *n = 0;
+  if (nc == 0) return TT_OK;
+  int *face = malloc(sizeof(int) * (size_t)nc);
+  int *par = malloc(sizeof(int) * (size_t)nc);
+  int *slot = malloc(sizeof(int) * (size_t)nc);
+  double *c = malloc(sizeof(double) * 3 * (size_t)nc);
+  an_key *key = malloc(sizeof(an_key) * (size_t)nc);
+  if (!face || !par || !slot || !c || !key) {
+    free(face); free(par); free(slot); free(c); free(key);
+    return TT_ENOMEM;
+  }
+  nc = 0;
+  for (int f = 0; f < m->nf; f++)
+    if (q[f]) {
+      face[nc] = f;
+      par[nc] = nc;
+      face_centroid(m, f, c + 3 * nc);
+      key[nc].x = c[3 * nc];
+      key[nc].i = nc;
+      nc++;
+    }
+  /* link pairs within reach: sweep along x */
+  qsort(key, (size_t)nc, sizeof *key, an_key_cmp);
+  double l2 = link * link;
+  for (int a = 0; a < nc; a++)
+    for (int b = a + 1; b < nc && key[b].x - key[a].x <= link; b++) {
+      const double *p = c + 3 * key[a].i, *r = c + 3 * key[b].i;
+      double d0 = p[0] - r[0], d1 = p[1] - r[1], d2 = p[2] - r[2];
+      if (d0 * d0 + d1 * d1 + d2 * d2 > l2) continue;
+      int ra = uf_find(par, key[a].i), rb = uf_find(par, key[b].i);
+      if (ra != rb) { if (ra < rb) par[rb] = ra; else par[ra] = rb; }
+    }
+  /* clusters in the order of their lowest face (roots are the lowest
+  ** member, faces were collected in order) */
+  int nd = 0;
+  for (int a = 0; a < nc; a++) {
+    int r = uf_find(par, a);
+    if (r == a) {
+      slot[a] = nd;
+      if (nd < max) {
+        out[nd].charge2 = 0;
+        out[nd].nfaces = 0;
+        out[nd].x[0] = out[nd].x[1] = out[nd].x[2] = 0;
+      }
+      nd++;
+    }
+    int k = slot[r];
+    if (k < max) {
+      out[k].charge2 += q[face[a]];
+      out[k].nfaces++;
+      for (int t = 0; t < 3; t++) out[k].x[t] += c[3 * a + t];
+    }
+  }
+  for (int k = 0; k < nd && k < max; k++)
+    for (int t = 0; t < 3; t++) out[k].x[t] /= out[k].nfaces;
+  *n = nd;
+  free(face); free(par); free(slot); free(c); free(key);
+  return TT_OK;
+}
+
+/* ---------------------------------------------------------------- */
+/* tubes                                                             */
+
+void tt_tube_defaults(tt_tube_opts *o) {
+  o->c_ref = 1;
+  o->seed = 0.6;
+  o->aniso = 0.5;
+  o->grow = 0.4;
+  o->smooth = 1;
+  o->min_nv = 20;
+  o->min_aspect = 1;
+  o->reach = 2;
+}
+
+/* packed symmetric (xx, yy, zz, xy, xz, yz) to full and back */
+static void sym_full(const double s[6], double a[3][3]) {
+  a[0][0] = s[0]; a[1][1] = s[1]; a[2][2] = s[2];
+  a[0][1] = a[1][0] = s[3];
+  a[0][2] = a[2][0] = s[4];
+  a[1][2] = a[2][1] = s[5];
+}
+
+/* add w R S R^T to acc, R the minimal rotation taking unit a onto unit b
+** (Rodrigues: R = I + [v]x + [v]x^2 / (1 + c), v = a x b, c = a . b) */
+static void add_rotated(double acc[6], const double s[6], const double *a,
+                        const double *b) {
+  double v[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                 a[0] * b[1] - a[1] * b[0]};
+  double c = dot3(a, b);
+  double R[3][3], S[3][3], T[3][3];
+  double k = 1 / (1 + c);
+  double vx[3][3] = {{0, -v[2], v[1]}, {v[2], 0, -v[0]}, {-v[1], v[0], 0}};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double v2 = 0;
+      for (int l = 0; l < 3; l++) v2 += vx[i][l] * vx[l][j];
+      R[i][j] = (i == j) + vx[i][j] + k * v2;
+    }
+  sym_full(s, S);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      T[i][j] = 0;
+      for (int l = 0; l < 3; l++) T[i][j] += R[i][l] * S[l][j];
+    }
+  double U[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      U[i][j] = 0;
+      for (int l = 0; l < 3; l++) U[i][j] += T[i][l] * R[j][l];
+    }
+  acc[0] += U[0][0]; acc[1] += U[1][1]; acc[2] += U[2][2];
+  acc[3] += U[0][1]; acc[4] += U[0][2]; acc[5] += U[1][2];
+}
+
+/* smoothed principal curvatures into c (2 nv: c1, c2); scratch: 12 nv */
+static void smoothed_principal(const tt_sim *s, int passes, double *c,
+                               double *buf) {
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  double *a = buf, *b = buf + 6 * (size_t)nv;
+  for (int v = 0; v < nv; v++) tt_geom_shape(&s->g, m, v, a + 6 * v);
+  for (int p = 0; p < passes; p++) {
+    for (int v = 0; v < nv; v++) {
+      const double *nvv = s->g.vn + TT_VN * v;
+      double *acc = b + 6 * v;
+      memcpy(acc, a + 6 * v, sizeof(double) * 6);
+      int cnt = 1;
+      const int *r = TT_RING(m, v);
+      for (int k = 0; k < m->deg[v]; k++) {
+        int u = m->he_to[r[k]];
+        const double *nu = s->g.vn + TT_VN * u;
+        if (!(dot3(nu, nvv) > -0.9)) continue;  /* no sane rotation */
+        add_rotated(acc, a + 6 * u, nu, nvv);
+        cnt++;
+      }
+      for (int i = 0; i < 6; i++) acc[i] /= cnt;
+    }
+    double *t = a; a = b; b = t;
+  }
+  for (int v = 0; v < nv; v++) {
+    double e1[3], e2[3], S[3][3];
+    an_frame(s->g.vn + TT_VN * v, e1, e2);
+    sym_full(a + 6 * v, S);
+    double saa = 0, sbb = 0, sab = 0;
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        saa += e1[i] * S[i][j] * e1[j];
+        sbb += e2[i] * S[i][j] * e2[j];
+        sab += e1[i] * S[i][j] * e2[j];
+      }
+    double mean = 0.5 * (saa + sbb), half = 0.5 * (saa - sbb);
+    double disc = sqrt(half * half + sab * sab);
+    c[2 * v] = mean + disc;
+    c[2 * v + 1] = mean - disc;
+  }
+}
+
+/* indexed binary min-heap on dist for Dijkstra */
+typedef struct { int *h, *pos, n; const double *d; } an_heap;
+
+static void heap_swap(an_heap *q, int i, int j) {
+  int a = q->h[i], b = q->h[j];
+  q->h[i] = b; q->h[j] = a;
+  q->pos[b] = i; q->pos[a] = j;
+}
+
+static void heap_up(an_heap *q, int i) {
+  while (i > 0) {
+    int p = (i - 1) / 2;
+    if (q->d[q->h[p]] <= q->d[q->h[i]]) break;
+    heap_swap(q, i, p);
+    i = p;
+  }
+}
+
+static void heap_down(an_heap *q, int i) {
+  for (;;) {
+    int l = 2 * i + 1, r = l + 1, b = i;
+    if (l < q->n && q->d[q->h[l]] < q->d[q->h[b]]) b = l;
+    if (r < q->n && q->d[q->h[r]] < q->d[q->h[b]]) b = r;
+    if (b == i) return;
+    heap_swap(q, i, b);
+    i = b;
+  }
+}
+
+static void heap_push(an_heap *q, int v) {
+  if (q->pos[v] >= 0) { heap_up(q, q->pos[v]); return; }
+  q->h[q->n] = v;
+  q->pos[v] = q->n++;
+  heap_up(q, q->n - 1);
+}
+
+static int heap_pop(an_heap *q) {
+  int v = q->h[0];
+  q->pos[v] = -2;  /* done */
+  if (--q->n > 0) {
+    q->h[0] = q->h[q->n];
+    q->pos[q->h[0]] = 0;
+    heap_down(q, 0);
+  }
+  return v;
+}
+
+/* fraction of a triangle where a linear field with corner values d is
+** at most t */
+static double tri_cdf(const double d[3], double t) {
+  double a = d[0], b = d[1], c = d[2], x;
+  if (a > b) { x = a; a = b; b = x; }
+  if (b > c) { x = b; b = c; c = x; }
+  if (a > b) { x = a; a = b; b = x; }
+  if (t <= a) return 0;
+  if (t >= c) return 1;
+  if (t <= b) return (t - a) * (t - a) / ((b - a) * (c - a));
+  return 1 - (c - t) * (c - t) / ((c - a) * (c - b));
+}
+
+static int an_dbl_cmp(const void *pa, const void *pb) {
+  double a = *(const double *)pa, b = *(const double *)pb;
+  return (a > b) - (a < b);
+}
+
+#define AN_NBIN 64   /* most circumference bins along a tube */
+#define AN_HOLE 0.25 /* a hole has at most this fraction of its tube's
+                        vertices (a foot disc inside its rim is none) */
+
+typedef struct {
+  int label;      /* component label */
+  int nv, nbase, tip;
+  double length, radius, radius_c1, base[3];
+} an_tube;
+
+static int an_tube_cmp(const void *pa, const void *pb) {
+  const an_tube *a = pa, *b = pb;
+  if (a->length != b->length) return a->length > b->length ? -1 : 1;
+  return (a->tip > b->tip) - (a->tip < b->tip);
+}
+
+/* mean smoothed c1 over the tube's vertices (label c) with distance in
+** [t1, t2]; 0 when none */
+static double band_c1(int nv, const int *lab, const double *dist,
+                      const double *cc, int c, double t1, double t2) {
+  double sum = 0;
+  int cnt = 0;
+  for (int v = 0; v < nv; v++)
+    if (lab[v] == c && dist[v] >= t1 && dist[v] <= t2) {
+      sum += cc[2 * v];
+      cnt++;
+    }
+  return cnt ? sum / cnt : 0;
+}
+
+int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
+             int nd, tt_tube *out, int max, int *n, int *vtube) {
+  if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 ||
+      (nd > 0 && !d) || !(o->c_ref > 0) || !(o->grow > 0) ||
+      !(o->seed >= o->grow) || !(o->aniso > 0) || o->smooth < 0 ||
+      o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0))
+    return TT_EINVAL;
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  *n = 0;
+  double *cc = malloc(sizeof(double) * 2 * (size_t)nv);
+  double *buf = malloc(sizeof(double) * 12 * (size_t)nv);
+  int *lab = malloc(sizeof(int) * (size_t)nv);
+  int *ntl = malloc(sizeof(int) * (size_t)nv);
+  int *queue = malloc(sizeof(int) * (size_t)nv);
+  int *heap = malloc(sizeof(int) * (size_t)nv);
+  int *pos = malloc(sizeof(int) * (size_t)nv);
+  int *csize = malloc(sizeof(int) * (size_t)nv);   /* per component */
+  int *cadj = malloc(sizeof(int) * (size_t)nv);
+  an_tube *tb = NULL;
+  int st = TT_ENOMEM;
+  if (!cc || !buf || !lab || !ntl || !queue || !heap || !pos || !csize ||
+      !cadj)
+    goto done;
+  double *dist = buf;  /* reuses the smoothing scratch afterwards */
+  smoothed_principal(s, o->smooth, cc, buf);
+  /* hysteresis: components of grow vertices that hold a seed */
+  const double tseed = o->seed * o->c_ref, tgrow = o->grow * o->c_ref;
+  for (int v = 0; v < nv; v++) lab[v] = cc[2 * v] > tgrow ? -2 : -1;
+  int nt = 0;
+  for (int v0 = 0; v0 < nv; v0++) {
+    double c1 = cc[2 * v0], c2 = cc[2 * v0 + 1];
+    if (lab[v0] != -2 || !(c1 > tseed && fabs(c2) < o->aniso * c1)) continue;
+    int head = 0, tail = 0;
+    queue[tail++] = v0;
+    lab[v0] = nt;
+    while (head < tail) {
+      int v = queue[head++];
+      const int *r = TT_RING(m, v);
+      for (int k = 0; k < m->deg[v]; k++) {
+        int u = m->he_to[r[k]];
+        if (lab[u] == -2) { lab[u] = nt; queue[tail++] = u; }
+      }
+    }
+    csize[nt++] = tail;
+  }
+  for (int v = 0; v < nv; v++) if (lab[v] == -2) lab[v] = -1;
+  /* components of the rest; the largest is the body, one next to a
+  ** single tube and at most AN_HOLE of its size is a hole in it */
+  for (int v = 0; v < nv; v++) ntl[v] = -1;
+  int nn = 0, body = -1, bsize = 0;
+  for (int v0 = 0; v0 < nv; v0++) {
+    if (lab[v0] != -1 || ntl[v0] >= 0) continue;
+    int head = 0, tail = 0, adj = -1;
+    queue[tail++] = v0;
+    ntl[v0] = nn;
+    while (head < tail) {
+      int v = queue[head++];
+      const int *r = TT_RING(m, v);
+      for (int k = 0; k < m->deg[v]; k++) {
+        int u = m->he_to[r[k]];
+        if (lab[u] >= 0) adj = adj == -1 || adj == lab[u] ? lab[u] : -3;
+        else if (ntl[u] < 0) { ntl[u] = nn; queue[tail++] = u; }
+      }
+    }
+    if (tail > bsize) { bsize = tail; body = nn; }
+    cadj[nn] = adj >= 0 && tail <= AN_HOLE * csize[adj] ? adj : -1;
+    nn++;
+  }
+  for (int v = 0; v < nv; v++)
+    if (lab[v] == -1 && ntl[v] != body && cadj[ntl[v]] >= 0)
+      lab[v] = cadj[ntl[v]];
+  /* Dijkstra from every base ring at once, each tube on its own */
+  an_heap q = {heap, pos, 0, dist};
+  for (int v = 0; v < nv; v++) {
+    dist[v] = INFINITY;
+    pos[v] = -1;
+    if (lab[v] < 0) continue;
+    const int *r = TT_RING(m, v);
+    for (int k = 0; k < m->deg[v]; k++)
+      if (lab[m->he_to[r[k]]] == -1) { dist[v] = 0; break; }
+    if (dist[v] == 0) heap_push(&q, v);
+  }
+  while (q.n > 0) {
+    int v = heap_pop(&q);
+    const int *r = TT_RING(m, v);
+    for (int k = 0; k < m->deg[v]; k++) {
+      int w = m->he_to[r[k]];
+      if (lab[w] != lab[v]) continue;
+      /* w itself, then the two-ring through w */
+      for (int k2 = -1; k2 < m->deg[w]; k2++) {
+        int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
+        if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
+        double nd2 = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
+        if (nd2 < dist[u]) { dist[u] = nd2; heap_push(&q, u); }
+      }
+    }
+  }
+  /* per tube: base, length, tip, radius */
+  tb = calloc((size_t)(nt > 0 ? nt : 1), sizeof *tb);
+  if (!tb) goto done;
+  for (int c = 0; c < nt; c++) {
+    tb[c].label = c;
+    tb[c].tip = -1;
+    tb[c].length = -1;
+  }
+  for (int v = 0; v < nv; v++) {
+    int c = lab[v];
+    if (c < 0) continue;
+    an_tube *t = &tb[c];
+    t->nv++;
+    if (dist[v] == 0) {
+      t->nbase++;
+      for (int k = 0; k < 3; k++) t->base[k] += m->x[3 * v + k];
+    }
+    if (isfinite(dist[v]) && dist[v] > t->length) { t->length = dist[v]; t->tip = v; }
+  }
+  for (int c = 0; c < nt; c++) {
+    an_tube *t = &tb[c];
+    if (!t->nbase || t->tip < 0 || t->nv < o->min_nv) continue;
+    for (int k = 0; k < 3; k++) t->base[k] /= t->nbase;
+    double L = t->length;
+    double c1 = band_c1(nv, lab, dist, cc, c, 0, L), rc = c1 > 0 ? 1 / c1 : 0;
+    /* the band: clear of the neck (1.5 radii or 0.3 length from the base)
+    ** and of the tip's cap (1.7 radii, the cap's quarter circle being
+    ** 1.57); the radius it gives refines the band */
+    double t1 = fmax(0.3 * L, 1.5 * rc), t2 = L - 1.7 * rc;
+    for (int it = 0; it < 3 && t2 - t1 >= 1; it++) {
+      double cb = band_c1(nv, lab, dist, cc, c, t1, t2);
+      if (!(cb > 0)) break;
+      rc = 1 / cb;
+      t1 = fmax(0.3 * L, 1.5 * rc);
+      t2 = L - 1.7 * rc;
+    }
+    t->radius_c1 = rc;
+    t->radius = rc;
+    if (t2 - t1 >= 1) {
+      /* circumference in bins of about 1 a0; the median resists a neck
+      ** or a bulge reaching into the band */
+      int nb = (int)floor(t2 - t1);
+      if (nb > AN_NBIN) nb = AN_NBIN;
+      double w = (t2 - t1) / nb, area[AN_NBIN];
+      for (int b = 0; b < nb; b++) area[b] = 0;
+      for (int f = 0; f < m->nf; f++) {
+        int h = m->f_he[f];
+        int a = tt_he_from(m, h), b = m->he_to[h], e = m->he_to[m->he_next[h]];
+        if (lab[a] != c || lab[b] != c || lab[e] != c) continue;
+        double dd[3] = {dist[a], dist[b], dist[e]};
+        if (!isfinite(dd[0]) || !isfinite(dd[1]) || !isfinite(dd[2])) continue;
+        double af = s->g.fn[TT_FN * f + 3];
+        for (int k = 0; k < nb; k++)
+          area[k] += af * (tri_cdf(dd, t1 + (k + 1) * w) - tri_cdf(dd, t1 + k * w));
+      }
+      qsort(area, (size_t)nb, sizeof area[0], an_dbl_cmp);
+      double med = nb % 2 ? area[nb / 2] : 0.5 * (area[nb / 2 - 1] + area[nb / 2]);
+      t->radius = med / w / (2 * AN_PI);
+    }
+  }
+  /* keep, order, report */
+  int nk = 0;
+  for (int c = 0; c < nt; c++) {
+    an_tube *t = &tb[c];
+    if (t->nv < o->min_nv || !t->nbase || t->tip < 0 ||
+        !(t->radius > 0) || t->length < o->min_aspect * t->radius)
+      continue;
+    tb[nk++] = *t;
+  }
+  qsort(tb, (size_t)nk, sizeof *tb, an_tube_cmp);
+  for (int c = 0; c < nt; c++) cadj[c] = -1;
+  for (int i = 0; i < nk; i++) cadj[tb[i].label] = i;
+  if (vtube)
+    for (int v = 0; v < nv; v++) vtube[v] = lab[v] >= 0 ? cadj[lab[v]] : -1;
+  for (int i = 0; i < nk && i < max; i++) {
+    const an_tube *t = &tb[i];
+    tt_tube *u = &out[i];
+    u->nv = t->nv;
+    u->nbase = t->nbase;
+    u->length = t->length;
+    u->radius = t->radius;
+    u->radius_c1 = t->radius_c1;
+    u->tip_vertex = t->tip;
+    memcpy(u->tip, m->x + 3 * t->tip, sizeof u->tip);
+    memcpy(u->base, t->base, sizeof u->base);
+    u->tip_charge2 = u->base_charge2 = 0;
+    double reach = o->reach * t->radius;
+    for (int k = 0; k < nd; k++) {
+      if (dist3(d[k].x, u->tip) <= reach) u->tip_charge2 += d[k].charge2;
+      if (dist3(d[k].x, u->base) <= reach) u->base_charge2 += d[k].charge2;
+    }
+  }
+  *n = nk;
+  st = TT_OK;
+done:
+  free(cc); free(buf); free(lab); free(ntl); free(queue); free(heap);
+  free(pos); free(csize); free(cadj); free(tb);
+  return st;
+}

@@ -1,0 +1,145 @@
+/*
+** analysis.h: what a run is measured by (MODEL.md section 7). Owns the
+** topological charge of the director field face by face, the clustering
+** of charged faces into defects, and the detection of tubes (cylindrical
+** protrusions) with their length, radius and the charges at their tips
+** and bases. Everything here reads a tt_sim (positions, topology, the
+** geometry caches, the directors) and writes into the caller's arrays;
+** nothing is kept between calls, nothing prints.
+**
+** Charges are counted in half-units (charge2 = 2 x charge), as ints, so
+** every sum is exact. A +1 aster or ring defect has charge2 = +2 (it
+** usually shows up as two neighbouring +1/2 faces), a -1/2 defect has
+** charge2 = -1, and a closed surface of genus 0 carries a total of +4.
+*/
+#ifndef TT_ANALYSIS_H
+#define TT_ANALYSIS_H
+
+#include "sim.h"
+
+/*
+** Per-face charge of the nematic director field. Each vertex v gets a
+** reference tangent frame; along each edge (i, j) the chord transport of
+** the Lebwohl-Lasher term (zeta = normalized tangent projections of the
+** chord at both ends, frames (zeta, N x zeta)) rotates i's frame into j's
+** by a connection angle omega_ij. The nematic angle difference from the
+** transported n_i to n_j is taken once per edge, wrapped into [-pi/2,
+** pi/2), and negated for the reverse direction; the face's holonomy is
+** omega_ab + omega_bc + omega_ca wrapped into (-pi, pi]. Angles are
+** counter-clockwise about the normals (faces are counter-clockwise seen
+** from outside), so an aster is positive. The charge of a face is (sum
+** of its three angle differences + holonomy) / 2 pi; both wraps are
+** counted as integers, so q[f] = 2 x charge is exact by construction:
+**   q[f] = sum of the three edges' half-turn counts + 2 x the holonomy's
+**          full-turn count,
+** and, the edge terms cancelling in pairs, the total is 2 x the sum of
+** the wrapped face holonomies / 2 pi for ANY director field: an exact
+** integer, +4 (charge 2) whenever every face's holonomy is below pi in
+** size (the chord-transport version of Gauss-Bonnet).
+**
+** q: nf entries (caller's), each -1, 0 or +1 on a sane mesh; *total (may
+** be NULL) gets their sum. Returns TT_EINVAL without directors, TT_EGEOM
+** (with q and *total filled) if some face has |q| > 1 or the total is not
+** +4 (a face too coarse for its curvature), or if a chord lies along a
+** vertex normal (no transport defined; q is then unspecified), TT_ENOMEM.
+** Uses the sim's cached normals: they are current between moves.
+*/
+int tt_face_charges(const tt_sim *s, signed char *q, int *total);
+
+/* a defect: a cluster of charged faces */
+typedef struct tt_defect {
+  int charge2;    /* sum of the faces' charges, in half-units */
+  int nfaces;     /* charged faces in the cluster */
+  double x[3];    /* mean of the faces' centroids */
+} tt_defect;
+
+#define TT_DEFECT_LINK 2.5  /* default linking distance, a0 */
+
+/*
+** Cluster the charged faces (q from tt_face_charges): two faces with
+** nonzero charge whose centroids are at most link apart are in the same
+** defect (union-find). Every cluster is reported, neutral ones (a
+** +1/2, -1/2 pair) included; clusters come in the order of their
+** lowest-numbered face. *n gets the number of clusters; the first
+** min(*n, max) are written to out (out may be NULL when max is 0).
+** TT_EINVAL unless link > 0 and max >= 0, TT_ENOMEM.
+*/
+int tt_defects(const tt_sim *s, const signed char *q, double link,
+               tt_defect *out, int max, int *n);
+
+/* options of the tube detector; tt_tube_defaults fills them */
+typedef struct tt_tube_opts {
+  double c_ref;       /* reference curvature, 1 / a0: the curvature of the
+                         tubes looked for (e.g. 1 / preferred radius, or
+                         c_perp); must be > 0 (default 1) */
+  double seed;        /* a seed has smoothed c1 > seed c_ref ... (0.6) */
+  double aniso;       /* ... and |smoothed c2| < aniso smoothed c1 (0.5) */
+  double grow;        /* a tube grows over smoothed c1 > grow c_ref (0.4) */
+  int smooth;         /* one-ring smoothing passes of the shape operator
+                         (1) */
+  int min_nv;         /* least vertices of a tube (20) */
+  double min_aspect;  /* least length / radius of a tube (1) */
+  double reach;       /* defects within reach x radius of the tip (or of
+                         the base ring's centre) count as the tip's (the
+                         base's) charge (2) */
+} tt_tube_opts;
+
+void tt_tube_defaults(tt_tube_opts *o);
+
+/* a tube */
+typedef struct tt_tube {
+  int nv;             /* vertices */
+  int nbase;          /* vertices of its base ring */
+  double length;      /* largest geodesic distance from the base ring */
+  double radius;      /* circumference / 2 pi along the cylinder */
+  double radius_c1;   /* 1 / mean smoothed c1 along the cylinder */
+  double tip[3];      /* position of the vertex farthest from the base */
+  double base[3];     /* centroid of the base ring */
+  int tip_vertex;     /* its index */
+  int tip_charge2;    /* charge near the tip, half-units */
+  int base_charge2;   /* charge near the base, half-units */
+} tt_tube;
+
+/*
+** Find the tubes (MODEL.md section 7). Per vertex the shape operator is
+** smoothed o->smooth times over the closed one-ring (each neighbour's
+** operator rotated by the minimal rotation taking its normal onto the
+** vertex's, so cylinders and spheres are left exact), and its principal
+** curvatures c1 >= c2 are taken in the vertex's tangent plane. Seeds
+** have c1 > seed c_ref and |c2| < aniso c1; a tube is a connected set
+** (over edges) of vertices with c1 > grow c_ref holding a seed
+** (hysteresis: cylinders seed, the umbilic tip and the neck join through
+** the lower threshold, which has no |c2| condition). The body is the
+** largest connected set of the remaining vertices; a set enclosed by a
+** single tube with at most a quarter of its vertices is a hole and joins
+** it. The base ring is the tube's vertices next to the rest of the
+** surface (the body, or any set too large to be a hole).
+**
+** Geodesic distance from the base: Dijkstra over one- and two-ring
+** neighbours within the tube, weighted by chord length (12 directions
+** on a regular lattice: at most 3.5% long, where edges alone give up to
+** 15%). length is the largest distance, the tip the vertex that has it.
+** The radius is circumference / 2 pi along the cylinder: the band of
+** distances from max(0.3 length, 1.5 radius_c1) (clear of the neck) to
+** length - 1.7 radius_c1 (clear of the tip's cap, a quarter circle of
+** 1.57 radii) is cut in bins of about 1 a0, each bin's area is the exact
+** area of the piecewise-linear distance field between its levels, and
+** the median bin's area over its width gives the circumference.
+** radius_c1 is 1 / the mean smoothed c1 over the same band (iterated
+** with the band three times; over the whole tube, and radius =
+** radius_c1, when the band is shorter than 1 a0). Tubes with fewer than
+** min_nv vertices, no base, or length < min_aspect radius are dropped.
+** Charges: the sums of d[].charge2 (nd defects; d may be NULL when nd is
+** 0) within reach x radius of the tip, and of the base centroid (a
+** short tube may count a defect at both).
+**
+** Tubes come longest first. *n gets their number; the first min(*n, max)
+** go to out. vtube (nv, may be NULL) gets each vertex's tube index in
+** that order, or -1. TT_EINVAL for bad options (c_ref, grow or aniso not
+** positive, seed below grow, smooth outside [0, 100], negative reach or
+** min_aspect) or arguments, TT_ENOMEM.
+*/
+int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
+             int nd, tt_tube *out, int max, int *n, int *vtube);
+
+#endif
