@@ -108,7 +108,14 @@ static void json_value(lua_State *L, FILE *f, int idx, int depth) {
       if (lua_isinteger(L, idx)) fprintf(f, LUA_INTEGER_FMT, lua_tointeger(L, idx));
       else {
         double x = lua_tonumber(L, idx);
-        if (isfinite(x)) fprintf(f, "%.17g", x); else fputs("null", f);
+        if (isfinite(x)) {  /* a float stays a float: 10.0, not 10 */
+          char b[40];
+          snprintf(b, sizeof b, "%.17g", x);
+          fputs(b, f);
+          if (!strpbrk(b, ".en")) fputs(".0", f);
+        } else {
+          fputs("null", f);
+        }
       }
       break;
     case LUA_TSTRING: {
@@ -141,13 +148,202 @@ static int json_write(lua_State *L, const char *path, int idx) {
 /*
 ** tentacle.write_json(path, value) -> true, or nil and a message. Tables
 ** with keys 1..n become arrays, others objects with sorted keys;
-** non-finite numbers become null. Written to path.tmp, then renamed.
+** floats are written with 17 digits (an integral one as 10.0, so
+** read_json gives back the same Lua type), non-finite numbers null. Written to path.tmp, then renamed.
 */
 static int l_write_json(lua_State *L) {
   const char *path = luaL_checkstring(L, 1);
   luaL_checkany(L, 2);
   if (!json_write(L, path, 2)) return luaL_fileresult(L, 0, path);
   lua_pushboolean(L, 1);
+  return 1;
+}
+
+/* reading back what json_write writes (and any plain JSON): a recursive
+** descent over the whole text, values pushed as Lua values (objects and
+** arrays as tables, null as nil, numbers without fraction or exponent as
+** integers when they fit) */
+typedef struct jreader {
+  const char *p, *end;
+  const char *err;  /* first error, or NULL */
+} jreader;
+
+static void jr_space(jreader *r) {
+  while (r->p < r->end && (*r->p == ' ' || *r->p == '\n' || *r->p == '\r' || *r->p == '\t'))
+    r->p++;
+}
+
+static int jr_fail(jreader *r, const char *what) {
+  if (!r->err) r->err = what;
+  return 0;
+}
+
+static int jr_value(lua_State *L, jreader *r, int depth);
+
+static int jr_string(lua_State *L, jreader *r) {
+  luaL_Buffer b;
+  r->p++;  /* the opening quote */
+  luaL_buffinit(L, &b);
+  while (r->p < r->end && *r->p != '"') {
+    char c = *r->p++;
+    if ((unsigned char)c < 0x20) return jr_fail(r, "control character in a string");
+    if (c != '\\') { luaL_addchar(&b, c); continue; }
+    if (r->p >= r->end) break;
+    c = *r->p++;
+    switch (c) {
+      case '"': case '\\': case '/': luaL_addchar(&b, c); break;
+      case 'b': luaL_addchar(&b, '\b'); break;
+      case 'f': luaL_addchar(&b, '\f'); break;
+      case 'n': luaL_addchar(&b, '\n'); break;
+      case 'r': luaL_addchar(&b, '\r'); break;
+      case 't': luaL_addchar(&b, '\t'); break;
+      case 'u': {
+        unsigned cp = 0;
+        for (int i = 0; i < 4; i++, r->p++) {
+          if (r->p >= r->end) return jr_fail(r, "truncated \\u escape");
+          char h = *r->p;
+          cp = cp * 16 + (unsigned)(h >= '0' && h <= '9' ? h - '0'
+                                    : h >= 'a' && h <= 'f' ? h - 'a' + 10
+                                    : h >= 'A' && h <= 'F' ? h - 'A' + 10 : 99);
+          if (cp > 0xffff) return jr_fail(r, "bad \\u escape");
+        }
+        char u8[4];
+        int n = 0;
+        if (cp < 0x80) u8[n++] = (char)cp;
+        else if (cp < 0x800) { u8[n++] = (char)(0xc0 | cp >> 6); u8[n++] = (char)(0x80 | (cp & 63)); }
+        else {
+          u8[n++] = (char)(0xe0 | cp >> 12);
+          u8[n++] = (char)(0x80 | ((cp >> 6) & 63));
+          u8[n++] = (char)(0x80 | (cp & 63));
+        }
+        luaL_addlstring(&b, u8, (size_t)n);
+        break;
+      }
+      default: return jr_fail(r, "bad escape in a string");
+    }
+  }
+  if (r->p >= r->end) return jr_fail(r, "unterminated string");
+  r->p++;
+  luaL_pushresult(&b);
+  return 1;
+}
+
+static int jr_number(lua_State *L, jreader *r) {
+  const char *q = r->p;
+  int integral = 1;
+  if (q < r->end && *q == '-') q++;
+  while (q < r->end && ((*q >= '0' && *q <= '9') || *q == '.' || *q == 'e' || *q == 'E' ||
+                        *q == '+' || *q == '-')) {
+    if (*q == '.' || *q == 'e' || *q == 'E') integral = 0;
+    q++;
+  }
+  char buf[64];
+  size_t n = (size_t)(q - r->p);
+  if (n == 0 || n >= sizeof buf) return jr_fail(r, "bad number");
+  memcpy(buf, r->p, n);
+  buf[n] = '\0';
+  if (!integral) {  /* "1.0" must stay a float for lua_stringtonumber */
+    if (!lua_stringtonumber(L, buf)) return jr_fail(r, "bad number");
+    if (lua_isinteger(L, -1)) { lua_Number x = (lua_Number)lua_tointeger(L, -1); lua_pop(L, 1); lua_pushnumber(L, x); }
+  } else if (!lua_stringtonumber(L, buf)) {
+    return jr_fail(r, "bad number");
+  }
+  r->p = q;
+  return 1;
+}
+
+static int jr_word(jreader *r, const char *w) {
+  size_t n = strlen(w);
+  if ((size_t)(r->end - r->p) < n || memcmp(r->p, w, n)) return 0;
+  r->p += n;
+  return 1;
+}
+
+static int jr_value(lua_State *L, jreader *r, int depth) {
+  if (depth > 64) return jr_fail(r, "nested too deeply");
+  if (!lua_checkstack(L, 4)) return jr_fail(r, "nested too deeply");
+  jr_space(r);
+  if (r->p >= r->end) return jr_fail(r, "unexpected end of the text");
+  char c = *r->p;
+  if (c == '"') return jr_string(L, r);
+  if (c == '-' || (c >= '0' && c <= '9')) return jr_number(L, r);
+  if (jr_word(r, "true")) { lua_pushboolean(L, 1); return 1; }
+  if (jr_word(r, "false")) { lua_pushboolean(L, 0); return 1; }
+  if (jr_word(r, "null")) { lua_pushnil(L); return 1; }
+  if (c == '[') {
+    r->p++;
+    lua_newtable(L);
+    jr_space(r);
+    if (r->p < r->end && *r->p == ']') { r->p++; return 1; }
+    for (lua_Integer i = 1;; i++) {
+      if (!jr_value(L, r, depth + 1)) return 0;
+      lua_rawseti(L, -2, i);
+      jr_space(r);
+      if (r->p < r->end && *r->p == ',') { r->p++; continue; }
+      if (r->p < r->end && *r->p == ']') { r->p++; return 1; }
+      return jr_fail(r, "expected ',' or ']' in an array");
+    }
+  }
+  if (c == '{') {
+    r->p++;
+    lua_newtable(L);
+    jr_space(r);
+    if (r->p < r->end && *r->p == '}') { r->p++; return 1; }
+    for (;;) {
+      jr_space(r);
+      if (r->p >= r->end || *r->p != '"') return jr_fail(r, "expected a string key");
+      if (!jr_string(L, r)) return 0;
+      jr_space(r);
+      if (r->p >= r->end || *r->p != ':') return jr_fail(r, "expected ':' after a key");
+      r->p++;
+      if (!jr_value(L, r, depth + 1)) return 0;
+      lua_rawset(L, -3);
+      jr_space(r);
+      if (r->p < r->end && *r->p == ',') { r->p++; continue; }
+      if (r->p < r->end && *r->p == '}') { r->p++; return 1; }
+      return jr_fail(r, "expected ',' or '}' in an object");
+    }
+  }
+  return jr_fail(r, "unexpected character");
+}
+
+/* read the JSON file at path onto the stack; 0 with a message pushed
+** instead on failure */
+static int json_read(lua_State *L, const char *path) {
+  FILE *f = fopen(path, "rb");
+  if (!f) { lua_pushfstring(L, "%s: %s", path, strerror(errno)); return 0; }
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, f)) > 0) luaL_addlstring(&b, buf, n);
+  int bad = ferror(f);
+  fclose(f);
+  luaL_pushresult(&b);
+  if (bad) { lua_pop(L, 1); lua_pushfstring(L, "%s: read failed", path); return 0; }
+  size_t len;
+  const char *text = lua_tolstring(L, -1, &len);
+  jreader r = {text, text + len, NULL};
+  int top = lua_gettop(L);
+  int ok = jr_value(L, &r, 0);
+  if (ok) { jr_space(&r); if (r.p != r.end) ok = jr_fail(&r, "text after the value"); }
+  if (!ok) {
+    lua_settop(L, top - 1);
+    lua_pushfstring(L, "%s: not valid JSON (%s at byte %d)", path, r.err,
+                    (int)(r.p - text));
+    return 0;
+  }
+  lua_remove(L, top);  /* the text */
+  return 1;
+}
+
+/*
+** tentacle.read_json(path) -> value, or nil and a message: objects and
+** arrays become tables, null nil, integral numbers integers
+*/
+static int l_read_json(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  if (!json_read(L, path)) { lua_pushnil(L); lua_insert(L, -2); return 2; }
   return 1;
 }
 
@@ -302,7 +498,7 @@ static int type_ok(lua_State *L, int vi, int type) {
 /* normalize declaration entry i (table at ei) into a new table
 ** {name, type, default, unit, doc, min, max, above, choices} on top */
 static void parse_decl(lua_State *L, int ei, lua_Integer i) {
-  static const char *const named[] = {"min", "max", "above", "choices", NULL};
+  static const char *const named[] = {"min", "max", "above", "choices", "runtime", NULL};
   if (!lua_istable(L, ei))
     luaL_error(L, "params: entry %I must be a table {name, type, default, unit, description}", i);
   lua_pushnil(L);
@@ -316,7 +512,8 @@ static void parse_decl(lua_State *L, int ei, lua_Integer i) {
     int ok = 0;
     for (int j = 0; k && named[j]; j++) ok |= strcmp(k, named[j]) == 0;
     if (!ok)
-      luaL_error(L, "params: entry %I: unknown field '%s' (fields: 1-5, min, max, above, choices)",
+      luaL_error(L, "params: entry %I: unknown field '%s' (fields: 1-5, min, max, above, choices, "
+                 "runtime)",
                  i, k ? k : luaL_typename(L, -1));
   }
   lua_createtable(L, 0, 9);
@@ -360,6 +557,10 @@ static void parse_decl(lua_State *L, int ei, lua_Integer i) {
     luaL_error(L, "params: '%s': 'choices' must be a list of strings (string parameters only)",
                name);
   lua_setfield(L, d, "choices");
+  t = lua_getfield(L, ei, "runtime");
+  if (t != LUA_TNIL && t != LUA_TBOOLEAN)
+    luaL_error(L, "params: '%s': 'runtime' must be a boolean", name);
+  lua_setfield(L, d, "runtime");
   lua_getfield(L, d, "default");
   check_range(L, d, lua_gettop(L), name, type);
   lua_pop(L, 1);
@@ -480,13 +681,19 @@ static void write_record(lua_State *L) {
 **    choices = {...}}, ...} -> table of values by name.
 ** type is number, integer, string or boolean; min/max are inclusive
 ** bounds, above an exclusive lower bound, choices the allowed strings.
-** 'seed' (integer, default 1) and 'out' (string, default
-** out/<protocol>) are added unless declared. Values come from name=value
+** runtime = true marks a parameter that does not change the results
+** (it may be given again with resume=DIR). 'seed' (integer, default 1),
+** 'out' (string, default out/<protocol>) and 'quiet' (boolean, false,
+** runtime) are added unless declared. Values come from name=value
 ** arguments; an undeclared name or an out-of-range value raises by
-** name. Creates the out directory and writes out/params.json (protocol,
-** file, version, seed, start time, arguments, every parameter with value,
-** type, unit, default). With `tentacle params FILE` it prints the
-** declarations and ends the script instead.
+** name. resume=DIR takes every value from DIR/params.json instead (the
+** protocol must match; out = DIR; runtime parameters take their defaults
+** or the values given with it; any other name=value raises). Creates the
+** out directory and writes out/params.json (protocol, file, version,
+** seed, start time, arguments, every parameter with value, type, unit,
+** default; after a resume also `resumed`, a list of {at, args}). With
+** `tentacle params FILE` it prints the declarations and ends the script
+** instead.
 */
 static int l_params(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -558,6 +765,19 @@ static int l_params(lua_State *L) {
     lua_rawseti(L, 4, ++nd);
   }
   lua_pop(L, 1);
+  lua_getfield(L, 5, "quiet");
+  if (lua_isnil(L, -1)) {
+    lua_createtable(L, 0, 6);
+    lua_pushliteral(L, "quiet"); lua_setfield(L, -2, "name");
+    lua_pushliteral(L, "boolean"); lua_setfield(L, -2, "type");
+    lua_pushboolean(L, 0); lua_setfield(L, -2, "default");
+    lua_pushliteral(L, ""); lua_setfield(L, -2, "unit");
+    lua_pushliteral(L, "no progress lines"); lua_setfield(L, -2, "doc");
+    lua_pushboolean(L, 1); lua_setfield(L, -2, "runtime");
+    lua_pushvalue(L, -1); lua_setfield(L, 5, "quiet");
+    lua_rawseti(L, 4, ++nd);
+  }
+  lua_pop(L, 1);
 
   const char *mode = host_field(L, "mode");
   if (mode && strcmp(mode, "params") == 0) {
@@ -578,12 +798,73 @@ static int l_params(lua_State *L) {
   push_args(L);  /* 7 */
   lua_newtable(L);  /* 8: names given */
   lua_Integer na = (lua_Integer)lua_rawlen(L, 7);
+  /* resume=DIR: the values recorded in DIR/params.json (at 9) */
+  const char *resume = NULL;
+  for (lua_Integer i = 1; i <= na; i++) {
+    lua_rawgeti(L, 7, i);
+    const char *a = lua_tostring(L, -1);
+    if (a && strncmp(a, "resume=", 7) == 0) {
+      if (resume) return luaL_error(L, "argument 'resume' given twice");
+      resume = a + 7;  /* anchored by the args table */
+      if (!*resume) return luaL_error(L, "argument 'resume=DIR': no directory given");
+    }
+    lua_pop(L, 1);
+  }
+  if (resume) {
+    const char *path = lua_pushfstring(L, "%s/params.json", resume);
+    if (!json_read(L, path))
+      return luaL_error(L, "cannot resume from '%s': %s", resume, lua_tostring(L, -1));
+    lua_replace(L, -2);
+  } else {
+    lua_pushnil(L);
+  }  /* 9 */
+  if (resume) {
+    if (lua_getfield(L, 9, "protocol") != LUA_TSTRING || !lua_rawequal(L, -1, 2))
+      return luaL_error(L, "cannot resume from '%s': its params.json is of protocol '%s', not '%s'",
+                        resume, lua_isstring(L, -1) ? lua_tostring(L, -1) : "?", protocol);
+    lua_pop(L, 1);
+    if (lua_getfield(L, 9, "params") != LUA_TTABLE)
+      return luaL_error(L, "cannot resume from '%s': its params.json has no 'params'", resume);
+    int pt = lua_gettop(L);
+    for (lua_Integer i = 1; i <= nd; i++) {
+      lua_rawgeti(L, 4, i);
+      int d = lua_gettop(L);
+      lua_getfield(L, d, "name");
+      const char *name = lua_tostring(L, -1);
+      lua_getfield(L, d, "type");
+      int type = luaL_checkoption(L, -1, NULL, type_names);
+      lua_pop(L, 1);
+      lua_getfield(L, d, "runtime");
+      int runtime = lua_toboolean(L, -1);
+      lua_pop(L, 1);
+      if (strcmp(name, "out") != 0 && !runtime) {
+        if (lua_getfield(L, pt, name) != LUA_TTABLE)
+          return luaL_error(L, "cannot resume from '%s': its params.json has no parameter '%s'",
+                            resume, name);
+        lua_getfield(L, -1, "value");
+        lua_remove(L, -2);
+        if (type == P_INTEGER && lua_type(L, -1) == LUA_TNUMBER && !lua_isinteger(L, -1)) {
+          lua_Integer k;
+          if (lua_numbertointeger(lua_tonumber(L, -1), &k)) { lua_pop(L, 1); lua_pushinteger(L, k); }
+        }
+        if (!type_ok(L, lua_gettop(L), type))
+          return luaL_error(L, "cannot resume from '%s': parameter '%s' recorded as %s, not a %s",
+                            resume, name, luaL_typename(L, -1), type_names[type]);
+        lua_setfield(L, 6, name);
+      }
+      lua_settop(L, d - 1);
+    }
+    lua_pop(L, 1);
+    lua_pushstring(L, resume);
+    lua_setfield(L, 6, "out");
+  }
   for (lua_Integer i = 1; i <= na; i++) {
     lua_rawgeti(L, 7, i);
     const char *a = lua_tostring(L, -1);
     const char *eq = a ? strchr(a, '=') : NULL;
     if (!eq || eq == a)
       return luaL_error(L, "argument '%s': expected name=value", a ? a : "?");
+    if (strncmp(a, "resume=", 7) == 0) { lua_pop(L, 1); continue; }
     lua_pushlstring(L, a, (size_t)(eq - a));
     const char *name = lua_tostring(L, -1);
     int top = lua_gettop(L);
@@ -601,6 +882,31 @@ static int l_params(lua_State *L) {
       return luaL_error(L, "unknown parameter '%s' (known: %s)", name, lua_tostring(L, -1));
     }
     int d = lua_gettop(L);
+    if (resume) {
+      lua_getfield(L, d, "runtime");
+      int rt = lua_toboolean(L, -1);
+      lua_pop(L, 1);
+      if (!rt) {
+        luaL_Buffer b;
+        luaL_buffinit(L, &b);
+        int k = 0;
+        for (lua_Integer j = 1; j <= nd; j++) {
+          lua_rawgeti(L, 4, j);
+          lua_getfield(L, -1, "runtime");
+          int r = lua_toboolean(L, -1);
+          lua_pop(L, 1);
+          if (!r) { lua_pop(L, 1); continue; }
+          lua_getfield(L, -1, "name");
+          lua_remove(L, -2);
+          if (k++) luaL_addstring(&b, ", ");
+          luaL_addvalue(&b);
+        }
+        luaL_pushresult(&b);
+        return luaL_error(L, "parameter '%s' cannot be given with resume=DIR: the run continues "
+                          "with the values in %s/params.json (only %s may be given)", name,
+                          resume, lua_tostring(L, -1));
+      }
+    }
     if (lua_getfield(L, 8, name) != LUA_TNIL)
       return luaL_error(L, "parameter '%s' given twice", name);
     lua_pop(L, 1);
@@ -630,12 +936,24 @@ static int l_params(lua_State *L) {
   lua_pushliteral(L, TT_VERSION); lua_setfield(L, r, "version");
   lua_getfield(L, 6, "seed"); lua_setfield(L, r, "seed");
   lua_pushvalue(L, -2); lua_setfield(L, r, "out");
-  lua_pushvalue(L, 7); lua_setfield(L, r, "args");
   char when[32];
   time_t now = time(NULL);
   struct tm tmv;
   strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime_r(&now, &tmv));
-  lua_pushstring(L, when); lua_setfield(L, r, "started");
+  if (resume) {  /* the first invocation's arguments and start; this one listed */
+    lua_getfield(L, 9, "args"); lua_setfield(L, r, "args");
+    lua_getfield(L, 9, "started"); lua_setfield(L, r, "started");
+    if (lua_getfield(L, 9, "resumed") != LUA_TTABLE) { lua_pop(L, 1); lua_newtable(L); }
+    lua_createtable(L, 0, 2);
+    lua_pushstring(L, when); lua_setfield(L, -2, "at");
+    lua_pushvalue(L, 7); lua_setfield(L, -2, "args");
+    lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
+    lua_setfield(L, r, "resumed");
+    lua_pushstring(L, resume); lua_setfield(L, r, "resume");
+  } else {
+    lua_pushvalue(L, 7); lua_setfield(L, r, "args");
+    lua_pushstring(L, when); lua_setfield(L, r, "started");
+  }
   lua_newtable(L);  /* params */
   for (lua_Integer i = 1; i <= nd; i++) {
     lua_rawgeti(L, 4, i);
@@ -688,17 +1006,18 @@ static int l_record(lua_State *L) {
 }
 
 /*
-** tentacle.run_info() -> {protocol, file, version, seed, out, started}
-** of the run declared by tentacle.params, or nil before it
+** tentacle.run_info() -> {protocol, file, version, seed, out, started,
+** resume} of the run declared by tentacle.params (resume: the directory
+** of resume=DIR, else nil), or nil before it
 */
 static int l_run_info(lua_State *L) {
   if (lua_getfield(L, LUA_REGISTRYINDEX, REC) != LUA_TTABLE) {
     lua_pushnil(L);
     return 1;
   }
-  lua_createtable(L, 0, 6);
-  const char *f[6] = {"protocol", "file", "version", "seed", "out", "started"};
-  for (int i = 0; i < 6; i++) {
+  lua_createtable(L, 0, 7);
+  const char *f[7] = {"protocol", "file", "version", "seed", "out", "started", "resume"};
+  for (int i = 0; i < 7; i++) {
     lua_getfield(L, -2, f[i]);
     lua_setfield(L, -2, f[i]);
   }
@@ -711,6 +1030,7 @@ static const luaL_Reg funcs[] = {
   {"run_info", l_run_info},
   {"mkdir", l_mkdir},
   {"write_json", l_write_json},
+  {"read_json", l_read_json},
   {NULL, NULL}
 };
 

@@ -26,6 +26,7 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #define LTT_PI 3.14159265358979323846
 #define SEED_MAX 4294967295.0
@@ -160,17 +161,13 @@ static void check_vec3(lua_State *L, int arg, double v[3]) {
 /* ====================================================================== */
 /* the Sim type                                                            */
 
-typedef struct ltt_sim {
-  tt_sim *s;          /* NULL once closed */
-  tt_activity *act;   /* NULL without activity */
-  int running;        /* a stage is in progress */
-} ltt_sim;
-
-static ltt_sim *check_sim(lua_State *L, int arg) {
+ltt_sim *ltt_sim_check(lua_State *L, int arg) {
   ltt_sim *u = luaL_checkudata(L, arg, LTT_SIM);
   if (!u->s) luaL_error(L, "attempt to use a closed sim");
   return u;
 }
+
+#define check_sim ltt_sim_check
 
 /* argument arg: a vertex index in [1, nv]; returns it 0-based */
 static int check_vertex(lua_State *L, int arg, const tt_sim *s) {
@@ -1442,10 +1439,13 @@ static int traceback(lua_State *L) {
 
 typedef struct stage {
   long sweeps;
+  long start;           /* sweeps of the stage already done (resume) */
   double w[TT_NMOVE];
   int activity;
   int nhooks;
-  long every[MAX_HOOKS];
+  long every[MAX_HOOKS];   /* 0 for a hook on the clock */
+  double seconds[MAX_HOOKS];
+  double due[MAX_HOOKS];   /* clock hooks: next call at this time */
   int fn[MAX_HOOKS];    /* stack slots of the callbacks */
 } stage;
 
@@ -1454,6 +1454,13 @@ typedef struct saved {
   struct sigaction sint, sterm;
 } saved;
 
+/* wall-clock seconds (monotonic) */
+static double now_seconds(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
 static void stage_end(ltt_sim *u, saved *sv) {
   memcpy(u->s->weight, sv->w, sizeof sv->w);
   sigaction(SIGINT, &sv->sint, NULL);
@@ -1461,22 +1468,66 @@ static void stage_end(ltt_sim *u, saved *sv) {
   u->running = 0;
 }
 
+/* hook i of the "hooks" list (table at h) into st */
+static void parse_hook(lua_State *L, int h, lua_Integer i, stage *st) {
+  static const char *const hook_keys[] = {"every", "seconds", "fn", NULL};
+  if (!lua_istable(L, h))
+    luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: table {every= | seconds=, fn=} expected", i));
+  lua_pushnil(L);
+  while (lua_next(L, h)) {
+    lua_pop(L, 1);
+    const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+    int ok = 0;
+    for (int j = 0; k && hook_keys[j]; j++) ok |= strcmp(k, hook_keys[j]) == 0;
+    if (!ok)
+      luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: unknown option '%s'", i,
+                                          k ? k : luaL_typename(L, -1)));
+  }
+  int has_every = lua_getfield(L, h, "every") != LUA_TNIL;
+  int has_seconds = lua_getfield(L, h, "seconds") != LUA_TNIL;
+  if (has_every == has_seconds)
+    luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: give 'every' or 'seconds' (one of them)", i));
+  long ev = 0;
+  double sec = 0;
+  if (has_every) {
+    int isint;
+    lua_Integer x = lua_tointegerx(L, -2, &isint);
+    if (!isint || x < 1)
+      luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: 'every' must be an integer in [1, inf)", i));
+    ev = (long)x;
+  } else {
+    sec = lua_tonumber(L, -1);
+    if (lua_type(L, -1) != LUA_TNUMBER || !(sec > 0) || !isfinite(sec))
+      luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: 'seconds' must be a number in (0, inf)", i));
+  }
+  lua_pop(L, 2);
+  if (lua_getfield(L, h, "fn") != LUA_TFUNCTION)
+    luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: 'fn' must be a function", i));
+  lua_replace(L, h);  /* the function takes the hook table's slot */
+  st->every[st->nhooks] = ev;
+  st->seconds[st->nhooks] = sec;
+  st->fn[st->nhooks++] = h;
+}
+
 /*
-** sim:run{sweeps = K, moves = {shift, rotate, flip}, activity = bool,
-** every = M, sample = fn, hooks = {{every = M2, fn = fn2}, ...}} -> done,
-** interrupted. K sweeps with the move mix (weights as in sim:set, for
-** this stage only), an activity round after each sweep (default: on when
-** the sim has an activity), fn(sim, k) after every M-th sweep of the
-** stage (k = sweeps done in the stage), each hook likewise. Each call is
-** one protected call with a traceback; an error in it ends the stage and
-** is raised again. A callback returning false ends the stage early.
-** SIGINT / SIGTERM end the stage between sweeps (interrupted = true);
-** the flag stays set, so later stages return at once (0, true).
+** sim:run{sweeps = K, start = 0, moves = {shift, rotate, flip}, activity
+** = bool, every = M, sample = fn, hooks = {{every = M2 | seconds = T, fn
+** = fn2}, ...}} -> k, interrupted. Sweeps start+1 .. K of a stage of K
+** sweeps (start > 0 continues a stage from a checkpoint) with the move
+** mix (weights as in sim:set, for this stage only), an activity round
+** after each sweep (default: on when the sim has an activity), fn(sim,
+** k) after every sweep k of the stage with k % M == 0, each hook
+** likewise, or after the first sweep ending T wall-clock seconds after
+** the stage began or the hook was last called. Each call is one
+** protected call with a traceback; an error in it ends the stage and is
+** raised again. A callback returning false ends the stage early. k is
+** the stage's position reached (sweeps of the stage done, start
+** included). SIGINT / SIGTERM end the stage between sweeps (interrupted
+** = true); the flag stays set, so later stages return at once.
 */
 static int sim_run(lua_State *L) {
-  static const char *const keys[] = {"sweeps", "moves", "activity", "every", "sample", "hooks",
-                                     NULL};
-  static const char *const hook_keys[] = {"every", "fn", NULL};
+  static const char *const keys[] = {"sweeps", "start", "moves", "activity", "every", "sample",
+                                     "hooks", NULL};
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
   if (u->running) return luaL_error(L, "run: this sim is already running a stage");
@@ -1485,6 +1536,7 @@ static int sim_run(lua_State *L) {
   stage st;
   if (!ltt_opt_has(L, 2, "sweeps")) return luaL_argerror(L, 2, "option 'sweeps' is required");
   st.sweeps = (long)ltt_opt_integer(L, 2, "sweeps", 0, 0, LUA_MAXINTEGER);
+  st.start = (long)ltt_opt_integer(L, 2, "start", 0, 0, st.sweeps);
   memcpy(st.w, s->weight, sizeof st.w);
   parse_moves(L, 2, st.w);
   st.activity = ltt_opt_boolean(L, 2, "activity", u->act != NULL);
@@ -1499,6 +1551,7 @@ static int sim_run(lua_State *L) {
                                                  luaL_typename(L, -1)));
     if (!has_every) return luaL_argerror(L, 2, "option 'sample' needs 'every'");
     st.every[0] = (long)ltt_opt_integer(L, 2, "every", 1, 1, LUA_MAXINTEGER);
+    st.seconds[0] = 0;
     st.fn[0] = lua_gettop(L);
     st.nhooks = 1;
   } else {
@@ -1515,29 +1568,7 @@ static int sim_run(lua_State *L) {
       return luaL_argerror(L, 2, lua_pushfstring(L, "at most %d hooks", MAX_HOOKS - 1));
     for (lua_Integer i = 1; i <= nh; i++) {
       lua_rawgeti(L, ht, i);
-      int h = lua_gettop(L);
-      if (!lua_istable(L, h))
-        return luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: table {every=, fn=} expected", i));
-      lua_pushnil(L);
-      while (lua_next(L, h)) {
-        lua_pop(L, 1);
-        const char *k = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
-        if (!k || (strcmp(k, hook_keys[0]) && strcmp(k, hook_keys[1])))
-          return luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: unknown option '%s'", i,
-                                                     k ? k : luaL_typename(L, -1)));
-      }
-      lua_getfield(L, h, "every");
-      int isint;
-      lua_Integer ev = lua_tointegerx(L, -1, &isint);
-      if (!isint || ev < 1)
-        return luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: 'every' must be an integer in "
-                                                      "[1, inf)", i));
-      lua_pop(L, 1);
-      if (lua_getfield(L, h, "fn") != LUA_TFUNCTION)
-        return luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: 'fn' must be a function", i));
-      lua_replace(L, h);  /* the function takes the hook table's slot */
-      st.every[st.nhooks] = (long)ev;
-      st.fn[st.nhooks++] = h;
+      parse_hook(L, lua_gettop(L), i, &st);
     }
   } else {
     lua_pop(L, 1);
@@ -1545,6 +1576,7 @@ static int sim_run(lua_State *L) {
 
   saved sv;
   memcpy(sv.w, s->weight, sizeof sv.w);
+  memcpy(u->wout, s->weight, sizeof sv.w);
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_signal;
@@ -1554,14 +1586,23 @@ static int sim_run(lua_State *L) {
   memcpy(s->weight, st.w, sizeof st.w);
   u->running = 1;
 
-  long done = 0;
+  double t0 = now_seconds();
+  for (int h = 0; h < st.nhooks; h++) st.due[h] = t0 + st.seconds[h];
+  long done = st.start;
   int stop = 0;
   while (done < st.sweeps && !stop) {
     if (tt_sweeps(s, 1, &ltt_interrupt) == 0) break;
     if (st.activity) tt_activity_step(u->act, s);
     done++;
+    double t = -1;
     for (int h = 0; h < st.nhooks && !stop; h++) {
-      if (done % st.every[h]) continue;
+      if (st.every[h]) {
+        if (done % st.every[h]) continue;
+      } else {
+        if (t < 0) t = now_seconds();
+        if (t < st.due[h]) continue;
+        st.due[h] = t + st.seconds[h];
+      }
       lua_pushvalue(L, st.fn[h]);
       lua_pushvalue(L, 1);
       lua_pushinteger(L, done);
@@ -1611,18 +1652,6 @@ static int l_terms(lua_State *L) {
   }
   return 1;
 }
-
-/* ====================================================================== */
-/* later outputs                                                           */
-
-/*
-** TO BE BOUND (a later step): VTU frames and checkpoints (kernel/vtu.*,
-** kernel/checkpoint.*), pictures (kernel/render.*), defect charges and
-** tubes (kernel/analysis.*). Their methods go into sim_methods below,
-** e.g. sim:write_vtu(path), sim:checkpoint(path), tentacle.restore(path),
-** sim:render(path, opts), sim:defects(), sim:tubes(opts). Nothing here
-** pretends to provide them yet.
-*/
 
 /* ====================================================================== */
 /* module                                                                  */
@@ -1700,6 +1729,8 @@ LTT_EXPORT int luaopen_tentacle(lua_State *L) {
   luaL_setfuncs(L, sim_meta, 0);
   luaL_newlibtable(L, sim_methods);
   luaL_setfuncs(L, sim_methods, 0);
+  luaL_setfuncs(L, ltt_io_methods, 0);
+  luaL_setfuncs(L, ltt_analysis_methods, 0);
   lua_setfield(L, -2, "__index");
   lua_pop(L, 1);
   ltt_sel_open(L);
@@ -1707,5 +1738,6 @@ LTT_EXPORT int luaopen_tentacle(lua_State *L) {
   lua_pushliteral(L, TT_VERSION);
   lua_setfield(L, -2, "version");
   ltt_params_open(L);
+  ltt_io_open(L);
   return 1;
 }

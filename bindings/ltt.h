@@ -1,14 +1,18 @@
 /*
 ** ltt.h: internals shared by the files of the Lua module `tentacle`
 ** (ltentacle.c: the module and the Sim type; lsel.c: selections;
-** lparams.c: declared protocol parameters and the run record). Nothing
-** here is exported from tentacle.so: only luaopen_tentacle is.
+** lparams.c: declared protocol parameters, the run record, JSON; lio.c:
+** frames, checkpoints, pictures; lanalysis.c: defects and tubes).
+** Nothing here is exported from tentacle.so: only luaopen_tentacle is.
 */
 #ifndef LTT_H
 #define LTT_H
 
 #include <lua.h>
 #include <lauxlib.h>
+
+#include "activity.h"
+#include "sim.h"
 
 #define LTT_EXPORT __attribute__((visibility("default")))
 
@@ -19,6 +23,30 @@
 #define LTT_STOP "tentacle.stop"  /* light userdata: "listing done" error value */
 
 LTT_EXPORT int luaopen_tentacle(lua_State *L);
+
+/* ---- the Sim type (ltentacle.c) ---- */
+
+/* the userdata behind a "tentacle.Sim" */
+typedef struct ltt_sim {
+  tt_sim *s;                /* NULL once closed */
+  tt_activity *act;         /* NULL without activity */
+  int running;              /* a stage is in progress */
+  double wout[TT_NMOVE];    /* during a stage: the move weights outside it */
+} ltt_sim;
+
+/* argument arg must be an open Sim */
+ltt_sim *ltt_sim_check(lua_State *L, int arg);
+
+/* ---- frames, checkpoints, pictures (lio.c) ---- */
+
+/* add write_pvd, clock, isatty to the module table on top */
+void ltt_io_open(lua_State *L);
+/* the Sim methods of lio.c, for the method table */
+extern const luaL_Reg ltt_io_methods[];
+
+/* ---- defects and tubes (lanalysis.c) ---- */
+
+extern const luaL_Reg ltt_analysis_methods[];
 
 /* ---- selections (lsel.c) ---- */
 

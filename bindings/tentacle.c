@@ -3,6 +3,7 @@
 ** `tentacle` module built in (require "tentacle" finds it preloaded):
 **   tentacle run PROTOCOL.lua [name=value ...]
 **   tentacle params PROTOCOL.lua
+**   tentacle render FRAME.vtu OUT.png [color=.. view=.. width=.. height=..]
 **   tentacle --help | --version
 ** GSL's abort-on-error handler is switched off; the script runs under
 ** lua_pcall with a traceback message handler, so an error prints
@@ -23,12 +24,17 @@ static const char *progname = "tentacle";
 static void usage(FILE *f) {
   fprintf(f,
           "usage: %s run PROTOCOL.lua [name=value ...]   run a protocol\n"
+          "       %s run PROTOCOL.lua resume=DIR             continue a run from DIR/checkpoint.tt\n"
           "       %s params PROTOCOL.lua                 list its parameters\n"
+          "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
           "       %s --help | --version\n"
           "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
           "DIR/params.json with its parameters, seed and version. The script's\n"
-          "directory is searched first by require (for protocols/hydra.lua).\n",
-          progname, progname, progname);
+          "directory is searched first by require (for protocols/hydra.lua).\n"
+          "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
+          "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
+          "  min= max= (colour range; default the data's)\n",
+          progname, progname, progname, progname, progname);
 }
 
 /* message handler: the error with a traceback (once), objects with
@@ -121,6 +127,65 @@ static int run_script(lua_State *L, const char *mode, const char *script, int ar
   return 0;
 }
 
+/* tentacle render FRAME.vtu OUT.png [name=value ...]: 0 ok, 1 failed,
+** 2 bad arguments. The options go to tentacle.render_vtu as a table. */
+static int render_cmd(lua_State *L, int argc, char **argv) {
+  static const char *const names[] = {"color", "view", "width", "height", "fill", "edges",
+                                      "min", "max", NULL};
+  luaL_openlibs(L);
+  luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
+  lua_getfield(L, -1, "render_vtu");
+  lua_pushstring(L, argv[0]);
+  lua_pushstring(L, argv[1]);
+  lua_newtable(L);
+  for (int i = 2; i < argc; i++) {
+    const char *a = argv[i], *eq = strchr(a, '=');
+    if (!eq || eq == a) {
+      fprintf(stderr, "%s: render: argument '%s': expected name=value\n", progname, a);
+      return 2;
+    }
+    size_t n = (size_t)(eq - a);
+    int k = -1;
+    for (int j = 0; names[j]; j++)
+      if (strlen(names[j]) == n && !strncmp(a, names[j], n)) k = j;
+    if (k < 0) {
+      fprintf(stderr, "%s: render: unknown option '%.*s' (options: color, view, width, height, "
+              "fill, edges, min, max)\n", progname, (int)n, a);
+      return 2;
+    }
+    const char *v = eq + 1;
+    if (k <= 1) {
+      lua_pushstring(L, v);
+    } else if (k == 5) {
+      if (strcmp(v, "0") && strcmp(v, "1") && strcmp(v, "true") && strcmp(v, "false")) {
+        fprintf(stderr, "%s: render: option 'edges': 0 or 1 expected, got '%s'\n", progname, v);
+        return 2;
+      }
+      lua_pushboolean(L, !strcmp(v, "1") || !strcmp(v, "true"));
+    } else if (!lua_stringtonumber(L, v)) {
+      fprintf(stderr, "%s: render: option '%s': number expected, got '%s'\n", progname, names[k],
+              v);
+      return 2;
+    }
+    lua_setfield(L, -2, names[k]);
+  }
+  lua_pushcfunction(L, msghandler);
+  lua_insert(L, -5);
+  if (lua_pcall(L, 3, 2, -5) != LUA_OK) {
+    /* a bad option value: "bad argument #3 to '?' (option 'width' must be ...)" */
+    const char *m = lua_tostring(L, -1), *p = m ? strchr(m, '(') : NULL;
+    const char *e = p ? strchr(p, '\n') : NULL;
+    fprintf(stderr, "%s: render: %.*s\n", progname, p ? (int)((e ? e : p + strlen(p)) - p - 2) : 0,
+            p ? p + 1 : "");
+    return 2;
+  }
+  if (!lua_toboolean(L, -2)) {
+    fprintf(stderr, "%s: render: %s\n", progname, lua_tostring(L, -1));
+    return 1;
+  }
+  return 0;
+}
+
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
   if (argc < 2) { usage(stderr); return 2; }
@@ -132,6 +197,21 @@ int main(int argc, char **argv) {
   if (!strcmp(cmd, "--version") || !strcmp(cmd, "-v")) {
     printf("tentacle %s (%s)\n", TT_VERSION, LUA_RELEASE);
     return 0;
+  }
+  if (!strcmp(cmd, "render")) {
+    if (argc < 4) {
+      fprintf(stderr, "%s: render: wrong number of arguments\n", progname);
+      usage(stderr);
+      return 2;
+    }
+    lua_State *L = luaL_newstate();
+    if (!L) {
+      fprintf(stderr, "%s: cannot create a Lua state: not enough memory\n", progname);
+      return 1;
+    }
+    int status = render_cmd(L, argc - 2, argv + 2);
+    lua_close(L);
+    return status;
   }
   int run = !strcmp(cmd, "run"), params = !strcmp(cmd, "params");
   if ((!run && !params) || argc < 3 || (params && argc > 3)) {

@@ -9,10 +9,19 @@ hydra.lua: the shared pieces of the hydra protocols (Mukherjee & Sain,
   hydra.build(P [, {active = "cap" | "all" | "none"}]) -> sim, Z
       the body plan, zones, head defect and activity; Z holds the zone
       selections (cap, body, head, zone) and the geometry (sim:info())
-  hydra.series(path, columns) -> a CSV writer (:row(t), :close())
-  hydra.run(sim, P, Z [, {hooks = {...}, quiet = bool}]) -> summary
-      the stages: equilibrate (activity off), then the production run
-      (activity on), sampling series.csv every sample_every sweeps
+  hydra.run_params() -> the declarations every run has (frame_every,
+      frame_format, checkpoint_every, checkpoint_seconds, stop_after,
+      picture_size, picture_view); hydra.declare adds them
+  hydra.series(path, columns [, keep]) -> a CSV writer (:row(t), :close())
+  hydra.read_series(path) -> the rows of a series.csv
+  hydra.sample(sim, stage, c_ref) -> one row of hydra.COLUMNS
+  hydra.analyse(sim, c_ref) -> charged defects, tubes, total charge
+  hydra.run(sim, P, Z [, {stages =, hooks =, quiet =, on_sample =,
+      summary =}]) -> result
+      the stages (default: equilibrate with the activity off, then the
+      production run with it on) and the whole run directory: series.csv,
+      frames/ and run.pvd, checkpoint.tt (and resume=DIR), summary.json,
+      final.png, the progress line
 
 Body plan: a short cylinder (tag cylinder) capped by a hemisphere (cap,
 with the apex on top) and a nearly flat foot (foot). The body (cylinder
@@ -89,6 +98,7 @@ extra = {declarations}} -> P: the shared declarations with the protocol's
 defaults, then its own; raises for a default naming no parameter ]]
 function hydra.declare(spec)
   local decl = shared()
+  for _, d in ipairs(hydra.run_params()) do decl[#decl + 1] = d end
   for _, d in ipairs(spec.extra or {}) do decl[#decl + 1] = d end
   local byname = {}
   for _, d in ipairs(decl) do byname[d[1]] = d end
@@ -198,85 +208,421 @@ local function rezone(sim, Z)
   end
 end
 
---[[ hydra.series(path, columns) -> writer: a CSV file with a header row;
-writer:row(t) writes t[column] for each column (flushing), writer:close() ]]
-function hydra.series(path, columns)
-  local f = assert(io.open(path, "w"))
-  f:write(table.concat(columns, ","), "\n")
+--[[ hydra.series(path, columns [, keep]) -> writer: a CSV file with a
+header row; writer:row(t) writes t[column] for each column (flushing),
+writer.rows counts the rows, writer:close(). keep = k continues an
+existing file: its header and first k rows are kept, the rest dropped. ]]
+function hydra.series(path, columns, keep)
+  local header = table.concat(columns, ",")
+  local f
+  if keep then
+    local old = io.open(path, "r")
+    if not old then error(path .. ": missing (cannot continue the series)", 2) end
+    local lines = {}
+    for line in old:lines() do
+      lines[#lines + 1] = line
+      if #lines > keep then break end
+    end
+    old:close()
+    if lines[1] ~= header then
+      error(path .. ": its header is not this run's (" .. tostring(lines[1]) .. ")", 2)
+    end
+    if #lines < keep + 1 then
+      error(string.format("%s: has %d rows, the checkpoint counts %d", path, #lines - 1, keep), 2)
+    end
+    f = assert(io.open(path, "w"))
+    f:write(table.concat(lines, "\n", 1, keep + 1), "\n")
+  else
+    f = assert(io.open(path, "w"))
+    f:write(header, "\n")
+  end
   f:flush()
-  local w = {}
+  local w = {rows = keep or 0}
   function w:row(t)
     local out = {}
     for i, c in ipairs(columns) do
       local v = t[c]
-      if math.type(v) == "float" then out[i] = string.format("%.10g", v)
+      if math.type(v) == "float" then out[i] = string.format("%.17g", v)
       else out[i] = tostring(v == nil and "" or v) end
     end
     f:write(table.concat(out, ","), "\n")
     f:flush()
+    self.rows = self.rows + 1
   end
   function w:close() if f then f:close() f = nil end end
   return w
 end
 
-hydra.COLUMNS = {"sweep", "stage", "energy", "bend", "par", "perp", "ll", "nplus", "fraction",
-                 "A", "area", "volume", "acc_shift", "acc_rotate", "acc_flip", "seconds"}
-
--- one row of the standard columns
-function hydra.sample(sim, stage, t0)
-  local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
-  return {sweep = sim:sweeps(), stage = stage, energy = e.total, bend = e.bend, par = e.par,
-          perp = e.perp, ll = e.ll, nplus = act and act.nplus or 0,
-          fraction = act and act.fraction or 0, A = act and act.A or 0, area = sim:area(),
-          volume = sim:volume(), acc_shift = a.shift, acc_rotate = a.rotate, acc_flip = a.flip,
-          seconds = os.clock() - t0}
+--[[ hydra.read_series(path) -> list of rows (tables by column name;
+numbers where the text is one) ]]
+function hydra.read_series(path)
+  local f = io.open(path, "r")
+  if not f then error(path .. ": cannot open", 2) end
+  local cols, rows = nil, {}
+  for line in f:lines() do
+    local t = {}
+    for v in (line .. ","):gmatch("([^,]*),") do t[#t + 1] = v end
+    if not cols then cols = t
+    else
+      local r = {}
+      for i, c in ipairs(cols) do r[c] = tonumber(t[i]) or t[i] end
+      rows[#rows + 1] = r
+    end
+  end
+  f:close()
+  return rows
 end
 
---[[ hydra.run(sim, P, Z [, opts]) -> {sweeps, interrupted, seconds}. The
-stages: 'equilibrate' (P.equilibrate sweeps, activity off) and 'grow'
-(P.sweeps sweeps, activity on when there is one). series.csv in P.out
-gets a row every P.sample_every sweeps; zones=geometry re-applies the zones
-every P.rezone_every sweeps; opts.hooks ({every =, fn = fn(sim, k)}) are
-output hooks for both stages (VTU frames, pictures: a later step). ]]
+-- series.csv: energies in kT, area a0^2, volume a0^3, acceptance ratios
+-- since the start of the run (the counters travel in checkpoints); tubes,
+-- defects (charged ones) and charge (their total, in units) are empty
+-- without directors
+hydra.COLUMNS = {"sweep", "stage", "e_bend", "e_par", "e_perp", "e_ll", "e_volume",
+                 "e_pressure", "e_total", "nplus", "fraction", "A", "acc_shift", "acc_rotate",
+                 "acc_flip", "area", "volume", "tubes", "defects", "charge"}
+
+-- the charged defects and the tubes now (nil, nil without directors);
+-- tubes are looked for at curvature c_ref (1/a0)
+function hydra.analyse(sim, c_ref)
+  local all, total = sim:defects()
+  if not all then return nil, nil end
+  local defects = {}
+  for _, d in ipairs(all) do
+    if d.charge ~= 0 then defects[#defects + 1] = d end
+  end
+  local tubes = sim:tubes{c_ref = c_ref or 1}
+  return defects, tubes, total
+end
+
+-- one row of the standard columns; c_ref as for hydra.analyse
+function hydra.sample(sim, stage, c_ref)
+  local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
+  local defects, tubes, charge = hydra.analyse(sim, c_ref)
+  return {sweep = sim:sweeps(), stage = stage, e_bend = e.bend, e_par = e.par,
+          e_perp = e.perp, e_ll = e.ll, e_volume = e.volume, e_pressure = e.pressure,
+          e_total = e.total, nplus = act and act.nplus or 0,
+          fraction = act and act.fraction or 0, A = act and act.A or 0,
+          acc_shift = a.shift, acc_rotate = a.rotate, acc_flip = a.flip,
+          area = sim:area(), volume = sim:volume(), tubes = tubes and #tubes,
+          defects = defects and #defects, charge = charge}
+end
+
+-- the output and checkpoint parameters every run has (hydra.declare adds
+-- them; other protocols append hydra.run_params() to their declarations)
+function hydra.run_params()
+  return {
+    {"frame_every", "integer", 1000, "sweeps",
+     "VTU frame interval within a stage (frames also at the start and at each stage end; 0: none)",
+     min = 0},
+    {"frame_format", "string", "binary", "", "VTU encoding (binary: appended, zlib-compressed)",
+     choices = {"binary", "ascii"}},
+    {"checkpoint_every", "integer", 10000, "sweeps", "checkpoint interval within a stage (0: off)",
+     min = 0},
+    {"checkpoint_seconds", "number", 600, "s", "also checkpoint after this much wall time (0: off)",
+     min = 0, runtime = true},
+    {"stop_after", "integer", 0, "sweeps",
+     "end this invocation after this many sweeps of the run, with a checkpoint (0: run to the end)",
+     min = 0, runtime = true},
+    {"picture_size", "integer", 800, "px", "width and height of final.png", min = 16, max = 8192},
+    {"picture_view", "string", "front", "", "viewpoint of final.png (front: along +y, z up)",
+     choices = {"front", "side", "top", "iso"}},
+  }
+end
+
+-- the host's position in the run, as the checkpoint's blob: "key value"
+-- lines (integers, or comma lists of integers; floats in %.17g)
+local BLOB_VERSION = 1
+
+local function encode_position(pos)
+  local keys = {}
+  for k in pairs(pos) do keys[#keys + 1] = k end
+  table.sort(keys)
+  local out = {}
+  for _, k in ipairs(keys) do
+    local v = pos[k]
+    if type(v) == "table" then
+      local t = {}
+      for i, x in ipairs(v) do t[i] = string.format("%d", x) end
+      v = "[" .. table.concat(t, ",") .. "]"
+    elseif math.type(v) == "float" then
+      v = string.format("%.17g", v)
+    else
+      v = tostring(v)
+    end
+    out[#out + 1] = k .. " " .. v
+  end
+  return table.concat(out, "\n") .. "\n"
+end
+
+local function decode_position(blob, path)
+  local pos = {}
+  for k, v in blob:gmatch("([%w_]+) ([^\n]*)\n") do
+    if v:sub(1, 1) == "[" then
+      local t = {}
+      for x in v:gmatch("%-?%d+") do t[#t + 1] = math.tointeger(tonumber(x)) end
+      pos[k] = t
+    else
+      pos[k] = math.tointeger(tonumber(v)) or tonumber(v) or v
+    end
+  end
+  if pos.blob ~= BLOB_VERSION or not pos.stage or not pos.k or not pos.rows then
+    error(path .. ": the checkpoint does not hold a position of this run helper", 0)
+  end
+  return pos
+end
+
+local function fmt_time(t)
+  if not (t >= 0 and t < 1e9) then return "?" end
+  t = math.floor(t + 0.5)
+  if t >= 3600 then return string.format("%dh%02dm", t // 3600, t % 3600 // 60) end
+  if t >= 60 then return string.format("%dm%02ds", t // 60, t % 60) end
+  return string.format("%ds", t)
+end
+
+--[[ hydra.run(sim, P, Z [, opts]) -> result. The stages (opts.stages, a
+list of {name, sweeps, activity}; default 'equilibrate' (P.equilibrate
+sweeps, activity off) then 'grow' (P.sweeps, activity on when there is
+one)) with the full run directory in P.out:
+
+  series.csv       a row every P.sample_every sweeps of a stage
+  frames/*.vtu     frames at the start, every P.frame_every sweeps of a
+  run.pvd          stage and at each stage end; the collection by sweep
+  checkpoint.tt    every P.checkpoint_every sweeps of a stage, every
+                   P.checkpoint_seconds, on SIGINT/SIGTERM, after
+                   P.stop_after sweeps of the run, and at the end
+  summary.json     at the end of the invocation
+  final.png        the final surface (activity colours)
+
+With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by the
+script, is replaced by the checkpoint in P.out (required when P.out is
+DIR, optional in a sub-directory of it: a missing one starts afresh), the
+completed stages are skipped and the current one continues where the
+checkpoint left it; series.csv keeps its rows up to the checkpoint. A
+progress line goes to stderr unless P.quiet. zones=geometry re-applies
+the zones every P.rezone_every sweeps; opts.hooks ({every =, fn =
+fn(sim, k)}) run in every stage; opts.on_sample(row) sees every row.
+result: {sweeps (this invocation), total (sim:sweeps()), complete,
+interrupted, stopped, seconds (wall, this invocation), summary}. ]]
 function hydra.run(sim, P, Z, opts)
   opts = opts or {}
-  local t0 = os.clock()
-  local series = hydra.series(P.out .. "/series.csv", hydra.COLUMNS)
-  local total = P.equilibrate + P.sweeps
-  local progress = math.max(P.sample_every, (total // 10 // P.sample_every) * P.sample_every)
-  local done_all, interrupted = 0, false
-  local stages = {
+  local inv0 = tentacle.clock()
+  local wall0, cpu0 = inv0, os.clock()
+  local out = P.out
+  local ckpt = out .. "/checkpoint.tt"
+  local stages = opts.stages or {
     {name = "equilibrate", sweeps = P.equilibrate, activity = false},
     {name = "grow", sweeps = P.sweeps, activity = sim:activity_info() ~= nil},
   }
-  local geometric = P.zones == "geometry"
-  for _, st in ipairs(stages) do
-    if st.sweeps > 0 and not interrupted then
-      local hooks = {}
-      for _, h in ipairs(opts.hooks or {}) do hooks[#hooks + 1] = h end
-      if geometric then
-        hooks[#hooks + 1] = {every = P.rezone_every, fn = function(s) rezone(s, Z) end}
+  local sweeps_list = {}
+  for i, st in ipairs(stages) do sweeps_list[i] = st.sweeps end
+
+  -- where the run stands: fresh, or the checkpoint's position
+  local pos = {blob = BLOB_VERSION, stage = 1, k = 0, rows = 0, frames = {}, wall = 0.0,
+               cpu = 0.0, sweeps = sweeps_list}
+  local info = tentacle.run_info()
+  local resumed = false
+  if info and info.resume then
+    local f = io.open(ckpt, "rb")
+    if f then
+      f:close()
+      local blob, err = sim:restore(ckpt)
+      if not blob then error("cannot resume: " .. err, 0) end
+      pos = decode_position(blob, ckpt)
+      if #pos.sweeps ~= #stages then
+        error(ckpt .. ": the checkpoint's run has " .. #pos.sweeps .. " stages, this one " ..
+              #stages, 0)
       end
-      local done
-      done, interrupted = sim:run{
-        sweeps = st.sweeps, activity = st.activity, hooks = hooks, every = P.sample_every,
-        sample = function(s, k)
-          local row = hydra.sample(s, st.name, t0)
-          series:row(row)
-          if not opts.quiet and (done_all + k) % progress == 0 then
-            io.write(string.format("%-11s sweep %7d  E %12.2f  N+/N %.3f  acc %.2f %.2f %.3f  %6.1fs\n",
-              st.name, row.sweep, row.energy, row.fraction, row.acc_shift, row.acc_rotate,
-              row.acc_flip, row.seconds))
-            io.flush()
-          end
-        end}
-      done_all = done_all + done
+      for i = 1, #stages do
+        if pos.sweeps[i] ~= stages[i].sweeps then
+          error(string.format("%s: stage %d of the checkpoint's run has %d sweeps, this one %d",
+                              ckpt, i, pos.sweeps[i], stages[i].sweeps), 0)
+        end
+      end
+      resumed = true
+    elseif out == info.resume then
+      error("cannot resume: " .. ckpt .. " does not exist", 0)
     end
   end
+
+  local function result(extra)
+    local r = {sweeps = 0, total = sim:sweeps(), complete = pos.stage > #stages,
+               interrupted = false, stopped = false, seconds = tentacle.clock() - inv0}
+    for k, v in pairs(extra or {}) do r[k] = v end
+    return r
+  end
+  if resumed and pos.stage > #stages then
+    if not P.quiet then io.stderr:write(out .. ": the run is already complete\n") end
+    return result()
+  end
+  local sweeps0 = sim:sweeps()
+
+  if P.frame_every > 0 then assert(tentacle.mkdir(out .. "/frames")) end
+  local series = hydra.series(out .. "/series.csv", hydra.COLUMNS, resumed and pos.rows or nil)
+
+  -- frames and the collection
+  local frame_names, frame_times = {}, {}
+  local function write_pvd()
+    local ok, err = tentacle.write_pvd(out .. "/run.pvd", frame_names, frame_times)
+    if not ok then error(err, 0) end
+  end
+  local function list_frame(sweep)
+    frame_names[#frame_names + 1] = string.format("frames/frame_%08d.vtu", sweep)
+    frame_times[#frame_times + 1] = sweep
+  end
+  for _, sw in ipairs(pos.frames) do list_frame(sw) end
+  local function frame(s)
+    if P.frame_every == 0 then return end
+    local sw = s:sweeps()
+    if pos.frames[#pos.frames] == sw then return end
+    local name = string.format("frames/frame_%08d.vtu", sw)
+    local ok, err = s:write_vtu(out .. "/" .. name, {ascii = P.frame_format == "ascii"})
+    if not ok then error(err, 0) end
+    pos.frames[#pos.frames + 1] = sw
+    list_frame(sw)
+    write_pvd()
+  end
+  if resumed and (P.frame_every > 0 or #frame_names > 0) then write_pvd() end
+
+  -- checkpoints
+  local function checkpoint(s)
+    pos.rows = series.rows
+    pos.wall = pos.wall + (tentacle.clock() - wall0)
+    pos.cpu = pos.cpu + (os.clock() - cpu0)
+    wall0, cpu0 = tentacle.clock(), os.clock()
+    local ok, err = s:checkpoint(ckpt, encode_position(pos))
+    if not ok then error(err, 0) end
+  end
+
+  -- progress
+  local quiet = P.quiet or opts.quiet
+  local tty = tentacle.isatty()
+  local last_row
+
+  local geometric = P.zones == "geometry"
+  local c_ref = (P.c_perp or 0) > 0 and P.c_perp or 1
+  local total_run, before = 0, {}
+  for i, st in ipairs(stages) do before[i] = total_run; total_run = total_run + st.sweeps end
+  local interrupted, stopped = false, false
+  if not resumed then frame(sim) end
+
+  for i = pos.stage, #stages do
+    local st = stages[i]
+    local start = (i == pos.stage) and pos.k or 0
+    pos.stage, pos.k = i, start
+    local upto = st.sweeps
+    if P.stop_after and P.stop_after > 0 then
+      upto = math.max(start, math.min(st.sweeps, P.stop_after - before[i]))
+    end
+    local hooks = {}
+    if geometric then
+      hooks[#hooks + 1] = {every = P.rezone_every, fn = function(s) rezone(s, Z) end}
+    end
+    for _, h in ipairs(opts.hooks or {}) do hooks[#hooks + 1] = h end
+    if P.frame_every > 0 then hooks[#hooks + 1] = {every = P.frame_every, fn = frame} end
+    if P.checkpoint_every > 0 then
+      hooks[#hooks + 1] = {every = P.checkpoint_every, fn = function(s, k)
+        pos.k = k
+        checkpoint(s)
+      end}
+    end
+    if P.checkpoint_seconds > 0 then
+      hooks[#hooks + 1] = {seconds = P.checkpoint_seconds, fn = function(s, k)
+        pos.k = k
+        checkpoint(s)
+      end}
+    end
+    local t_stage, k_stage = tentacle.clock(), start
+    local function progress(s, k, final)
+      local dt = tentacle.clock() - t_stage
+      local rate = dt > 0 and (k - k_stage) / dt or 0
+      local act = s:activity_info()
+      local line = string.format("%-11s %9d / %d sweeps  %7.1f sweeps/s  ETA %-7s  N+ %d",
+        st.name, k, st.sweeps, rate, rate > 0 and fmt_time((st.sweeps - k) / rate) or "?",
+        act and act.nplus or 0)
+      if last_row and last_row.tubes then line = line .. string.format("  tubes %d", last_row.tubes) end
+      if tty then
+        io.stderr:write("\r", line, "\27[K", final and "\n" or "")
+      else
+        io.stderr:write(line, "\n")
+      end
+      io.stderr:flush()
+    end
+    if not quiet and upto > start then
+      if tty then
+        hooks[#hooks + 1] = {seconds = 0.5, fn = function(s, k) progress(s, k) end}
+      else
+        local step = math.max(1, -(-st.sweeps // 10))
+        hooks[#hooks + 1] = {every = step, fn = function(s, k) if k < st.sweeps then progress(s, k) end end}
+      end
+    end
+    local k, intr = start, false
+    if upto > start then
+      k, intr = sim:run{
+        sweeps = upto, start = start, activity = st.activity, hooks = hooks,
+        every = P.sample_every,
+        sample = function(s)
+          local row = hydra.sample(s, st.name, c_ref)
+          if opts.on_sample then opts.on_sample(row) end
+          series:row(row)
+          last_row = row
+        end}
+    end
+    if not quiet and upto > start then progress(sim, k, true) end
+    pos.k = k
+    if intr then interrupted = true break end
+    if k < st.sweeps then stopped = true break end
+    frame(sim)  -- the end of the stage
+    pos.stage, pos.k = i + 1, 0
+  end
+  if not interrupted and not stopped then pos.stage, pos.k = #stages + 1, 0 end
+  checkpoint(sim)
   series:close()
-  local seconds = os.clock() - t0
-  tentacle.record{sweeps_done = done_all, interrupted = interrupted, cpu_seconds = seconds}
-  return {sweeps = done_all, interrupted = interrupted, seconds = seconds}
+
+  -- the summary and the picture
+  local wall = pos.wall  -- every invocation's, this one included (checkpoint added it)
+  local done = sim:sweeps() - sweeps0
+  local seconds = tentacle.clock() - inv0
+  local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
+  local summary = {
+    protocol = info and info.protocol or "?", version = tentacle.version,
+    complete = pos.stage > #stages, interrupted = interrupted, stopped = stopped,
+    sweeps = sim:sweeps(), stage = pos.stage <= #stages and stages[pos.stage].name or nil,
+    stage_sweep = pos.stage <= #stages and pos.k or nil,
+    energy = e, acceptance = {shift = a.shift, rotate = a.rotate, flip = a.flip},
+    area = sim:area(), volume = sim:volume(),
+    activity = act and {nplus = act.nplus, n = act.n, fraction = act.fraction, A = act.A,
+                        target = act.n0plus} or nil,
+    wall_seconds = wall, cpu_seconds = pos.cpu,
+    sweeps_per_second = seconds > 0 and done / seconds or 0,
+    invocation = {sweeps = done, wall_seconds = seconds, resumed = resumed},
+    frames = #pos.frames, series_rows = series.rows,
+  }
+  local defects, tubes, charge = hydra.analyse(sim, c_ref)
+  if defects then
+    summary.defects, summary.tubes, summary.total_charge = {}, {}, charge
+    for i, d in ipairs(defects) do
+      summary.defects[i] = {charge = d.charge, faces = d.nfaces, position = d.x}
+    end
+    for i, t in ipairs(tubes) do
+      summary.tubes[i] = {length = t.length, radius = t.radius, radius_c1 = t.radius_c1,
+                          vertices = t.nv, tip = t.tip, base = t.base,
+                          tip_charge = t.tip_charge, base_charge = t.base_charge}
+    end
+    summary.tube_c_ref = c_ref
+  end
+  if opts.summary then opts.summary(summary, sim) end
+  local ok, err = tentacle.write_json(out .. "/summary.json", summary)
+  if not ok then error(err, 0) end
+  if tentacle.render_available then
+    ok, err = sim:render(out .. "/final.png", {color = "activity", width = P.picture_size or 800,
+                                                height = P.picture_size or 800,
+                                                view = P.picture_view or "front"})
+    if not ok then error(err, 0) end
+  end
+  tentacle.record{sweeps_done = sim:sweeps(), interrupted = interrupted,
+                  wall_seconds = wall, cpu_seconds = pos.cpu}
+  return result{sweeps = done, interrupted = interrupted, stopped = stopped,
+                complete = pos.stage > #stages, seconds = seconds, summary = summary}
 end
 
 return hydra

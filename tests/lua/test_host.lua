@@ -39,7 +39,7 @@ local function bad(args, ...)
   T.eq(code, 1, "exit status for " .. args)
   for _, want in ipairs{...} do T.ok(text:find(want, 1, true), args .. ": message has " .. want .. "\n" .. text) end
 end
-bad("foo=1", "vesicle.lua:", "unknown parameter 'foo' (known: nu, kappa, sweeps, sample_every, temperature, seed, out)")
+bad("foo=1", "vesicle.lua:", "unknown parameter 'foo' (known: nu, kappa, sweeps, sample_every, temperature, frame_every,", "seed, out, quiet)")
 bad("nu=abc", "parameter 'nu': integer expected, got 'abc'")
 bad("nu=2.5", "parameter 'nu': integer expected, got '2.5'")
 bad("nu=0", "parameter 'nu' must be in [1, 100], got 0")
@@ -61,7 +61,10 @@ local json = T.read(tmp .. "/ves/params.json")
 T.ok(json:find('"seed": 42', 1, true) and json:find('"version": "', 1, true) and
      json:find('"file": "' .. proto .. 'vesicle.lua"', 1, true), "params.json record")
 T.ok(json:find('"nu": {', 1, true) and json:find('"value": 3', 1, true), "params.json values")
-T.ok(T.read(tmp .. "/ves/series.csv"):find("^sweep,energy"), "series.csv")
+T.ok(T.read(tmp .. "/ves/series.csv"):find("^sweep,stage,e_bend,"), "series.csv")
+for _, f in ipairs{"summary.json", "final.png", "checkpoint.tt", "run.pvd"} do
+  T.ok(T.read(tmp .. "/ves/" .. f), "the run directory has " .. f)
+end
 
 -- script errors: file:line, message, traceback, exit 1, outputs kept
 local script = tmp .. "/broken.lua"
@@ -111,7 +114,7 @@ T.ok(rc == 1 and out:find("cannot open", 1, true), "missing script\n" .. out)
 -- interrupts: SIGINT and SIGTERM end the stage cleanly, outputs finished, exit 130
 for _, sig in ipairs{"INT", "TERM"} do
   local dir = tmp .. "/intr-" .. sig
-  rc, out = T.sh("timeout --preserve-status -s " .. sig .. " 1.5 " .. H .. " run " .. proto ..
+  rc, out = T.sh("timeout --foreground --preserve-status -s " .. sig .. " 1.5 " .. H .. " run " .. proto ..
                  "vesicle.lua nu=10 sweeps=100000000 sample_every=10 out=" .. dir)
   T.eq(rc, 130, "exit status after SIG" .. sig .. "\n" .. out)
   T.ok(out:find("interrupted; outputs finished", 1, true), "interrupt message")

@@ -1,0 +1,337 @@
+/*
+** lio.c: what a run leaves behind, bound for Lua: VTU frames and the PVD
+** collection (kernel/vtu.h), checkpoints with the host's blob
+** (kernel/checkpoint.h), PNG pictures (kernel/render.h), plus the wall
+** clock and the terminal test the progress line needs. Files are
+** expected runtime failures: these return nil and the kernel's message;
+** bad arguments raise. Scratch arrays live in GC-owned userdata, so a
+** raise leaks nothing.
+*/
+#define _POSIX_C_SOURCE 200809L
+
+#include "ltt.h"
+
+#include "analysis.h"
+#include "checkpoint.h"
+#include "geometry.h"
+#include "mesh.h"
+#include "render.h"
+#include "status.h"
+#include "vtu.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define MSG 512
+
+/* n bytes of scratch owned by Lua's collector (pushed) */
+static void *scratch(lua_State *L, size_t n) {
+  return lua_newuserdatauv(L, n ? n : 1, 0);
+}
+
+/* push nil, msg; return 2 */
+static int fail(lua_State *L, const char *msg) {
+  lua_pushnil(L);
+  lua_pushstring(L, msg);
+  return 2;
+}
+
+/* ====================================================================== */
+/* frames                                                                  */
+
+/*
+** sim:write_vtu(path, {ascii = false}) -> true, or nil and a message.
+** One frame (kernel/vtu.h): positions, triangles, the point arrays
+** activity, zone, pinned, kappa, cperp, H, K, c1, c2, director, normal,
+** the cell array charge (each face's charge of the director field,
+** kernel/analysis.h; 0 without directors). Appended binary
+** (zlib-compressed when the kernel has zlib) unless ascii. Written
+** atomically.
+*/
+static int sim_write_vtu(lua_State *L) {
+  static const char *const keys[] = {"ascii", NULL};
+  ltt_sim *u = ltt_sim_check(L, 1);
+  const char *path = luaL_checkstring(L, 2);
+  int ascii = 0;
+  if (!lua_isnoneornil(L, 3)) {
+    ltt_opt_keys(L, 3, keys);
+    ascii = ltt_opt_boolean(L, 3, "ascii", 0);
+  }
+  signed char *q = NULL;
+  if (u->s->dir) {
+    q = scratch(L, (size_t)u->s->m->nf);
+    int total, cs = tt_face_charges(u->s, q, &total);
+    if (cs != TT_OK && cs != TT_EGEOM) q = NULL;  /* TT_EGEOM: charges filled, total off */
+  }
+  char msg[MSG];
+  int st = tt_vtu_write(u->s, u->act ? u->act->state : NULL, q, path, ascii, msg, sizeof msg);
+  if (st != TT_OK) return fail(L, msg);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/*
+** tentacle.write_pvd(path, files, times) -> true, or nil and a message.
+** The ParaView collection listing files[i] (paths relative to the .pvd)
+** at timestep times[i]; the lists must be of the same length.
+*/
+static int l_write_pvd(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  lua_Integer n = (lua_Integer)lua_rawlen(L, 2);
+  luaL_argcheck(L, (lua_Integer)lua_rawlen(L, 3) == n, 3, "as many times as files expected");
+  luaL_argcheck(L, n <= 10000000, 2, "too many frames");
+  const char **files = scratch(L, sizeof *files * (size_t)n);
+  double *times = scratch(L, sizeof *times * (size_t)n);
+  for (lua_Integer i = 0; i < n; i++) {
+    if (lua_rawgeti(L, 2, i + 1) != LUA_TSTRING)
+      return luaL_argerror(L, 2, lua_pushfstring(L, "file %I is not a string", i + 1));
+    files[i] = lua_tostring(L, -1);  /* anchored by the table */
+    lua_pop(L, 1);
+    if (lua_rawgeti(L, 3, i + 1) != LUA_TNUMBER)
+      return luaL_argerror(L, 3, lua_pushfstring(L, "time %I is not a number", i + 1));
+    times[i] = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+  }
+  char msg[MSG];
+  if (tt_vtu_write_pvd(path, files, times, (int)n, msg, sizeof msg) != TT_OK) return fail(L, msg);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/* ====================================================================== */
+/* checkpoints                                                             */
+
+/*
+** sim:checkpoint(path, blob = "") -> true, or nil and a message. The
+** whole state (kernel/checkpoint.h) and the host's blob, atomically.
+** Inside a stage the move weights saved are those outside it (the stage
+** applies its own again when it is continued).
+*/
+static int sim_checkpoint(lua_State *L) {
+  ltt_sim *u = ltt_sim_check(L, 1);
+  const char *path = luaL_checkstring(L, 2);
+  size_t n = 0;
+  const char *blob = luaL_optlstring(L, 3, "", &n);
+  double w[TT_NMOVE];
+  if (u->running) {
+    memcpy(w, u->s->weight, sizeof w);
+    memcpy(u->s->weight, u->wout, sizeof w);
+  }
+  char msg[MSG];
+  int st = tt_checkpoint_save(u->s, u->act, blob, n, path, msg, sizeof msg);
+  if (u->running) memcpy(u->s->weight, w, sizeof w);
+  if (st != TT_OK) return fail(L, msg);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/*
+** sim:restore(path) -> blob, or nil and a message. Replaces the whole
+** state of the sim (mesh, parameters, directors, generator, counters,
+** activity) with the checkpoint's; the build record (sim:info()) stays.
+** The checkpoint must hold as many vertices as the sim (selections stay
+** valid). A truncated or corrupted file gives the kernel's message and
+** changes nothing.
+*/
+static int sim_restore(lua_State *L) {
+  ltt_sim *u = ltt_sim_check(L, 1);
+  const char *path = luaL_checkstring(L, 2);
+  if (u->running) return luaL_error(L, "restore: cannot restore a sim while it runs a stage");
+  tt_sim *s;
+  tt_activity *a;
+  void *extra;
+  size_t nextra;
+  char msg[MSG];
+  if (tt_checkpoint_load(path, &s, &a, &extra, &nextra, msg, sizeof msg) != TT_OK)
+    return fail(L, msg);
+  if (s->m->nv != u->s->m->nv) {
+    lua_pushnil(L);
+    lua_pushfstring(L, "%s: the checkpoint holds %d vertices, this sim %d", path, s->m->nv,
+                    u->s->m->nv);
+    tt_activity_free(a);
+    tt_sim_free(s);
+    free(extra);
+    return 2;
+  }
+  tt_activity_free(u->act);
+  tt_sim_free(u->s);
+  u->s = s;
+  u->act = a;
+  lua_pushlstring(L, extra ? extra : "", extra ? nextra : 0);  /* (leaks extra on ENOMEM) */
+  free(extra);
+  return 1;
+}
+
+/* ====================================================================== */
+/* pictures                                                                */
+
+static const char *const color_names[] = {"activity", "H", "K", "c1", "c2", "kappa", "cperp",
+                                          NULL};
+enum { C_ACTIVITY, C_H, C_K, C_C1, C_C2, C_KAPPA, C_CPERP };
+
+/* the options table at arg into o and *color */
+static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
+  static const char *const keys[] = {"color", "view", "width", "height", "fill", "edges",
+                                     "min", "max", NULL};
+  tt_render_defaults(o);
+  *color = C_ACTIVITY;
+  if (lua_isnoneornil(L, arg)) return;
+  ltt_opt_keys(L, arg, keys);
+  lua_getfield(L, arg, "color");
+  if (!lua_isnil(L, -1)) {
+    const char *c = lua_tostring(L, -1);
+    int k = -1;
+    for (int i = 0; c && color_names[i]; i++)
+      if (!strcmp(c, color_names[i])) k = i;
+    if (k < 0)
+      luaL_argerror(L, arg, lua_pushfstring(L, "invalid color '%s' (activity, H, K, c1, c2, "
+                                               "kappa, cperp)", c ? c : luaL_typename(L, -1)));
+    *color = k;
+  }
+  lua_pop(L, 1);
+  lua_getfield(L, arg, "view");
+  if (!lua_isnil(L, -1)) {
+    const char *v = lua_tostring(L, -1);
+    int k = v ? tt_render_view(v) : -1;
+    if (k < 0)
+      luaL_argerror(L, arg, lua_pushfstring(L, "invalid view '%s' (front, side, top, iso)",
+                                            v ? v : luaL_typename(L, -1)));
+    o->view = k;
+  }
+  lua_pop(L, 1);
+  o->width = (int)ltt_opt_integer(L, arg, "width", o->width, 16, 8192);
+  o->height = (int)ltt_opt_integer(L, arg, "height", o->height, 16, 8192);
+  o->fill = ltt_opt_number(L, arg, "fill", o->fill, 0.1, 1.0);
+  o->edges = ltt_opt_boolean(L, arg, "edges", 0);
+  o->vmin = ltt_opt_number(L, arg, "min", NAN, -HUGE_VAL, HUGE_VAL);
+  o->vmax = ltt_opt_number(L, arg, "max", NAN, -HUGE_VAL, HUGE_VAL);
+}
+
+/*
+** sim:render(path, {color = 'activity', view = 'iso', width = 800,
+** height = 800, fill = 0.8, edges = false, min =, max =}) -> true, or nil
+** and a message. A PNG of the surface (kernel/render.h): coloured by
+** activity (yellow active, blue inactive; uniform without an activity)
+** or by a per-vertex scalar (H, K, c1, c2, kappa, cperp) through viridis
+** with a colour bar over [min, max] (default: the data's range).
+*/
+static int sim_render(lua_State *L) {
+  ltt_sim *u = ltt_sim_check(L, 1);
+  const char *path = luaL_checkstring(L, 2);
+  tt_render_opts o;
+  int color;
+  render_opts(L, 3, &o, &color);
+  tt_sim *s = u->s;
+  const tt_mesh *m = s->m;
+  int nv = m->nv, nf = m->nf;
+  int *faces = scratch(L, sizeof(int) * 3 * (size_t)nf);
+  tt_mesh_faces(m, faces);
+  double *scalar = NULL;
+  if (color != C_ACTIVITY) {
+    scalar = scratch(L, sizeof(double) * (size_t)nv);
+    for (int v = 0; v < nv; v++) {
+      double c1, c2, h, k;
+      if (color == C_KAPPA) { scalar[v] = s->kappa[v]; continue; }
+      if (color == C_CPERP) { scalar[v] = s->cperp ? s->cperp[v] : 0.0; continue; }
+      tt_geom_principal(&s->g, m, v, &c1, &c2, NULL, NULL, &h, &k);
+      scalar[v] = color == C_H ? h : color == C_K ? k : color == C_C1 ? c1 : c2;
+    }
+    o.label = color_names[color];
+  }
+  char msg[MSG];
+  int st = tt_render_png(nv, m->x, nf, faces, scalar,
+                         color == C_ACTIVITY && u->act ? u->act->state : NULL, &o, path, msg,
+                         sizeof msg);
+  if (st != TT_OK) return fail(L, msg);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/*
+** tentacle.render_vtu(frame, path, opts) -> true, or nil and a message.
+** The same picture from a .vtu frame (read with the kernel's reader; the
+** colour arrays are the frame's: activity, H, K, c1, c2, kappa, cperp).
+*/
+static int l_render_vtu(lua_State *L) {
+  const char *frame = luaL_checkstring(L, 1);
+  const char *path = luaL_checkstring(L, 2);
+  tt_render_opts o;
+  int color;
+  render_opts(L, 3, &o, &color);
+  char msg[MSG];
+  tt_vtu *f;
+  if (tt_vtu_read(frame, &f, msg, sizeof msg) != TT_OK) return fail(L, msg);
+  const tt_vtu_array *a = tt_vtu_find(f, color_names[color], 0);
+  unsigned char *act = NULL;
+  int st = TT_OK;
+  if (!a || a->ncomp != 1) {
+    snprintf(msg, sizeof msg, "%s: no point array '%s'", frame, color_names[color]);
+    st = TT_ECORRUPT;
+  } else if (color == C_ACTIVITY) {
+    act = malloc((size_t)f->nv);
+    if (!act) { st = TT_ENOMEM; snprintf(msg, sizeof msg, "%s: out of memory", frame); }
+    for (int v = 0; act && v < f->nv; v++) act[v] = a->v[v] != 0;
+  } else {
+    o.label = color_names[color];
+  }
+  if (st == TT_OK)
+    st = tt_render_png(f->nv, f->x, f->nf, f->faces, color == C_ACTIVITY ? NULL : a->v, act, &o,
+                       path, msg, sizeof msg);
+  free(act);
+  tt_vtu_free(f);
+  if (st != TT_OK) return fail(L, msg);
+  lua_pushboolean(L, 1);
+  return 1;
+}
+
+/* ====================================================================== */
+/* clock and terminal                                                      */
+
+/*
+** tentacle.clock() -> wall-clock seconds from a monotonic clock (for
+** rates and ETAs; os.clock is CPU time)
+*/
+static int l_clock(lua_State *L) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  lua_pushnumber(L, (double)t.tv_sec + 1e-9 * (double)t.tv_nsec);
+  return 1;
+}
+
+/*
+** tentacle.isatty() -> whether stderr is a terminal (progress lines)
+*/
+static int l_isatty(lua_State *L) {
+  lua_pushboolean(L, isatty(2));
+  return 1;
+}
+
+const luaL_Reg ltt_io_methods[] = {
+  {"write_vtu", sim_write_vtu},
+  {"checkpoint", sim_checkpoint},
+  {"restore", sim_restore},
+  {"render", sim_render},
+  {NULL, NULL}
+};
+
+static const luaL_Reg funcs[] = {
+  {"write_pvd", l_write_pvd},
+  {"render_vtu", l_render_vtu},
+  {"clock", l_clock},
+  {"isatty", l_isatty},
+  {NULL, NULL}
+};
+
+void ltt_io_open(lua_State *L) {
+  luaL_setfuncs(L, funcs, 0);
+  lua_pushboolean(L, tt_vtu_compressed());
+  lua_setfield(L, -2, "vtu_compressed");
+  lua_pushboolean(L, tt_render_available());
+  lua_setfield(L, -2, "render_available");
+}
