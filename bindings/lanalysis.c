@@ -22,15 +22,6 @@ static void *scratch(lua_State *L, size_t n) {
   return lua_newuserdatauv(L, n ? n : 1, 0);
 }
 
-static void set_vec(lua_State *L, const char *k, const double *x) {
-  lua_createtable(L, 3, 0);
-  for (int i = 0; i < 3; i++) {
-    lua_pushnumber(L, x[i]);
-    lua_rawseti(L, -2, i + 1);
-  }
-  lua_setfield(L, -2, k);
-}
-
 /* face charges into q (nf, scratch pushed); 1 if computed, 0 without
 ** directors; *total the sum (half-units), *warn the kernel's complaint */
 static int charges(lua_State *L, const tt_sim *s, signed char **q, int *total,
@@ -110,7 +101,7 @@ static int sim_defects(lua_State *L) {
     lua_setfield(L, -2, "charge");
     lua_pushinteger(L, d[i].nfaces);
     lua_setfield(L, -2, "nfaces");
-    set_vec(L, "x", d[i].x);
+    ltt_set_vec(L, "x", d[i].x);
     lua_rawseti(L, -2, i + 1);
   }
   lua_pushnumber(L, 0.5 * total);
@@ -165,8 +156,8 @@ static int sim_tubes(lua_State *L) {
     lua_pushnumber(L, t[i].length); lua_setfield(L, -2, "length");
     lua_pushnumber(L, t[i].radius); lua_setfield(L, -2, "radius");
     lua_pushnumber(L, t[i].radius_c1); lua_setfield(L, -2, "radius_c1");
-    set_vec(L, "tip", t[i].tip);
-    set_vec(L, "base", t[i].base);
+    ltt_set_vec(L, "tip", t[i].tip);
+    ltt_set_vec(L, "base", t[i].base);
     lua_pushinteger(L, t[i].tip_vertex + 1); lua_setfield(L, -2, "tip_vertex");
     if (have) {
       lua_pushnumber(L, 0.5 * t[i].tip_charge2); lua_setfield(L, -2, "tip_charge");

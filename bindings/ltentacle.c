@@ -572,7 +572,8 @@ static int sim_values(lua_State *L) {
   return 1;
 }
 
-static void set_vec(lua_State *L, const char *k, const double *x) {
+/* t[k] = {x[1], x[2], x[3]} for the table on top of the stack */
+void ltt_set_vec(lua_State *L, const char *k, const double *x) {
   lua_createtable(L, 3, 0);
   for (int i = 0; i < 3; i++) {
     lua_pushnumber(L, x[i]);
@@ -596,7 +597,7 @@ static int sim_vertex(lua_State *L) {
   lua_pushnumber(L, x[0]); lua_setfield(L, -2, "x");
   lua_pushnumber(L, x[1]); lua_setfield(L, -2, "y");
   lua_pushnumber(L, x[2]); lua_setfield(L, -2, "z");
-  set_vec(L, "normal", n);
+  ltt_set_vec(L, "normal", n);
   lua_pushnumber(L, n[3]); lua_setfield(L, -2, "area");
   lua_pushnumber(L, 0.5 * tt_geom_2h(&s->g, s->m, v)); lua_setfield(L, -2, "H");
   lua_pushstring(L, tag_names[s->m->tag[v] < TT_NTAG ? s->m->tag[v] : 0]);
@@ -612,8 +613,8 @@ static int sim_vertex(lua_State *L) {
     lua_pushnumber(L, s->cperp[v]); lua_setfield(L, -2, "cperp");
   }
   if (s->dir) {
-    set_vec(L, "director", s->dir + 3 * v);
-    set_vec(L, "frozen", s->pin_dir + 3 * v);
+    ltt_set_vec(L, "director", s->dir + 3 * v);
+    ltt_set_vec(L, "frozen", s->pin_dir + 3 * v);
   }
   if (u->act) {
     lua_pushboolean(L, u->act->member[v]); lua_setfield(L, -2, "member");

@@ -36,6 +36,8 @@ typedef struct ltt_sim {
 
 /* argument arg must be an open Sim */
 ltt_sim *ltt_sim_check(lua_State *L, int arg);
+/* t[k] = {x[1], x[2], x[3]} for the table t on top of the stack */
+void ltt_set_vec(lua_State *L, const char *k, const double *x);
 
 /* ---- frames, checkpoints, pictures (lio.c) ---- */
 

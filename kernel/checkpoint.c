@@ -239,15 +239,12 @@ typedef struct loader {
 } loader;
 
 static int corrupt(loader *l, const char *fmt, ...) {
-  if (l->msg && l->msglen) {
-    int k = snprintf(l->msg, l->msglen, "%s: corrupt checkpoint: ", l->path);
-    if (k >= 0 && (size_t)k < l->msglen) {
-      va_list ap;
-      va_start(ap, fmt);
-      vsnprintf(l->msg + k, l->msglen - (size_t)k, fmt, ap);
-      va_end(ap);
-    }
-  }
+  char prefix[512];
+  snprintf(prefix, sizeof prefix, "%s: corrupt checkpoint: ", l->path);
+  va_list ap;
+  va_start(ap, fmt);
+  tt_vmsg(l->msg, l->msglen, TT_ECORRUPT, prefix, fmt, ap);
+  va_end(ap);
   return TT_ECORRUPT;
 }
 

@@ -7,19 +7,23 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+int tt_vmsg(char *msg, size_t len, int st, const char *prefix, const char *fmt, va_list ap) {
+  if (!msg || !len) return st;
+  int k = snprintf(msg, len, "%s", prefix);
+  if (k >= 0 && (size_t)k < len) vsnprintf(msg + k, len - (size_t)k, fmt, ap);
+  return st;
+}
+
 int tt_msg(char *msg, size_t len, int st, const char *fmt, ...) {
-  if (msg && len) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, fmt);
+  tt_vmsg(msg, len, st, "", fmt, ap);
+  va_end(ap);
   return st;
 }
 

@@ -7,6 +7,7 @@
 #ifndef TT_FILEIO_H
 #define TT_FILEIO_H
 
+#include <stdarg.h>
 #include <stddef.h>
 
 /* format into msg (len bytes, may be 0) and return st */
@@ -15,6 +16,9 @@ int tt_msg(char *msg, size_t len, int st, const char *fmt, ...)
   __attribute__((format(printf, 4, 5)))
 #endif
   ;
+
+/* prefix, then fmt formatted from ap, into msg; returns st */
+int tt_vmsg(char *msg, size_t len, int st, const char *prefix, const char *fmt, va_list ap);
 
 /* write n bytes of data to path atomically; TT_EIO or TT_ENOMEM with a
 ** message naming the file on failure */

@@ -8,11 +8,11 @@
 */
 #define _POSIX_C_SOURCE 200809L
 #include "render.h"
+#include "fileio.h"
 #include "status.h"
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,15 +23,6 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-static int fail(char *msg, size_t len, int st, const char *fmt, ...) {
-  if (msg && len) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-  }
-  return st;
-}
 
 void tt_render_defaults(tt_render_opts *o) {
   o->width = 800;
@@ -165,19 +156,19 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
   if (msg && msglen) msg[0] = 0;
   tt_render_opts def;
   if (!o) { tt_render_defaults(&def); o = &def; }
-  if (!path) return fail(msg, msglen, TT_EINVAL, "render: no path");
+  if (!path) return tt_msg(msg, msglen, TT_EINVAL, "render: no path");
   if (nv < 1 || nf < 1 || !x || !faces)
-    return fail(msg, msglen, TT_EINVAL, "%s: nothing to draw (%d vertices, %d faces)", path, nv, nf);
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: nothing to draw (%d vertices, %d faces)", path, nv, nf);
   if (o->width < 16 || o->width > 8192 || o->height < 16 || o->height > 8192)
-    return fail(msg, msglen, TT_EINVAL, "%s: image size %d x %d outside [16, 8192]", path, o->width, o->height);
-  if (o->view < 0 || o->view >= TT_NVIEW) return fail(msg, msglen, TT_EINVAL, "%s: bad view %d", path, o->view);
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: image size %d x %d outside [16, 8192]", path, o->width, o->height);
+  if (o->view < 0 || o->view >= TT_NVIEW) return tt_msg(msg, msglen, TT_EINVAL, "%s: bad view %d", path, o->view);
   if (!(o->fill >= 0.1 && o->fill <= 1.0))
-    return fail(msg, msglen, TT_EINVAL, "%s: fill %g outside [0.1, 1]", path, o->fill);
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: fill %g outside [0.1, 1]", path, o->fill);
   for (int i = 0; i < 3 * nv; i++)
-    if (!isfinite(x[i])) return fail(msg, msglen, TT_EINVAL, "%s: vertex %d is not finite", path, i / 3);
+    if (!isfinite(x[i])) return tt_msg(msg, msglen, TT_EINVAL, "%s: vertex %d is not finite", path, i / 3);
   for (int i = 0; i < 3 * nf; i++)
     if (faces[i] < 0 || faces[i] >= nv)
-      return fail(msg, msglen, TT_EINVAL, "%s: face %d refers to vertex %d of %d", path, i / 3, faces[i], nv);
+      return tt_msg(msg, msglen, TT_EINVAL, "%s: face %d refers to vertex %d of %d", path, i / 3, faces[i], nv);
 
   int W = o->width, H = o->height;
   double d[3], r[3], u[3];
@@ -213,7 +204,7 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
   double ox = 0.5 * room, oy = 0.5 * H;
 
   fkey *key = malloc(sizeof *key * (size_t)nf);
-  if (!key) return fail(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
+  if (!key) return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
   int nk = 0;
   for (int f = 0; f < nf; f++) {
     const double *a = x + 3 * faces[3 * f], *b = x + 3 * faces[3 * f + 1], *c = x + 3 * faces[3 * f + 2];
@@ -232,7 +223,7 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
   if (cairo_surface_status(sf) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(sf);
     free(key);
-    return fail(msg, msglen, TT_ENOMEM, "%s: cannot create a %d x %d image", path, W, H);
+    return tt_msg(msg, msglen, TT_ENOMEM, "%s: cannot create a %d x %d image", path, W, H);
   }
   cairo_t *cr = cairo_create(sf);
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -286,7 +277,7 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
 
   size_t pl = strlen(path);
   char *tmp = malloc(pl + 5);
-  if (!tmp) { cairo_surface_destroy(sf); return fail(msg, msglen, TT_ENOMEM, "%s: out of memory", path); }
+  if (!tmp) { cairo_surface_destroy(sf); return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path); }
   memcpy(tmp, path, pl);
   memcpy(tmp + pl, ".tmp", 5);
   cairo_status_t cs = cairo_surface_write_to_png(sf, tmp);
@@ -294,9 +285,9 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
   int st = TT_OK;
   if (cs != CAIRO_STATUS_SUCCESS) {
     remove(tmp);
-    st = fail(msg, msglen, TT_EIO, "%s: cannot write the PNG: %s", path, cairo_status_to_string(cs));
+    st = tt_msg(msg, msglen, TT_EIO, "%s: cannot write the PNG: %s", path, cairo_status_to_string(cs));
   } else if (rename(tmp, path) != 0) {
-    st = fail(msg, msglen, TT_EIO, "%s: cannot rename the temporary file into place: %s", path, strerror(errno));
+    st = tt_msg(msg, msglen, TT_EIO, "%s: cannot rename the temporary file into place: %s", path, strerror(errno));
     remove(tmp);
   }
   free(tmp);
@@ -310,7 +301,7 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
                   const tt_render_opts *o, const char *path,
                   char *msg, size_t msglen) {
   (void)nv; (void)x; (void)nf; (void)faces; (void)scalar; (void)active; (void)o;
-  return fail(msg, msglen, TT_EINVAL, "%s: the kernel was built without cairo", path ? path : "render");
+  return tt_msg(msg, msglen, TT_EINVAL, "%s: the kernel was built without cairo", path ? path : "render");
 }
 
 #endif

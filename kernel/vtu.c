@@ -467,15 +467,12 @@ typedef struct reader {
 } reader;
 
 static int corrupt(reader *r, const char *fmt, ...) {
-  if (r->msg && r->msglen) {
-    int k = snprintf(r->msg, r->msglen, "%s: ", r->path);
-    if (k >= 0 && (size_t)k < r->msglen) {
-      va_list ap;
-      va_start(ap, fmt);
-      vsnprintf(r->msg + k, r->msglen - (size_t)k, fmt, ap);
-      va_end(ap);
-    }
-  }
+  char prefix[512];
+  snprintf(prefix, sizeof prefix, "%s: ", r->path);
+  va_list ap;
+  va_start(ap, fmt);
+  tt_vmsg(r->msg, r->msglen, TT_ECORRUPT, prefix, fmt, ap);
+  va_end(ap);
   return TT_ECORRUPT;
 }
 

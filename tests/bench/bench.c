@@ -9,6 +9,7 @@
 **   tt_bench [--quick] [case ...]      cases: helfrich, full (default: all)
 */
 #define _POSIX_C_SOURCE 200809L
+#include "benchutil.h"
 #include "build.h"
 #include "energy.h"
 #include "moves.h"
@@ -49,39 +50,6 @@ static const bcase cases[] = {
    setup_full},
 };
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_d(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double rate(const tt_sim *s, int k, const long long *a0, const long long *t0) {
-  long long t = s->att[k] - t0[k];
-  return t ? (double)(s->acc[k] - a0[k]) / (double)t : 0.0;
-}
-
-/* tune sigma (and sigma_phi) towards the target acceptance */
-static void tune(tt_sim *s, int rounds, int sweeps) {
-  for (int r = 0; r < rounds; r++) {
-    long long a0[TT_NMOVE], t0[TT_NMOVE];
-    memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
-    tt_sweeps(s, sweeps, NULL);
-    double as = rate(s, TT_MOVE_SHIFT, a0, t0);
-    s->sigma *= as > 0.02 ? as / 0.5 : 0.5;
-    if (s->sigma > 0.5) s->sigma = 0.5;
-    if (s->dir) {
-      double ar = rate(s, TT_MOVE_ROTATE, a0, t0);
-      s->sigma_phi *= ar > 0.02 ? ar / 0.4 : 0.5;
-      if (s->sigma_phi > 3.14159) s->sigma_phi = 3.14159;
-    }
-  }
-}
-
 static int run_case(const bcase *c, int nu, int quick) {
   tt_mesh *m;
   int st = tt_build_icosphere(nu, &m, NULL);
@@ -92,24 +60,24 @@ static int run_case(const bcase *c, int nu, int quick) {
   }
   c->setup(s);
   int n = s->m->nv;
-  tune(s, quick ? 4 : 10, quick ? 20 : 50);
+  bu_tune(s, quick ? 4 : 10, quick ? 20 : 50);
   tt_sweeps(s, quick ? 20 : 100, NULL);  /* warm up at the tuned steps */
   long sweeps = quick ? 10 : (n < 4000 ? 200 : 60);
   double t[5];
   long long a0[TT_NMOVE], t0[TT_NMOVE];
   memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
   for (int r = 0; r < 5; r++) {
-    double t1 = now();
+    double t1 = bu_wall();
     tt_sweeps(s, sweeps, NULL);
-    t[r] = (now() - t1) / (double)sweeps / n * 1e9;
+    t[r] = (bu_wall() - t1) / (double)sweeps / n * 1e9;
   }
-  qsort(t, 5, sizeof t[0], cmp_d);
+  qsort(t, 5, sizeof t[0], bu_cmp_d);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   printf("%-9s N=%-6d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "
          "acc shift %.3f rot %.3f flip %.3f  sigma %.3f  kernel %4.0f B/vertex  peak RSS %ld KiB\n",
-         c->name, n, t[2], t[0], t[4], rate(s, TT_MOVE_SHIFT, a0, t0),
-         rate(s, TT_MOVE_ROTATE, a0, t0), rate(s, TT_MOVE_FLIP, a0, t0), s->sigma,
+         c->name, n, t[2], t[0], t[4], bu_rate(s, TT_MOVE_SHIFT, a0, t0),
+         bu_rate(s, TT_MOVE_ROTATE, a0, t0), bu_rate(s, TT_MOVE_FLIP, a0, t0), s->sigma,
          (double)tt_sim_bytes(s) / n, ru.ru_maxrss);
   tt_sim_free(s);
   return 0;

@@ -14,6 +14,7 @@
 **   tt_pay [--quick] [--nu F] [--rounds R] [--out DIR]
 */
 #define _POSIX_C_SOURCE 200809L
+#include "benchutil.h"
 #include "activity.h"
 #include "build.h"
 #include "energy.h"
@@ -65,23 +66,12 @@ typedef struct run {
   long long a0[TT_NMOVE], t0[TT_NMOVE];
 } run;
 
-static double cpu_now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_d(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 /* the q-quantile of n values (sorted copy, linear interpolation) */
 static double quantile(const double *x, int n, double q) {
   double *y = malloc(sizeof(double) * (size_t)n);
   if (!y) return NAN;
   memcpy(y, x, sizeof(double) * (size_t)n);
-  qsort(y, (size_t)n, sizeof *y, cmp_d);
+  qsort(y, (size_t)n, sizeof *y, bu_cmp_d);
   double p = q * (n - 1);
   int i = (int)p;
   double r = i + 1 < n ? y[i] + (p - i) * (y[i + 1] - y[i]) : y[i];
@@ -164,9 +154,9 @@ int main(int argc, char **argv) {
     r[i].s->weight[TT_MOVE_ROTATE] = cases[i].w_rot;
     r[i].s->weight[TT_MOVE_FLIP] = cases[i].w_flip;
   }
-  double t1 = cpu_now();
+  double t1 = bu_cpu();
   sweeps(&r[0], 10);
-  double per = (cpu_now() - t1) / 10;
+  double per = (bu_cpu() - t1) / 10;
   long blk = (long)ceil((quick ? 0.03 : 0.1) / per);
   if (blk < 2) blk = 2;
   for (int i = 0; i < NCASE; i++) {
@@ -176,9 +166,9 @@ int main(int argc, char **argv) {
   for (int k = 0; k < rounds; k++)
     for (int j = 0; j < NCASE; j++) {
       int i = (j + k) % NCASE;
-      double t0 = cpu_now();
+      double t0 = bu_cpu();
       sweeps(&r[i], blk);
-      r[i].t[k] = (cpu_now() - t0) / (double)blk / n * 1e9;
+      r[i].t[k] = (bu_cpu() - t0) / (double)blk / n * 1e9;
     }
 
   FILE *csv = NULL;

@@ -31,6 +31,7 @@
 ** so other load on a shared machine inflates them less than wall time.
 */
 #define _POSIX_C_SOURCE 200809L
+#include "benchutil.h"
 #include "activity.h"
 #include "build.h"
 #include "energy.h"
@@ -71,12 +72,6 @@ typedef struct cfg {
 
 enum { P_GEOM = 1, P_ENERGY = 2, P_COST = 4, P_TAU = 8, P_SLOW = 16, P_ALL = 31 };
 
-static double cpu_now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 static void progress(const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
@@ -91,13 +86,8 @@ static void die(const char *what, int st) {
   exit(1);
 }
 
-static int cmp_d(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
 static double median(double *x, int n) {
-  qsort(x, (size_t)n, sizeof *x, cmp_d);
+  qsort(x, (size_t)n, sizeof *x, bu_cmp_d);
   return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
 }
 
@@ -207,29 +197,6 @@ static void set_full(tt_sim *s, double cperp) {
   tt_sim_refresh(s);
 }
 
-static double rate(const tt_sim *s, int k, const long long *a0, const long long *t0) {
-  long long t = s->att[k] - t0[k];
-  return t ? (double)(s->acc[k] - a0[k]) / (double)t : NAN;
-}
-
-/* tune sigma to ~50% shift and sigma_phi to ~40% rotation acceptance
-** (as tt_bench does) */
-static void tune(tt_sim *s, int rounds, int sweeps) {
-  for (int r = 0; r < rounds; r++) {
-    long long a0[TT_NMOVE], t0[TT_NMOVE];
-    memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
-    tt_sweeps(s, sweeps, NULL);
-    double as = rate(s, TT_MOVE_SHIFT, a0, t0);
-    s->sigma *= as > 0.02 ? as / 0.5 : 0.5;
-    if (s->sigma > 0.5) s->sigma = 0.5;
-    if (s->dir) {
-      double ar = rate(s, TT_MOVE_ROTATE, a0, t0);
-      s->sigma_phi *= ar > 0.02 ? ar / 0.4 : 0.5;
-      if (s->sigma_phi > PI) s->sigma_phi = PI;
-    }
-  }
-}
-
 static int degree_defect(const tt_mesh *m, int v) { return m->deg[v] != 6; }
 
 static void centroid(const tt_mesh *m, double c[3]) {
@@ -332,9 +299,9 @@ static void time_blocks(tt_sim *s, long blk, const char *model, int add) {
   long long a0[TT_NMOVE], t0[TT_NMOVE];
   memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
   for (int r = 0; r < 5; r++) {
-    double t1 = cpu_now();
+    double t1 = bu_cpu();
     tt_sweeps(s, blk, NULL);
-    t[r] = (cpu_now() - t1) / (double)blk / n * 1e9;
+    t[r] = (bu_cpu() - t1) / (double)blk / n * 1e9;
   }
   double tmin = t[0], tmax = t[0];
   for (int r = 1; r < 5; r++) { tmin = fmin(tmin, t[r]); tmax = fmax(tmax, t[r]); }
@@ -342,7 +309,7 @@ static void time_blocks(tt_sim *s, long blk, const char *model, int add) {
     cost_row *r = &cost[ncost++];
     *r = (cost_row){model, n, median(t, 5), tmin, tmax, {0, 0, 0}, s->sigma,
                     s->dir ? s->sigma_phi : NAN};
-    for (int k = 0; k < TT_NMOVE; k++) r->acc[k] = rate(s, k, a0, t0);
+    for (int k = 0; k < TT_NMOVE; k++) r->acc[k] = bu_rate(s, k, a0, t0);
   }
 }
 
@@ -365,7 +332,7 @@ static void sphere_part(const cfg *c, int nu, int parts) {
   if (parts & P_ENERGY)
     add_en("sphere bending E/(8 pi kappa)", "regular", n, s->e[TT_E_BEND] / 20.0, 8 * PI);
 
-  tune(s, c->quick ? 3 : 5, 20);
+  bu_tune(s, c->quick ? 3 : 5, 20);
   tt_sweeps(s, c->eq_sweeps / 2, NULL);
   long blk = c->eq_sweeps / 10 > 0 ? c->eq_sweeps / 10 : 1;
   time_blocks(s, blk, "Helfrich", parts & P_COST);
@@ -529,7 +496,7 @@ static void cylinder_part(const cfg *c, int n_want, int parts) {
   if (parts & P_ENERGY) tube_energy_rows("regular", n, o.radius, en4);
 
   set_kappa(s, 20.0);
-  tune(s, c->quick ? 3 : 5, 20);
+  bu_tune(s, c->quick ? 3 : 5, 20);
   tt_sweeps(s, c->eq_sweeps, NULL);
   /* fluctuated: against the mean distance r of the measured vertices from
   ** their axis */
@@ -574,7 +541,7 @@ static void full_cost(const cfg *c, int nu) {
   double R;
   tt_sim *s = icosphere_sim(nu, 3000 + (unsigned long)nu, &R);
   set_full(s, 1.0);
-  tune(s, c->quick ? 3 : 5, 20);
+  bu_tune(s, c->quick ? 3 : 5, 20);
   tt_sweeps(s, c->eq_sweeps / 4, NULL);
   time_blocks(s, c->eq_sweeps / 10 > 0 ? c->eq_sweeps / 10 : 1, "full", 1);
   tt_sim_free(s);
@@ -656,20 +623,20 @@ static void tau_point(const cfg *c, tt_sim *s, tt_activity *a, const char *model
   }
   long long a0[TT_NMOVE], t0[TT_NMOVE];
   memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
-  double t1 = cpu_now();
+  double t1 = bu_cpu();
   for (long i = 0; i < n; i++) {
     tt_sweep(s);
     if (a) { tt_activity_step(a, s); xp[i] = a->nplus; }
     xe[i] = tt_sim_energy(s);
   }
-  double ts = (cpu_now() - t1) / (double)n;
+  double ts = (bu_cpu() - t1) / (double)n;
   for (int o = 0; o < (a ? 2 : 1); o++) {
     tau_est t = autocorr(o ? xp : xe, n);
     if (ntau >= MAXROWS) break;
     tau_row *r = &tau[ntau++];
     *r = (tau_row){model, o ? "N+" : "E", s->m->nv, n, s->sigma, s->dir ? s->sigma_phi : NAN,
                    {0, 0, 0}, ts, t.mean, t.tau, t.err, t.tau_bm, t.drift_z, t.window, t.ok};
-    for (int k = 0; k < TT_NMOVE; k++) r->acc[k] = rate(s, k, a0, t0);
+    for (int k = 0; k < TT_NMOVE; k++) r->acc[k] = bu_rate(s, k, a0, t0);
     progress("tau %s sigma %.3f sigma_phi %.2f %s: tau %.1f +- %.1f (bm %.1f) sweeps, %.3g ms/sweep, drift_z %.1f",
              model, s->sigma, s->dir ? s->sigma_phi : 0.0, r->obs, t.tau, t.err, t.tau_bm, ts * 1e3, t.drift_z);
   }
@@ -761,13 +728,13 @@ static void slow_case(const cfg *c, const char *what, int full, int activity) {
   char msg[256];
   long long a0[TT_NMOVE], t0[TT_NMOVE];
   memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
-  double t1 = cpu_now();
+  double t1 = bu_cpu();
   for (long i = 0; i < c->slow_sweeps; i++) {
     tt_sweep(s);
     if (a) tt_activity_step(a, s);
     if ((i + 1) % 25 == 0 && !all_finite(s)) { res = "FAIL: non-finite value"; break; }
   }
-  double secs = cpu_now() - t1, drift = fx_energy_drift(s);
+  double secs = bu_cpu() - t1, drift = fx_energy_drift(s);
   if (strcmp(res, "ok") == 0) {
     if (!all_finite(s)) res = "FAIL: non-finite value";
     else if (tt_mesh_check(s->m, 1, msg, sizeof msg) != TT_OK) res = "FAIL: tt_mesh_check";
@@ -778,7 +745,7 @@ static void slow_case(const cfg *c, const char *what, int full, int activity) {
     slow_row *r = &slow[nslow++];
     *r = (slow_row){what, s->m->nv, c->slow_sweeps, secs, drift, {0, 0, 0}, res};
     for (int k = 0; k < TT_NMOVE; k++) {
-      r->acc[k] = rate(s, k, a0, t0);
+      r->acc[k] = bu_rate(s, k, a0, t0);
       if (s->att[k] > t0[k] && !(r->acc[k] >= 0 && r->acc[k] <= 1)) r->result = "FAIL: acceptance";
     }
   }
