@@ -382,6 +382,21 @@ static int l_mkdir(lua_State *L) {
 /* ====================================================================== */
 /* declarations                                                            */
 
+/* parameters every protocol gets (sdefault is a format taking the protocol
+** name; idefault the default of integers and booleans) */
+typedef struct implicit {
+  const char *name, *type, *sdefault, *unit, *doc;
+  lua_Integer idefault, min, max;
+  int runtime;
+} implicit;
+
+static const implicit implicits[] = {
+  {"seed", "integer", NULL, "1", "seed of the random generator", 1, 0, 4294967295LL, 0},
+  {"out", "string", "out/%s", "path", "output directory", 0, 0, 0, 0},
+  {"quiet", "boolean", NULL, "", "no progress lines", 0, 0, 0, 1},
+  {NULL, NULL, NULL, NULL, NULL, 0, 0, 0, 0},
+};
+
 static const char *const type_names[] = {"number", "integer", "string", "boolean", NULL};
 enum { P_NUMBER, P_INTEGER, P_STRING, P_BOOLEAN };
 
@@ -738,46 +753,29 @@ static int l_params(lua_State *L) {
     lua_rawseti(L, 4, ++nd);
     lua_pop(L, 1);
   }
-  /* seed and out unless declared */
-  lua_getfield(L, 5, "seed");
-  if (lua_isnil(L, -1)) {
-    lua_createtable(L, 0, 7);
-    lua_pushliteral(L, "seed"); lua_setfield(L, -2, "name");
-    lua_pushliteral(L, "integer"); lua_setfield(L, -2, "type");
-    lua_pushinteger(L, 1); lua_setfield(L, -2, "default");
-    lua_pushliteral(L, "1"); lua_setfield(L, -2, "unit");
-    lua_pushliteral(L, "seed of the random generator"); lua_setfield(L, -2, "doc");
-    lua_pushinteger(L, 0); lua_setfield(L, -2, "min");
-    lua_pushinteger(L, 4294967295LL); lua_setfield(L, -2, "max");
-    lua_pushvalue(L, -1); lua_setfield(L, 5, "seed");
-    lua_rawseti(L, 4, ++nd);
+  /* the parameters every protocol has, unless it declares them itself */
+  for (const implicit *d = implicits; d->name; d++) {
+    lua_getfield(L, 5, d->name);
+    if (lua_isnil(L, -1)) {
+      lua_createtable(L, 0, 8);
+      lua_pushstring(L, d->name); lua_setfield(L, -2, "name");
+      lua_pushstring(L, d->type); lua_setfield(L, -2, "type");
+      if (d->type[0] == 'i') lua_pushinteger(L, d->idefault);
+      else if (d->type[0] == 'b') lua_pushboolean(L, (int)d->idefault);
+      else lua_pushfstring(L, d->sdefault, protocol);
+      lua_setfield(L, -2, "default");
+      lua_pushstring(L, d->unit); lua_setfield(L, -2, "unit");
+      lua_pushstring(L, d->doc); lua_setfield(L, -2, "doc");
+      if (d->type[0] == 'i') {
+        lua_pushinteger(L, d->min); lua_setfield(L, -2, "min");
+        lua_pushinteger(L, d->max); lua_setfield(L, -2, "max");
+      }
+      if (d->runtime) { lua_pushboolean(L, 1); lua_setfield(L, -2, "runtime"); }
+      lua_pushvalue(L, -1); lua_setfield(L, 5, d->name);
+      lua_rawseti(L, 4, ++nd);
+    }
+    lua_pop(L, 1);
   }
-  lua_pop(L, 1);
-  lua_getfield(L, 5, "out");
-  if (lua_isnil(L, -1)) {
-    lua_createtable(L, 0, 5);
-    lua_pushliteral(L, "out"); lua_setfield(L, -2, "name");
-    lua_pushliteral(L, "string"); lua_setfield(L, -2, "type");
-    lua_pushfstring(L, "out/%s", protocol); lua_setfield(L, -2, "default");
-    lua_pushliteral(L, "path"); lua_setfield(L, -2, "unit");
-    lua_pushliteral(L, "output directory"); lua_setfield(L, -2, "doc");
-    lua_pushvalue(L, -1); lua_setfield(L, 5, "out");
-    lua_rawseti(L, 4, ++nd);
-  }
-  lua_pop(L, 1);
-  lua_getfield(L, 5, "quiet");
-  if (lua_isnil(L, -1)) {
-    lua_createtable(L, 0, 6);
-    lua_pushliteral(L, "quiet"); lua_setfield(L, -2, "name");
-    lua_pushliteral(L, "boolean"); lua_setfield(L, -2, "type");
-    lua_pushboolean(L, 0); lua_setfield(L, -2, "default");
-    lua_pushliteral(L, ""); lua_setfield(L, -2, "unit");
-    lua_pushliteral(L, "no progress lines"); lua_setfield(L, -2, "doc");
-    lua_pushboolean(L, 1); lua_setfield(L, -2, "runtime");
-    lua_pushvalue(L, -1); lua_setfield(L, 5, "quiet");
-    lua_rawseti(L, 4, ++nd);
-  }
-  lua_pop(L, 1);
 
   const char *mode = host_field(L, "mode");
   if (mode && strcmp(mode, "params") == 0) {
