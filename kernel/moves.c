@@ -156,15 +156,14 @@ static int metropolis(tt_sim *s, double de) {
   return gsl_rng_uniform(s->rng) < exp(-x);
 }
 
-/* add per-term changes to the running totals */
-static void commit(tt_sim *s, const double de[TT_NENERGY]) {
+/* keep an accepted move: per-term changes into the running totals, the
+** volume change dv, the area change of the faces in the undo record */
+static void commit(tt_sim *s, const undo *u, const double de[TT_NENERGY], double dv,
+                   double dE, double *de_out) {
   for (int k = 0; k < TT_NENERGY; k++) s->e[k] += de[k];
-}
-
-static double sum(const double de[TT_NENERGY]) {
-  double t = 0;
-  for (int k = 0; k < TT_NENERGY; k++) t += de[k];
-  return t;
+  s->volume += dv;
+  s->area += area_delta(s, u);
+  if (de_out) *de_out = dE;
 }
 
 /* volume and pressure change for a volume change dv */
@@ -176,6 +175,14 @@ static void global_delta(tt_sim *s, double dv, double de[TT_NENERGY]) {
 }
 
 #define TRACK_VOLUME (TT_TERM_VOLUME | TT_TERM_PRESSURE)
+
+/* the global terms' change for a volume change dv into de; the total */
+static double total_delta(tt_sim *s, double dv, double de[TT_NENERGY]) {
+  if (s->terms & TRACK_VOLUME) global_delta(s, dv, de);
+  double t = 0;
+  for (int k = 0; k < TT_NENERGY; k++) t += de[k];
+  return t;
+}
 
 static double triple(const double *a, const double *b, const double *c) {
   return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
@@ -227,17 +234,13 @@ int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out
     redo_vertex(s, &u, nb[k], de);
   }
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
-  if (s->terms & TRACK_VOLUME) global_delta(s, dv, de);
-  double dE = sum(de);
+  double dE = total_delta(s, dv, de);
   rej = TT_REJ_ENERGY;
   if (!force && !metropolis(s, dE)) goto reject;
   rej = TT_REJ_BEAD;
   if (tt_cells_clash(&s->cells, m->x, y, v)) goto reject;
   tt_cells_move(&s->cells, v, y);
-  commit(s, de);
-  s->volume += dv;
-  s->area += area_delta(s, &u);
-  if (de_out) *de_out = dE;
+  commit(s, &u, de, dv, dE, de_out);
   return TT_ACCEPT;
 reject:
   xv[0] = xold[0]; xv[1] = xold[1]; xv[2] = xold[2];
@@ -270,7 +273,7 @@ int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
     collect_bonds(s, &u, v, next_stamp(s));
     de[TT_E_LL] = redo_bonds(s, &u);
   }
-  double dE = sum(de);
+  double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL];  /* no global term moves */
   if (!force && !metropolis(s, dE)) {
     memcpy(n, old, sizeof old);
     restore(s, &u);
@@ -278,8 +281,7 @@ int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
   }
   s->ea[2 * v] = e[1];
   s->ea[2 * v + 1] = e[2];
-  commit(s, de);
-  if (de_out) *de_out = dE;
+  commit(s, &u, de, 0, dE, de_out);
   return TT_ACCEPT;
 }
 
@@ -344,14 +346,10 @@ int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
     goto reject;
   for (int i = 0; i < 4; i++) redo_vertex(s, &u, vs[i], de);
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
-  if (s->terms & TRACK_VOLUME) global_delta(s, dv, de);
-  double dE = sum(de);
+  double dE = total_delta(s, dv, de);
   rej = TT_REJ_ENERGY;
   if (!force && !metropolis(s, dE)) goto reject;
-  commit(s, de);
-  s->volume += dv;
-  s->area += area_delta(s, &u);
-  if (de_out) *de_out = dE;
+  commit(s, &u, de, dv, dE, de_out);
   return TT_ACCEPT;
 reject:
   for (int i = 0; i < 6; i++) {
