@@ -3,6 +3,7 @@
 ** helpers of the tests.
 */
 #include "fixtures.h"
+#include "build.h"
 #include "energy.h"
 #include "status.h"
 
@@ -167,6 +168,21 @@ int fx_brute_check(const tt_mesh *m) {
 out:
   free(f); free(ue); free(deg);
   return bad;
+}
+
+int fx_sphere(int nu, unsigned long seed, unsigned terms, fx_coef c, tt_sim **out) {
+  tt_mesh *m;
+  int st = tt_build_icosphere(nu, &m, NULL);
+  if (st || (st = tt_sim_new(m, seed, out))) return st;
+  tt_sim *s = *out;
+  if (terms && (st = tt_sim_set_terms(s, terms))) return st;
+  for (int v = 0; v < s->m->nv; v++) {
+    s->kappa[v] = c.kappa;
+    if (s->kpar) { s->kpar[v] = c.kpar; s->kperp[v] = c.kperp; s->cperp[v] = c.cperp; }
+  }
+  s->eps_ll = c.eps_ll;
+  tt_sim_refresh(s);
+  return TT_OK;
 }
 
 double fx_energy_drift(const tt_sim *s) {

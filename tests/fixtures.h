@@ -21,6 +21,14 @@ int fx_slab(int rings, tt_mesh **out, int *ninner);
 ** Returns 0, or 1 after printing the first failure. */
 int fx_brute_check(const tt_mesh *m);
 
+/* coefficients set on every vertex by fx_sphere (the nematic ones only
+** when a nematic term is on) */
+typedef struct fx_coef { double kappa, kpar, kperp, cperp, eps_ll; } fx_coef;
+
+/* icosphere of frequency nu with the given terms switched on (random
+** directors from the sim's generator) and coefficients c on every vertex */
+int fx_sphere(int nu, unsigned long seed, unsigned terms, fx_coef c, tt_sim **out);
+
 /* relative difference of running total and full recomputation */
 double fx_energy_drift(const tt_sim *s);
 

@@ -17,21 +17,7 @@
 
 /* icosphere sim with the anisotropic (and optionally LL) term on */
 static int nematic_sphere(int nu, unsigned long seed, unsigned terms, tt_sim **out) {
-  tt_mesh *m;
-  int st = tt_build_icosphere(nu, &m, NULL);
-  if (st) return st;
-  st = tt_sim_new(m, seed, out);
-  if (st) return st;
-  tt_sim *s = *out;
-  st = tt_sim_set_terms(s, terms);
-  if (st) return st;
-  for (int v = 0; s->kpar && v < s->m->nv; v++) {
-    s->kpar[v] = 20;
-    s->kperp[v] = 30;
-  }
-  s->eps_ll = 6;
-  tt_sim_refresh(s);
-  return TT_OK;
+  return fx_sphere(nu, seed, terms, (fx_coef){10, 20, 30, 0, 6}, out);
 }
 
 static double L(double x) { return 1.0 / (1.0 + exp(x)); }

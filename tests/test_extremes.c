@@ -228,18 +228,8 @@ static int soak(tt_sim *s, tt_activity *a, long n, const char *what, double *acc
 /* icosphere of frequency nu, kappa everywhere; full adds the paper's
 ** nematic terms (kpar 20, kperp 30, cperp 1, eps_LL 6) */
 static int sphere(int nu, unsigned long seed, double kappa, int full, tt_sim **out) {
-  tt_mesh *m;
-  int st = tt_build_icosphere(nu, &m, NULL);
-  if (st || (st = tt_sim_new(m, seed, out))) return st;
-  tt_sim *s = *out;
-  if (full && (st = tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL))) return st;
-  for (int v = 0; v < s->m->nv; v++) {
-    s->kappa[v] = kappa;
-    if (full) { s->kpar[v] = 20; s->kperp[v] = 30; s->cperp[v] = 1.0; s->cpar[v] = 0; }
-  }
-  if (full) s->eps_ll = 6;
-  tt_sim_refresh(s);
-  return TT_OK;
+  return fx_sphere(nu, seed, full ? TT_TERM_ANISO | TT_TERM_LL : 0,
+                   (fx_coef){kappa, 20, 30, 1.0, full ? 6 : 0}, out);
 }
 
 static void set_aniso(tt_sim *s, double kpar, double kperp, double cperp) {

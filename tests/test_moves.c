@@ -17,14 +17,7 @@
 #include <string.h>
 
 static int sphere_sim(int nu, unsigned long seed, double kappa, tt_sim **out) {
-  tt_mesh *m;
-  int st = tt_build_icosphere(nu, &m, NULL);
-  if (st) return st;
-  st = tt_sim_new(m, seed, out);
-  if (st) return st;
-  for (int v = 0; v < (*out)->m->nv; v++) (*out)->kappa[v] = kappa;
-  tt_sim_refresh(*out);
-  return TT_OK;
+  return fx_sphere(nu, seed, 0, (fx_coef){kappa, 0, 0, 0, 0}, out);
 }
 
 /* 10^5 sweeps at kappa = 10 (N = 162, sigma 0.1): every invariant holds by

@@ -168,18 +168,12 @@ int test_nem_chord_transport(void) {
   return 0;
 }
 
+/* the paper's values, with cperp 1 on two vertices in three */
 static int full_model(int nu, unsigned long seed, tt_sim **out) {
-  tt_mesh *m;
-  int st = tt_build_icosphere(nu, &m, NULL);
-  if (st || (st = tt_sim_new(m, seed, out))) return st;
-  tt_sim *s = *out;
-  if ((st = tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL))) return st;
-  for (int v = 0; v < s->m->nv; v++) {
-    s->kappa[v] = 10; s->kpar[v] = 20; s->kperp[v] = 30;
-    s->cperp[v] = v % 3 ? 1.0 : 0.0; s->cpar[v] = 0;
-  }
-  s->eps_ll = 6;
-  tt_sim_refresh(s);
+  int st = fx_sphere(nu, seed, TT_TERM_ANISO | TT_TERM_LL, (fx_coef){10, 20, 30, 1.0, 6}, out);
+  if (st) return st;
+  for (int v = 0; v < (*out)->m->nv; v++) (*out)->cperp[v] = v % 3 ? 1.0 : 0.0;
+  tt_sim_refresh(*out);
   return TT_OK;
 }
 
