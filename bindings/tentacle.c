@@ -186,6 +186,13 @@ static int render_cmd(lua_State *L, int argc, char **argv) {
   return 0;
 }
 
+/* a fresh Lua state, or NULL after saying why */
+static lua_State *new_state(void) {
+  lua_State *L = luaL_newstate();
+  if (!L) fprintf(stderr, "%s: cannot create a Lua state: not enough memory\n", progname);
+  return L;
+}
+
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
   if (argc < 2) { usage(stderr); return 2; }
@@ -204,11 +211,8 @@ int main(int argc, char **argv) {
       usage(stderr);
       return 2;
     }
-    lua_State *L = luaL_newstate();
-    if (!L) {
-      fprintf(stderr, "%s: cannot create a Lua state: not enough memory\n", progname);
-      return 1;
-    }
+    lua_State *L = new_state();
+    if (!L) return 1;
     int status = render_cmd(L, argc - 2, argv + 2);
     lua_close(L);
     return status;
@@ -220,11 +224,8 @@ int main(int argc, char **argv) {
     usage(stderr);
     return 2;
   }
-  lua_State *L = luaL_newstate();
-  if (!L) {
-    fprintf(stderr, "%s: cannot create a Lua state: not enough memory\n", progname);
-    return 1;
-  }
+  lua_State *L = new_state();
+  if (!L) return 1;
   int status = run_script(L, run ? "run" : "params", argv[2], argc - 3, argv + 3);
   lua_close(L);
   return status;
