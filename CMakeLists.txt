@@ -24,7 +24,10 @@ if(TT_SANITIZE)
 endif()
 # -O2 keeps floating point strict (no -ffast-math; ISO C11 mode leaves
 # FMA contraction off): the same seed gives the same bits on the same build.
+# -fno-math-errno only drops errno for sqrt and friends (nothing reads it),
+# which lets the compiler vectorize the batched square roots of the moves.
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-fno-math-errno)
 if(TT_NATIVE AND NOT TT_SANITIZE)
   include(CheckCCompilerFlag)
   check_c_compiler_flag(-march=native TT_HAVE_MARCH_NATIVE)

@@ -77,6 +77,9 @@ unsigned long tt_checkpoint_crc32(unsigned long crc, const void *p, size_t n) {
 /* the mirror of GSL's mt19937 state (rng/mt.c): its padding is zeroed on
 ** save, its index checked on load */
 typedef struct { unsigned long mt[624]; int mti; } mt_state;
+/* and of taus2's (rng/taus.c): three 32-bit words, each above the bound
+** its seeding guarantees (below it the sequence degenerates) */
+typedef struct { unsigned long s1, s2, s3; } taus_state;
 
 typedef struct outbuf { unsigned char *p; size_t n; uint32_t nsect; } outbuf;
 
@@ -360,6 +363,13 @@ static int load_rng(loader *l, tt_sim *s) {
     mt_state m;
     memcpy(&m, st->p, sizeof m);
     if (m.mti < 0 || m.mti > 624) return corrupt(l, "mt19937 state index %d out of range", m.mti);
+  }
+  if (type == gsl_rng_taus2 && type->size == sizeof(taus_state)) {
+    taus_state t;
+    memcpy(&t, st->p, sizeof t);
+    if (t.s1 < 2 || t.s2 < 8 || t.s3 < 16 || t.s1 > 0xffffffffUL || t.s2 > 0xffffffffUL ||
+        t.s3 > 0xffffffffUL)
+      return corrupt(l, "taus2 state (%lu, %lu, %lu) outside the generator's range", t.s1, t.s2, t.s3);
   }
   if (s->rng->type != type) {
     gsl_rng *r = gsl_rng_alloc(type);

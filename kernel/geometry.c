@@ -39,7 +39,7 @@ void tt_geom_shape(const tt_geom *g, const tt_mesh *m, int v, double s[6]) {
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
     const double *q = g->ed + TT_ED * (r[k] >> 1);
-    double w = (nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2]) * q[6];
+    double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
     double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
     double p0 = q[3] - nb * nv[0], p1 = q[4] - nb * nv[1], p2 = q[5] - nb * nv[2];
     s[0] += w * p0 * p0; s[1] += w * p1 * p1; s[2] += w * p2 * p2;

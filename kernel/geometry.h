@@ -18,7 +18,7 @@
 
 /* layout of the cache rows */
 #define TT_FN 4  /* face:   n[3], area */
-#define TT_ED 8  /* edge:   N_e[3], b_e[3], h_e, N_f1.N_f2 */
+#define TT_ED 8  /* edge:   h_e N_e[3], b_e[3], sign of h_e (+-1), N_f1.N_f2 */
 #define TT_VN 4  /* vertex: N_v[3], A_v */
 
 typedef struct tt_geom {
@@ -68,30 +68,39 @@ static inline void tt_geom_face(tt_geom *g, const tt_mesh *m, int f) {
 ** l the opposite vertices; for every hinge the constraints allow (face
 ** normals at less than 120 degrees) that has the sign of
 ** (N_f1 x N_f2).(x_b - x_a), which needs no further vertex.
+**
+** The row keeps h_e N_e rather than N_e and h_e apart: every use takes
+** their product. With S = N_f1 + N_f2 (|S|^2 = 2 + 2c, c = N_f1.N_f2),
+** D = N_f1 - N_f2 and R = x_b - x_a (R is perpendicular to S):
+**   b_e = (R x S) g,  h_e N_e = +-|R|^2 |D| g / 2 S,  g = 1 / (|R| |S|),
+** two square roots and one division. |D| comes from D itself, never from
+** 2 - 2c, so flat hinges give exactly zero.
 */
-static inline void tt_geom_edge(tt_geom *g, const tt_mesh *m, int e) {
-  int h = 2 * e, t = h ^ 1;
-  const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
-  const double *n1 = g->fn + TT_FN * m->he_face[h];
-  const double *n2 = g->fn + TT_FN * m->he_face[t];
-  /* unit normals: |N1 + N2|^2 = 2 + 2c (c >= -1/2 on allowed hinges) */
+static inline void tt_edge_row(double *q, const double *xa, const double *xb,
+                               const double *n1, const double *n2) {
   double c = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
   double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
+  double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
   double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
   double rr = r0 * r0 + r1 * r1 + r2 * r2;
-  double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
-  double is = 1.0 / sqrt(2.0 + 2.0 * c);
-  double he = 0.5 * sqrt(rr * (d0 * d0 + d1 * d1 + d2 * d2));
-  /* B = R x S has length |R| |S|; D.B = -2 (N1 x N2).R: negative on a
-  ** convex hinge */
+  double dd = d0 * d0 + d1 * d1 + d2 * d2;
+  /* B = R x S; D.B = -2 (N1 x N2).R: negative on a convex hinge */
   double b0 = r1 * s2 - r2 * s1, b1 = r2 * s0 - r0 * s2, b2 = r0 * s1 - r1 * s0;
   double side = -(d0 * b0 + d1 * b1 + d2 * b2);
-  double ib = is / sqrt(rr);
-  double *q = g->ed + TT_ED * e;
-  q[0] = s0 * is; q[1] = s1 * is; q[2] = s2 * is;
-  q[3] = b0 * ib; q[4] = b1 * ib; q[5] = b2 * ib;
-  q[6] = side < 0 ? -he : he;
+  double g = 1.0 / sqrt(rr * (2.0 + 2.0 * c));
+  double h = 0.5 * rr * sqrt(dd) * g;
+  double sg = side < 0 ? -1.0 : 1.0;
+  h *= sg;
+  q[0] = s0 * h; q[1] = s1 * h; q[2] = s2 * h;
+  q[3] = b0 * g; q[4] = b1 * g; q[5] = b2 * g;
+  q[6] = sg;
   q[7] = c;
+}
+
+static inline void tt_geom_edge(tt_geom *g, const tt_mesh *m, int e) {
+  int h = 2 * e, t = h ^ 1;
+  tt_edge_row(g->ed + TT_ED * e, m->x + 3 * m->he_to[t], m->x + 3 * m->he_to[h],
+              g->fn + TT_FN * m->he_face[h], g->fn + TT_FN * m->he_face[t]);
 }
 
 static inline void tt_geom_vertex(tt_geom *g, const tt_mesh *m, int v) {
@@ -116,7 +125,7 @@ static inline double tt_geom_2h(const tt_geom *g, const tt_mesh *m, int v) {
     const double *q = g->ed + TT_ED * (r[k] >> 1);
     double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
     double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
-    tr += w * q[6] * (1.0 - nb * nb);
+    tr += w * (1.0 - nb * nb);
   }
   return tr / nv[3];
 }
@@ -130,7 +139,7 @@ static inline void tt_geom_2h_par(const tt_geom *g, const tt_mesh *m, int v,
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
     const double *q = g->ed + TT_ED * (r[k] >> 1);
-    double w = (nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2]) * q[6];
+    double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
     double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
     double db = n[0] * q[3] + n[1] * q[4] + n[2] * q[5];
     tr += w * (1.0 - nb * nb);

@@ -11,6 +11,7 @@
 */
 #include "moves.h"
 #include "energy.h"
+#include "rng.h"
 #include "status.h"
 
 #include <math.h>
@@ -153,7 +154,7 @@ static int metropolis(tt_sim *s, double de) {
   if (de <= 0) return 1;
   double x = s->beta * de;
   if (x > 745.0) return 0;  /* exp(-x) is below the smallest double */
-  return gsl_rng_uniform(s->rng) < exp(-x);
+  return tt_rng_uniform(s->rng) < exp(-x);
 }
 
 /* keep an accepted move: per-term changes into the running totals, the
@@ -375,40 +376,97 @@ static long quota(double w, int n) {
   return q > 0 ? (long)(q + 0.5) : 0;
 }
 
+/*
+** A sweep runs its attempts through a short queue: each attempt's target
+** (and its uniforms) is drawn AHEAD attempts before it runs, and the
+** rows it will read first are prefetched then, so that at large N the
+** memory latency of a random vertex or edge overlaps the attempts before
+** it. The Metropolis uniforms are drawn when an attempt runs. The queue
+** empties within the sweep: a sweep is a closed unit of the trajectory.
+*/
+#define AHEAD 8
+
+typedef struct pending {
+  int kind, target;
+  double u[3];  /* shift: the three displacement uniforms; rotate: u[0] */
+} pending;
+
+static void prefetch_vertex(const tt_sim *s, int v) {
+  const tt_mesh *m = s->m;
+  __builtin_prefetch(TT_RING(m, v));
+  __builtin_prefetch(m->x + 3 * v);
+  __builtin_prefetch(s->g.vn + TT_VN * v);
+  __builtin_prefetch(m->deg + v);
+}
+
+static void prefetch_edge(const tt_sim *s, int e) {
+  const tt_mesh *m = s->m;
+  __builtin_prefetch(m->he_next + 2 * e);
+  __builtin_prefetch(m->he_to + 2 * e);
+}
+
+static void draw(tt_sim *s, int k, pending *p) {
+  const gsl_rng *r = s->rng;
+  p->kind = k;
+  if (k == TT_MOVE_FLIP) {
+    p->target = (int)tt_rng_int(r, (unsigned long)s->m->ne);
+    prefetch_edge(s, p->target);
+    return;
+  }
+  p->target = s->movable[tt_rng_int(r, (unsigned long)s->nmovable)];
+  if (k == TT_MOVE_SHIFT)
+    for (int c = 0; c < 3; c++) p->u[c] = tt_rng_uniform(r);
+  else
+    p->u[0] = tt_rng_uniform(r);
+  prefetch_vertex(s, p->target);
+}
+
+/* carry out a drawn attempt */
+static void run(tt_sim *s, const pending *p) {
+  int v = p->target, res;
+  if (p->kind == TT_MOVE_SHIFT) {
+    const double *x = s->m->x + 3 * v;
+    double y[3];
+    for (int c = 0; c < 3; c++) y[c] = x[c] + s->sigma * (2.0 * p->u[c] - 1.0);
+    res = tt_move_shift(s, v, y, 0, NULL);
+  } else if (p->kind == TT_MOVE_ROTATE) {
+    res = tt_move_rotate(s, v, s->sigma_phi * (2.0 * p->u[0] - 1.0), 0, NULL);
+  } else {
+    res = tt_move_flip(s, v, 0, NULL);
+  }
+  s->att[p->kind]++;
+  s->acc[p->kind] += res == TT_ACCEPT;
+}
+
 void tt_sweep(tt_sim *s) {
   tt_mesh *m = s->m;
   tt_sim_update_movable(s);
-  gsl_rng *r = s->rng;
   long want[TT_NMOVE], done[TT_NMOVE] = {0, 0, 0};
   want[TT_MOVE_SHIFT] = s->nmovable ? quota(s->weight[TT_MOVE_SHIFT], m->nv) : 0;
   want[TT_MOVE_ROTATE] = s->dir && s->nmovable ? quota(s->weight[TT_MOVE_ROTATE], m->nv) : 0;
   want[TT_MOVE_FLIP] = quota(s->weight[TT_MOVE_FLIP], m->ne);
   long total = want[0] + want[1] + want[2];
-  for (long i = 0; i < total; i++) {
-    /* the kind furthest behind its share, least (done + 1/2) / want,
-    ** compared without division */
-    int k = -1;
-    for (int j = 0; j < TT_NMOVE; j++) {
-      if (done[j] >= want[j]) continue;
-      if (k < 0 || (2 * done[j] + 1) * want[k] < (2 * done[k] + 1) * want[j]) k = j;
+  pending q[AHEAD];
+  for (long i = 0; i < total + AHEAD; i++) {
+    if (i < total) {
+      /* the kind furthest behind its share, least (done + 1/2) / want,
+      ** compared without division */
+      int k = -1;
+      for (int j = 0; j < TT_NMOVE; j++) {
+        if (done[j] >= want[j]) continue;
+        if (k < 0 || (2 * done[j] + 1) * want[k] < (2 * done[k] + 1) * want[j]) k = j;
+      }
+      done[k]++;
+      if (i >= AHEAD) {
+        pending p = q[i % AHEAD];
+        draw(s, k, q + i % AHEAD);
+        run(s, &p);
+      } else {
+        draw(s, k, q + i);
+      }
+    } else if (i >= AHEAD) {
+      run(s, q + i % AHEAD);
     }
-    done[k]++;
-    int res;
-    if (k == TT_MOVE_SHIFT) {
-      int v = s->movable[gsl_rng_uniform_int(r, (unsigned long)s->nmovable)];
-      const double *x = m->x + 3 * v;
-      double y[3];
-      for (int c = 0; c < 3; c++)
-        y[c] = x[c] + s->sigma * (2.0 * gsl_rng_uniform(r) - 1.0);
-      res = tt_move_shift(s, v, y, 0, NULL);
-    } else if (k == TT_MOVE_ROTATE) {
-      int v = s->movable[gsl_rng_uniform_int(r, (unsigned long)s->nmovable)];
-      res = tt_move_rotate(s, v, s->sigma_phi * (2.0 * gsl_rng_uniform(r) - 1.0), 0, NULL);
-    } else {
-      res = tt_move_flip(s, (int)gsl_rng_uniform_int(r, (unsigned long)m->ne), 0, NULL);
-    }
-    s->att[k]++;
-    s->acc[k] += res == TT_ACCEPT;
   }
   s->sweeps++;
 }

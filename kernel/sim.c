@@ -39,7 +39,7 @@ int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out) {
   s->eb = malloc(sizeof(double) * (size_t)nv);
   s->emark = calloc((size_t)m->ne, sizeof(unsigned));
   s->movable = malloc(sizeof(int) * (size_t)nv);
-  s->rng = gsl_rng_alloc(gsl_rng_mt19937);
+  s->rng = gsl_rng_alloc(gsl_rng_taus2);
   if (!s->kappa || !s->pinned || !s->label || !s->eb || !s->emark || !s->movable || !s->rng ||
       tt_geom_init(&s->g, m) != TT_OK || tt_cells_init(&s->cells, nv, m->x) != TT_OK) {
     tt_sim_free(s);

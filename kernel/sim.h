@@ -83,7 +83,7 @@ struct tt_sim {
 
 /* Take ownership of mesh m (also on failure) and build the state around
 ** it: kappa = 10 on every vertex, no other term, beta = 1, sigma = 0.1,
-** sigma_phi = 0.5, weights 1, a gsl_rng_mt19937 seeded with seed. The
+** sigma_phi = 0.5, weights 1, a gsl_rng_taus2 seeded with seed. The
 ** mesh must pass tt_mesh_check with geometry on (else TT_EGEOM). */
 int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out);
 void tt_sim_free(tt_sim *s);

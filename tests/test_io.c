@@ -688,11 +688,11 @@ int test_io_ckpt_corrupt(void) {
   memcpy(e + 8, &ver, 4);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "version") == 0);
-  memcpy(e, d, n);  /* generator state index */
+  memcpy(e, d, n);  /* generator state: taus2's third word below its bound */
   o = section_at(e, n, "RNGS", &b);
-  ASSERT(b == gsl_rng_size(s->rng));
-  int mti = -5;
-  memcpy(e + o + b - sizeof(unsigned long), &mti, sizeof mti);
+  ASSERT(s->rng->type == gsl_rng_taus2 && b == gsl_rng_size(s->rng));
+  unsigned long s3 = 3;
+  memcpy(e + o + 2 * sizeof(unsigned long), &s3, sizeof s3);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "rng") == 0);
   memcpy(e, d, n);  /* activity: a state outside the zone */
@@ -723,6 +723,26 @@ int test_io_ckpt_corrupt(void) {
   tt_activity_free(c);
   tt_sim_free(t);
   ASSERT(tt_checkpoint_load(OUT("io_no_such.ckpt"), &t, &c, &x, &nx, msg, sizeof msg) == TT_EIO);
+  /* a file with the generator of earlier versions (mt19937) loads with
+  ** its state, and a state index out of range is refused */
+  gsl_rng *mt = gsl_rng_alloc(gsl_rng_mt19937);
+  ASSERT(mt);
+  gsl_rng_set(mt, 5);
+  gsl_rng_free(s->rng);
+  s->rng = mt;
+  ASSERT_OK(tt_checkpoint_save(s, a, "xyz", 3, path, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_load(path, &t, &c, &x, &nx, msg, sizeof msg));
+  ASSERT(t->rng->type == gsl_rng_mt19937 && gsl_rng_get(t->rng) == gsl_rng_get(s->rng));
+  free(x);
+  tt_activity_free(c);
+  tt_sim_free(t);
+  free(d);
+  ASSERT(read_bytes(path, &d, &n) == 0);
+  o = section_at(d, n, "RNGS", &b);
+  int mti = -5;
+  memcpy(d + o + 624 * sizeof(unsigned long), &mti, sizeof mti);
+  reseal(d, n);
+  ASSERT(expect_corrupt(d, n, "mt19937 index") == 0);
   free(e);
   free(d);
   tt_activity_free(a);

@@ -8,6 +8,7 @@
 #include "energy.h"
 #include "fixtures.h"
 #include "moves.h"
+#include "rng.h"
 #include "sim.h"
 #include "status.h"
 
@@ -98,7 +99,7 @@ int test_moves_reversible(void) {
   int nv = s->m->nv, nf = s->m->nf, rejected = 0, shifts = 0, flips = 0;
   int *f0 = malloc(sizeof(int) * 3 * (size_t)nf), *f1 = malloc(sizeof(int) * 3 * (size_t)nf);
   ASSERT(f0 && f1);
-  for (int it = 0; it < 3000; it++) {
+  for (int it = 0; it < 6000; it++) {
     fx_snap snap;
     ASSERT_OK(fx_snapshot(s, &snap));
     double d1 = 0, d2 = 0;
@@ -158,6 +159,35 @@ int test_moves_seed(void) {
   ASSERT(a->e[TT_E_BEND] == b->e[TT_E_BEND]);
   ASSERT(memcmp(a->m->x, c->m->x, nx) != 0);
   tt_sim_free(a); tt_sim_free(b); tt_sim_free(c);
+  return 0;
+}
+
+/* The in-line taus2 draws of the moves are GSL's own: the same words,
+** uniforms and bounded integers as gsl_rng_get / _uniform / _uniform_int
+** from the same seed (10^6 of each, n also near the generator's range);
+** another generator type goes through GSL. */
+int test_moves_rng(void) {
+  const gsl_rng_type *types[2] = {gsl_rng_taus2, gsl_rng_mt19937};
+  for (int t = 0; t < 2; t++) {
+    gsl_rng *a = gsl_rng_alloc(types[t]), *b = gsl_rng_alloc(types[t]);
+    ASSERT(a && b);
+    gsl_rng_set(a, 12345);
+    gsl_rng_set(b, 12345);
+    static const unsigned long ns[] = {1, 2, 3, 7, 1962, 5886, 23526, 1000003, 0x7fffffffUL,
+                                       0xfffffff0UL};
+    long same = 0, n = 0;
+    for (int i = 0; i < 1000000; i++) {
+      unsigned long bound = ns[i % 10];
+      same += tt_rng_get(a) == gsl_rng_get(b);
+      same += tt_rng_uniform(a) == gsl_rng_uniform(b);
+      same += tt_rng_int(a, bound) == gsl_rng_uniform_int(b, bound);
+      n += 3;
+    }
+    printf("rng %s: %ld of %ld draws equal to GSL's\n", gsl_rng_name(a), same, n);
+    ASSERT(same == n);
+    gsl_rng_free(a);
+    gsl_rng_free(b);
+  }
   return 0;
 }
 
