@@ -8,6 +8,7 @@
 ** energy on purpose.
 */
 #include "activity.h"
+#include "energy.h"
 #include "status.h"
 
 #include <math.h>
@@ -34,8 +35,8 @@ void tt_activity_free(tt_activity *a) {
 /* cperp of v becomes c and its vertex energies are recomputed */
 static void set_cperp(tt_sim *s, int v, double c) {
   s->cperp[v] = c;
-  double e[3] = {0, 0, 0};
-  s->vertex_energy(s, v, e);
+  double e[3];
+  tt_energy_vertex(s, v, e);
   s->e[TT_E_PERP] += e[2] - s->ea[2 * v + 1];
   s->ea[2 * v + 1] = e[2];
 }

@@ -34,19 +34,50 @@ unsigned tt_energy_term_bit(const char *name) {
 /* ---------------------------------------------------------------- */
 /* vertex kernels                                                    */
 
-static void vertex_bend(const tt_sim *s, int v, double e[3]) {
-  double h2 = tt_geom_2h(&s->g, s->m, v);
-  e[0] = 0.5 * s->kappa[v] * h2 * h2 * s->g.vn[TT_VN * v + 3];
+#define B TT_BATCH
+
+/* traces (A_v tr S_v) from the rows, then the energies over the lanes */
+static void vertex_bend(const tt_sim *s, const int *v, int n, double e[3][B]) {
+  double tr[B], a[B], k[B];
+  for (int i = 0; i < B; i++) { tr[i] = 0; a[i] = 1; k[i] = 0; }
+  for (int i = 0; i < n; i++) {
+    tr[i] = tt_geom_tr(&s->g, s->m, v[i]);
+    a[i] = s->g.vn[TT_VN * v[i] + 3];
+    k[i] = s->kappa[v[i]];
+  }
+  for (int i = 0; i < B; i++) {
+    double h2 = tr[i] / a[i];
+    e[0][i] = 0.5 * k[i] * h2 * h2 * a[i];
+    e[1][i] = 0;
+    e[2][i] = 0;
+  }
 }
 
-static void vertex_bend_aniso(const tt_sim *s, int v, double e[3]) {
-  double h2, hpar;
-  tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * v, &h2, &hpar);
-  double a = 0.5 * s->g.vn[TT_VN * v + 3];
-  double dpar = hpar - s->cpar[v], dperp = h2 - hpar - s->cperp[v];
-  e[0] = a * s->kappa[v] * h2 * h2;
-  e[1] = a * s->kpar[v] * dpar * dpar;
-  e[2] = a * s->kperp[v] * dperp * dperp;
+static void vertex_bend_aniso(const tt_sim *s, const int *v, int n, double e[3][B]) {
+  double tr[B], par[B], a[B], k[B], kp[B], kq[B], cp[B], cq[B];
+  for (int i = 0; i < B; i++) {
+    tr[i] = 0; par[i] = 0; a[i] = 1; k[i] = 0; kp[i] = 0; kq[i] = 0; cp[i] = 0; cq[i] = 0;
+  }
+  for (int i = 0; i < n; i++) {
+    int w = v[i];
+    tt_geom_tr_par(&s->g, s->m, w, s->dir + 3 * w, tr + i, par + i);
+    a[i] = s->g.vn[TT_VN * w + 3];
+    k[i] = s->kappa[w]; kp[i] = s->kpar[w]; kq[i] = s->kperp[w];
+    cp[i] = s->cpar[w]; cq[i] = s->cperp[w];
+  }
+  for (int i = 0; i < B; i++) {
+    double h2 = tr[i] / a[i], hpar = par[i] / a[i], ha = 0.5 * a[i];
+    double dpar = hpar - cp[i], dperp = h2 - hpar - cq[i];
+    e[0][i] = ha * k[i] * h2 * h2;
+    e[1][i] = ha * kp[i] * dpar * dpar;
+    e[2][i] = ha * kq[i] * dperp * dperp;
+  }
+}
+
+void tt_energy_vertex(const tt_sim *s, int v, double e[3]) {
+  double o[3][B];
+  s->vertex_energy(s, &v, 1, o);
+  e[0] = o[0][0]; e[1] = o[1][0]; e[2] = o[2][0];
 }
 
 tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
@@ -112,20 +143,32 @@ void tt_energy_global(const tt_sim *s, double vol, double e[2]) {
 /* ---------------------------------------------------------------- */
 /* full recomputation                                                */
 
+/* the vertex energies of every vertex, in batches, into the caches (c)
+** or the totals (tot) */
+static void all_vertices(const tt_sim *s, tt_sim *c, double tot[3]) {
+  int idx[B], nv = s->m->nv;
+  double e[3][B];
+  for (int at = 0; at < nv; at += B) {
+    int n = nv - at < B ? nv - at : B;
+    for (int i = 0; i < n; i++) idx[i] = at + i;
+    s->vertex_energy(s, idx, n, e);
+    for (int i = 0; i < n; i++) {
+      tot[0] += e[0][i]; tot[1] += e[1][i]; tot[2] += e[2][i];
+      if (!c) continue;
+      c->eb[at + i] = e[0][i];
+      if (c->ea) { c->ea[2 * (at + i)] = e[1][i]; c->ea[2 * (at + i) + 1] = e[2][i]; }
+    }
+  }
+}
+
 void tt_energy_refresh(tt_sim *s) {
   const tt_mesh *m = s->m;
   tt_geom_update(&s->g, m);
   for (int k = 0; k < TT_NENERGY; k++) s->e[k] = 0;
-  for (int v = 0; v < m->nv; v++) {
-    double e[3] = {0, 0, 0};
-    s->vertex_energy(s, v, e);
-    s->eb[v] = e[0];
-    s->e[TT_E_BEND] += e[0];
-    if (s->ea) {
-      s->ea[2 * v] = e[1]; s->ea[2 * v + 1] = e[2];
-      s->e[TT_E_PAR] += e[1]; s->e[TT_E_PERP] += e[2];
-    }
-  }
+  double t[3] = {0, 0, 0};
+  all_vertices(s, s, t);
+  s->e[TT_E_BEND] = t[0];
+  if (s->ea) { s->e[TT_E_PAR] = t[1]; s->e[TT_E_PERP] = t[2]; }
   if (s->ell)
     for (int e = 0; e < m->ne; e++) {
       s->ell[e] = tt_energy_bond(s, e);
@@ -143,11 +186,9 @@ int tt_energy_full(const tt_sim *s, double out[TT_NENERGY]) {
   tt_sim t = *s;  /* shallow copy reading fresh geometry */
   if (tt_geom_init(&t.g, s->m) != TT_OK) return TT_ENOMEM;
   for (int k = 0; k < TT_NENERGY; k++) out[k] = 0;
-  for (int v = 0; v < s->m->nv; v++) {
-    double e[3] = {0, 0, 0};
-    t.vertex_energy(&t, v, e);
-    out[TT_E_BEND] += e[0]; out[TT_E_PAR] += e[1]; out[TT_E_PERP] += e[2];
-  }
+  double v[3] = {0, 0, 0};
+  all_vertices(&t, NULL, v);
+  out[TT_E_BEND] = v[0]; out[TT_E_PAR] = v[1]; out[TT_E_PERP] = v[2];
   if (s->terms & TT_TERM_LL)
     for (int e = 0; e < s->m->ne; e++) out[TT_E_LL] += tt_energy_bond(&t, e);
   double gl[2];

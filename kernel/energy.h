@@ -27,6 +27,8 @@ unsigned tt_energy_term_bit(const char *name);
 
 /* the vertex kernel for a set of terms */
 tt_vertex_energy_fn tt_energy_vertex_fn(unsigned terms);
+/* the vertex energies of one vertex (bending, H_par, H_perp) */
+void tt_energy_vertex(const tt_sim *s, int v, double e[3]);
 
 /* LL energy of edge e from cached normals and directors (0 without LL) */
 double tt_energy_bond(const tt_sim *s, int e);

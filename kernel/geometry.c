@@ -24,10 +24,121 @@ void tt_geom_destroy(tt_geom *g) {
   g->fn = g->ed = g->vn = NULL;
 }
 
+/* ---------------------------------------------------------------- */
+/* batched rows                                                      */
+
+#define B TT_BATCH
+
+void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n) {
+  double ux[B], uy[B], uz[B], wx[B], wy[B], wz[B];
+  for (int i = 0; i < B; i++) {  /* spare lanes: a unit right triangle */
+    ux[i] = 1; uy[i] = 0; uz[i] = 0;
+    wx[i] = 0; wy[i] = 1; wz[i] = 0;
+  }
+  for (int i = 0; i < n; i++) {
+    int h = m->f_he[f[i]];
+    const double *a = m->x + 3 * m->he_to[h ^ 1];
+    const double *b = m->x + 3 * m->he_to[h];
+    const double *c = m->x + 3 * m->he_to[m->he_next[h]];
+    ux[i] = b[0] - a[0]; uy[i] = b[1] - a[1]; uz[i] = b[2] - a[2];
+    wx[i] = c[0] - a[0]; wy[i] = c[1] - a[1]; wz[i] = c[2] - a[2];
+  }
+  double nx[B], ny[B], nz[B], ar[B];
+  for (int i = 0; i < B; i++) {
+    double n0 = uy[i] * wz[i] - uz[i] * wy[i];
+    double n1 = uz[i] * wx[i] - ux[i] * wz[i];
+    double n2 = ux[i] * wy[i] - uy[i] * wx[i];
+    double l = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+    double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
+    nx[i] = n0 * il; ny[i] = n1 * il; nz[i] = n2 * il; ar[i] = 0.5 * l;
+  }
+  for (int i = 0; i < n; i++) {
+    double *r = g->fn + TT_FN * f[i];
+    r[0] = nx[i]; r[1] = ny[i]; r[2] = nz[i]; r[3] = ar[i];
+  }
+}
+
+double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
+  double ax[B], ay[B], az[B], bx[B], by[B], bz[B];
+  double px[B], py[B], pz[B], qx[B], qy[B], qz[B];
+  for (int i = 0; i < B; i++) {  /* spare lanes: a flat unit hinge */
+    ax[i] = 0; ay[i] = 0; az[i] = 0; bx[i] = 1; by[i] = 0; bz[i] = 0;
+    px[i] = 0; py[i] = 0; pz[i] = 1; qx[i] = 0; qy[i] = 0; qz[i] = 1;
+  }
+  for (int i = 0; i < n; i++) {
+    int h = 2 * e[i], t = h ^ 1;
+    const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
+    const double *n1 = g->fn + TT_FN * m->he_face[h], *n2 = g->fn + TT_FN * m->he_face[t];
+    ax[i] = xa[0]; ay[i] = xa[1]; az[i] = xa[2];
+    bx[i] = xb[0]; by[i] = xb[1]; bz[i] = xb[2];
+    px[i] = n1[0]; py[i] = n1[1]; pz[i] = n1[2];
+    qx[i] = n2[0]; qy[i] = n2[1]; qz[i] = n2[2];
+  }
+  double o[TT_ED][B];
+  for (int i = 0; i < B; i++) {
+    double c = px[i] * qx[i] + py[i] * qy[i] + pz[i] * qz[i];
+    double s0 = px[i] + qx[i], s1 = py[i] + qy[i], s2 = pz[i] + qz[i];
+    double d0 = px[i] - qx[i], d1 = py[i] - qy[i], d2 = pz[i] - qz[i];
+    double r0 = bx[i] - ax[i], r1 = by[i] - ay[i], r2 = bz[i] - az[i];
+    double rr = r0 * r0 + r1 * r1 + r2 * r2;
+    double dd = d0 * d0 + d1 * d1 + d2 * d2;
+    /* B = R x S; D.B = -2 (N1 x N2).R: negative on a convex hinge */
+    double b0 = r1 * s2 - r2 * s1, b1 = r2 * s0 - r0 * s2, b2 = r0 * s1 - r1 * s0;
+    double side = -(d0 * b0 + d1 * b1 + d2 * b2);
+    double gi = 1.0 / sqrt(rr * (2.0 + 2.0 * c));
+    double sg = side < 0 ? -1.0 : 1.0;
+    double h = sg * (0.5 * rr * sqrt(dd) * gi);
+    o[0][i] = s0 * h; o[1][i] = s1 * h; o[2][i] = s2 * h;
+    o[3][i] = b0 * gi; o[4][i] = b1 * gi; o[5][i] = b2 * gi;
+    o[6][i] = sg;
+    o[7][i] = c;
+  }
+  double least = 2.0;
+  for (int i = 0; i < n; i++) {
+    double *q = g->ed + TT_ED * e[i];
+    for (int k = 0; k < TT_ED; k++) q[k] = o[k][i];
+    least = o[7][i] < least ? o[7][i] : least;
+  }
+  return least;
+}
+
+void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
+  double sx[B], sy[B], sz[B], sa[B];
+  for (int i = 0; i < B; i++) { sx[i] = 0; sy[i] = 0; sz[i] = 1; sa[i] = 3; }
+  for (int i = 0; i < n; i++) {
+    double s0 = 0, s1 = 0, s2 = 0, a = 0;
+    const int *r = TT_RING(m, v[i]);
+    for (int k = 0, d = m->deg[v[i]]; k < d; k++) {
+      const double *f = g->fn + TT_FN * m->he_face[r[k]];
+      s0 += f[3] * f[0]; s1 += f[3] * f[1]; s2 += f[3] * f[2];
+      a += f[3];
+    }
+    sx[i] = s0; sy[i] = s1; sz[i] = s2; sa[i] = a;
+  }
+  double o[TT_VN][B];
+  for (int i = 0; i < B; i++) {
+    double il = 1.0 / sqrt(sx[i] * sx[i] + sy[i] * sy[i] + sz[i] * sz[i]);
+    o[0][i] = sx[i] * il; o[1][i] = sy[i] * il; o[2][i] = sz[i] * il;
+    o[3][i] = sa[i] / 3.0;
+  }
+  for (int i = 0; i < n; i++) {
+    double *q = g->vn + TT_VN * v[i];
+    for (int k = 0; k < TT_VN; k++) q[k] = o[k][i];
+  }
+}
+
+/* idx = at, at + 1, ... up to B of them below count; returns how many */
+static int span(int *idx, int at, int count) {
+  int n = count - at < B ? count - at : B;
+  for (int i = 0; i < n; i++) idx[i] = at + i;
+  return n;
+}
+
 void tt_geom_update(tt_geom *g, const tt_mesh *m) {
-  for (int f = 0; f < m->nf; f++) tt_geom_face(g, m, f);
-  for (int e = 0; e < m->ne; e++) tt_geom_edge(g, m, e);
-  for (int v = 0; v < m->nv; v++) tt_geom_vertex(g, m, v);
+  int idx[B];
+  for (int a = 0; a < m->nf; a += B) tt_geom_faces(g, m, idx, span(idx, a, m->nf));
+  for (int a = 0; a < m->ne; a += B) (void)tt_geom_edges(g, m, idx, span(idx, a, m->ne));
+  for (int a = 0; a < m->nv; a += B) tt_geom_vertices(g, m, idx, span(idx, a, m->nv));
 }
 
 /* ---------------------------------------------------------------- */

@@ -32,18 +32,28 @@ typedef struct undo {
 /* ---------------------------------------------------------------- */
 /* undo records                                                      */
 
-static void redo_face(tt_sim *s, undo *u, int f) {
-  memcpy(u->fn + TT_FN * u->nf, s->g.fn + TT_FN * f, sizeof(double) * TT_FN);
-  u->f[u->nf++] = f;
-  tt_geom_face(&s->g, s->m, f);
+/* recompute the faces f[0..n-1] (their old rows into u) */
+static void redo_faces(tt_sim *s, undo *u, const int *f, int n) {
+  for (int i = 0; i < n; i++) {
+    memcpy(u->fn + TT_FN * u->nf, s->g.fn + TT_FN * f[i], sizeof(double) * TT_FN);
+    u->f[u->nf++] = f[i];
+  }
+  tt_geom_faces(&s->g, s->m, f, n);
 }
 
-/* recompute edge e; returns 0 if its hinge is folded */
-static int redo_edge(tt_sim *s, undo *u, int e) {
-  memcpy(u->ed + TT_ED * u->ne, s->g.ed + TT_ED * e, sizeof(double) * TT_ED);
-  u->e[u->ne++] = e;
-  tt_geom_edge(&s->g, s->m, e);
-  return s->g.ed[TT_ED * e + 7] >= TT_HINGE_MIN;
+/* recompute the edges e[0..n-1] (any n up to MAXE); returns 0 if a hinge
+** is folded */
+static int redo_edges(tt_sim *s, undo *u, const int *e, int n) {
+  for (int i = 0; i < n; i++) {
+    memcpy(u->ed + TT_ED * u->ne, s->g.ed + TT_ED * e[i], sizeof(double) * TT_ED);
+    u->e[u->ne++] = e[i];
+  }
+  double least = 2.0;
+  for (int at = 0; at < n; at += TT_BATCH) {
+    double l = tt_geom_edges(&s->g, s->m, e + at, n - at < TT_BATCH ? n - at : TT_BATCH);
+    least = l < least ? l : least;
+  }
+  return least >= TT_HINGE_MIN;
 }
 
 /*
@@ -67,33 +77,42 @@ static void project(double *n, const double *p, const double *N) {
   if (l > 0) { n[0] = q0 / l; n[1] = q1 / l; n[2] = q2 / l; }
 }
 
-/* recompute the normal and area of v, carry its director, return the
-** change of its vertex energies into de[3] */
-static void redo_vertex(tt_sim *s, undo *u, int v, double de[3]) {
-  int k = u->nv++;
-  double *old = u->vn + TT_VN * k;
-  memcpy(old, s->g.vn + TT_VN * v, sizeof(double) * TT_VN);
-  u->v[k] = v;
-  u->eb[k] = s->eb[v];
-  tt_geom_vertex(&s->g, s->m, v);
-  double e[3] = {0, 0, 0};
-  if (s->dir) {
-    double *n = s->dir + 3 * v;
-    memcpy(u->dir + 3 * k, n, sizeof(double) * 3);
-    u->ea[2 * k] = s->ea[2 * v];
-    u->ea[2 * k + 1] = s->ea[2 * v + 1];
-    if (!s->pinned[v]) transport(n, old, s->g.vn + TT_VN * v);
-    else project(n, s->pin_dir + 3 * v, s->g.vn + TT_VN * v);
-    s->vertex_energy(s, v, e);
-    de[1] += e[1] - s->ea[2 * v];
-    de[2] += e[2] - s->ea[2 * v + 1];
-    s->ea[2 * v] = e[1];
-    s->ea[2 * v + 1] = e[2];
-  } else {
-    s->vertex_energy(s, v, e);
+/* recompute the normals and areas of v[0..n-1] (n <= TT_BATCH), carry
+** their directors, add the change of their vertex energies to de[3] */
+static void redo_vertices(tt_sim *s, undo *u, const int *v, int n, double de[3]) {
+  int k0 = u->nv;
+  for (int i = 0; i < n; i++) {
+    int k = u->nv++;
+    memcpy(u->vn + TT_VN * k, s->g.vn + TT_VN * v[i], sizeof(double) * TT_VN);
+    u->v[k] = v[i];
+    u->eb[k] = s->eb[v[i]];
   }
-  de[0] += e[0] - s->eb[v];
-  s->eb[v] = e[0];
+  tt_geom_vertices(&s->g, s->m, v, n);
+  if (s->dir)
+    for (int i = 0; i < n; i++) {
+      int w = v[i], k = k0 + i;
+      double *d = s->dir + 3 * w;
+      memcpy(u->dir + 3 * k, d, sizeof(double) * 3);
+      u->ea[2 * k] = s->ea[2 * w];
+      u->ea[2 * k + 1] = s->ea[2 * w + 1];
+      if (!s->pinned[w]) transport(d, u->vn + TT_VN * k, s->g.vn + TT_VN * w);
+      else project(d, s->pin_dir + 3 * w, s->g.vn + TT_VN * w);
+    }
+  double e[3][TT_BATCH];
+  s->vertex_energy(s, v, n, e);
+  for (int i = 0; i < n; i++) {
+    int w = v[i];
+    de[0] += e[0][i] - s->eb[w];
+    s->eb[w] = e[0][i];
+  }
+  if (s->ea)
+    for (int i = 0; i < n; i++) {
+      int w = v[i];
+      de[1] += e[1][i] - s->ea[2 * w];
+      de[2] += e[2][i] - s->ea[2 * w + 1];
+      s->ea[2 * w] = e[1][i];
+      s->ea[2 * w + 1] = e[2][i];
+    }
 }
 
 /* stamp for the bond set of one move */
@@ -220,20 +239,24 @@ int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out
     }
     dv = ((y[0] - xold[0]) * c[0] + (y[1] - xold[1]) * c[1] + (y[2] - xold[2]) * c[2]) / 6.0;
   }
+  int fs[MAXF], es[MAXE], vs[MAXV];
+  vs[0] = v;
+  for (int k = 0; k < d; k++) {
+    fs[k] = m->he_face[hs[k]];
+    es[2 * k] = hs[k] >> 1;
+    es[2 * k + 1] = m->he_next[hs[k]] >> 1;
+    vs[k + 1] = nb[k];
+  }
   xv[0] = y[0]; xv[1] = y[1]; xv[2] = y[2];
   int rej = TT_REJ_HINGE;
-  for (int k = 0; k < d; k++) redo_face(s, &u, m->he_face[hs[k]]);
-  for (int k = 0; k < d; k++)
-    if (!redo_edge(s, &u, hs[k] >> 1) || !redo_edge(s, &u, m->he_next[hs[k]] >> 1))
-      goto reject;
+  redo_faces(s, &u, fs, d);
+  if (!redo_edges(s, &u, es, 2 * d)) goto reject;
   double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0};
-  unsigned stamp = s->ell ? next_stamp(s) : 0;
-  if (s->ell) collect_bonds(s, &u, v, stamp);
-  redo_vertex(s, &u, v, de);
-  for (int k = 0; k < d; k++) {
-    if (s->ell) collect_bonds(s, &u, nb[k], stamp);
-    redo_vertex(s, &u, nb[k], de);
+  if (s->ell) {
+    unsigned stamp = next_stamp(s);
+    for (int k = 0; k <= d; k++) collect_bonds(s, &u, vs[k], stamp);
   }
+  redo_vertices(s, &u, vs, d + 1, de);
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
   double dE = total_delta(s, dv, de);
   rej = TT_REJ_ENERGY;
@@ -266,8 +289,8 @@ int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
   n[0] = c * old[0] + sn * mx;
   n[1] = c * old[1] + sn * my;
   n[2] = c * old[2] + sn * mz;
-  double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0}, e[3] = {0, 0, 0};
-  s->vertex_energy(s, v, e);
+  double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0}, e[3];
+  tt_energy_vertex(s, v, e);
   de[TT_E_PAR] = e[1] - oa;
   de[TT_E_PERP] = e[2] - ob;
   if (s->terms & TT_TERM_LL) {
@@ -340,12 +363,10 @@ int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
   }
   tt_mesh_flip(m, e);
   int rej = TT_REJ_HINGE;
-  redo_face(s, &u, f1);
-  redo_face(s, &u, f2);
-  if (!redo_edge(s, &u, e) || !redo_edge(s, &u, h1 >> 1) || !redo_edge(s, &u, h2 >> 1) ||
-      !redo_edge(s, &u, t1 >> 1) || !redo_edge(s, &u, t2 >> 1))
-    goto reject;
-  for (int i = 0; i < 4; i++) redo_vertex(s, &u, vs[i], de);
+  int fs[2] = {f1, f2}, es[5] = {e, h1 >> 1, h2 >> 1, t1 >> 1, t2 >> 1};
+  redo_faces(s, &u, fs, 2);
+  if (!redo_edges(s, &u, es, 5)) goto reject;
+  redo_vertices(s, &u, vs, 4, de);
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
   double dE = total_delta(s, dv, de);
   rej = TT_REJ_ENERGY;

@@ -33,7 +33,10 @@ enum { TT_E_BEND, TT_E_PAR, TT_E_PERP, TT_E_LL, TT_E_VOLUME, TT_E_PRESSURE,
 enum { TT_MOVE_SHIFT, TT_MOVE_ROTATE, TT_MOVE_FLIP, TT_NMOVE };
 
 typedef struct tt_sim tt_sim;
-typedef void (*tt_vertex_energy_fn)(const tt_sim *s, int v, double e[3]);
+/* the vertex energies (bending, H_par, H_perp) of v[0..n-1], n <=
+** TT_BATCH, into e[0][i], e[1][i], e[2][i] */
+typedef void (*tt_vertex_energy_fn)(const tt_sim *s, const int *v, int n,
+                                    double e[3][TT_BATCH]);
 
 struct tt_sim {
   tt_mesh *m;

@@ -105,8 +105,8 @@ static int caches_fresh(const tt_sim *s, const char *what) {
   tt_geom_destroy(&g);
   if (bad) return 1;
   for (int v = 0; v < m->nv; v++) {
-    double e[3] = {0, 0, 0};
-    s->vertex_energy(s, v, e);
+    double e[3];
+    tt_energy_vertex(s, v, e);
     double c[3] = {s->eb[v], s->ea ? s->ea[2 * v] : 0, s->ea ? s->ea[2 * v + 1] : 0};
     for (int k = 0; k < 3; k++)
       if (!(fabs(e[k] - c[k]) <= 1e-9 * (1 + fabs(e[k])))) {
