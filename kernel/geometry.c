@@ -96,7 +96,8 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
   double least = 2.0;
   for (int i = 0; i < n; i++) {
     double *q = g->ed + TT_ED * e[i];
-    for (int k = 0; k < TT_ED; k++) q[k] = o[k][i];
+    q[0] = o[0][i]; q[1] = o[1][i]; q[2] = o[2][i]; q[3] = o[3][i];
+    q[4] = o[4][i]; q[5] = o[5][i]; q[6] = o[6][i]; q[7] = o[7][i];
     least = o[7][i] < least ? o[7][i] : least;
   }
   return least;
@@ -123,7 +124,7 @@ void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
   }
   for (int i = 0; i < n; i++) {
     double *q = g->vn + TT_VN * v[i];
-    for (int k = 0; k < TT_VN; k++) q[k] = o[k][i];
+    q[0] = o[0][i]; q[1] = o[1][i]; q[2] = o[2][i]; q[3] = o[3][i];
   }
 }
 
