@@ -83,16 +83,20 @@ int tt_cells_clash(const tt_cells *c, const double *x, const double p[3],
     step[a] = hk[a];
   }
   unsigned base = hash3(ic[0], ic[1], ic[2], ~0u);
+  int head[8], hit = 0;
   for (unsigned n = 0; n < 8; n++) {
     unsigned b = base + ((n & 1) ? step[0] : 0) + ((n & 2) ? step[1] : 0) +
                  ((n & 4) ? step[2] : 0);
-    for (int w = c->head[b & c->mask]; w >= 0; w = c->next[w]) {
+    head[n] = c->head[b & c->mask];
+  }
+  /* clashes are rare: no early exit, no branch on each distance */
+  for (unsigned n = 0; n < 8; n++)
+    for (int w = head[n]; w >= 0; w = c->next[w]) {
       const double *q = x + 3 * w;
       double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
-      if (dx * dx + dy * dy + dz * dz < 1.0 && w != skip) return 1;
+      hit |= (dx * dx + dy * dy + dz * dz < 1.0) & (w != skip);
     }
-  }
-  return 0;
+  return hit;
 }
 
 size_t tt_cells_bytes(const tt_cells *c) {

@@ -15,6 +15,7 @@
 #include "status.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define MAXV (TT_DEG_MAX + 1)
@@ -459,6 +460,32 @@ static void run(tt_sim *s, const pending *p) {
   s->acc[p->kind] += res == TT_ACCEPT;
 }
 
+/* the kind furthest behind its share, least (done + 1/2) / want,
+** compared without division */
+static int next_kind(const long want[TT_NMOVE], long done[TT_NMOVE]) {
+  int k = -1;
+  for (int j = 0; j < TT_NMOVE; j++) {
+    if (done[j] >= want[j]) continue;
+    if (k < 0 || (2 * done[j] + 1) * want[k] < (2 * done[k] + 1) * want[j]) k = j;
+  }
+  done[k]++;
+  return k;
+}
+
+/* the sequence of kinds depends only on the quotas: kept in the sim and
+** made again when they change (NULL if there is no memory for it: the
+** sweep then picks each kind as it goes, the same sequence) */
+static const unsigned char *sweep_plan(tt_sim *s, const long want[TT_NMOVE], long total) {
+  if (s->plan && !memcmp(s->plan_want, want, sizeof s->plan_want)) return s->plan;
+  unsigned char *p = realloc(s->plan, (size_t)(total > 0 ? total : 1));
+  if (!p) return NULL;
+  long done[TT_NMOVE] = {0, 0, 0};
+  for (long i = 0; i < total; i++) p[i] = (unsigned char)next_kind(want, done);
+  s->plan = p;
+  memcpy(s->plan_want, want, sizeof s->plan_want);
+  return p;
+}
+
 void tt_sweep(tt_sim *s) {
   tt_mesh *m = s->m;
   tt_sim_update_movable(s);
@@ -467,17 +494,11 @@ void tt_sweep(tt_sim *s) {
   want[TT_MOVE_ROTATE] = s->dir && s->nmovable ? quota(s->weight[TT_MOVE_ROTATE], m->nv) : 0;
   want[TT_MOVE_FLIP] = quota(s->weight[TT_MOVE_FLIP], m->ne);
   long total = want[0] + want[1] + want[2];
+  const unsigned char *plan = sweep_plan(s, want, total);
   pending q[AHEAD];
   for (long i = 0; i < total + AHEAD; i++) {
     if (i < total) {
-      /* the kind furthest behind its share, least (done + 1/2) / want,
-      ** compared without division */
-      int k = -1;
-      for (int j = 0; j < TT_NMOVE; j++) {
-        if (done[j] >= want[j]) continue;
-        if (k < 0 || (2 * done[j] + 1) * want[k] < (2 * done[k] + 1) * want[j]) k = j;
-      }
-      done[k]++;
+      int k = plan ? plan[i] : next_kind(want, done);
       if (i >= AHEAD) {
         pending p = q[i % AHEAD];
         draw(s, k, q + i % AHEAD);

@@ -20,7 +20,7 @@ void tt_sim_free(tt_sim *s) {
   if (s->rng) gsl_rng_free(s->rng);
   free(s->kappa); free(s->kpar); free(s->kperp); free(s->cpar); free(s->cperp);
   free(s->dir); free(s->pin_dir); free(s->pinned); free(s->label); free(s->eb); free(s->ea); free(s->ell);
-  free(s->emark); free(s->movable);
+  free(s->emark); free(s->movable); free(s->plan);
   free(s);
 }
 
@@ -69,6 +69,7 @@ size_t tt_sim_bytes(const tt_sim *s) {
   b += nv * (2 * sizeof(double) + 1 + 2 * sizeof(int)) + ne * sizeof(unsigned);
   if (s->dir) b += nv * sizeof(double) * (3 + 4 + 2);
   if (s->ell) b += ne * sizeof(double);
+  if (s->plan) b += (size_t)(s->plan_want[0] + s->plan_want[1] + s->plan_want[2]);
   return b;
 }
 

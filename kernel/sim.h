@@ -82,6 +82,8 @@ struct tt_sim {
   int *movable;             /* unpinned vertices */
   int nmovable;
   int movable_stale;        /* pins changed: rebuild movable before a sweep */
+  unsigned char *plan;      /* the kinds of a sweep's attempts, in order, or NULL */
+  long plan_want[TT_NMOVE]; /* the quotas plan was made for */
 };
 
 /* Take ownership of mesh m (also on failure) and build the state around
