@@ -116,53 +116,17 @@ double tt_energy_bond(const tt_sim *s, int e) {
                               s->g.vn + TT_VN * i, s->g.vn + TT_VN * j);
 }
 
-/* the bonds in batches over fixed lanes: the same arithmetic as
-** bond_c2, which the compiler vectorizes */
 double tt_energy_bonds(tt_sim *s, const int *e, const double *old, int n) {
   const int *to = s->m->he_to;
   const double *x = s->m->x, *dir = s->dir, *vn = s->g.vn;
   double eps = s->eps_ll, d = 0;
   double *ell = s->ell;
-  for (int at = 0; at < n; at += B) {
-    int c = n - at < B ? n - at : B;
-    /* r = x_j - x_i; frames (n, N) at both ends; spare lanes: a bond
-    ** along x between two aligned frames */
-    double r0[B], r1[B], r2[B], ni[3][B], nj[3][B], Ni[3][B], Nj[3][B];
-    for (int l = 0; l < B; l++) {
-      r0[l] = 1; r1[l] = 0; r2[l] = 0;
-      ni[0][l] = nj[0][l] = 1; ni[1][l] = nj[1][l] = 0; ni[2][l] = nj[2][l] = 0;
-      Ni[0][l] = Nj[0][l] = 0; Ni[1][l] = Nj[1][l] = 0; Ni[2][l] = Nj[2][l] = 1;
-    }
-    for (int l = 0; l < c; l++) {
-      int h = 2 * e[at + l], i = to[h + 1], j = to[h];
-      const double *xi = x + 3 * i, *xj = x + 3 * j;
-      r0[l] = xj[0] - xi[0]; r1[l] = xj[1] - xi[1]; r2[l] = xj[2] - xi[2];
-      for (int k = 0; k < 3; k++) {
-        ni[k][l] = dir[3 * i + k]; nj[k][l] = dir[3 * j + k];
-        Ni[k][l] = vn[TT_VN * i + k]; Nj[k][l] = vn[TT_VN * j + k];
-      }
-    }
-    double v[B];
-    for (int l = 0; l < B; l++) {
-      double mi0 = Ni[1][l] * ni[2][l] - Ni[2][l] * ni[1][l];
-      double mi1 = Ni[2][l] * ni[0][l] - Ni[0][l] * ni[2][l];
-      double mi2 = Ni[0][l] * ni[1][l] - Ni[1][l] * ni[0][l];
-      double mj0 = Nj[1][l] * nj[2][l] - Nj[2][l] * nj[1][l];
-      double mj1 = Nj[2][l] * nj[0][l] - Nj[0][l] * nj[2][l];
-      double mj2 = Nj[0][l] * nj[1][l] - Nj[1][l] * nj[0][l];
-      double ai = ni[0][l] * r0[l] + ni[1][l] * r1[l] + ni[2][l] * r2[l];
-      double bi = mi0 * r0[l] + mi1 * r1[l] + mi2 * r2[l];
-      double aj = nj[0][l] * r0[l] + nj[1][l] * r1[l] + nj[2][l] * r2[l];
-      double bj = mj0 * r0[l] + mj1 * r1[l] + mj2 * r2[l];
-      double num = ai * aj + bi * bj;
-      double den = (ai * ai + bi * bi) * (aj * aj + bj * bj);
-      double q = num * num / (den > 0 ? den : 1.0);
-      v[l] = -eps * (den > 0 ? q : 1.0);
-    }
-    for (int l = 0; l < c; l++) {
-      ell[e[at + l]] = v[l];
-      d += v[l] - old[at + l];
-    }
+  for (int k = 0; k < n; k++) {
+    int i = to[2 * e[k] + 1], j = to[2 * e[k]];
+    double v = -eps * bond_c2(x + 3 * i, x + 3 * j, dir + 3 * i, dir + 3 * j,
+                              vn + TT_VN * i, vn + TT_VN * j);
+    ell[e[k]] = v;
+    d += v - old[k];
   }
   return d;
 }
