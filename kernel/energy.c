@@ -36,41 +36,30 @@ unsigned tt_energy_term_bit(const char *name) {
 
 #define B TT_BATCH
 
-/* traces (A_v tr S_v) from the rows, then the energies over the lanes */
+/* from the traces (A_v tr S_v) of the rows; one vertex at a time (over
+** fixed lanes the gather cost more than the divisions saved) */
 static void vertex_bend(const tt_sim *s, const int *v, int n, double e[3][B]) {
-  double tr[B], a[B], k[B];
-  for (int i = 0; i < B; i++) { tr[i] = 0; a[i] = 1; k[i] = 0; }
   for (int i = 0; i < n; i++) {
-    tr[i] = tt_geom_tr(&s->g, s->m, v[i]);
-    a[i] = s->g.vn[TT_VN * v[i] + 3];
-    k[i] = s->kappa[v[i]];
-  }
-  for (int i = 0; i < B; i++) {
-    double h2 = tr[i] / a[i];
-    e[0][i] = 0.5 * k[i] * h2 * h2 * a[i];
+    double tr = tt_geom_tr(&s->g, s->m, v[i]);
+    double a = s->g.vn[TT_VN * v[i] + 3];
+    double h2 = tr / a;
+    e[0][i] = 0.5 * s->kappa[v[i]] * h2 * h2 * a;
     e[1][i] = 0;
     e[2][i] = 0;
   }
 }
 
 static void vertex_bend_aniso(const tt_sim *s, const int *v, int n, double e[3][B]) {
-  double tr[B], par[B], a[B], k[B], kp[B], kq[B], cp[B], cq[B];
-  for (int i = 0; i < B; i++) {
-    tr[i] = 0; par[i] = 0; a[i] = 1; k[i] = 0; kp[i] = 0; kq[i] = 0; cp[i] = 0; cq[i] = 0;
-  }
   for (int i = 0; i < n; i++) {
     int w = v[i];
-    tt_geom_tr_par(&s->g, s->m, w, s->dir + 3 * w, tr + i, par + i);
-    a[i] = s->g.vn[TT_VN * w + 3];
-    k[i] = s->kappa[w]; kp[i] = s->kpar[w]; kq[i] = s->kperp[w];
-    cp[i] = s->cpar[w]; cq[i] = s->cperp[w];
-  }
-  for (int i = 0; i < B; i++) {
-    double h2 = tr[i] / a[i], hpar = par[i] / a[i], ha = 0.5 * a[i];
-    double dpar = hpar - cp[i], dperp = h2 - hpar - cq[i];
-    e[0][i] = ha * k[i] * h2 * h2;
-    e[1][i] = ha * kp[i] * dpar * dpar;
-    e[2][i] = ha * kq[i] * dperp * dperp;
+    double tr, par;
+    tt_geom_tr_par(&s->g, s->m, w, s->dir + 3 * w, &tr, &par);
+    double a = s->g.vn[TT_VN * w + 3];
+    double h2 = tr / a, hpar = par / a, ha = 0.5 * a;
+    double dpar = hpar - s->cpar[w], dperp = h2 - hpar - s->cperp[w];
+    e[0][i] = ha * s->kappa[w] * h2 * h2;
+    e[1][i] = ha * s->kpar[w] * dpar * dpar;
+    e[2][i] = ha * s->kperp[w] * dperp * dperp;
   }
 }
 

@@ -104,8 +104,6 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
 }
 
 void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
-  double sx[B], sy[B], sz[B], sa[B];
-  for (int i = 0; i < B; i++) { sx[i] = 0; sy[i] = 0; sz[i] = 1; sa[i] = 3; }
   for (int i = 0; i < n; i++) {
     double s0 = 0, s1 = 0, s2 = 0, a = 0;
     const int *r = TT_RING(m, v[i]);
@@ -114,17 +112,9 @@ void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
       s0 += f[3] * f[0]; s1 += f[3] * f[1]; s2 += f[3] * f[2];
       a += f[3];
     }
-    sx[i] = s0; sy[i] = s1; sz[i] = s2; sa[i] = a;
-  }
-  double o[TT_VN][B];
-  for (int i = 0; i < B; i++) {
-    double il = 1.0 / sqrt(sx[i] * sx[i] + sy[i] * sy[i] + sz[i] * sz[i]);
-    o[0][i] = sx[i] * il; o[1][i] = sy[i] * il; o[2][i] = sz[i] * il;
-    o[3][i] = sa[i] / 3.0;
-  }
-  for (int i = 0; i < n; i++) {
+    double il = 1.0 / sqrt(s0 * s0 + s1 * s1 + s2 * s2);
     double *q = g->vn + TT_VN * v[i];
-    q[0] = o[0][i]; q[1] = o[1][i]; q[2] = o[2][i]; q[3] = o[3][i];
+    q[0] = s0 * il; q[1] = s1 * il; q[2] = s2 * il; q[3] = a / 3.0;
   }
 }
 
