@@ -30,31 +30,18 @@ void tt_geom_destroy(tt_geom *g) {
 #define B TT_BATCH
 
 void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n) {
-  double ux[B], uy[B], uz[B], wx[B], wy[B], wz[B];
-  for (int i = 0; i < B; i++) {  /* spare lanes: a unit right triangle */
-    ux[i] = 1; uy[i] = 0; uz[i] = 0;
-    wx[i] = 0; wy[i] = 1; wz[i] = 0;
-  }
   for (int i = 0; i < n; i++) {
     int h = m->f_he[f[i]];
     const double *a = m->x + 3 * m->he_to[h ^ 1];
     const double *b = m->x + 3 * m->he_to[h];
     const double *c = m->x + 3 * m->he_to[m->he_next[h]];
-    ux[i] = b[0] - a[0]; uy[i] = b[1] - a[1]; uz[i] = b[2] - a[2];
-    wx[i] = c[0] - a[0]; wy[i] = c[1] - a[1]; wz[i] = c[2] - a[2];
-  }
-  double nx[B], ny[B], nz[B], ar[B];
-  for (int i = 0; i < B; i++) {
-    double n0 = uy[i] * wz[i] - uz[i] * wy[i];
-    double n1 = uz[i] * wx[i] - ux[i] * wz[i];
-    double n2 = ux[i] * wy[i] - uy[i] * wx[i];
+    double u0 = b[0] - a[0], u1 = b[1] - a[1], u2 = b[2] - a[2];
+    double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
+    double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
     double l = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
     double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
-    nx[i] = n0 * il; ny[i] = n1 * il; nz[i] = n2 * il; ar[i] = 0.5 * l;
-  }
-  for (int i = 0; i < n; i++) {
     double *r = g->fn + TT_FN * f[i];
-    r[0] = nx[i]; r[1] = ny[i]; r[2] = nz[i]; r[3] = ar[i];
+    r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
   }
 }
 
