@@ -25,7 +25,7 @@ void tt_geom_destroy(tt_geom *g) {
 }
 
 /* ---------------------------------------------------------------- */
-/* batched rows                                                      */
+/* rows                                                              */
 
 #define B TT_BATCH
 
@@ -46,27 +46,15 @@ void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n) {
 }
 
 double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
-  double ax[B], ay[B], az[B], bx[B], by[B], bz[B];
-  double px[B], py[B], pz[B], qx[B], qy[B], qz[B];
-  for (int i = 0; i < B; i++) {  /* spare lanes: a flat unit hinge */
-    ax[i] = 0; ay[i] = 0; az[i] = 0; bx[i] = 1; by[i] = 0; bz[i] = 0;
-    px[i] = 0; py[i] = 0; pz[i] = 1; qx[i] = 0; qy[i] = 0; qz[i] = 1;
-  }
+  double least = 2.0;
   for (int i = 0; i < n; i++) {
     int h = 2 * e[i], t = h ^ 1;
     const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
     const double *n1 = g->fn + TT_FN * m->he_face[h], *n2 = g->fn + TT_FN * m->he_face[t];
-    ax[i] = xa[0]; ay[i] = xa[1]; az[i] = xa[2];
-    bx[i] = xb[0]; by[i] = xb[1]; bz[i] = xb[2];
-    px[i] = n1[0]; py[i] = n1[1]; pz[i] = n1[2];
-    qx[i] = n2[0]; qy[i] = n2[1]; qz[i] = n2[2];
-  }
-  double o[TT_ED][B];
-  for (int i = 0; i < B; i++) {
-    double c = px[i] * qx[i] + py[i] * qy[i] + pz[i] * qz[i];
-    double s0 = px[i] + qx[i], s1 = py[i] + qy[i], s2 = pz[i] + qz[i];
-    double d0 = px[i] - qx[i], d1 = py[i] - qy[i], d2 = pz[i] - qz[i];
-    double r0 = bx[i] - ax[i], r1 = by[i] - ay[i], r2 = bz[i] - az[i];
+    double c = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+    double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
+    double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
+    double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
     double rr = r0 * r0 + r1 * r1 + r2 * r2;
     double dd = d0 * d0 + d1 * d1 + d2 * d2;
     /* B = R x S; D.B = -2 (N1 x N2).R: negative on a convex hinge */
@@ -74,18 +62,13 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
     double side = -(d0 * b0 + d1 * b1 + d2 * b2);
     double gi = 1.0 / sqrt(rr * (2.0 + 2.0 * c));
     double sg = side < 0 ? -1.0 : 1.0;
-    double h = sg * (0.5 * rr * sqrt(dd) * gi);
-    o[0][i] = s0 * h; o[1][i] = s1 * h; o[2][i] = s2 * h;
-    o[3][i] = b0 * gi; o[4][i] = b1 * gi; o[5][i] = b2 * gi;
-    o[6][i] = sg;
-    o[7][i] = c;
-  }
-  double least = 2.0;
-  for (int i = 0; i < n; i++) {
+    double hh = sg * (0.5 * rr * sqrt(dd) * gi);
     double *q = g->ed + TT_ED * e[i];
-    q[0] = o[0][i]; q[1] = o[1][i]; q[2] = o[2][i]; q[3] = o[3][i];
-    q[4] = o[4][i]; q[5] = o[5][i]; q[6] = o[6][i]; q[7] = o[7][i];
-    least = o[7][i] < least ? o[7][i] : least;
+    q[0] = s0 * hh; q[1] = s1 * hh; q[2] = s2 * hh;
+    q[3] = b0 * gi; q[4] = b1 * gi; q[5] = b2 * gi;
+    q[6] = sg;
+    q[7] = c;
+    least = c < least ? c : least;
   }
   return least;
 }

@@ -48,12 +48,11 @@ double tt_geom_volume(const tt_mesh *m);
 /* the rows the moves recompute: inline, they are the hot path       */
 
 /*
-** Rows are recomputed in batches of up to TT_BATCH (faces, edges,
-** vertices given by index): the arithmetic runs over fixed-length lanes,
-** which the compiler turns into vector instructions (square roots and
-** divisions included), with no branch on the count. The full update goes
-** through the same functions, so running caches and a fresh computation
-** agree bit for bit.
+** Rows are recomputed for lists of faces, edges and vertices given by
+** index; the moves and the full update call the same functions, so
+** running caches and a fresh computation agree bit for bit. (Running the
+** arithmetic over fixed vector lanes was tried and measured slower: the
+** gather into lanes cost more than the vector square roots saved.)
 **
 ** Edge rows: the sign of h_e. MODEL.md takes it from (N_f1 - N_f2).(x_k -
 ** x_l), k and l the opposite vertices; for every hinge the constraints
@@ -66,9 +65,9 @@ double tt_geom_volume(const tt_mesh *m);
 ** two square roots and one division. |D| comes from D itself, never from
 ** 2 - 2c, so flat hinges give exactly zero.
 */
-#define TT_BATCH 16
+#define TT_BATCH 16  /* most vertices per vertex-energy call */
 
-/* the rows of faces f[0..n-1], 0 <= n <= TT_BATCH, from the positions */
+/* the rows of faces f[0..n-1] from the positions */
 void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n);
 /* the rows of edges e[0..n-1] from the positions and face rows; returns
 ** the least N_f1.N_f2 among them (2 for n = 0) */

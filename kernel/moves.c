@@ -42,19 +42,13 @@ static void redo_faces(tt_sim *s, undo *u, const int *f, int n) {
   tt_geom_faces(&s->g, s->m, f, n);
 }
 
-/* recompute the edges e[0..n-1] (any n up to MAXE); returns 0 if a hinge
-** is folded */
+/* recompute the edges e[0..n-1]; returns 0 if a hinge is folded */
 static int redo_edges(tt_sim *s, undo *u, const int *e, int n) {
   for (int i = 0; i < n; i++) {
     memcpy(u->ed + TT_ED * u->ne, s->g.ed + TT_ED * e[i], sizeof(double) * TT_ED);
     u->e[u->ne++] = e[i];
   }
-  double least = 2.0;
-  for (int at = 0; at < n; at += TT_BATCH) {
-    double l = tt_geom_edges(&s->g, s->m, e + at, n - at < TT_BATCH ? n - at : TT_BATCH);
-    least = l < least ? l : least;
-  }
-  return least >= TT_HINGE_MIN;
+  return tt_geom_edges(&s->g, s->m, e, n) >= TT_HINGE_MIN;
 }
 
 /*
