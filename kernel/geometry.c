@@ -38,7 +38,7 @@ void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n) {
     double u0 = b[0] - a[0], u1 = b[1] - a[1], u2 = b[2] - a[2];
     double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
     double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
-    double l = sqrt(n0 * n0 + n1 * n1 + n2 * n2);
+    double l = sqrt(TT_DOT3(n0, n1, n2, n0, n1, n2));
     double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
     double *r = g->fn + TT_FN * f[i];
     r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
@@ -51,15 +51,15 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
     int h = 2 * e[i], t = h ^ 1;
     const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
     const double *n1 = g->fn + TT_FN * m->he_face[h], *n2 = g->fn + TT_FN * m->he_face[t];
-    double c = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
+    double c = TT_DOT3(n1[0], n1[1], n1[2], n2[0], n2[1], n2[2]);
     double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
     double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
     double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
-    double rr = r0 * r0 + r1 * r1 + r2 * r2;
-    double dd = d0 * d0 + d1 * d1 + d2 * d2;
+    double rr = TT_DOT3(r0, r1, r2, r0, r1, r2);
+    double dd = TT_DOT3(d0, d1, d2, d0, d1, d2);
     /* B = R x S; D.B = -2 (N1 x N2).R: negative on a convex hinge */
     double b0 = r1 * s2 - r2 * s1, b1 = r2 * s0 - r0 * s2, b2 = r0 * s1 - r1 * s0;
-    double side = -(d0 * b0 + d1 * b1 + d2 * b2);
+    double side = -TT_DOT3(d0, d1, d2, b0, b1, b2);
     double gi = 1.0 / sqrt(rr * (2.0 + 2.0 * c));
     double sg = side < 0 ? -1.0 : 1.0;
     double hh = sg * (0.5 * rr * sqrt(dd) * gi);
@@ -79,10 +79,10 @@ void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
     const int *r = TT_RING(m, v[i]);
     for (int k = 0, d = m->deg[v[i]]; k < d; k++) {
       const double *f = g->fn + TT_FN * m->he_face[r[k]];
-      s0 += f[3] * f[0]; s1 += f[3] * f[1]; s2 += f[3] * f[2];
+      s0 = TT_FMA(f[3], f[0], s0); s1 = TT_FMA(f[3], f[1], s1); s2 = TT_FMA(f[3], f[2], s2);
       a += f[3];
     }
-    double il = 1.0 / sqrt(s0 * s0 + s1 * s1 + s2 * s2);
+    double il = 1.0 / sqrt(TT_DOT3(s0, s1, s2, s0, s1, s2));
     double *q = g->vn + TT_VN * v[i];
     q[0] = s0 * il; q[1] = s1 * il; q[2] = s2 * il; q[3] = a / 3.0;
   }

@@ -16,6 +16,18 @@
 
 #include <math.h>
 
+/* a * b + c in one rounding where the processor has fused multiply-add
+** (then the compiler emits it: the hot dot products take a third fewer
+** instructions), else in two. Results are bit-reproducible per build;
+** builds for different processors differ in the last bits. */
+#ifdef __FMA__
+#define TT_FMA(a, b, c) fma((a), (b), (c))
+#else
+#define TT_FMA(a, b, c) ((a) * (b) + (c))
+#endif
+/* a0 b0 + a1 b1 + a2 b2 */
+#define TT_DOT3(a0, a1, a2, b0, b1, b2) TT_FMA((a0), (b0), TT_FMA((a1), (b1), (a2) * (b2)))
+
 /* layout of the cache rows */
 #define TT_FN 4  /* face:   n[3], area */
 #define TT_ED 8  /* edge:   h_e N_e[3], b_e[3], sign of h_e (+-1), N_f1.N_f2 */
@@ -82,9 +94,9 @@ static inline double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
     const double *q = g->ed + TT_ED * (r[k] >> 1);
-    double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
-    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
-    tr += w * (1.0 - nb * nb);
+    double w = TT_DOT3(nv[0], nv[1], nv[2], q[0], q[1], q[2]);
+    double nb = TT_DOT3(nv[0], nv[1], nv[2], q[3], q[4], q[5]);
+    tr = TT_FMA(w, TT_FMA(-nb, nb, 1.0), tr);
   }
   return tr;
 }
@@ -98,11 +110,11 @@ static inline void tt_geom_tr_par(const tt_geom *g, const tt_mesh *m, int v,
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
     const double *q = g->ed + TT_ED * (r[k] >> 1);
-    double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
-    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
-    double db = n[0] * q[3] + n[1] * q[4] + n[2] * q[5];
-    t += w * (1.0 - nb * nb);
-    p += w * db * db;
+    double w = TT_DOT3(nv[0], nv[1], nv[2], q[0], q[1], q[2]);
+    double nb = TT_DOT3(nv[0], nv[1], nv[2], q[3], q[4], q[5]);
+    double db = TT_DOT3(n[0], n[1], n[2], q[3], q[4], q[5]);
+    t = TT_FMA(w, TT_FMA(-nb, nb, 1.0), t);
+    p = TT_FMA(w * db, db, p);
   }
   *tr = t;
   *par = p;
