@@ -207,7 +207,16 @@ static double triple(const double *a, const double *b, const double *c) {
 /* ---------------------------------------------------------------- */
 /* vertex shift                                                      */
 
-int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out) {
+/* accepted iff dE <= thr (thr < 0: the Metropolis draw when needed) */
+static int accept(tt_sim *s, double dE, double thr) {
+  return thr >= 0 ? dE <= thr : metropolis(s, dE);
+}
+
+/* the shift with a threshold: -ln(u) / beta for a uniform u drawn ahead
+** (accepting iff dE <= it has probability min(1, exp(-beta dE))), or
+** negative to draw when needed */
+static int shift(tt_sim *s, int v, const double y[3], int force, double thr,
+                 double *de_out) {
   tt_mesh *m = s->m;
   if (s->pinned[v]) return TT_REJ_PINNED;
   const int *hs = TT_RING(m, v);
@@ -255,7 +264,7 @@ int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
   double dE = total_delta(s, dv, de);
   rej = TT_REJ_ENERGY;
-  if (!force && !metropolis(s, dE)) goto reject;
+  if (!force && !accept(s, dE, thr)) goto reject;
   rej = TT_REJ_BEAD;
   if (tt_cells_clash(&s->cells, m->x, y, v)) goto reject;
   tt_cells_move(&s->cells, v, y);
@@ -267,10 +276,14 @@ reject:
   return rej;
 }
 
+int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out) {
+  return shift(s, v, y, force, -1.0, de_out);
+}
+
 /* ---------------------------------------------------------------- */
 /* director rotation                                                 */
 
-int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
+static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *de_out) {
   if (!s->dir) return TT_REJ_PINNED;
   if (s->pinned[v]) return TT_REJ_PINNED;
   undo u;
@@ -293,7 +306,7 @@ int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
     de[TT_E_LL] = redo_bonds(s, &u);
   }
   double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL];  /* no global term moves */
-  if (!force && !metropolis(s, dE)) {
+  if (!force && !accept(s, dE, thr)) {
     memcpy(n, old, sizeof old);
     restore(s, &u);
     return TT_REJ_ENERGY;
@@ -302,6 +315,10 @@ int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
   s->ea[2 * v + 1] = e[2];
   commit(s, &u, de, 0, dE, de_out);
   return TT_ACCEPT;
+}
+
+int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
+  return rotate(s, v, ang, force, -1.0, de_out);
 }
 
 /* ---------------------------------------------------------------- */
@@ -405,6 +422,7 @@ static long quota(double w, int n) {
 typedef struct pending {
   int kind, target;
   double u[3];  /* shift: the three displacement uniforms; rotate: u[0] */
+  double thr;   /* shift, rotate: the Metropolis threshold */
 } pending;
 
 /* what an attempt reads first, in three stages as it comes nearer: its
@@ -468,10 +486,9 @@ static void draw(tt_sim *s, int k, pending *p) {
     return;
   }
   p->target = s->movable[tt_rng_int(r, (unsigned long)s->nmovable)];
-  if (k == TT_MOVE_SHIFT)
-    for (int c = 0; c < 3; c++) p->u[c] = tt_rng_uniform(r);
-  else
-    p->u[0] = tt_rng_uniform(r);
+  int nu = k == TT_MOVE_SHIFT ? 3 : 1;
+  for (int c = 0; c < nu; c++) p->u[c] = tt_rng_uniform(r);
+  p->thr = -log(tt_rng_uniform(r)) / s->beta;
   prefetch_vertex(s, p->target);
 }
 
@@ -482,9 +499,9 @@ static void run(tt_sim *s, const pending *p) {
     const double *x = s->m->x + 3 * v;
     double y[3];
     for (int c = 0; c < 3; c++) y[c] = x[c] + s->sigma * (2.0 * p->u[c] - 1.0);
-    res = tt_move_shift(s, v, y, 0, NULL);
+    res = shift(s, v, y, 0, p->thr, NULL);
   } else if (p->kind == TT_MOVE_ROTATE) {
-    res = tt_move_rotate(s, v, s->sigma_phi * (2.0 * p->u[0] - 1.0), 0, NULL);
+    res = rotate(s, v, s->sigma_phi * (2.0 * p->u[0] - 1.0), 0, p->thr, NULL);
   } else {
     res = tt_move_flip(s, v, 0, NULL);
   }
