@@ -84,36 +84,36 @@ tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
 ** cos^2 phi = (u_i.u_j)^2 / (|u_i|^2 |u_j|^2), with no square root.
 */
 static inline double bond_c2(const double *xi, const double *xj, const double *ni,
-                             const double *nj, const double *Ni, const double *Nj) {
+                             const double *nj, const double *mi, const double *mj) {
   double r0 = xj[0] - xi[0], r1 = xj[1] - xi[1], r2 = xj[2] - xi[2];
-  double mi0 = Ni[1] * ni[2] - Ni[2] * ni[1], mi1 = Ni[2] * ni[0] - Ni[0] * ni[2],
-         mi2 = Ni[0] * ni[1] - Ni[1] * ni[0];
-  double mj0 = Nj[1] * nj[2] - Nj[2] * nj[1], mj1 = Nj[2] * nj[0] - Nj[0] * nj[2],
-         mj2 = Nj[0] * nj[1] - Nj[1] * nj[0];
-  double ai = ni[0] * r0 + ni[1] * r1 + ni[2] * r2, bi = mi0 * r0 + mi1 * r1 + mi2 * r2;
-  double aj = nj[0] * r0 + nj[1] * r1 + nj[2] * r2, bj = mj0 * r0 + mj1 * r1 + mj2 * r2;
+  double ai = ni[0] * r0 + ni[1] * r1 + ni[2] * r2, bi = mi[0] * r0 + mi[1] * r1 + mi[2] * r2;
+  double aj = nj[0] * r0 + nj[1] * r1 + nj[2] * r2, bj = mj[0] * r0 + mj[1] * r1 + mj[2] * r2;
   double num = ai * aj + bi * bj;
   double den = (ai * ai + bi * bi) * (aj * aj + bj * bj);
   return den > 0 ? num * num / den : 1.0;
 }
 
+/* from the normals and directors alone (m computed here, the same bits
+** as the kept m) */
 double tt_energy_bond(const tt_sim *s, int e) {
   if (!(s->terms & TT_TERM_LL)) return 0;
   const tt_mesh *m = s->m;
   int i = m->he_to[2 * e + 1], j = m->he_to[2 * e];
-  return -s->eps_ll * bond_c2(m->x + 3 * i, m->x + 3 * j, s->dir + 3 * i, s->dir + 3 * j,
-                              s->g.vn + TT_VN * i, s->g.vn + TT_VN * j);
+  double mi[3], mj[3];
+  tt_energy_axis(s->g.vn + TT_VN * i, s->dir + 3 * i, mi);
+  tt_energy_axis(s->g.vn + TT_VN * j, s->dir + 3 * j, mj);
+  return -s->eps_ll * bond_c2(m->x + 3 * i, m->x + 3 * j, s->dir + 3 * i, s->dir + 3 * j, mi, mj);
 }
 
+/* with the kept axes */
 double tt_energy_bonds(tt_sim *s, const int *e, const double *old, int n) {
   const int *to = s->m->he_to;
-  const double *x = s->m->x, *dir = s->dir, *vn = s->g.vn;
+  const double *x = s->m->x, *dir = s->dir, *md = s->mdir;
   double eps = s->eps_ll, d = 0;
   double *ell = s->ell;
   for (int k = 0; k < n; k++) {
     int i = to[2 * e[k] + 1], j = to[2 * e[k]];
-    double v = -eps * bond_c2(x + 3 * i, x + 3 * j, dir + 3 * i, dir + 3 * j,
-                              vn + TT_VN * i, vn + TT_VN * j);
+    double v = -eps * bond_c2(x + 3 * i, x + 3 * j, dir + 3 * i, dir + 3 * j, md + 3 * i, md + 3 * j);
     ell[e[k]] = v;
     d += v - old[k];
   }
@@ -156,6 +156,9 @@ void tt_energy_refresh(tt_sim *s) {
   for (int k = 0; k < TT_NENERGY; k++) s->e[k] = 0;
   double t[3] = {0, 0, 0};
   all_vertices(s, s, t);
+  if (s->mdir)
+    for (int v = 0; v < m->nv; v++)
+      tt_energy_axis(s->g.vn + TT_VN * v, s->dir + 3 * v, s->mdir + 3 * v);
   s->e[TT_E_BEND] = t[0];
   if (s->ea) { s->e[TT_E_PAR] = t[1]; s->e[TT_E_PERP] = t[2]; }
   if (s->ell)

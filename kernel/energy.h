@@ -30,6 +30,13 @@ tt_vertex_energy_fn tt_energy_vertex_fn(unsigned terms);
 /* the vertex energies of one vertex (bending, H_par, H_perp) */
 void tt_energy_vertex(const tt_sim *s, int v, double e[3]);
 
+/* m = N x n, the second tangent axis at a vertex */
+static inline void tt_energy_axis(const double *N, const double *n, double *m) {
+  m[0] = N[1] * n[2] - N[2] * n[1];
+  m[1] = N[2] * n[0] - N[0] * n[2];
+  m[2] = N[0] * n[1] - N[1] * n[0];
+}
+
 /* LL energy of edge e from cached normals and directors (0 without LL) */
 double tt_energy_bond(const tt_sim *s, int e);
 /* recompute the LL energies of the n bonds e[] into s->ell (LL on);

@@ -27,7 +27,7 @@ typedef struct undo {
   int nf, ne, nv, nb;
   int f[MAXF], e[MAXE], v[MAXV], b[MAXB];
   double fn[MAXF * TT_FN], ed[MAXE * TT_ED], vn[MAXV * TT_VN];
-  double eb[MAXV], ea[2 * MAXV], dir[3 * MAXV], ell[MAXB];
+  double eb[MAXV], ea[2 * MAXV], dir[3 * MAXV], md[3 * MAXV], ell[MAXB];
 } undo;
 
 /* ---------------------------------------------------------------- */
@@ -92,6 +92,8 @@ static void redo_vertices(tt_sim *s, undo *u, const int *v, int n, double de[3])
       u->ea[2 * k + 1] = s->ea[2 * w + 1];
       if (!s->pinned[w]) transport(d, u->vn + TT_VN * k, s->g.vn + TT_VN * w);
       else project(d, s->pin_dir + 3 * w, s->g.vn + TT_VN * w);
+      memcpy(u->md + 3 * k, s->mdir + 3 * w, sizeof(double) * 3);
+      tt_energy_axis(s->g.vn + TT_VN * w, d, s->mdir + 3 * w);
     }
   double e[3][TT_BATCH];
   s->vertex_energy(s, v, n, e);
@@ -149,6 +151,7 @@ static void restore(tt_sim *s, const undo *u) {
     s->eb[v] = u->eb[i];
     if (s->dir) {
       memcpy(s->dir + 3 * v, u->dir + 3 * i, sizeof(double) * 3);
+      memcpy(s->mdir + 3 * v, u->md + 3 * i, sizeof(double) * 3);
       s->ea[2 * v] = u->ea[2 * i];
       s->ea[2 * v + 1] = u->ea[2 * i + 1];
     }
@@ -297,6 +300,8 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
   n[0] = c * old[0] + sn * mx;
   n[1] = c * old[1] + sn * my;
   n[2] = c * old[2] + sn * mz;
+  double *md = s->mdir + 3 * v, mold[3] = {md[0], md[1], md[2]};
+  tt_energy_axis(N, n, md);
   double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0}, e[3];
   tt_energy_vertex(s, v, e);
   de[TT_E_PAR] = e[1] - oa;
@@ -308,6 +313,7 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
   double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL];  /* no global term moves */
   if (!force && !accept(s, dE, thr)) {
     memcpy(n, old, sizeof old);
+    memcpy(md, mold, sizeof mold);
     restore(s, &u);
     return TT_REJ_ENERGY;
   }

@@ -19,7 +19,7 @@ void tt_sim_free(tt_sim *s) {
   tt_cells_destroy(&s->cells);
   if (s->rng) gsl_rng_free(s->rng);
   free(s->kappa); free(s->kpar); free(s->kperp); free(s->cpar); free(s->cperp);
-  free(s->dir); free(s->pin_dir); free(s->pinned); free(s->label); free(s->eb); free(s->ea); free(s->ell);
+  free(s->dir); free(s->mdir); free(s->pin_dir); free(s->pinned); free(s->label); free(s->eb); free(s->ea); free(s->ell);
   free(s->emark); free(s->movable); free(s->plan);
   free(s);
 }
@@ -67,7 +67,7 @@ size_t tt_sim_bytes(const tt_sim *s) {
   size_t b = sizeof *s + tt_mesh_bytes(s->m) + tt_cells_bytes(&s->cells);
   b += sizeof(double) * (TT_FN * nf + TT_ED * ne + TT_VN * nv);
   b += nv * (2 * sizeof(double) + 1 + 2 * sizeof(int)) + ne * sizeof(unsigned);
-  if (s->dir) b += nv * sizeof(double) * (3 + 4 + 2);
+  if (s->dir) b += nv * sizeof(double) * (3 + 3 + 4 + 2);
   if (s->ell) b += ne * sizeof(double);
   if (s->plan) b += (size_t)(s->plan_want[0] + s->plan_want[1] + s->plan_want[2]);
   return b;
@@ -98,13 +98,13 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
     double *kpar = calloc(nv, sizeof(double)), *kperp = calloc(nv, sizeof(double));
     double *cpar = calloc(nv, sizeof(double)), *cperp = calloc(nv, sizeof(double));
     double *ea = calloc(2 * nv, sizeof(double)), *ell = calloc(ne, sizeof(double));
-    double *pin = malloc(sizeof(double) * 3 * nv);
-    if (!dir || !kpar || !kperp || !cpar || !cperp || !ea || !ell || !pin) {
+    double *pin = malloc(sizeof(double) * 3 * nv), *md = calloc(3 * nv, sizeof(double));
+    if (!dir || !kpar || !kperp || !cpar || !cperp || !ea || !ell || !pin || !md) {
       free(dir); free(kpar); free(kperp); free(cpar); free(cperp); free(ea); free(ell);
-      free(pin);
+      free(pin); free(md);
       return TT_ENOMEM;
     }
-    s->dir = dir; s->kpar = kpar; s->kperp = kperp; s->cpar = cpar;
+    s->dir = dir; s->mdir = md; s->kpar = kpar; s->kperp = kperp; s->cpar = cpar;
     s->cperp = cperp; s->ea = ea; s->ell = ell; s->pin_dir = pin;
     for (size_t v = 0; v < nv; v++) {
       random_tangent(s, (int)v, s->dir + 3 * v);
@@ -112,8 +112,8 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
     }
   } else if (!nem && s->dir) {
     free(s->dir); free(s->kpar); free(s->kperp); free(s->cpar); free(s->cperp);
-    free(s->ea); free(s->ell); free(s->pin_dir);
-    s->dir = s->kpar = s->kperp = s->cpar = s->cperp = s->ea = s->ell = NULL;
+    free(s->ea); free(s->ell); free(s->pin_dir); free(s->mdir);
+    s->dir = s->mdir = s->kpar = s->kperp = s->cpar = s->cperp = s->ea = s->ell = NULL;
     s->pin_dir = NULL;
   }
   s->terms = terms;

@@ -49,6 +49,9 @@ struct tt_sim {
   /* per-vertex parameters; the anisotropic ones only with TT_TERM_ANISO */
   double *kappa, *kpar, *kperp, *cpar, *cperp;
   double *dir;              /* 3 nv unit tangent directors, or NULL */
+  double *mdir;             /* 3 nv: N_v x n_v with the directors (the second
+                               tangent axis the LL bonds use), kept with
+                               every change of a normal or director */
   double *pin_dir;          /* 3 nv: frozen directions of pinned vertices
                                (with directors); a pinned director is the
                                tangent projection of its frozen direction */

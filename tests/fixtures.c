@@ -232,6 +232,7 @@ static int spans(const tt_sim *s, span *sp) {
   sp[k++] = (span){s->cells.bucket, nv * sizeof(unsigned)};
   if (s->dir) {
     sp[k++] = (span){s->dir, 3 * nv * sizeof(double)};
+    sp[k++] = (span){s->mdir, 3 * nv * sizeof(double)};
     sp[k++] = (span){s->ea, 2 * nv * sizeof(double)};
     sp[k++] = (span){s->ell, ne * sizeof(double)};
   }
