@@ -441,6 +441,10 @@ static void prefetch_vertex(const tt_sim *s, int v) {
   __builtin_prefetch(m->x + 3 * v);
   __builtin_prefetch(s->g.vn + TT_VN * v);
   __builtin_prefetch(m->deg + v);
+  if (s->dir) {
+    __builtin_prefetch(s->dir + 3 * v);
+    __builtin_prefetch(s->mdir + 3 * v);
+  }
 }
 
 static void prefetch_edge(const tt_sim *s, int e) {
@@ -480,6 +484,10 @@ static void prefetch_next(const tt_sim *s, const pending *p) {
     __builtin_prefetch(TT_RING(m, j));
     __builtin_prefetch(s->g.vn + TT_VN * j);
     __builtin_prefetch(s->g.fn + TT_FN * m->he_face[r[k]]);
+    if (s->dir) {
+      __builtin_prefetch(s->dir + 3 * j);
+      __builtin_prefetch(s->mdir + 3 * j);
+    }
   }
 }
 
