@@ -10,10 +10,18 @@
 #include <math.h>
 #include <stdlib.h>
 
+/* n rows of w doubles on cache-line boundaries: an edge row is one line,
+** a face or vertex row half of one, never two (plain malloc puts a row
+** across two lines) */
+static double *rows(size_t n, size_t w) {
+  size_t bytes = (sizeof(double) * w * n + 63) / 64 * 64;
+  return aligned_alloc(64, bytes ? bytes : 64);
+}
+
 int tt_geom_init(tt_geom *g, const tt_mesh *m) {
-  g->fn = malloc(sizeof(double) * TT_FN * (size_t)m->nf);
-  g->ed = malloc(sizeof(double) * TT_ED * (size_t)m->ne);
-  g->vn = malloc(sizeof(double) * TT_VN * (size_t)m->nv);
+  g->fn = rows((size_t)m->nf, TT_FN);
+  g->ed = rows((size_t)m->ne, TT_ED);
+  g->vn = rows((size_t)m->nv, TT_VN);
   if (!g->fn || !g->ed || !g->vn) { tt_geom_destroy(g); return TT_ENOMEM; }
   tt_geom_update(g, m);
   return TT_OK;
