@@ -212,3 +212,104 @@ int test_moves_temperature(void) {
   tt_sim_free(s);
   return 0;
 }
+
+/* brute force: some vertex other than skip closer than 1 to p */
+static int clash_brute(const double *x, int n, const double p[3], int skip) {
+  for (int w = 0; w < n; w++) {
+    double dx = x[3 * w] - p[0], dy = x[3 * w + 1] - p[1], dz = x[3 * w + 2] - p[2];
+    if (w != skip && dx * dx + dy * dy + dz * dz < 1.0) return 1;
+  }
+  return 0;
+}
+
+/* the cell list answers every query as brute force does: on a
+** fluctuated vesicle (cells kept by the moves); on a dense cloud that
+** overflows the buckets' slots, while points move between buckets, slots
+** and overflow lists; and far from the origin (where the float filter's
+** margin matters) with points at 1 -+ 1e-9 from the query */
+int test_moves_cells(void) {
+  tt_sim *s;
+  ASSERT_OK(sphere_sim(10, 5, 10.0, &s));
+  tt_sweeps(s, 100, NULL);
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_taus2);
+  ASSERT(r);
+  gsl_rng_set(r, 3);
+  int nv = s->m->nv, bad = 0, hits = 0;
+  for (int i = 0; i < 100000; i++) {
+    int v = (int)gsl_rng_uniform_int(r, (unsigned long)nv);
+    int skip = i % 3 ? v : -1;
+    double p[3];
+    for (int k = 0; k < 3; k++) p[k] = s->m->x[3 * v + k] + 1.5 * (2 * gsl_rng_uniform(r) - 1);
+    int a = tt_cells_clash(&s->cells, s->m->x, p, skip), b = clash_brute(s->m->x, nv, p, skip);
+    bad += a != b;
+    hits += b;
+  }
+  printf("cells: vesicle, 100000 queries (%d clashes), %d disagree with brute force\n", hits, bad);
+  ASSERT(bad == 0 && hits > 1000 && hits < 99000);
+  tt_sim_free(s);
+
+  /* a dense cloud in a few cubes (slots overflow), points moving between
+  ** buckets, slots and overflow lists, queries in and around it */
+  int n = 400;
+  double *x = malloc(sizeof(double) * 3 * (size_t)n);
+  ASSERT(x);
+  for (int w = 0; w < n; w++)
+    for (int k = 0; k < 3; k++) x[3 * w + k] = 3.0 * gsl_rng_uniform(r);
+  tt_cells c;
+  ASSERT_OK(tt_cells_init(&c, n, x));
+  int over = 0;
+  for (int w = 0; w < n; w++) over += c.slot[w] < 0;
+  bad = hits = 0;
+  for (int i = 0; i < 20000; i++) {
+    int w = (int)gsl_rng_uniform_int(r, (unsigned long)n);
+    if (i % 2) {
+      double y[3];
+      for (int k = 0; k < 3; k++) y[k] = 3.0 * gsl_rng_uniform(r);
+      memcpy(x + 3 * w, y, sizeof y);
+      tt_cells_move(&c, w, y);
+      continue;
+    }
+    double p[3];
+    for (int k = 0; k < 3; k++) p[k] = -2 + 7 * gsl_rng_uniform(r);
+    int a = tt_cells_clash(&c, x, p, w), b = clash_brute(x, n, p, w);
+    bad += a != b;
+    hits += b;
+  }
+  printf("cells: cloud, %d of %d points on overflow lists, 10000 queries (%d clashes), "
+         "%d disagree with brute force\n", over, n, hits, bad);
+  ASSERT(bad == 0 && over > 0 && hits > 1000 && hits < 9000);
+  tt_cells_destroy(&c);
+  free(x);
+
+  /* lattices (spacing 2.5) at the origin and at 1e5: a query at 1 - 1e-9
+  ** from a point clashes, one at 1 + 1e-9 does not */
+  for (int far = 0; far < 2; far++) {
+    double off = far ? 1e5 : 0;
+    n = 512;
+    x = malloc(sizeof(double) * 3 * (size_t)n);
+    ASSERT(x);
+    for (int w = 0; w < n; w++) {
+      x[3 * w] = off + 2.5 * (w % 8);
+      x[3 * w + 1] = off + 2.5 * (w / 8 % 8);
+      x[3 * w + 2] = off + 2.5 * (w / 64);
+    }
+    ASSERT_OK(tt_cells_init(&c, n, x));
+    bad = 0;
+    for (int i = 0; i < 20000; i++) {
+      int w = (int)gsl_rng_uniform_int(r, (unsigned long)n);
+      double d[3], l = 0, p[3];
+      for (int k = 0; k < 3; k++) { d[k] = 2 * gsl_rng_uniform(r) - 1; l += d[k] * d[k]; }
+      l = sqrt(l);
+      double t = i % 2 ? 1 - 1e-9 : 1 + 1e-9;
+      for (int k = 0; k < 3; k++) p[k] = x[3 * w + k] + t * d[k] / l;
+      int want = i % 2;
+      bad += tt_cells_clash(&c, x, p, -1) != want || clash_brute(x, n, p, -1) != want;
+    }
+    printf("cells: lattice at %g, 20000 queries at 1 -+ 1e-9 from a point, %d wrong\n", off, bad);
+    ASSERT(bad == 0);
+    tt_cells_destroy(&c);
+    free(x);
+  }
+  gsl_rng_free(r);
+  return 0;
+}
