@@ -431,10 +431,8 @@ typedef struct pending {
   double thr;   /* shift, rotate: the Metropolis threshold */
 } pending;
 
-/* what an attempt reads first, in three stages as it comes nearer: its
-** own rows when drawn; then the rows its first rows name (the ring's
-** half-edges and spoke hinges, the flip's outer half-edges); then the
-** neighbours' positions, normals and rings, and the faces */
+/* what an attempt reads first (prefetching further, the neighbours' rows
+** a few attempts ahead, or the cell buckets, measured slower) */
 static void prefetch_vertex(const tt_sim *s, int v) {
   const tt_mesh *m = s->m;
   __builtin_prefetch(TT_RING(m, v));
@@ -451,44 +449,6 @@ static void prefetch_edge(const tt_sim *s, int e) {
   const tt_mesh *m = s->m;
   __builtin_prefetch(m->he_next + 2 * e);
   __builtin_prefetch(m->he_to + 2 * e);
-}
-
-static void prefetch_near(const tt_sim *s, const pending *p) {
-  const tt_mesh *m = s->m;
-  if (p->kind == TT_MOVE_FLIP) {
-    int h = 2 * p->target;
-    __builtin_prefetch(m->he_to + m->he_next[h]);
-    __builtin_prefetch(m->he_to + m->he_next[h + 1]);
-    return;
-  }
-  const int *r = TT_RING(m, p->target);
-  for (int k = 0, d = m->deg[p->target]; k < d; k++) {
-    __builtin_prefetch(m->he_to + r[k]);
-    __builtin_prefetch(m->he_face + r[k]);
-    __builtin_prefetch(s->g.ed + TT_ED * (r[k] >> 1));
-  }
-}
-
-static void prefetch_next(const tt_sim *s, const pending *p) {
-  const tt_mesh *m = s->m;
-  if (p->kind == TT_MOVE_FLIP) {
-    int h = 2 * p->target;
-    __builtin_prefetch(m->x + 3 * m->he_to[m->he_next[h]]);
-    __builtin_prefetch(m->x + 3 * m->he_to[m->he_next[h + 1]]);
-    return;
-  }
-  const int *r = TT_RING(m, p->target);
-  for (int k = 0, d = m->deg[p->target]; k < d; k++) {
-    int j = m->he_to[r[k]];
-    __builtin_prefetch(m->x + 3 * j);
-    __builtin_prefetch(TT_RING(m, j));
-    __builtin_prefetch(s->g.vn + TT_VN * j);
-    __builtin_prefetch(s->g.fn + TT_FN * m->he_face[r[k]]);
-    if (s->dir) {
-      __builtin_prefetch(s->dir + 3 * j);
-      __builtin_prefetch(s->mdir + 3 * j);
-    }
-  }
 }
 
 static void draw(tt_sim *s, int k, pending *p) {
@@ -521,16 +481,6 @@ static void run(tt_sim *s, const pending *p) {
   }
   s->att[p->kind]++;
   s->acc[p->kind] += res == TT_ACCEPT;
-}
-
-/* before attempt i - AHEAD runs: the second and third prefetch stages of
-** the attempts NEAR and NEXT places behind it */
-#define NEAR 4
-#define NEXT 2
-static void stage(const tt_sim *s, const pending *q, long i, long total) {
-  long a = i - AHEAD;
-  if (a + NEAR < total) prefetch_near(s, q + (a + NEAR) % AHEAD);
-  if (a + NEXT < total) prefetch_next(s, q + (a + NEXT) % AHEAD);
 }
 
 /* the kind furthest behind its share, least (done + 1/2) / want,
@@ -575,13 +525,11 @@ void tt_sweep(tt_sim *s) {
       if (i >= AHEAD) {
         pending p = q[i % AHEAD];
         draw(s, k, q + i % AHEAD);
-        stage(s, q, i, total);
         run(s, &p);
       } else {
         draw(s, k, q + i);
       }
     } else if (i >= AHEAD) {
-      stage(s, q, i, total);
       run(s, q + i % AHEAD);
     }
   }
