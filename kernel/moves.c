@@ -306,8 +306,13 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
   tt_energy_vertex(s, v, e);
   de[TT_E_PAR] = e[1] - oa;
   de[TT_E_PERP] = e[2] - ob;
-  if (s->terms & TT_TERM_LL) {
-    collect_bonds(s, &u, v, next_stamp(s));
+  if (s->terms & TT_TERM_LL) {  /* the bonds of one vertex: all distinct */
+    const int *r = TT_RING(s->m, v);
+    for (int k = 0, d = s->m->deg[v]; k < d; k++) {
+      u.b[k] = r[k] >> 1;
+      u.ell[k] = s->ell[u.b[k]];
+    }
+    u.nb = s->m->deg[v];
     de[TT_E_LL] = redo_bonds(s, &u);
   }
   double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL];  /* no global term moves */
