@@ -343,13 +343,13 @@ typedef struct topo {  /* the topology entries a flip writes */
 int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
   tt_mesh *m = s->m;
   int h = 2 * e, t = h ^ 1;
-  int h1 = m->he_next[h], h2 = m->he_next[h1];
-  int t1 = m->he_next[t], t2 = m->he_next[t1];
+  int h1 = m->he_next[h], t1 = m->he_next[t];
   int c = m->he_to[h1], d = m->he_to[t1];
   const double *xc = m->x + 3 * c, *xd = m->x + 3 * d;
   double dx = xc[0] - xd[0], dy = xc[1] - xd[1], dz = xc[2] - xd[2];
   double l2 = dx * dx + dy * dy + dz * dz;
-  if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2) return TT_REJ_TETHER;
+  if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2) return TT_REJ_TETHER;  /* most end here */
+  int h2 = m->he_next[h1], t2 = m->he_next[t1];
   int a = m->he_to[t], b = m->he_to[h];
   if (s->pinned[a] | s->pinned[b] | s->pinned[c] | s->pinned[d]) return TT_REJ_PINNED;
   if (m->deg[a] <= TT_DEG_MIN || m->deg[b] <= TT_DEG_MIN ||
