@@ -1,9 +1,10 @@
 /*
 ** geometry.h: discrete differential geometry of the surface (MODEL.md
 ** section 2). Owns the geometry caches: unit face normals and areas, the
-** per-edge hinge data (edge normal, in-hinge binormal, signed edge
-** curvature, dot of the two face normals) and unit vertex normals and
-** vertex areas. Also the vertex shape operator and its invariants (2H, K,
+** per-edge hinge data (the edge normal scaled by the signed edge
+** curvature, the in-hinge binormal, the sign, the dot of the two face
+** normals) and unit vertex normals and vertex areas, each row on a
+** cache-line boundary. Also the vertex shape operator and its invariants (2H, K,
 ** H_par for a tangent director) computed without eigen-decomposition, and
 ** principal curvatures and directions for output. Convention: a sphere of
 ** radius R has H = 1/R (the geometric one; R2010's printed formulas give

@@ -8,6 +8,14 @@
 ** on rejection writes the old rows back. Checks run cheapest first:
 ** tether lengths before geometry, hinges before energy, self-avoidance
 ** (a cell-list query) only for a move the energy test has accepted.
+**
+** Measured on the bench and kept: the step of the generator in line
+** (rng.h), targets drawn ahead with their first rows prefetched, the
+** Metropolis test as dE <= -ln(u)/beta with u drawn ahead, the sweep's
+** kind sequence kept as a plan. Measured and dropped (slower or no
+** faster): recomputing rows over fixed vector lanes, deeper prefetch
+** stages, prefetching the cell buckets, asking the cell list before the
+** energy, branch-free de-duplication of bonds, fixed-length ring loops.
 */
 #include "moves.h"
 #include "energy.h"
