@@ -438,6 +438,13 @@ static long quota(double w, int n) {
 */
 #define AHEAD 8
 
+/* a hint to the memory system (GCC and Clang; nothing elsewhere) */
+#if defined(__GNUC__)
+#define PREFETCH(p) __builtin_prefetch(p)
+#else
+#define PREFETCH(p) ((void)(p))
+#endif
+
 typedef struct pending {
   int kind, target;
   double u[3];  /* shift: the three displacement uniforms; rotate: u[0] */
@@ -448,20 +455,20 @@ typedef struct pending {
 ** a few attempts ahead, or the cell buckets, measured slower) */
 static void prefetch_vertex(const tt_sim *s, int v) {
   const tt_mesh *m = s->m;
-  __builtin_prefetch(TT_RING(m, v));
-  __builtin_prefetch(m->x + 3 * v);
-  __builtin_prefetch(s->g.vn + TT_VN * v);
-  __builtin_prefetch(m->deg + v);
+  PREFETCH(TT_RING(m, v));
+  PREFETCH(m->x + 3 * v);
+  PREFETCH(s->g.vn + TT_VN * v);
+  PREFETCH(m->deg + v);
   if (s->dir) {
-    __builtin_prefetch(s->dir + 3 * v);
-    __builtin_prefetch(s->mdir + 3 * v);
+    PREFETCH(s->dir + 3 * v);
+    PREFETCH(s->mdir + 3 * v);
   }
 }
 
 static void prefetch_edge(const tt_sim *s, int e) {
   const tt_mesh *m = s->m;
-  __builtin_prefetch(m->he_next + 2 * e);
-  __builtin_prefetch(m->he_to + 2 * e);
+  PREFETCH(m->he_next + 2 * e);
+  PREFETCH(m->he_to + 2 * e);
 }
 
 static void draw(tt_sim *s, int k, pending *p) {
