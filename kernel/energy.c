@@ -86,10 +86,10 @@ tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
 static inline double bond_c2(const double *xi, const double *xj, const double *ni,
                              const double *nj, const double *mi, const double *mj) {
   double r0 = xj[0] - xi[0], r1 = xj[1] - xi[1], r2 = xj[2] - xi[2];
-  double ai = ni[0] * r0 + ni[1] * r1 + ni[2] * r2, bi = mi[0] * r0 + mi[1] * r1 + mi[2] * r2;
-  double aj = nj[0] * r0 + nj[1] * r1 + nj[2] * r2, bj = mj[0] * r0 + mj[1] * r1 + mj[2] * r2;
-  double num = ai * aj + bi * bj;
-  double den = (ai * ai + bi * bi) * (aj * aj + bj * bj);
+  double ai = TT_DOT3(ni[0], ni[1], ni[2], r0, r1, r2), bi = TT_DOT3(mi[0], mi[1], mi[2], r0, r1, r2);
+  double aj = TT_DOT3(nj[0], nj[1], nj[2], r0, r1, r2), bj = TT_DOT3(mj[0], mj[1], mj[2], r0, r1, r2);
+  double num = TT_FMA(ai, aj, bi * bj);
+  double den = TT_FMA(ai, ai, bi * bi) * TT_FMA(aj, aj, bj * bj);
   return den > 0 ? num * num / den : 1.0;
 }
 

@@ -64,8 +64,8 @@ static int redo_edges(tt_sim *s, undo *u, const int *e, int n) {
 ** b: n' = n - (b.n) / (1 + a.b) (a + b). Exact rotation for n . a = 0.
 */
 static void transport(double *n, const double *a, const double *b) {
-  double c = (b[0] * n[0] + b[1] * n[1] + b[2] * n[2]) /
-             (1.0 + a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+  double c = TT_DOT3(b[0], b[1], b[2], n[0], n[1], n[2]) /
+             (1.0 + TT_DOT3(a[0], a[1], a[2], b[0], b[1], b[2]));
   n[0] -= c * (a[0] + b[0]);
   n[1] -= c * (a[1] + b[1]);
   n[2] -= c * (a[2] + b[2]);
