@@ -65,13 +65,7 @@ static int run_case(const bcase *c, int nu, int quick) {
   long sweeps = quick ? 10 : (n < 4000 ? 200 : 60);
   double t[5];
   long long a0[TT_NMOVE], t0[TT_NMOVE];
-  memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
-  for (int r = 0; r < 5; r++) {
-    double t1 = bu_wall();
-    tt_sweeps(s, sweeps, NULL);
-    t[r] = (bu_wall() - t1) / (double)sweeps / n * 1e9;
-  }
-  qsort(t, 5, sizeof t[0], bu_cmp_d);
+  bu_time_blocks(s, 5, sweeps, bu_wall, t, a0, t0);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   printf("%-9s N=%-6d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "

@@ -8,6 +8,7 @@
 #include "moves.h"
 #include "sim.h"
 
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -33,6 +34,22 @@ static inline int bu_cmp_d(const void *a, const void *b) {
 static inline double bu_rate(const tt_sim *s, int k, const long long *a0, const long long *t0) {
   long long t = s->att[k] - t0[k];
   return t ? (double)(s->acc[k] - a0[k]) / (double)t : 0.0;
+}
+
+/* nblk timed blocks of sweeps sweeps each into t[] (ns per vertex per
+** sweep, by clock: bu_wall or bu_cpu), sorted ascending; the counters at
+** the start into a0, t0 (for bu_rate over the blocks) */
+static inline void bu_time_blocks(tt_sim *s, int nblk, long sweeps, double (*clock)(void),
+                                  double *t, long long *a0, long long *t0) {
+  int n = s->m->nv;
+  memcpy(a0, s->acc, sizeof(long long) * TT_NMOVE);
+  memcpy(t0, s->att, sizeof(long long) * TT_NMOVE);
+  for (int r = 0; r < nblk; r++) {
+    double t1 = clock();
+    tt_sweeps(s, sweeps, NULL);
+    t[r] = (clock() - t1) / (double)sweeps / n * 1e9;
+  }
+  qsort(t, (size_t)nblk, sizeof *t, bu_cmp_d);
 }
 
 /* tune sigma towards 50% shift and sigma_phi towards 40% rotation

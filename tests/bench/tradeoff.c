@@ -86,11 +86,6 @@ static void die(const char *what, int st) {
   exit(1);
 }
 
-static double median(double *x, int n) {
-  qsort(x, (size_t)n, sizeof *x, bu_cmp_d);
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
-}
-
 /* ---------------------------------------------------------------- */
 /* error statistics                                                  */
 
@@ -297,17 +292,10 @@ static void time_blocks(tt_sim *s, long blk, const char *model, int add) {
   int n = s->m->nv;
   double t[5];
   long long a0[TT_NMOVE], t0[TT_NMOVE];
-  memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
-  for (int r = 0; r < 5; r++) {
-    double t1 = bu_cpu();
-    tt_sweeps(s, blk, NULL);
-    t[r] = (bu_cpu() - t1) / (double)blk / n * 1e9;
-  }
-  double tmin = t[0], tmax = t[0];
-  for (int r = 1; r < 5; r++) { tmin = fmin(tmin, t[r]); tmax = fmax(tmax, t[r]); }
+  bu_time_blocks(s, 5, blk, bu_cpu, t, a0, t0);
   if (add && ncost < MAXROWS) {
     cost_row *r = &cost[ncost++];
-    *r = (cost_row){model, n, median(t, 5), tmin, tmax, {0, 0, 0}, s->sigma,
+    *r = (cost_row){model, n, t[2], t[0], t[4], {0, 0, 0}, s->sigma,
                     s->dir ? s->sigma_phi : NAN};
     for (int k = 0; k < TT_NMOVE; k++) r->acc[k] = bu_rate(s, k, a0, t0);
   }
