@@ -75,11 +75,18 @@ T.eq(T.read(tmp .. "/stop250/series.csv"), before, "nothing rewritten")
 -- 2. SIGTERM and SIGKILL part-way through a longer run
 local long = "n=200 equilibrate=50 sweeps=8000 sample_every=50 checkpoint_every=200 " ..
              "frame_every=2000 quiet=1 picture_size=64"
+local clock = require("tentacle").clock
+local t0 = clock()
 rc, out = run(long, tmp .. "/long")
 T.eq(rc, 0, "long run\n" .. out)
+-- the signals come at fractions of the run's own duration, so they land
+-- part-way through on a fast machine as on a slow one (a checkpoint is due
+-- every 2.5% of it)
+local dur = clock() - t0
+local function at(f) return string.format("%.2f", math.max(0.1, f * dur)) end
 -- --foreground: timeout signals the run once (without it, the process group
 -- again: a second signal, which kills at once by design)
-rc, out = run(long, tmp .. "/term", "timeout --foreground --preserve-status -s TERM 0.6 ")
+rc, out = run(long, tmp .. "/term", "timeout --foreground --preserve-status -s TERM " .. at(0.4) .. " ")
 T.eq(rc, 130, "SIGTERM: exit 130\n" .. out)
 local sm = require("tentacle").read_json(tmp .. "/term/summary.json")
 T.ok(sm.interrupted and not sm.complete and sm.sweeps < 8050, "interrupted summary")
@@ -87,13 +94,13 @@ rc, out = T.sh(H .. " run " .. proto .. " resume=" .. tmp .. "/term quiet=1")
 T.eq(rc, 0, "resume after SIGTERM\n" .. out)
 same_run(tmp .. "/long", tmp .. "/term", "SIGTERM + resume")
 
-rc, out = run(long, tmp .. "/kill", "timeout -s KILL 0.5 ")
+rc, out = run(long, tmp .. "/kill", "timeout -s KILL " .. at(0.35) .. " ")
 T.eq(rc, 137, "killed\n" .. out)
 T.ok(T.read(tmp .. "/kill/checkpoint.tt"), "a checkpoint survived kill -9")
 T.eq(T.read(tmp .. "/kill/summary.json"), nil, "no summary after kill -9")
 -- the second time with checkpoints on the clock too (a runtime parameter):
 -- the last one before the kill is then at an arbitrary sweep
-rc, out = T.sh("timeout -s KILL 0.5 " .. H .. " run " .. proto .. " resume=" .. tmp ..
+rc, out = T.sh("timeout -s KILL " .. at(0.35) .. " " .. H .. " run " .. proto .. " resume=" .. tmp ..
                "/kill quiet=1 checkpoint_seconds=0.05")
 T.ok(rc == 137 or rc == 0, "resumed, killed again\n" .. out)
 rc, out = T.sh(H .. " run " .. proto .. " resume=" .. tmp .. "/kill quiet=1")
