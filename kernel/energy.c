@@ -106,16 +106,15 @@ double tt_energy_bond(const tt_sim *s, int e) {
 }
 
 /* with the kept axes */
-double tt_energy_bonds(tt_sim *s, const int *e, const double *old, int n) {
-  const int *to = s->m->he_to;
-  const double *x = s->m->x, *dir = s->dir, *md = s->mdir;
+double tt_energy_bonds(const tt_sim *s, const int *e, const int *bi, const int *bj, int n,
+                       double *out) {
+  const double *x = s->m->x, *dir = s->dir, *md = s->mdir, *ell = s->ell;
   double eps = s->eps_ll, d = 0;
-  double *ell = s->ell;
   for (int k = 0; k < n; k++) {
-    int i = to[2 * e[k] + 1], j = to[2 * e[k]];
+    int i = bi[k], j = bj[k];
     double v = -eps * bond_c2(x + 3 * i, x + 3 * j, dir + 3 * i, dir + 3 * j, md + 3 * i, md + 3 * j);
-    ell[e[k]] = v;
-    d += v - old[k];
+    out[k] = v;
+    d += v - ell[e[k]];
   }
   return d;
 }

@@ -39,9 +39,11 @@ static inline void tt_energy_axis(const double *N, const double *n, double *m) {
 
 /* LL energy of edge e from cached normals and directors (0 without LL) */
 double tt_energy_bond(const tt_sim *s, int e);
-/* recompute the LL energies of the n bonds e[] into s->ell (LL on);
-** returns the change against old[] */
-double tt_energy_bonds(tt_sim *s, const int *e, const double *old, int n);
+/* the LL energies of the n bonds e[] with ends bi[], bj[] from the kept
+** normals and axes into out[] (LL on); returns their change against
+** s->ell, which is left as it is */
+double tt_energy_bonds(const tt_sim *s, const int *e, const int *bi, const int *bj, int n,
+                       double *out);
 /* volume and pressure energies at volume vol into e[0], e[1] */
 void tt_energy_global(const tt_sim *s, double vol, double e[2]);
 

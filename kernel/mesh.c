@@ -306,6 +306,9 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
           st = tt_msg(msg, len, TT_ETOPO, "vertex %d: ring entry %d is out of order", v, k);
           break;
         }
+      for (int k = n; k < TT_DEG_MAX && st == TT_OK; k++)  /* the moves rely on it */
+        if (r[k] != -1)
+          st = tt_msg(msg, len, TT_ETOPO, "vertex %d: unused ring slot %d is %d, not -1", v, k, r[k]);
     }
   }
   free(cnt); free(mark);

@@ -32,7 +32,8 @@ typedef struct tt_mesh {
   int *f_he;           /* nf: one half-edge of each face */
   int *deg;            /* nv: vertex degrees */
   int *ring;           /* TT_DEG_MAX nv: the half-edges leaving each vertex,
-                          counter-clockwise, first one v_he[v] */
+                          counter-clockwise, first one v_he[v]; the slots
+                          beyond the degree hold -1 */
   unsigned char *tag;  /* nv: TT_TAG_* */
 } tt_mesh;
 

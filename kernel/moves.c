@@ -25,6 +25,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #define MAXV (TT_DEG_MAX + 1)
 #define MAXF TT_DEG_MAX
@@ -33,9 +36,11 @@
 
 typedef struct undo {
   int nf, ne, nv, nb;
-  int f[MAXF], e[MAXE], v[MAXV], b[MAXB];
+  int f[MAXF], e[MAXE], v[MAXV];
+  int b[MAXB], bi[MAXB], bj[MAXB];  /* bonds and their ends */
   double fn[MAXF * TT_FN], ed[MAXE * TT_ED], vn[MAXV * TT_VN];
-  double eb[MAXV], ea[2 * MAXV], dir[3 * MAXV], md[3 * MAXV], ell[MAXB];
+  double eb[MAXV], ea[2 * MAXV], dir[3 * MAXV], md[3 * MAXV];
+  double ell[MAXB];                 /* the bonds' new energies (kept on commit) */
 } undo;
 
 /* ---------------------------------------------------------------- */
@@ -129,7 +134,8 @@ static unsigned next_stamp(tt_sim *s) {
   return s->stamp;
 }
 
-/* add the bonds of v to the undo record (each once per stamp) */
+/* add the bonds of v, with their ends, to the undo record (each once
+** per stamp) */
 static void collect_bonds(tt_sim *s, undo *u, int v, unsigned stamp) {
   const tt_mesh *m = s->m;
   const int *r = TT_RING(m, v);
@@ -137,15 +143,65 @@ static void collect_bonds(tt_sim *s, undo *u, int v, unsigned stamp) {
     int e = r[k] >> 1;
     if (s->emark[e] != stamp) {
       s->emark[e] = stamp;
-      u->ell[u->nb] = s->ell[e];
+      u->bi[u->nb] = v;
+      u->bj[u->nb] = m->he_to[r[k]];
       u->b[u->nb++] = e;
     }
   }
 }
 
-/* recompute the collected bonds; return the LL energy change */
-static double redo_bonds(tt_sim *s, const undo *u) {
-  return tt_energy_bonds(s, u->b, u->ell, u->nb);
+/* the slot of half-edge h in ring row r (h is there; unused slots hold
+** -1): one vector compare where the processor has AVX2 */
+#if defined(__AVX2__) && TT_DEG_MAX == 9
+static inline int ring_slot(const int *r, int h) {
+  __m256i c = _mm256_cmpeq_epi32(_mm256_loadu_si256((const __m256i *)r), _mm256_set1_epi32(h));
+  unsigned mask = (unsigned)_mm256_movemask_ps(_mm256_castsi256_ps(c)) | (unsigned)(r[8] == h) << 8;
+  return __builtin_ctz(mask);
+}
+#else
+static inline int ring_slot(const int *r, int h) {
+  int k = 0;
+  while (r[k] != h) k++;
+  return k;
+}
+#endif
+
+/*
+** The bonds a shift of v changes, without a search in a bond list: v's spokes and the
+** edges of its ring (es[2k], es[2k+1]: all distinct), then each
+** neighbour w_k's other bonds. Around w_k (counter-clockwise) come
+** w_k -> v, w_k -> w_{k-1}, the outer ones, w_k -> w_{k+1}; an outer one
+** is a spoke or ring edge of v never, and another neighbour's outer bond
+** only when it joins two neighbours of v that are not ring-adjacent (a
+** chord of the ring): the stamps list that once.
+*/
+static void shift_bonds(tt_sim *s, undo *u, int v, const int *hs, const int *nb,
+                        const int *es, int d) {
+  const tt_mesh *m = s->m;
+  int n = 0;
+  for (int k = 0; k < d; k++) {
+    u->b[n] = es[2 * k]; u->bi[n] = v; u->bj[n++] = nb[k];
+    u->b[n] = es[2 * k + 1]; u->bi[n] = nb[k]; u->bj[n++] = nb[k + 1 < d ? k + 1 : 0];
+  }
+  unsigned stamp = next_stamp(s);
+  for (int k = 0; k < d; k++) {
+    int w = nb[k], dw = m->deg[w];
+    const int *r = TT_RING(m, w);
+    int p = ring_slot(r, hs[k] ^ 1);
+    for (int j = 2; j <= dw - 2; j++) {
+      int q = p + j < dw ? p + j : p + j - dw, e = r[q] >> 1;
+      if (s->emark[e] == stamp) continue;
+      s->emark[e] = stamp;
+      u->b[n] = e; u->bi[n] = w; u->bj[n++] = m->he_to[r[q]];
+    }
+  }
+  u->nb = n;
+}
+
+/* the collected bonds' new energies into u->ell (s->ell keeps the old
+** ones until commit); return the LL energy change */
+static double redo_bonds(const tt_sim *s, undo *u) {
+  return tt_energy_bonds(s, u->b, u->bi, u->bj, u->nb, u->ell);
 }
 
 static void restore(tt_sim *s, const undo *u) {
@@ -164,7 +220,6 @@ static void restore(tt_sim *s, const undo *u) {
       s->ea[2 * v + 1] = u->ea[2 * i + 1];
     }
   }
-  for (int i = 0; i < u->nb; i++) s->ell[u->b[i]] = u->ell[i];
 }
 
 /* change of total area over the faces recomputed so far */
@@ -187,6 +242,7 @@ static int metropolis(tt_sim *s, double de) {
 static void commit(tt_sim *s, const undo *u, const double de[TT_NENERGY], double dv,
                    double dE, double *de_out) {
   for (int k = 0; k < TT_NENERGY; k++) s->e[k] += de[k];
+  for (int i = 0; i < u->nb; i++) s->ell[u->b[i]] = u->ell[i];
   s->volume += dv;
   s->area += area_delta(s, u);
   if (de_out) *de_out = dE;
@@ -267,10 +323,7 @@ static int shift(tt_sim *s, int v, const double y[3], int force, double thr,
   redo_faces(s, &u, fs, d);
   if (!redo_edges(s, &u, es, 2 * d)) goto reject;
   double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0};
-  if (s->ell) {
-    unsigned stamp = next_stamp(s);
-    for (int k = 0; k <= d; k++) collect_bonds(s, &u, vs[k], stamp);
-  }
+  if (s->ell) shift_bonds(s, &u, v, hs, nb, es, d);
   redo_vertices(s, &u, vs, d + 1, de);
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
   double dE = total_delta(s, dv, de);
@@ -318,7 +371,8 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
     const int *r = TT_RING(s->m, v);
     for (int k = 0, d = s->m->deg[v]; k < d; k++) {
       u.b[k] = r[k] >> 1;
-      u.ell[k] = s->ell[u.b[k]];
+      u.bi[k] = v;
+      u.bj[k] = s->m->he_to[r[k]];
     }
     u.nb = s->m->deg[v];
     de[TT_E_LL] = redo_bonds(s, &u);
@@ -348,15 +402,23 @@ typedef struct topo {  /* the topology entries a flip writes */
   int f_he[2], v_he[4], deg[4], ring[4][TT_DEG_MAX];
 } topo;
 
-int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
+/* whether the new edge of flipping e would be a tether in range (most
+** flip attempts end here: kept small, in line in the sweep) */
+static inline int flip_tether(const tt_mesh *m, int e) {
+  const double *xc = m->x + 3 * m->he_to[m->he_next[2 * e]];
+  const double *xd = m->x + 3 * m->he_to[m->he_next[2 * e + 1]];
+  double dx = xc[0] - xd[0], dy = xc[1] - xd[1], dz = xc[2] - xd[2];
+  double l2 = dx * dx + dy * dy + dz * dz;
+  return l2 >= TT_TETHER_MIN2 && l2 < TT_TETHER_MAX2;
+}
+
+/* the flip of e after its tether passed */
+static int flip(tt_sim *s, int e, int force, double *de_out) {
   tt_mesh *m = s->m;
   int h = 2 * e, t = h ^ 1;
   int h1 = m->he_next[h], t1 = m->he_next[t];
   int c = m->he_to[h1], d = m->he_to[t1];
   const double *xc = m->x + 3 * c, *xd = m->x + 3 * d;
-  double dx = xc[0] - xd[0], dy = xc[1] - xd[1], dz = xc[2] - xd[2];
-  double l2 = dx * dx + dy * dy + dz * dz;
-  if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2) return TT_REJ_TETHER;  /* most end here */
   int h2 = m->he_next[h1], t2 = m->he_next[t1];
   int a = m->he_to[t], b = m->he_to[h];
   if (s->pinned[a] | s->pinned[b] | s->pinned[c] | s->pinned[d]) return TT_REJ_PINNED;
@@ -384,15 +446,16 @@ int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
   undo u;
   u.nf = u.ne = u.nv = u.nb = 0;
   double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0};
-  unsigned stamp = s->ell ? next_stamp(s) : 0;
-  if (s->ell)
-    for (int i = 0; i < 4; i++) collect_bonds(s, &u, vs[i], stamp);
   double dv = 0;
   if (s->terms & TRACK_VOLUME) {
     const double *xa = m->x + 3 * a, *xb = m->x + 3 * b;
     dv = (triple(xc, xa, xd) + triple(xd, xb, xc) - triple(xa, xb, xc) - triple(xb, xa, xd)) / 6.0;
   }
   tt_mesh_flip(m, e);
+  if (s->ell) {  /* after the flip: the bonds' ends as they are now */
+    unsigned stamp = next_stamp(s);
+    for (int i = 0; i < 4; i++) collect_bonds(s, &u, vs[i], stamp);
+  }
   int rej = TT_REJ_HINGE;
   int fs[2] = {f1, f2}, es[5] = {e, h1 >> 1, h2 >> 1, t1 >> 1, t2 >> 1};
   redo_faces(s, &u, fs, 2);
@@ -418,6 +481,10 @@ reject:
   }
   restore(s, &u);
   return rej;
+}
+
+int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
+  return flip_tether(s->m, e) ? flip(s, e, force, de_out) : TT_REJ_TETHER;
 }
 
 /* ---------------------------------------------------------------- */
@@ -497,7 +564,7 @@ static void run(tt_sim *s, const pending *p) {
   } else if (p->kind == TT_MOVE_ROTATE) {
     res = rotate(s, v, s->sigma_phi * (2.0 * p->u[0] - 1.0), 0, p->thr, NULL);
   } else {
-    res = tt_move_flip(s, v, 0, NULL);
+    res = flip_tether(s->m, v) ? flip(s, v, 0, NULL) : TT_REJ_TETHER;
   }
   s->att[p->kind]++;
   s->acc[p->kind] += res == TT_ACCEPT;

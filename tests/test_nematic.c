@@ -251,6 +251,58 @@ int test_nem_moves(void) {
   return 0;
 }
 
+/*
+** A ring with a chord: a tetrahedron (edge 1.6) with a vertex p raised
+** over the face abc, so that b and c are neighbours of a but not next to
+** each other around it. A shift of a changes the bond b-c once (it is an
+** outer bond of both b and c): after every accepted forced shift or
+** rotation, the running LL and anisotropic energies equal the full
+** recomputation to 1e-12 relative (a bond listed twice or missed would
+** miss by its change, ~0.1).
+*/
+int test_nem_chord_bonds(void) {
+  const double L = 1.6, h = L * sqrt(2.0 / 3.0);
+  double x[5][3] = {{0, 0, 0}, {L, 0, 0}, {L / 2, L * sqrt(3.0) / 2, 0},
+                    {L / 2, L * sqrt(3.0) / 6, -h}, {L / 2, L * sqrt(3.0) / 6, 0.5}};
+  int f[6][3] = {{0, 1, 4}, {1, 2, 4}, {2, 0, 4}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
+  tt_mesh *m;
+  ASSERT_OK(tt_mesh_new(5, &x[0][0], 6, &f[0][0], &m));
+  int nb[TT_DEG_MAX], d = tt_mesh_ring(m, 0, nb), ib = -1, ic = -1;
+  for (int k = 0; k < d; k++) { if (nb[k] == 1) ib = k; if (nb[k] == 2) ic = k; }
+  ASSERT(d == 4 && ib >= 0 && ic >= 0 && (ib - ic + 4) % 4 == 2);  /* b, c not ring-adjacent */
+  ASSERT(tt_mesh_find_he(m, 1, 2) >= 0);                            /* but joined: a chord */
+  tt_sim *s;
+  ASSERT_OK(tt_sim_new(m, 3, &s));
+  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL));
+  for (int v = 0; v < 5; v++) { s->kpar[v] = 20; s->kperp[v] = 30; s->cperp[v] = 1; }
+  s->eps_ll = 6;
+  tt_sim_refresh(s);
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(r, 11);
+  int shifted[5] = {0, 0, 0, 0, 0};
+  for (int it = 0; it < 4000; it++) {
+    int v = (int)gsl_rng_uniform_int(r, 5), res;
+    if (it % 2) {
+      res = tt_move_rotate(s, v, 2 * gsl_rng_uniform(r) - 1, 1, NULL);
+    } else {
+      double y[3];
+      for (int k = 0; k < 3; k++) y[k] = s->m->x[3 * v + k] + 0.05 * (2 * gsl_rng_uniform(r) - 1);
+      res = tt_move_shift(s, v, y, 1, NULL);
+      shifted[v] += res == TT_ACCEPT;
+    }
+    if (res != TT_ACCEPT) continue;
+    double e[TT_NENERGY];
+    ASSERT_OK(tt_energy_full(s, e));
+    for (int k = 0; k < TT_NENERGY; k++) ASSERT_NEAR(s->e[k], e[k], 1e-12 * (1 + fabs(e[k])));
+  }
+  printf("accepted forced shifts per vertex: %d %d %d %d %d\n", shifted[0], shifted[1],
+         shifted[2], shifted[3], shifted[4]);
+  for (int v = 0; v < 3; v++) ASSERT(shifted[v] > 100);
+  gsl_rng_free(r);
+  tt_sim_free(s);
+  return 0;
+}
+
 /* A scene without nematic terms carries no directors. */
 int test_nem_off_costs_nothing(void) {
   tt_sim *s;
