@@ -63,6 +63,16 @@ static void vertex_bend_aniso(const tt_sim *s, const int *v, int n, double e[3][
   }
 }
 
+void tt_energy_aniso(const tt_sim *s, int v, double e[2]) {
+  double tr, par;
+  tt_geom_tr_par(&s->g, s->m, v, s->dir + 3 * v, &tr, &par);
+  double a = s->g.vn[TT_VN * v + 3];
+  double h2 = tr / a, hpar = par / a, ha = 0.5 * a;
+  double dpar = hpar - s->cpar[v], dperp = h2 - hpar - s->cperp[v];
+  e[0] = ha * s->kpar[v] * dpar * dpar;
+  e[1] = ha * s->kperp[v] * dperp * dperp;
+}
+
 void tt_energy_vertex(const tt_sim *s, int v, double e[3]) {
   double o[3][B];
   s->vertex_energy(s, &v, 1, o);
@@ -115,6 +125,23 @@ double tt_energy_bonds(const tt_sim *s, const int *e, const int *bi, const int *
     double v = -eps * bond_c2(x + 3 * i, x + 3 * j, dir + 3 * i, dir + 3 * j, md + 3 * i, md + 3 * j);
     out[k] = v;
     d += v - ell[e[k]];
+  }
+  return d;
+}
+
+double tt_energy_bonds_at(const tt_sim *s, int v, const int *e, const int *bj, int n,
+                          double *out) {
+  const double *x = s->m->x, *dir = s->dir, *md = s->mdir, *ell = s->ell;
+  double xi[3], ni[3], mi[3];  /* copies: the stores to out[] cannot touch them */
+  memcpy(xi, x + 3 * v, sizeof xi);
+  memcpy(ni, dir + 3 * v, sizeof ni);
+  memcpy(mi, md + 3 * v, sizeof mi);
+  double eps = s->eps_ll, d = 0;
+  for (int k = 0; k < n; k++) {
+    int j = bj[k];
+    double w = -eps * bond_c2(xi, x + 3 * j, ni, dir + 3 * j, mi, md + 3 * j);
+    out[k] = w;
+    d += w - ell[e[k]];
   }
   return d;
 }

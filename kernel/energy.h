@@ -29,6 +29,9 @@ unsigned tt_energy_term_bit(const char *name);
 tt_vertex_energy_fn tt_energy_vertex_fn(unsigned terms);
 /* the vertex energies of one vertex (bending, H_par, H_perp) */
 void tt_energy_vertex(const tt_sim *s, int v, double e[3]);
+/* the H_par and H_perp energies of v alone (anisotropic term on), the
+** same bits as e[1], e[2] of tt_energy_vertex */
+void tt_energy_aniso(const tt_sim *s, int v, double e[2]);
 
 /* m = N x n, the second tangent axis at a vertex */
 static inline void tt_energy_axis(const double *N, const double *n, double *m) {
@@ -44,6 +47,9 @@ double tt_energy_bond(const tt_sim *s, int e);
 ** s->ell, which is left as it is */
 double tt_energy_bonds(const tt_sim *s, const int *e, const int *bi, const int *bj, int n,
                        double *out);
+/* the same for bonds e[] all from v (to bj[]) */
+double tt_energy_bonds_at(const tt_sim *s, int v, const int *e, const int *bj, int n,
+                          double *out);
 /* volume and pressure energies at volume vol into e[0], e[1] */
 void tt_energy_global(const tt_sim *s, double vol, double e[2]);
 

@@ -26,6 +26,14 @@
 #else
 #define TT_FMA(a, b, c) ((a) * (b) + (c))
 #endif
+/* for the hot row loops: in line wherever they are called (GCC and Clang
+** would otherwise keep one out-of-line copy once a file calls them twice) */
+#if defined(__GNUC__)
+#define TT_HOT static inline __attribute__((always_inline))
+#else
+#define TT_HOT static inline
+#endif
+
 /* a0 b0 + a1 b1 + a2 b2 */
 #define TT_DOT3(a0, a1, a2, b0, b1, b2) TT_FMA((a0), (b0), TT_FMA((a1), (b1), (a2) * (b2)))
 
@@ -89,7 +97,7 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n);
 void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n);
 
 /* sum_e (N_v.h_e N_e)(1 - (N_v.b_e)^2) at v: A_v tr S_v */
-static inline double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
+TT_HOT double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
   const double *nv = g->vn + TT_VN * v;
   double tr = 0;
   const int *r = TT_RING(m, v);
@@ -104,7 +112,7 @@ static inline double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
 
 /* the same and sum_e (N_v.h_e N_e)(n.b_e)^2 (A_v n^T S_v n) for the unit
 ** tangent director n */
-static inline void tt_geom_tr_par(const tt_geom *g, const tt_mesh *m, int v,
+TT_HOT void tt_geom_tr_par(const tt_geom *g, const tt_mesh *m, int v,
                                   const double n[3], double *tr, double *par) {
   const double *nv = g->vn + TT_VN * v;
   double t = 0, p = 0;

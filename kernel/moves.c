@@ -363,19 +363,20 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
   n[2] = c * old[2] + sn * mz;
   double *md = s->mdir + 3 * v, mold[3] = {md[0], md[1], md[2]};
   tt_energy_axis(N, n, md);
-  double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0}, e[3];
-  tt_energy_vertex(s, v, e);
-  de[TT_E_PAR] = e[1] - oa;
-  de[TT_E_PERP] = e[2] - ob;
+  double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0}, e[2] = {0, 0};
+  if (s->terms & TT_TERM_ANISO) {  /* the bending energy does not change */
+    tt_energy_aniso(s, v, e);
+    de[TT_E_PAR] = e[0] - oa;
+    de[TT_E_PERP] = e[1] - ob;
+  }
   if (s->terms & TT_TERM_LL) {  /* the bonds of one vertex: all distinct */
     const int *r = TT_RING(s->m, v);
     for (int k = 0, d = s->m->deg[v]; k < d; k++) {
       u.b[k] = r[k] >> 1;
-      u.bi[k] = v;
       u.bj[k] = s->m->he_to[r[k]];
     }
     u.nb = s->m->deg[v];
-    de[TT_E_LL] = redo_bonds(s, &u);
+    de[TT_E_LL] = tt_energy_bonds_at(s, v, u.b, u.bj, u.nb, u.ell);
   }
   double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL];  /* no global term moves */
   if (!force && !accept(s, dE, thr)) {
@@ -384,8 +385,8 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
     restore(s, &u);
     return TT_REJ_ENERGY;
   }
-  s->ea[2 * v] = e[1];
-  s->ea[2 * v + 1] = e[2];
+  s->ea[2 * v] = e[0];
+  s->ea[2 * v + 1] = e[1];
   commit(s, &u, de, 0, dE, de_out);
   return TT_ACCEPT;
 }
