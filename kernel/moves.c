@@ -497,12 +497,14 @@ static long quota(double w, int n) {
 }
 
 /*
-** A sweep runs its attempts through a short queue: each attempt's target
-** (and its uniforms) is drawn AHEAD attempts before it runs, and the
-** rows it will read first are prefetched then, so that at large N the
-** memory latency of a random vertex or edge overlaps the attempts before
-** it. The Metropolis uniforms are drawn when an attempt runs. The queue
-** empties within the sweep: a sweep is a closed unit of the trajectory.
+** A sweep runs its attempts through a short queue of AHEAD slots: an
+** attempt's target and uniforms (for a shift or rotation its Metropolis
+** threshold too) are drawn into a slot, and the rows it will read first
+** prefetched, while the AHEAD - 1 attempts before it run; so at large N
+** the memory latency of a random vertex or edge overlaps them. A slot is
+** run, then refilled (no copy). A flip draws its Metropolis uniform when
+** it runs and needs one. The queue empties within the sweep: a sweep is a
+** closed unit of the trajectory.
 */
 #define AHEAD 8
 
@@ -608,18 +610,9 @@ void tt_sweep(tt_sim *s) {
   const unsigned char *plan = sweep_plan(s, want, total);
   pending q[AHEAD];
   for (long i = 0; i < total + AHEAD; i++) {
-    if (i < total) {
-      int k = plan ? plan[i] : next_kind(want, done);
-      if (i >= AHEAD) {
-        pending p = q[i % AHEAD];
-        draw(s, k, q + i % AHEAD);
-        run(s, &p);
-      } else {
-        draw(s, k, q + i);
-      }
-    } else if (i >= AHEAD) {
-      run(s, q + i % AHEAD);
-    }
+    pending *p = q + i % AHEAD;
+    if (i >= AHEAD) run(s, p);
+    if (i < total) draw(s, plan ? plan[i] : next_kind(want, done), p);
   }
   s->sweeps++;
 }
