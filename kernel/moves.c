@@ -502,11 +502,14 @@ static long quota(double w, int n) {
 ** threshold too) are drawn into a slot, and the rows it will read first
 ** prefetched, while the AHEAD - 1 attempts before it run; so at large N
 ** the memory latency of a random vertex or edge overlaps them. A slot is
-** run, then refilled (no copy). A flip draws its Metropolis uniform when
+** run, then refilled (no copy). STAGE2 attempts before a shift or a
+** rotation runs, its ring (prefetched at the draw) is read and the
+** neighbours' rows prefetched in turn. A flip draws its Metropolis uniform when
 ** it runs and needs one. The queue empties within the sweep: a sweep is a
 ** closed unit of the trajectory.
 */
 #define AHEAD 8
+#define STAGE2 3
 
 /* a hint to the memory system (GCC and Clang; nothing elsewhere) */
 #if defined(__GNUC__)
@@ -532,6 +535,27 @@ static void prefetch_vertex(const tt_sim *s, int v) {
   if (s->dir) {
     PREFETCH(s->dir + 3 * v);
     PREFETCH(s->mdir + 3 * v);
+  }
+}
+
+/* the second stage, STAGE2 attempts before a shift or rotation runs
+** (its ring has arrived by then): the neighbours' rows it reads next */
+static void prefetch_ring(const tt_sim *s, const pending *a) {
+  if (a->kind == TT_MOVE_FLIP) return;
+  const tt_mesh *m = s->m;
+  const int *r = TT_RING(m, a->target);
+  int shift = a->kind == TT_MOVE_SHIFT;
+  for (int k = 0, d = m->deg[a->target]; k < d; k++) {
+    int j = m->he_to[r[k]];
+    PREFETCH(m->x + 3 * j);
+    if (shift) {
+      PREFETCH(s->g.vn + TT_VN * j);
+      PREFETCH(TT_RING(m, j));
+    }
+    if (s->dir) {
+      PREFETCH(s->dir + 3 * j);
+      PREFETCH(s->mdir + 3 * j);
+    }
   }
 }
 
@@ -611,6 +635,7 @@ void tt_sweep(tt_sim *s) {
   pending q[AHEAD];
   for (long i = 0; i < total + AHEAD; i++) {
     pending *p = q + i % AHEAD;
+    if (i >= AHEAD - STAGE2 && i + STAGE2 < total + AHEAD) prefetch_ring(s, q + (i + STAGE2) % AHEAD);
     if (i >= AHEAD) run(s, p);
     if (i < total) draw(s, plan ? plan[i] : next_kind(want, done), p);
   }
