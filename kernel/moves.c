@@ -10,12 +10,18 @@
 ** (a cell-list query) only for a move the energy test has accepted.
 **
 ** Measured on the bench and kept: the step of the generator in line
-** (rng.h), targets drawn ahead with their first rows prefetched, the
-** Metropolis test as dE <= -ln(u)/beta with u drawn ahead, the sweep's
-** kind sequence kept as a plan. Measured and dropped (slower or no
-** faster): recomputing rows over fixed vector lanes, deeper prefetch
-** stages, prefetching the cell buckets, asking the cell list before the
-** energy, branch-free de-duplication of bonds, fixed-length ring loops.
+** (rng.h), targets drawn ahead with their first rows prefetched and the
+** neighbours' rows a few attempts later, the Metropolis test as dE <=
+** -ln(u)/beta with u drawn ahead, the sweep's kind sequence kept as a
+** plan, the flip's tether test in line in the sweep, a shift's bonds
+** read off the rings. Measured and dropped (slower or no faster):
+** recomputing rows over fixed vector lanes, a third prefetch stage (the
+** neighbours' hinge rows, the spokes' half-edges), prefetching the cell
+** buckets, asking the cell list before the energy, branch-free
+** de-duplication of bonds, fixed-length ring loops, bond energies summed
+** per vertex, the generator's state held across one attempt's draws,
+** GSL's integer scale computed once per sweep, all shifts before all
+** flips.
 */
 #include "moves.h"
 #include "energy.h"
