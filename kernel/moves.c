@@ -21,7 +21,9 @@
 ** de-duplication of bonds, fixed-length ring loops, bond energies summed
 ** per vertex, the generator's state held across one attempt's draws,
 ** GSL's integer scale computed once per sweep, all shifts before all
-** flips.
+** flips; on a Zen 3 also the rows' square roots and divisions over four
+** vector lanes, the spokes' edge rows or a flip's far ends prefetched in
+** the second stage (README, Performance).
 */
 #include "moves.h"
 #include "energy.h"
