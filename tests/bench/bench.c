@@ -6,7 +6,12 @@
 ** acceptance per move kind, and memory (kernel bytes per vertex and the
 ** process's peak resident set). Not a test: it prints figures.
 **
-**   tt_bench [--quick] [case ...]      cases: helfrich, full (default: all)
+**   tt_bench [--quick] [--nu K] [--count] [case ...]
+**     cases: helfrich, full (default: all); --nu K: only the icosphere of
+**     subdivision K (N = 10 K^2 + 2; default 14 and 28, N = 1962 and 7842);
+**     --count: instead of timing, run COUNT_SWEEPS sweeps inside
+**     measured() (never in line) after the same tuning and warm-up, for an
+**     instruction count under callgrind (scripts/bench --instructions).
 */
 #define _POSIX_C_SOURCE 200809L
 #include "benchutil.h"
@@ -50,7 +55,15 @@ static const bcase cases[] = {
    setup_full},
 };
 
-static int run_case(const bcase *c, int nu, int quick) {
+/* the sweeps an instruction count covers (callgrind --toggle-collect) */
+#define COUNT_SWEEPS(n) ((n) < 4000 ? 20L : 10L)
+
+__attribute__((noinline)) long measured(tt_sim *s, long sweeps);
+__attribute__((noinline)) long measured(tt_sim *s, long sweeps) {
+  return tt_sweeps(s, sweeps, NULL);
+}
+
+static int run_case(const bcase *c, int nu, int quick, int count) {
   tt_mesh *m;
   int st = tt_build_icosphere(nu, &m, NULL);
   tt_sim *s;
@@ -62,6 +75,12 @@ static int run_case(const bcase *c, int nu, int quick) {
   int n = s->m->nv;
   bu_tune(s, quick ? 4 : 10, quick ? 20 : 50);
   tt_sweeps(s, quick ? 20 : 100, NULL);  /* warm up at the tuned steps */
+  if (count) {
+    long k = measured(s, COUNT_SWEEPS(n));
+    printf("%-9s N=%-6d  counted sweeps %ld  vertices %d\n", c->name, n, k, n);
+    tt_sim_free(s);
+    return 0;
+  }
   long sweeps = quick ? 10 : (n < 4000 ? 200 : 60);
   double t[5];
   long long a0[TT_NMOVE], t0[TT_NMOVE];
@@ -79,9 +98,22 @@ static int run_case(const bcase *c, int nu, int quick) {
 
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
-  int quick = 0, ncase = (int)(sizeof cases / sizeof cases[0]), want = 0, bad = 0;
+  int quick = 0, count = 0, nu = 0, ncase = (int)(sizeof cases / sizeof cases[0]), want = 0,
+      bad = 0;
   for (int a = 1; a < argc; a++) {
     if (strcmp(argv[a], "--quick") == 0) { quick = 1; continue; }
+    if (strcmp(argv[a], "--count") == 0) { count = 1; continue; }
+    if (strcmp(argv[a], "--nu") == 0) {
+      char *end = NULL;
+      long k = a + 1 < argc ? strtol(argv[a + 1], &end, 10) : 0;
+      if (a + 1 >= argc || *end || k < 1 || k > 100) {
+        fprintf(stderr, "tt_bench: --nu needs a subdivision from 1 to 100\n");
+        return 2;
+      }
+      nu = (int)k;
+      a++;
+      continue;
+    }
     int found = 0;
     for (int i = 0; i < ncase; i++) found |= strcmp(argv[a], cases[i].name) == 0;
     if (!found) {
@@ -98,8 +130,12 @@ int main(int argc, char **argv) {
     for (int a = 1; a < argc; a++) sel |= strcmp(argv[a], cases[i].name) == 0;
     if (!sel) continue;
     printf("# %s: %s\n", cases[i].name, cases[i].what);
-    bad |= run_case(&cases[i], 14, quick);  /* N = 1962 */
-    bad |= run_case(&cases[i], 28, quick);  /* N = 7842 */
+    if (nu) {
+      bad |= run_case(&cases[i], nu, quick, count);
+      continue;
+    }
+    bad |= run_case(&cases[i], 14, quick, count);  /* N = 1962 */
+    bad |= run_case(&cases[i], 28, quick, count);  /* N = 7842 */
   }
   return bad;
 }
