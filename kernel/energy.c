@@ -94,7 +94,7 @@ tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
 ** cos^2 phi = (u_i.u_j)^2 / (|u_i|^2 |u_j|^2), with no square root.
 */
 TT_HOT double bond_c2(const double *xi, const double *xj, const double *ni,
-                             const double *nj, const double *mi, const double *mj) {
+                      const double *nj, const double *mi, const double *mj) {
   double r0 = xj[0] - xi[0], r1 = xj[1] - xi[1], r2 = xj[2] - xi[2];
   double ai = TT_DOT3(ni[0], ni[1], ni[2], r0, r1, r2), bi = TT_DOT3(mi[0], mi[1], mi[2], r0, r1, r2);
   double aj = TT_DOT3(nj[0], nj[1], nj[2], r0, r1, r2), bj = TT_DOT3(mj[0], mj[1], mj[2], r0, r1, r2);
