@@ -410,7 +410,7 @@ static int check_indices(loader *l, int nv, int nf, int ne, const unsigned char 
 }
 
 static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
-  const unsigned char *w, *zone, *member, *state, *con;
+  const unsigned char *w = NULL, *zone = NULL, *member = NULL, *state = NULL, *con = NULL;
   int st;
   size_t nv = (size_t)s->m->nv;
   if ((st = need(l, "ACTS", 8, A_NWORDS, &w)) != TT_OK) return st;
@@ -467,7 +467,7 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
 }
 
 static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size_t *nextra) {
-  const unsigned char *w;
+  const unsigned char *w = NULL;
   int st;
   if ((st = need(l, "SIMS", 8, W_NWORDS, &w)) != TT_OK) return st;
   int64_t nv = word_i(w, W_NV), nf = word_i(w, W_NF), ne = word_i(w, W_NE);
@@ -506,7 +506,8 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
     if (!hasact && k >= 21 && k <= 25) return corrupt(l, "activity section '%s' without activity", l->s[i].tag);
   }
   size_t n = (size_t)nv, f = (size_t)nf, e = (size_t)ne, is = sizeof(int);
-  const unsigned char *x, *to, *nx, *fc, *vhe, *fhe, *deg, *ring, *tag, *kap, *pin, *lab;
+  const unsigned char *x = NULL, *to = NULL, *nx = NULL, *fc = NULL, *vhe = NULL, *fhe = NULL,
+                      *deg = NULL, *ring = NULL, *tag = NULL, *kap = NULL, *pin = NULL, *lab = NULL;
   if ((st = need(l, "POS ", 8, 3 * n, &x)) || (st = need(l, "HETO", (uint32_t)is, 2 * e, &to)) ||
       (st = need(l, "HENX", (uint32_t)is, 2 * e, &nx)) || (st = need(l, "HEFC", (uint32_t)is, 2 * e, &fc)) ||
       (st = need(l, "VHE ", (uint32_t)is, n, &vhe)) || (st = need(l, "FHE ", (uint32_t)is, f, &fhe)) ||
