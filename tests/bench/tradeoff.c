@@ -81,7 +81,7 @@ static void progress(const char *fmt, ...) {
   va_end(ap);
 }
 
-static void die(const char *what, int st) {
+static _Noreturn void die(const char *what, int st) {
   fprintf(stderr, "tt_tradeoff: %s: %s\n", what, tt_strerror(st));
   exit(1);
 }
