@@ -40,10 +40,11 @@ unsigned tt_energy_term_bit(const char *name) {
 ** fixed lanes the gather cost more than the divisions saved) */
 static void vertex_bend(const tt_sim *s, const int *v, int n, double e[3][B]) {
   for (int i = 0; i < n; i++) {
+    size_t w = TT_IX(v[i]);
     double tr = tt_geom_tr(&s->g, s->m, v[i]);
-    double a = s->g.vn[TT_VN * v[i] + 3];
+    double a = s->g.vn[TT_VN * w + 3];
     double h2 = tr / a;
-    e[0][i] = 0.5 * s->kappa[v[i]] * h2 * h2 * a;
+    e[0][i] = 0.5 * s->kappa[w] * h2 * h2 * a;
     e[1][i] = 0;
     e[2][i] = 0;
   }
@@ -51,9 +52,9 @@ static void vertex_bend(const tt_sim *s, const int *v, int n, double e[3][B]) {
 
 static void vertex_bend_aniso(const tt_sim *s, const int *v, int n, double e[3][B]) {
   for (int i = 0; i < n; i++) {
-    int w = v[i];
+    size_t w = TT_IX(v[i]);
     double tr, par;
-    tt_geom_tr_par(&s->g, s->m, w, s->dir + 3 * w, &tr, &par);
+    tt_geom_tr_par(&s->g, s->m, v[i], s->dir + 3 * w, &tr, &par);
     double a = s->g.vn[TT_VN * w + 3];
     double h2 = tr / a, hpar = par / a, ha = 0.5 * a;
     double dpar = hpar - s->cpar[w], dperp = h2 - hpar - s->cperp[w];
@@ -121,10 +122,10 @@ double tt_energy_bonds(const tt_sim *s, const int *e, const int *bi, const int *
   const double *x = s->m->x, *dir = s->dir, *md = s->mdir, *ell = s->ell;
   double eps = s->eps_ll, d = 0;
   for (int k = 0; k < n; k++) {
-    int i = bi[k], j = bj[k];
-    double v = -eps * bond_c2(x + 3 * i, x + 3 * j, dir + 3 * i, dir + 3 * j, md + 3 * i, md + 3 * j);
+    size_t i = 3 * TT_IX(bi[k]), j = 3 * TT_IX(bj[k]);
+    double v = -eps * bond_c2(x + i, x + j, dir + i, dir + j, md + i, md + j);
     out[k] = v;
-    d += v - ell[e[k]];
+    d += v - ell[TT_IX(e[k])];
   }
   return d;
 }
@@ -138,10 +139,10 @@ double tt_energy_bonds_at(const tt_sim *s, int v, const int *e, const int *bj, i
   memcpy(mi, md + 3 * v, sizeof mi);
   double eps = s->eps_ll, d = 0;
   for (int k = 0; k < n; k++) {
-    int j = bj[k];
-    double w = -eps * bond_c2(xi, x + 3 * j, ni, dir + 3 * j, mi, md + 3 * j);
+    size_t j = 3 * TT_IX(bj[k]);
+    double w = -eps * bond_c2(xi, x + j, ni, dir + j, mi, md + j);
     out[k] = w;
-    d += w - ell[e[k]];
+    d += w - ell[TT_IX(e[k])];
   }
   return d;
 }

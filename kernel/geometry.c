@@ -40,15 +40,15 @@ void tt_geom_destroy(tt_geom *g) {
 void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n) {
   for (int i = 0; i < n; i++) {
     int h = m->f_he[f[i]];
-    const double *a = m->x + 3 * m->he_to[h ^ 1];
-    const double *b = m->x + 3 * m->he_to[h];
-    const double *c = m->x + 3 * m->he_to[m->he_next[h]];
+    const double *a = m->x + 3 * TT_IX(m->he_to[h ^ 1]);
+    const double *b = m->x + 3 * TT_IX(m->he_to[h]);
+    const double *c = m->x + 3 * TT_IX(m->he_to[m->he_next[h]]);
     double u0 = b[0] - a[0], u1 = b[1] - a[1], u2 = b[2] - a[2];
     double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
     double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
     double l = sqrt(TT_DOT3(n0, n1, n2, n0, n1, n2));
     double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
-    double *r = g->fn + TT_FN * f[i];
+    double *r = g->fn + TT_FN * TT_IX(f[i]);
     r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
   }
 }
@@ -56,9 +56,10 @@ void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n) {
 double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
   double least = 2.0;
   for (int i = 0; i < n; i++) {
-    int h = 2 * e[i], t = h ^ 1;
-    const double *xa = m->x + 3 * m->he_to[t], *xb = m->x + 3 * m->he_to[h];
-    const double *n1 = g->fn + TT_FN * m->he_face[h], *n2 = g->fn + TT_FN * m->he_face[t];
+    size_t h = 2 * TT_IX(e[i]);  /* the pair h, h + 1 side by side */
+    const int *to = m->he_to + h, *fc = m->he_face + h;
+    const double *xa = m->x + 3 * TT_IX(to[1]), *xb = m->x + 3 * TT_IX(to[0]);
+    const double *n1 = g->fn + TT_FN * TT_IX(fc[0]), *n2 = g->fn + TT_FN * TT_IX(fc[1]);
     double c = TT_DOT3(n1[0], n1[1], n1[2], n2[0], n2[1], n2[2]);
     double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
     double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
@@ -71,7 +72,7 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
     double gi = 1.0 / sqrt(rr * (2.0 + 2.0 * c));
     double sg = side < 0 ? -1.0 : 1.0;
     double hh = sg * (0.5 * rr * sqrt(dd) * gi);
-    double *q = g->ed + TT_ED * e[i];
+    double *q = g->ed + TT_ED * (h >> 1);
     q[0] = s0 * hh; q[1] = s1 * hh; q[2] = s2 * hh;
     q[3] = b0 * gi; q[4] = b1 * gi; q[5] = b2 * gi;
     q[6] = sg;
@@ -84,14 +85,14 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
 void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
   for (int i = 0; i < n; i++) {
     double s0 = 0, s1 = 0, s2 = 0, a = 0;
-    const int *r = TT_RING(m, v[i]);
+    const int *r = TT_RING(m, TT_IX(v[i]));
     for (int k = 0, d = m->deg[v[i]]; k < d; k++) {
-      const double *f = g->fn + TT_FN * m->he_face[r[k]];
+      const double *f = g->fn + TT_FN * TT_IX(m->he_face[r[k]]);
       s0 = TT_FMA(f[3], f[0], s0); s1 = TT_FMA(f[3], f[1], s1); s2 = TT_FMA(f[3], f[2], s2);
       a += f[3];
     }
     double il = 1.0 / sqrt(TT_DOT3(s0, s1, s2, s0, s1, s2));
-    double *q = g->vn + TT_VN * v[i];
+    double *q = g->vn + TT_VN * TT_IX(v[i]);
     q[0] = s0 * il; q[1] = s1 * il; q[2] = s2 * il; q[3] = a / 3.0;
   }
 }

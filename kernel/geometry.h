@@ -98,11 +98,11 @@ void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n);
 
 /* sum_e (N_v.h_e N_e)(1 - (N_v.b_e)^2) at v: A_v tr S_v */
 TT_HOT double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
-  const double *nv = g->vn + TT_VN * v;
+  const double *nv = g->vn + TT_VN * TT_IX(v);
   double tr = 0;
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
-    const double *q = g->ed + TT_ED * (r[k] >> 1);
+    const double *q = g->ed + TT_ED * (TT_IX(r[k]) >> 1);
     double w = TT_DOT3(nv[0], nv[1], nv[2], q[0], q[1], q[2]);
     double nb = TT_DOT3(nv[0], nv[1], nv[2], q[3], q[4], q[5]);
     tr = TT_FMA(w, TT_FMA(-nb, nb, 1.0), tr);
@@ -114,11 +114,11 @@ TT_HOT double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
 ** tangent director n */
 TT_HOT void tt_geom_tr_par(const tt_geom *g, const tt_mesh *m, int v,
                                   const double n[3], double *tr, double *par) {
-  const double *nv = g->vn + TT_VN * v;
+  const double *nv = g->vn + TT_VN * TT_IX(v);
   double t = 0, p = 0;
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
-    const double *q = g->ed + TT_ED * (r[k] >> 1);
+    const double *q = g->ed + TT_ED * (TT_IX(r[k]) >> 1);
     double w = TT_DOT3(nv[0], nv[1], nv[2], q[0], q[1], q[2]);
     double nb = TT_DOT3(nv[0], nv[1], nv[2], q[3], q[4], q[5]);
     double db = TT_DOT3(n[0], n[1], n[2], q[3], q[4], q[5]);

@@ -37,6 +37,10 @@ typedef struct tt_mesh {
   unsigned char *tag;  /* nv: TT_TAG_* */
 } tt_mesh;
 
+/* an index (never negative) as an array offset: a zero extension, which
+** x86-64 gets for free, where an int offset costs a sign extension */
+#define TT_IX(i) ((size_t)(unsigned)(i))
+
 #define TT_TWIN(h) ((h) ^ 1)
 #define TT_RING(m, v) ((m)->ring + TT_DEG_MAX * (v))
 #define TT_EDGE(h) ((h) >> 1)

@@ -57,7 +57,7 @@ typedef struct undo {
 /* recompute the faces f[0..n-1] (their old rows into u) */
 static void redo_faces(tt_sim *s, undo *u, const int *f, int n) {
   for (int i = 0; i < n; i++) {
-    memcpy(u->fn + TT_FN * u->nf, s->g.fn + TT_FN * f[i], sizeof(double) * TT_FN);
+    memcpy(u->fn + TT_FN * u->nf, s->g.fn + TT_FN * TT_IX(f[i]), sizeof(double) * TT_FN);
     u->f[u->nf++] = f[i];
   }
   tt_geom_faces(&s->g, s->m, f, n);
@@ -66,7 +66,7 @@ static void redo_faces(tt_sim *s, undo *u, const int *f, int n) {
 /* recompute the edges e[0..n-1]; returns 0 if a hinge is folded */
 static int redo_edges(tt_sim *s, undo *u, const int *e, int n) {
   for (int i = 0; i < n; i++) {
-    memcpy(u->ed + TT_ED * u->ne, s->g.ed + TT_ED * e[i], sizeof(double) * TT_ED);
+    memcpy(u->ed + TT_ED * u->ne, s->g.ed + TT_ED * TT_IX(e[i]), sizeof(double) * TT_ED);
     u->e[u->ne++] = e[i];
   }
   return tt_geom_edges(&s->g, s->m, e, n) >= TT_HINGE_MIN;
@@ -99,7 +99,7 @@ static void redo_vertices(tt_sim *s, undo *u, const int *v, int n, double de[3])
   int k0 = u->nv;
   for (int i = 0; i < n; i++) {
     int k = u->nv++;
-    memcpy(u->vn + TT_VN * k, s->g.vn + TT_VN * v[i], sizeof(double) * TT_VN);
+    memcpy(u->vn + TT_VN * k, s->g.vn + TT_VN * TT_IX(v[i]), sizeof(double) * TT_VN);
     u->v[k] = v[i];
     u->eb[k] = s->eb[v[i]];
   }
@@ -214,11 +214,11 @@ static double redo_bonds(const tt_sim *s, undo *u) {
 
 static void restore(tt_sim *s, const undo *u) {
   for (int i = 0; i < u->nf; i++)
-    memcpy(s->g.fn + TT_FN * u->f[i], u->fn + TT_FN * i, sizeof(double) * TT_FN);
+    memcpy(s->g.fn + TT_FN * TT_IX(u->f[i]), u->fn + TT_FN * i, sizeof(double) * TT_FN);
   for (int i = 0; i < u->ne; i++)
-    memcpy(s->g.ed + TT_ED * u->e[i], u->ed + TT_ED * i, sizeof(double) * TT_ED);
+    memcpy(s->g.ed + TT_ED * TT_IX(u->e[i]), u->ed + TT_ED * i, sizeof(double) * TT_ED);
   for (int i = 0; i < u->nv; i++) {
-    int v = u->v[i];
+    size_t v = TT_IX(u->v[i]);
     memcpy(s->g.vn + TT_VN * v, u->vn + TT_VN * i, sizeof(double) * TT_VN);
     s->eb[v] = u->eb[i];
     if (s->dir) {
@@ -250,7 +250,7 @@ static int metropolis(tt_sim *s, double de) {
 static void commit(tt_sim *s, const undo *u, const double de[TT_NENERGY], double dv,
                    double dE, double *de_out) {
   for (int k = 0; k < TT_NENERGY; k++) s->e[k] += de[k];
-  for (int i = 0; i < u->nb; i++) s->ell[u->b[i]] = u->ell[i];
+  for (int i = 0; i < u->nb; i++) s->ell[TT_IX(u->b[i])] = u->ell[i];
   s->volume += dv;
   s->area += area_delta(s, u);
   if (de_out) *de_out = dE;
@@ -298,7 +298,7 @@ static int shift(tt_sim *s, int v, const double y[3], int force, double thr,
   int nb[TT_DEG_MAX], d = m->deg[v];
   for (int k = 0; k < d; k++) {
     int j = nb[k] = m->he_to[hs[k]];
-    const double *xj = m->x + 3 * j;
+    const double *xj = m->x + 3 * TT_IX(j);
     double dx = y[0] - xj[0], dy = y[1] - xj[1], dz = y[2] - xj[2];
     double l2 = dx * dx + dy * dy + dz * dz;
     if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2) return TT_REJ_TETHER;
@@ -414,8 +414,9 @@ typedef struct topo {  /* the topology entries a flip writes */
 /* whether the new edge of flipping e would be a tether in range (most
 ** flip attempts end here: kept small, in line in the sweep) */
 static inline int flip_tether(const tt_mesh *m, int e) {
-  const double *xc = m->x + 3 * m->he_to[m->he_next[2 * e]];
-  const double *xd = m->x + 3 * m->he_to[m->he_next[2 * e + 1]];
+  const int *nx = m->he_next + 2 * TT_IX(e);
+  const double *xc = m->x + 3 * TT_IX(m->he_to[nx[0]]);
+  const double *xd = m->x + 3 * TT_IX(m->he_to[nx[1]]);
   double dx = xc[0] - xd[0], dy = xc[1] - xd[1], dz = xc[2] - xd[2];
   double l2 = dx * dx + dy * dy + dz * dz;
   return l2 >= TT_TETHER_MIN2 && l2 < TT_TETHER_MAX2;
@@ -534,8 +535,9 @@ typedef struct pending {
 
 /* what an attempt reads first (prefetching further, the neighbours' rows
 ** a few attempts ahead, or the cell buckets, measured slower) */
-static void prefetch_vertex(const tt_sim *s, int v) {
+static void prefetch_vertex(const tt_sim *s, int iv) {
   const tt_mesh *m = s->m;
+  size_t v = TT_IX(iv);
   PREFETCH(TT_RING(m, v));
   PREFETCH(m->x + 3 * v);
   PREFETCH(s->g.vn + TT_VN * v);
@@ -554,7 +556,7 @@ static void prefetch_ring(const tt_sim *s, const pending *a) {
   const int *r = TT_RING(m, a->target);
   int shift = a->kind == TT_MOVE_SHIFT;
   for (int k = 0, d = m->deg[a->target]; k < d; k++) {
-    int j = m->he_to[r[k]];
+    size_t j = TT_IX(m->he_to[r[k]]);
     PREFETCH(m->x + 3 * j);
     if (shift) {
       PREFETCH(s->g.vn + TT_VN * j);
@@ -569,8 +571,8 @@ static void prefetch_ring(const tt_sim *s, const pending *a) {
 
 static void prefetch_edge(const tt_sim *s, int e) {
   const tt_mesh *m = s->m;
-  PREFETCH(m->he_next + 2 * e);
-  PREFETCH(m->he_to + 2 * e);
+  PREFETCH(m->he_next + 2 * TT_IX(e));
+  PREFETCH(m->he_to + 2 * TT_IX(e));
 }
 
 static void draw(tt_sim *s, int k, pending *p) {
