@@ -56,19 +56,21 @@ typedef struct undo {
 
 /* recompute the faces f[0..n-1] (their old rows into u) */
 static void redo_faces(tt_sim *s, undo *u, const int *f, int n) {
-  for (int i = 0; i < n; i++) {
-    memcpy(u->fn + TT_FN * u->nf, s->g.fn + TT_FN * TT_IX(f[i]), sizeof(double) * TT_FN);
-    u->f[u->nf++] = f[i];
-  }
+  double *o = u->fn + TT_FN * u->nf;  /* the counter stays in a register */
+  for (int i = 0; i < n; i++)
+    memcpy(o + TT_FN * i, s->g.fn + TT_FN * TT_IX(f[i]), sizeof(double) * TT_FN);
+  memcpy(u->f + u->nf, f, sizeof(int) * (size_t)n);
+  u->nf += n;
   tt_geom_faces(&s->g, s->m, f, n);
 }
 
 /* recompute the edges e[0..n-1]; returns 0 if a hinge is folded */
 static int redo_edges(tt_sim *s, undo *u, const int *e, int n) {
-  for (int i = 0; i < n; i++) {
-    memcpy(u->ed + TT_ED * u->ne, s->g.ed + TT_ED * TT_IX(e[i]), sizeof(double) * TT_ED);
-    u->e[u->ne++] = e[i];
-  }
+  double *o = u->ed + TT_ED * u->ne;
+  for (int i = 0; i < n; i++)
+    memcpy(o + TT_ED * i, s->g.ed + TT_ED * TT_IX(e[i]), sizeof(double) * TT_ED);
+  memcpy(u->e + u->ne, e, sizeof(int) * (size_t)n);
+  u->ne += n;
   return tt_geom_edges(&s->g, s->m, e, n) >= TT_HINGE_MIN;
 }
 
@@ -98,11 +100,12 @@ static void project(double *n, const double *p, const double *N) {
 static void redo_vertices(tt_sim *s, undo *u, const int *v, int n, double de[3]) {
   int k0 = u->nv;
   for (int i = 0; i < n; i++) {
-    int k = u->nv++;
-    memcpy(u->vn + TT_VN * k, s->g.vn + TT_VN * TT_IX(v[i]), sizeof(double) * TT_VN);
-    u->v[k] = v[i];
-    u->eb[k] = s->eb[v[i]];
+    size_t w = TT_IX(v[i]);
+    memcpy(u->vn + TT_VN * (k0 + i), s->g.vn + TT_VN * w, sizeof(double) * TT_VN);
+    u->eb[k0 + i] = s->eb[w];
   }
+  memcpy(u->v + k0, v, sizeof(int) * (size_t)n);
+  u->nv = k0 + n;
   tt_geom_vertices(&s->g, s->m, v, n);
   if (s->dir)
     for (int i = 0; i < n; i++) {
