@@ -14,6 +14,16 @@ add_library(tt_kernel STATIC
 target_include_directories(tt_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tt_kernel PUBLIC GSL::gsl m)
 set_target_properties(tt_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# GCC's straight-line (SLP) vectorizer packs pairs of the rows' scalar
+# products into 2-lane vectors and pays more in shuffles than it saves: off,
+# the kernel runs 3-5% faster on a Zen 3 (paired bench, 2026-12-17) with 1%
+# fewer instructions, and the same results bit for bit (lane-wise IEEE
+# operations either way). Loop vectorization stays on.
+include(CheckCCompilerFlag)
+check_c_compiler_flag(-fno-tree-slp-vectorize TT_HAVE_NO_SLP)
+if(TT_HAVE_NO_SLP)
+  target_compile_options(tt_kernel PRIVATE -fno-tree-slp-vectorize)
+endif()
 
 # Frames (.vtu/.pvd), checkpoints and PNG pictures. zlib compresses the
 # binary frames and gives the checkpoints' CRC-32 (both work without it);
