@@ -85,7 +85,7 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
 void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
   for (int i = 0; i < n; i++) {
     double s0 = 0, s1 = 0, s2 = 0, a = 0;
-    const int *r = TT_RING(m, TT_IX(v[i]));
+    const int *r = TT_RING(m, v[i]);
     for (int k = 0, d = m->deg[v[i]]; k < d; k++) {
       const double *f = g->fn + TT_FN * TT_IX(m->he_face[r[k]]);
       s0 = TT_FMA(f[3], f[0], s0); s1 = TT_FMA(f[3], f[1], s1); s2 = TT_FMA(f[3], f[2], s2);

@@ -42,7 +42,7 @@ typedef struct tt_mesh {
 #define TT_IX(i) ((size_t)(unsigned)(i))
 
 #define TT_TWIN(h) ((h) ^ 1)
-#define TT_RING(m, v) ((m)->ring + TT_DEG_MAX * (v))
+#define TT_RING(m, v) ((m)->ring + TT_DEG_MAX * TT_IX(v))
 #define TT_EDGE(h) ((h) >> 1)
 
 /* tail vertex of half-edge h */
