@@ -9,6 +9,9 @@
 
 #include <math.h>
 #include <stdlib.h>
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
 
 /* n rows of w doubles on cache-line boundaries: an edge row is one line,
 ** a face or vertex row half of one, never two (plain malloc puts a row
@@ -37,46 +40,168 @@ void tt_geom_destroy(tt_geom *g) {
 
 #define B TT_BATCH
 
+/* the row of face f */
+TT_HOT void face1(tt_geom *g, const tt_mesh *m, int f) {
+  int h = m->f_he[f];
+  const double *a = m->x + 3 * TT_IX(m->he_to[h ^ 1]);
+  const double *b = m->x + 3 * TT_IX(m->he_to[h]);
+  const double *c = m->x + 3 * TT_IX(m->he_to[m->he_next[h]]);
+  double u0 = b[0] - a[0], u1 = b[1] - a[1], u2 = b[2] - a[2];
+  double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
+  double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
+  double l = sqrt(TT_DOT3(n0, n1, n2, n0, n1, n2));
+  double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
+  double *r = g->fn + TT_FN * TT_IX(f);
+  r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
+}
+
+/* the row of edge e; returns N_f1.N_f2 */
+TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
+  size_t h = 2 * TT_IX(e);  /* the pair h, h + 1 side by side */
+  const int *to = m->he_to + h, *fc = m->he_face + h;
+  const double *xa = m->x + 3 * TT_IX(to[1]), *xb = m->x + 3 * TT_IX(to[0]);
+  const double *n1 = g->fn + TT_FN * TT_IX(fc[0]), *n2 = g->fn + TT_FN * TT_IX(fc[1]);
+  double c = TT_DOT3(n1[0], n1[1], n1[2], n2[0], n2[1], n2[2]);
+  double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
+  double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
+  double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
+  double rr = TT_DOT3(r0, r1, r2, r0, r1, r2);
+  double dd = TT_DOT3(d0, d1, d2, d0, d1, d2);
+  /* B = R x S; D.B = -2 (N1 x N2).R: negative on a convex hinge */
+  double b0 = r1 * s2 - r2 * s1, b1 = r2 * s0 - r0 * s2, b2 = r0 * s1 - r1 * s0;
+  double side = -TT_DOT3(d0, d1, d2, b0, b1, b2);
+  double gi = 1.0 / sqrt(rr * (2.0 + 2.0 * c));
+  double sg = side < 0 ? -1.0 : 1.0;
+  double hh = sg * (0.5 * rr * sqrt(dd) * gi);
+  double *q = g->ed + TT_ED * TT_IX(e);
+  q[0] = s0 * hh; q[1] = s1 * hh; q[2] = s2 * hh;
+  q[3] = b0 * gi; q[4] = b1 * gi; q[5] = b2 * gi;
+  q[6] = sg;
+  q[7] = c;
+  return c;
+}
+
+#if defined(__AVX2__) && defined(__FMA__) && !defined(TT_NO_LANES)
+/*
+** Four edge rows at once: lane l is edge e[l], every operation the one of
+** edge1 in the same order (the same fused multiply-adds, no others), so
+** each row has the same bits as edge1 gives it. Rows are read 4 doubles
+** at a time (a position's fourth is the next one's first, or the mesh's
+** spare) and turned into lanes by two in-lane unpacks and a cross-lane
+** permute; the results go back the same way.
+*/
+#define LANES 4
+
+/* components 0, 1, 2 of the rows at p0..p3 as lanes */
+#define LANES3(p0, p1, p2, p3, c0, c1, c2) do {                                 \
+    __m256d r0_ = _mm256_loadu_pd(p0), r1_ = _mm256_loadu_pd(p1);              \
+    __m256d r2_ = _mm256_loadu_pd(p2), r3_ = _mm256_loadu_pd(p3);              \
+    __m256d t0_ = _mm256_unpacklo_pd(r0_, r1_), t1_ = _mm256_unpackhi_pd(r0_, r1_); \
+    __m256d t2_ = _mm256_unpacklo_pd(r2_, r3_), t3_ = _mm256_unpackhi_pd(r2_, r3_); \
+    c0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);                               \
+    c1 = _mm256_permute2f128_pd(t1_, t3_, 0x20);                               \
+    c2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);                               \
+  } while (0)
+
+/* rows q0..q3 get lane l of (a, b, c, d) at offset o */
+#define ROWS4(q0, q1, q2, q3, o, a, b, c, d) do {                               \
+    __m256d t0_ = _mm256_unpacklo_pd(a, b), t1_ = _mm256_unpackhi_pd(a, b);    \
+    __m256d t2_ = _mm256_unpacklo_pd(c, d), t3_ = _mm256_unpackhi_pd(c, d);    \
+    _mm256_store_pd((q0) + (o), _mm256_permute2f128_pd(t0_, t2_, 0x20));       \
+    _mm256_store_pd((q1) + (o), _mm256_permute2f128_pd(t1_, t3_, 0x20));       \
+    _mm256_store_pd((q2) + (o), _mm256_permute2f128_pd(t0_, t2_, 0x31));       \
+    _mm256_store_pd((q3) + (o), _mm256_permute2f128_pd(t1_, t3_, 0x31));       \
+  } while (0)
+
+/* a0 b0 + a1 b1 + a2 b2 lane by lane, as TT_DOT3 */
+#define DOT3V(a0, a1, a2, b0, b1, b2) \
+  _mm256_fmadd_pd(a0, b0, _mm256_fmadd_pd(a1, b1, _mm256_mul_pd(a2, b2)))
+
+/* the rows of faces f[0..3], as face1 */
+TT_HOT void face4(tt_geom *g, const tt_mesh *m, const int *f) {
+  const int *to = m->he_to, *nx = m->he_next;
+  const double *x = m->x;
+  int h0 = m->f_he[f[0]], h1 = m->f_he[f[1]], h2 = m->f_he[f[2]], h3 = m->f_he[f[3]];
+  __m256d a0, a1, a2, b0, b1, b2, c0, c1, c2;
+  LANES3(x + 3 * TT_IX(to[h0 ^ 1]), x + 3 * TT_IX(to[h1 ^ 1]), x + 3 * TT_IX(to[h2 ^ 1]),
+         x + 3 * TT_IX(to[h3 ^ 1]), a0, a1, a2);
+  LANES3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
+         x + 3 * TT_IX(to[h3]), b0, b1, b2);
+  LANES3(x + 3 * TT_IX(to[nx[h0]]), x + 3 * TT_IX(to[nx[h1]]), x + 3 * TT_IX(to[nx[h2]]),
+         x + 3 * TT_IX(to[nx[h3]]), c0, c1, c2);
+  __m256d u0 = _mm256_sub_pd(b0, a0), u1 = _mm256_sub_pd(b1, a1), u2 = _mm256_sub_pd(b2, a2);
+  __m256d w0 = _mm256_sub_pd(c0, a0), w1 = _mm256_sub_pd(c1, a1), w2 = _mm256_sub_pd(c2, a2);
+  __m256d n0 = _mm256_sub_pd(_mm256_mul_pd(u1, w2), _mm256_mul_pd(u2, w1));
+  __m256d n1 = _mm256_sub_pd(_mm256_mul_pd(u2, w0), _mm256_mul_pd(u0, w2));
+  __m256d n2 = _mm256_sub_pd(_mm256_mul_pd(u0, w1), _mm256_mul_pd(u1, w0));
+  __m256d l = _mm256_sqrt_pd(DOT3V(n0, n1, n2, n0, n1, n2));
+  __m256d il = _mm256_div_pd(_mm256_set1_pd(1.0), l);
+  double *fn = g->fn;
+  ROWS4(fn + TT_FN * TT_IX(f[0]), fn + TT_FN * TT_IX(f[1]), fn + TT_FN * TT_IX(f[2]),
+        fn + TT_FN * TT_IX(f[3]), 0, _mm256_mul_pd(n0, il), _mm256_mul_pd(n1, il),
+        _mm256_mul_pd(n2, il), _mm256_mul_pd(_mm256_set1_pd(0.5), l));
+}
+
+/* the rows of edges e[0..3]; returns the least N_f1.N_f2 */
+TT_HOT double edge4(tt_geom *g, const tt_mesh *m, const int *e) {
+  const int *to = m->he_to, *fc = m->he_face;
+  const double *x = m->x, *fn = g->fn;
+  size_t h0 = 2 * TT_IX(e[0]), h1 = 2 * TT_IX(e[1]), h2 = 2 * TT_IX(e[2]), h3 = 2 * TT_IX(e[3]);
+  __m256d xa0, xa1, xa2, xb0, xb1, xb2, n10, n11, n12, n20, n21, n22;
+  LANES3(x + 3 * TT_IX(to[h0 + 1]), x + 3 * TT_IX(to[h1 + 1]), x + 3 * TT_IX(to[h2 + 1]),
+         x + 3 * TT_IX(to[h3 + 1]), xa0, xa1, xa2);
+  LANES3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
+         x + 3 * TT_IX(to[h3]), xb0, xb1, xb2);
+  LANES3(fn + TT_FN * TT_IX(fc[h0]), fn + TT_FN * TT_IX(fc[h1]), fn + TT_FN * TT_IX(fc[h2]),
+         fn + TT_FN * TT_IX(fc[h3]), n10, n11, n12);
+  LANES3(fn + TT_FN * TT_IX(fc[h0 + 1]), fn + TT_FN * TT_IX(fc[h1 + 1]),
+         fn + TT_FN * TT_IX(fc[h2 + 1]), fn + TT_FN * TT_IX(fc[h3 + 1]), n20, n21, n22);
+  __m256d c = DOT3V(n10, n11, n12, n20, n21, n22);
+  __m256d s0 = _mm256_add_pd(n10, n20), s1 = _mm256_add_pd(n11, n21), s2 = _mm256_add_pd(n12, n22);
+  __m256d d0 = _mm256_sub_pd(n10, n20), d1 = _mm256_sub_pd(n11, n21), d2 = _mm256_sub_pd(n12, n22);
+  __m256d r0 = _mm256_sub_pd(xb0, xa0), r1 = _mm256_sub_pd(xb1, xa1), r2 = _mm256_sub_pd(xb2, xa2);
+  __m256d rr = DOT3V(r0, r1, r2, r0, r1, r2), dd = DOT3V(d0, d1, d2, d0, d1, d2);
+  __m256d b0 = _mm256_sub_pd(_mm256_mul_pd(r1, s2), _mm256_mul_pd(r2, s1));
+  __m256d b1 = _mm256_sub_pd(_mm256_mul_pd(r2, s0), _mm256_mul_pd(r0, s2));
+  __m256d b2 = _mm256_sub_pd(_mm256_mul_pd(r0, s1), _mm256_mul_pd(r1, s0));
+  const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0);
+  __m256d side = _mm256_xor_pd(DOT3V(d0, d1, d2, b0, b1, b2), _mm256_set1_pd(-0.0));
+  __m256d gi = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_mul_pd(rr, _mm256_add_pd(two, _mm256_mul_pd(two, c)))));
+  __m256d sg = _mm256_blendv_pd(one, _mm256_set1_pd(-1.0), _mm256_cmp_pd(side, _mm256_setzero_pd(), _CMP_LT_OQ));
+  __m256d hh = _mm256_mul_pd(sg, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(0.5), rr),
+                                                              _mm256_sqrt_pd(dd)), gi));
+  double *ed = g->ed;
+  double *q0 = ed + TT_ED * TT_IX(e[0]), *q1 = ed + TT_ED * TT_IX(e[1]);
+  double *q2 = ed + TT_ED * TT_IX(e[2]), *q3 = ed + TT_ED * TT_IX(e[3]);
+  ROWS4(q0, q1, q2, q3, 0, _mm256_mul_pd(s0, hh), _mm256_mul_pd(s1, hh), _mm256_mul_pd(s2, hh),
+        _mm256_mul_pd(b0, gi));
+  ROWS4(q0, q1, q2, q3, 4, _mm256_mul_pd(b1, gi), _mm256_mul_pd(b2, gi), sg, c);
+  __m128d lo = _mm_min_pd(_mm256_castpd256_pd128(c), _mm256_extractf128_pd(c, 1));
+  return _mm_cvtsd_f64(_mm_min_sd(lo, _mm_unpackhi_pd(lo, lo)));
+}
+#else
+#define LANES 0
+#endif
+
 void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n) {
-  for (int i = 0; i < n; i++) {
-    int h = m->f_he[f[i]];
-    const double *a = m->x + 3 * TT_IX(m->he_to[h ^ 1]);
-    const double *b = m->x + 3 * TT_IX(m->he_to[h]);
-    const double *c = m->x + 3 * TT_IX(m->he_to[m->he_next[h]]);
-    double u0 = b[0] - a[0], u1 = b[1] - a[1], u2 = b[2] - a[2];
-    double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
-    double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
-    double l = sqrt(TT_DOT3(n0, n1, n2, n0, n1, n2));
-    double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
-    double *r = g->fn + TT_FN * TT_IX(f[i]);
-    r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
-  }
+  int i = 0;
+#if LANES
+  for (; i + LANES <= n; i += LANES) face4(g, m, f + i);
+#endif
+  for (; i < n; i++) face1(g, m, f[i]);
 }
 
 double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
   double least = 2.0;
-  for (int i = 0; i < n; i++) {
-    size_t h = 2 * TT_IX(e[i]);  /* the pair h, h + 1 side by side */
-    const int *to = m->he_to + h, *fc = m->he_face + h;
-    const double *xa = m->x + 3 * TT_IX(to[1]), *xb = m->x + 3 * TT_IX(to[0]);
-    const double *n1 = g->fn + TT_FN * TT_IX(fc[0]), *n2 = g->fn + TT_FN * TT_IX(fc[1]);
-    double c = TT_DOT3(n1[0], n1[1], n1[2], n2[0], n2[1], n2[2]);
-    double s0 = n1[0] + n2[0], s1 = n1[1] + n2[1], s2 = n1[2] + n2[2];
-    double d0 = n1[0] - n2[0], d1 = n1[1] - n2[1], d2 = n1[2] - n2[2];
-    double r0 = xb[0] - xa[0], r1 = xb[1] - xa[1], r2 = xb[2] - xa[2];
-    double rr = TT_DOT3(r0, r1, r2, r0, r1, r2);
-    double dd = TT_DOT3(d0, d1, d2, d0, d1, d2);
-    /* B = R x S; D.B = -2 (N1 x N2).R: negative on a convex hinge */
-    double b0 = r1 * s2 - r2 * s1, b1 = r2 * s0 - r0 * s2, b2 = r0 * s1 - r1 * s0;
-    double side = -TT_DOT3(d0, d1, d2, b0, b1, b2);
-    double gi = 1.0 / sqrt(rr * (2.0 + 2.0 * c));
-    double sg = side < 0 ? -1.0 : 1.0;
-    double hh = sg * (0.5 * rr * sqrt(dd) * gi);
-    double *q = g->ed + TT_ED * (h >> 1);
-    q[0] = s0 * hh; q[1] = s1 * hh; q[2] = s2 * hh;
-    q[3] = b0 * gi; q[4] = b1 * gi; q[5] = b2 * gi;
-    q[6] = sg;
-    q[7] = c;
+  int i = 0;
+#if LANES
+  for (; i + LANES <= n; i += LANES) {
+    double c = edge4(g, m, e + i);
+    least = c < least ? c : least;
+  }
+#endif
+  for (; i < n; i++) {
+    double c = edge1(g, m, e[i]);
     least = c < least ? c : least;
   }
   return least;
