@@ -207,19 +207,78 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n) {
   return least;
 }
 
-void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
-  for (int i = 0; i < n; i++) {
-    double s0 = 0, s1 = 0, s2 = 0, a = 0;
-    const int *r = TT_RING(m, v[i]);
-    for (int k = 0, d = m->deg[v[i]]; k < d; k++) {
-      const double *f = g->fn + TT_FN * TT_IX(m->he_face[r[k]]);
-      s0 = TT_FMA(f[3], f[0], s0); s1 = TT_FMA(f[3], f[1], s1); s2 = TT_FMA(f[3], f[2], s2);
-      a += f[3];
-    }
-    double il = 1.0 / sqrt(TT_DOT3(s0, s1, s2, s0, s1, s2));
-    double *q = g->vn + TT_VN * TT_IX(v[i]);
-    q[0] = s0 * il; q[1] = s1 * il; q[2] = s2 * il; q[3] = a / 3.0;
+/* the normal and area of vertex v */
+TT_HOT void vertex1(tt_geom *g, const tt_mesh *m, int v) {
+  double s0 = 0, s1 = 0, s2 = 0, a = 0;
+  const int *r = TT_RING(m, v);
+  for (int k = 0, d = m->deg[v]; k < d; k++) {
+    const double *f = g->fn + TT_FN * TT_IX(m->he_face[r[k]]);
+    s0 = TT_FMA(f[3], f[0], s0); s1 = TT_FMA(f[3], f[1], s1); s2 = TT_FMA(f[3], f[2], s2);
+    a += f[3];
   }
+  double il = 1.0 / sqrt(TT_DOT3(s0, s1, s2, s0, s1, s2));
+  double *q = g->vn + TT_VN * TT_IX(v);
+  q[0] = s0 * il; q[1] = s1 * il; q[2] = s2 * il; q[3] = a / 3.0;
+}
+
+#if LANES
+/* a row of zeros for the lanes of a ring already done (adding its zero
+** products leaves a sum as it is: the sums here are never -0) */
+static const double zero_row[8] __attribute__((aligned(64))) = {0, 0, 0, 0, 0, 0, 0, 0};
+
+/* the four 4-double rows at p0..p3 as lanes of their components 0..3 */
+#define LANES4(p0, p1, p2, p3, c0, c1, c2, c3) do {                             \
+    __m256d r0_ = _mm256_load_pd(p0), r1_ = _mm256_load_pd(p1);                \
+    __m256d r2_ = _mm256_load_pd(p2), r3_ = _mm256_load_pd(p3);                \
+    __m256d t0_ = _mm256_unpacklo_pd(r0_, r1_), t1_ = _mm256_unpackhi_pd(r0_, r1_); \
+    __m256d t2_ = _mm256_unpacklo_pd(r2_, r3_), t3_ = _mm256_unpackhi_pd(r2_, r3_); \
+    c0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);                               \
+    c1 = _mm256_permute2f128_pd(t1_, t3_, 0x20);                               \
+    c2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);                               \
+    c3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);                               \
+  } while (0)
+
+/* the ring slots of v[0..3] and their degrees, and the largest degree */
+#define RINGS4(m, v)                                                           \
+  const int *r0 = TT_RING(m, (v)[0]), *r1 = TT_RING(m, (v)[1]);                \
+  const int *r2 = TT_RING(m, (v)[2]), *r3 = TT_RING(m, (v)[3]);                \
+  int d0 = (m)->deg[(v)[0]], d1 = (m)->deg[(v)[1]], d2 = (m)->deg[(v)[2]], d3 = (m)->deg[(v)[3]]; \
+  int dm = d0 > d1 ? d0 : d1;                                                  \
+  dm = dm > d2 ? dm : d2;                                                      \
+  dm = dm > d3 ? dm : d3
+
+/* the normals and areas of v[0..3], as vertex1 lane by lane */
+TT_HOT void vertex4(tt_geom *g, const tt_mesh *m, const int *v) {
+  RINGS4(m, v);
+  const int *hf = m->he_face;
+  const double *fn = g->fn;
+  __m256d s0 = _mm256_setzero_pd(), s1 = s0, s2 = s0, a = s0;
+  for (int k = 0; k < dm; k++) {
+    __m256d n0, n1, n2, ar;
+    LANES4(k < d0 ? fn + TT_FN * TT_IX(hf[r0[k]]) : zero_row,
+           k < d1 ? fn + TT_FN * TT_IX(hf[r1[k]]) : zero_row,
+           k < d2 ? fn + TT_FN * TT_IX(hf[r2[k]]) : zero_row,
+           k < d3 ? fn + TT_FN * TT_IX(hf[r3[k]]) : zero_row, n0, n1, n2, ar);
+    s0 = _mm256_fmadd_pd(ar, n0, s0);
+    s1 = _mm256_fmadd_pd(ar, n1, s1);
+    s2 = _mm256_fmadd_pd(ar, n2, s2);
+    a = _mm256_add_pd(a, ar);
+  }
+  __m256d il = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(DOT3V(s0, s1, s2, s0, s1, s2)));
+  double *vn = g->vn;
+  ROWS4(vn + TT_VN * TT_IX(v[0]), vn + TT_VN * TT_IX(v[1]), vn + TT_VN * TT_IX(v[2]),
+        vn + TT_VN * TT_IX(v[3]), 0, _mm256_mul_pd(s0, il), _mm256_mul_pd(s1, il),
+        _mm256_mul_pd(s2, il), _mm256_div_pd(a, _mm256_set1_pd(3.0)));
+}
+
+#endif
+
+void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n) {
+  int i = 0;
+#if LANES
+  for (; i + LANES <= n; i += LANES) vertex4(g, m, v + i);
+#endif
+  for (; i < n; i++) vertex1(g, m, v[i]);
 }
 
 /* idx = at, at + 1, ... up to B of them below count; returns how many */
