@@ -25,6 +25,15 @@ if(TT_HAVE_NO_SLP)
   target_compile_options(tt_kernel PRIVATE -fno-tree-slp-vectorize)
 endif()
 
+# No contraction of a * b + c into one fused multiply-add behind the code's
+# back (GCC does none in C11 mode; Clang would): the geometry computes a row
+# either one at a time or in 4-wide lanes, with fused multiply-adds exactly
+# where the code asks for them (TT_FMA), and the two must give the same bits.
+check_c_compiler_flag(-ffp-contract=off TT_HAVE_FP_CONTRACT)
+if(TT_HAVE_FP_CONTRACT)
+  target_compile_options(tt_kernel PRIVATE -ffp-contract=off)
+endif()
+
 # Frames (.vtu/.pvd), checkpoints and PNG pictures. zlib compresses the
 # binary frames and gives the checkpoints' CRC-32 (both work without it);
 # cairo draws the pictures (tt_render_png fails cleanly without it).
