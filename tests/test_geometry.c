@@ -12,6 +12,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* Sphere (frequency 16 = subdivision level 4, N = 2562): mean H R within
 ** 0.5% of 1; bending energy within 1% of 8 pi kappa (any radius). */
@@ -129,5 +130,74 @@ int test_geom_flat(void) {
   ASSERT(flat == ninner);
   ASSERT(isfinite(tt_sim_energy(s)));
   tt_sim_free(s);
+  return 0;
+}
+
+/* 0..n-1 into p, shuffled when asked (r: the test's generator state) */
+static void perm(int *p, int n, int shuffle, unsigned long *r) {
+  for (int i = 0; i < n; i++) p[i] = i;
+  for (int i = n - 1; shuffle && i > 0; i--) {
+    *r = *r * 6364136223846793005UL + 1442695040888963407UL;
+    int j = (int)((*r >> 33) % (unsigned long)(i + 1)), t = p[i];
+    p[i] = p[j]; p[j] = t;
+  }
+}
+
+/* One row at a time and four at a time (the AVX2 lanes, where the build
+** has them) give the same bits: face, edge and vertex rows of a jittered
+** icosphere (degrees 5 and 6, so the vertex lanes pad unequal rings),
+** each row computed alone, then in lists of 4, 5, 6, 7 rows in shuffled
+** order, so rows land in every lane and in the remainders. */
+int test_geom_lanes(void) {
+  tt_mesh *m;
+  ASSERT_OK(tt_build_icosphere(8, &m, NULL));
+  unsigned long r = 12345;
+  for (int i = 0; i < 3 * m->nv; i++) {
+    r = r * 6364136223846793005UL + 1442695040888963407UL;
+    m->x[i] += 0.1 * ((double)(r >> 11) / 9007199254740992.0 - 0.5);
+  }
+  tt_geom a, b;
+  ASSERT_OK(tt_geom_init(&a, m));  /* the full update: batches of 16 rows */
+  ASSERT_OK(tt_geom_init(&b, m));
+  int *idx = malloc(sizeof(int) * (size_t)m->ne);
+  ASSERT(idx);
+  for (int pass = 0; pass < 2; pass++) {
+    memset(b.fn, 0, sizeof(double) * TT_FN * (size_t)m->nf);
+    memset(b.ed, 0, sizeof(double) * TT_ED * (size_t)m->ne);
+    memset(b.vn, 0, sizeof(double) * TT_VN * (size_t)m->nv);
+    int k = 0;
+    perm(idx, m->nf, pass, &r);
+    for (int at = 0, c; at < m->nf; at += c, k++) {
+      c = pass ? 4 + k % 4 : 1;
+      c = c < m->nf - at ? c : m->nf - at;
+      tt_geom_faces(&b, m, idx + at, c);
+    }
+    ASSERT(memcmp(a.fn, b.fn, sizeof(double) * TT_FN * (size_t)m->nf) == 0);
+    perm(idx, m->ne, pass, &r);
+    for (int at = 0, c; at < m->ne; at += c, k++) {
+      c = pass ? 4 + k % 4 : 1;
+      c = c < m->ne - at ? c : m->ne - at;
+      (void)tt_geom_edges(&b, m, idx + at, c);
+    }
+    ASSERT(memcmp(a.ed, b.ed, sizeof(double) * TT_ED * (size_t)m->ne) == 0);
+    perm(idx, m->nv, pass, &r);
+    for (int at = 0, c; at < m->nv; at += c, k++) {
+      c = pass ? 4 + k % 4 : 1;
+      c = c < m->nv - at ? c : m->nv - at;
+      tt_geom_vertices(&b, m, idx + at, c);
+    }
+    ASSERT(memcmp(a.vn, b.vn, sizeof(double) * TT_VN * (size_t)m->nv) == 0);
+  }
+#if defined(__AVX2__) && defined(__FMA__)
+  printf("rows one at a time and over 4 lanes: the same bits (%d faces, %d edges, %d vertices)\n",
+         m->nf, m->ne, m->nv);
+#else
+  printf("no 4-wide lanes in this build: rows one at a time only (%d faces, %d edges, %d vertices)\n",
+         m->nf, m->ne, m->nv);
+#endif
+  free(idx);
+  tt_geom_destroy(&a);
+  tt_geom_destroy(&b);
+  tt_mesh_free(m);
   return 0;
 }
