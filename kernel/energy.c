@@ -37,7 +37,7 @@ unsigned tt_energy_term_bit(const char *name) {
 #define B TT_BATCH
 
 /* from the traces (A_v tr S_v) of the rows; one vertex at a time (over
-** fixed lanes the gather cost more than the divisions saved) */
+** 4 lanes the transposes cost what the lanes saved) */
 static void vertex_bend(const tt_sim *s, const int *v, int n, double e[3][B]) {
   for (int i = 0; i < n; i++) {
     size_t w = TT_IX(v[i]);

@@ -83,12 +83,16 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
 
 #if defined(__AVX2__) && defined(__FMA__) && !defined(TT_NO_LANES)
 /*
-** Four edge rows at once: lane l is edge e[l], every operation the one of
-** edge1 in the same order (the same fused multiply-adds, no others), so
-** each row has the same bits as edge1 gives it. Rows are read 4 doubles
-** at a time (a position's fourth is the next one's first, or the mesh's
-** spare) and turned into lanes by two in-lane unpacks and a cross-lane
-** permute; the results go back the same way.
+** Four rows at once (face4, edge4, vertex4): lane l is row l of the list,
+** every operation the one of face1, edge1, vertex1 in the same order (the
+** same fused multiply-adds, no others; the kernel is built without
+** contraction), so each row has the same bits either way (test
+** geom_lanes). Inputs are read 4 doubles at a time (a position's fourth is
+** the next one's first, or the mesh's spare) and turned into lanes by
+** in-lane unpacks and a cross-lane permute; results go back the same way.
+** A remainder of 1-3 rows goes one at a time (padding it to 4 lanes was
+** slower). Measured on a Zen 3: 0.88 of the time of one row at a time for
+** the Helfrich bench, 0.93 for the full model (README, Performance).
 */
 #define LANES 4
 
@@ -224,7 +228,7 @@ TT_HOT void vertex1(tt_geom *g, const tt_mesh *m, int v) {
 #if LANES
 /* a row of zeros for the lanes of a ring already done (adding its zero
 ** products leaves a sum as it is: the sums here are never -0) */
-static const double zero_row[8] __attribute__((aligned(64))) = {0, 0, 0, 0, 0, 0, 0, 0};
+static _Alignas(64) const double zero_row[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
 /* the four 4-double rows at p0..p3 as lanes of their components 0..3 */
 #define LANES4(p0, p1, p2, p3, c0, c1, c2, c3) do {                             \

@@ -71,9 +71,10 @@ double tt_geom_volume(const tt_mesh *m);
 /*
 ** Rows are recomputed for lists of faces, edges and vertices given by
 ** index; the moves and the full update call the same functions, so
-** running caches and a fresh computation agree bit for bit. (Running the
-** arithmetic over fixed vector lanes was tried and measured slower: the
-** gather into lanes cost more than the vector square roots saved.)
+** running caches and a fresh computation agree bit for bit. Where the
+** build has AVX2 and FMA, face, edge and vertex rows go four at a time
+** over vector lanes (geometry.c), with the same operations in the same
+** order as one row alone, so a row has the same bits either way.
 **
 ** Edge rows: the sign of h_e. MODEL.md takes it from (N_f1 - N_f2).(x_k -
 ** x_l), k and l the opposite vertices; for every hinge the constraints

@@ -15,7 +15,8 @@
 ** -ln(u)/beta with u drawn ahead, the sweep's kind sequence kept as a
 ** plan, the flip's tether test in line in the sweep, a shift's bonds
 ** read off the rings. Measured and dropped (slower or no faster):
-** recomputing rows over fixed vector lanes, a third prefetch stage (the
+** recomputing rows over compiler-filled vector lanes (the hand-written
+** lanes of geometry.c are kept), a third prefetch stage (the
 ** neighbours' hinge rows, the spokes' half-edges), prefetching the cell
 ** buckets, asking the cell list before the energy, branch-free
 ** de-duplication of bonds, fixed-length ring loops, bond energies summed
