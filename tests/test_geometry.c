@@ -159,35 +159,27 @@ int test_geom_lanes(void) {
   tt_geom a, b;
   ASSERT_OK(tt_geom_init(&a, m));  /* the full update: batches of 16 rows */
   ASSERT_OK(tt_geom_init(&b, m));
+  /* the three kinds of rows: their counts, widths and arrays in a and b */
+  const int count[3] = {m->nf, m->ne, m->nv}, width[3] = {TT_FN, TT_ED, TT_VN};
+  double *ra[3] = {a.fn, a.ed, a.vn}, *rb[3] = {b.fn, b.ed, b.vn};
   int *idx = malloc(sizeof(int) * (size_t)m->ne);
   ASSERT(idx);
-  for (int pass = 0; pass < 2; pass++) {
-    memset(b.fn, 0, sizeof(double) * TT_FN * (size_t)m->nf);
-    memset(b.ed, 0, sizeof(double) * TT_ED * (size_t)m->ne);
-    memset(b.vn, 0, sizeof(double) * TT_VN * (size_t)m->nv);
-    int k = 0;
-    perm(idx, m->nf, pass, &r);
-    for (int at = 0, c; at < m->nf; at += c, k++) {
-      c = pass ? 4 + k % 4 : 1;
-      c = c < m->nf - at ? c : m->nf - at;
-      tt_geom_faces(&b, m, idx + at, c);
+  for (int pass = 0; pass < 2; pass++)
+    for (int kind = 0, k = 0; kind < 3; kind++) {
+      int n = count[kind];
+      size_t bytes = sizeof(double) * (size_t)width[kind] * (size_t)n;
+      memset(rb[kind], 0, bytes);
+      perm(idx, n, pass, &r);
+      /* pass 0: one at a time; pass 1: lists of 4, 5, 6, 7 in turn */
+      for (int at = 0, c; at < n; at += c, k++) {
+        c = pass ? 4 + k % 4 : 1;
+        c = c < n - at ? c : n - at;
+        if (kind == 0) tt_geom_faces(&b, m, idx + at, c);
+        else if (kind == 1) (void)tt_geom_edges(&b, m, idx + at, c);
+        else tt_geom_vertices(&b, m, idx + at, c);
+      }
+      ASSERT(memcmp(ra[kind], rb[kind], bytes) == 0);
     }
-    ASSERT(memcmp(a.fn, b.fn, sizeof(double) * TT_FN * (size_t)m->nf) == 0);
-    perm(idx, m->ne, pass, &r);
-    for (int at = 0, c; at < m->ne; at += c, k++) {
-      c = pass ? 4 + k % 4 : 1;
-      c = c < m->ne - at ? c : m->ne - at;
-      (void)tt_geom_edges(&b, m, idx + at, c);
-    }
-    ASSERT(memcmp(a.ed, b.ed, sizeof(double) * TT_ED * (size_t)m->ne) == 0);
-    perm(idx, m->nv, pass, &r);
-    for (int at = 0, c; at < m->nv; at += c, k++) {
-      c = pass ? 4 + k % 4 : 1;
-      c = c < m->nv - at ? c : m->nv - at;
-      tt_geom_vertices(&b, m, idx + at, c);
-    }
-    ASSERT(memcmp(a.vn, b.vn, sizeof(double) * TT_VN * (size_t)m->nv) == 0);
-  }
 #if defined(__AVX2__) && defined(__FMA__)
   printf("rows one at a time and over 4 lanes: the same bits (%d faces, %d edges, %d vertices)\n",
          m->nf, m->ne, m->nv);
