@@ -92,7 +92,8 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
 ** in-lane unpacks and a cross-lane permute; results go back the same way.
 ** A remainder of 1-3 rows goes one at a time (padding it to 4 lanes was
 ** slower). Measured on a Zen 3: 0.88 of the time of one row at a time for
-** the Helfrich bench, 0.93 for the full model (README, Performance).
+** the Helfrich bench, 0.93 for the full model (README, Performance);
+** -DTT_NO_LANES builds the one-at-a-time code alone, for comparison.
 */
 #define LANES 4
 
