@@ -180,7 +180,7 @@ int test_geom_lanes(void) {
       }
       ASSERT(memcmp(ra[kind], rb[kind], bytes) == 0);
     }
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX2__) && defined(__FMA__) && !defined(TT_NO_LANES)
   printf("rows one at a time and over 4 lanes: the same bits (%d faces, %d edges, %d vertices)\n",
          m->nf, m->ne, m->nv);
 #else
