@@ -97,8 +97,8 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
 */
 #define LANES 4
 
-/* components 0, 1, 2 of the rows at p0..p3 as lanes */
-#define LANES3(p0, p1, p2, p3, c0, c1, c2) do {                                 \
+/* components 0..3 of the 4-double rows at p0..p3 as lanes */
+#define LANES4(p0, p1, p2, p3, c0, c1, c2, c3) do {                             \
     __m256d r0_ = _mm256_loadu_pd(p0), r1_ = _mm256_loadu_pd(p1);              \
     __m256d r2_ = _mm256_loadu_pd(p2), r3_ = _mm256_loadu_pd(p3);              \
     __m256d t0_ = _mm256_unpacklo_pd(r0_, r1_), t1_ = _mm256_unpackhi_pd(r0_, r1_); \
@@ -106,6 +106,14 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
     c0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);                               \
     c1 = _mm256_permute2f128_pd(t1_, t3_, 0x20);                               \
     c2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);                               \
+    c3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);                               \
+  } while (0)
+
+/* components 0, 1, 2 alone (the compiler drops the fourth's permute) */
+#define LANES3(p0, p1, p2, p3, c0, c1, c2) do {                                 \
+    __m256d c3_;                                                               \
+    LANES4(p0, p1, p2, p3, c0, c1, c2, c3_);                                   \
+    (void)c3_;                                                                 \
   } while (0)
 
 /* rows q0..q3 get lane l of (a, b, c, d) at offset o */
@@ -230,18 +238,6 @@ TT_HOT void vertex1(tt_geom *g, const tt_mesh *m, int v) {
 /* a row of zeros for the lanes of a ring already done (adding its zero
 ** products leaves a sum as it is: the sums here are never -0) */
 static _Alignas(64) const double zero_row[8] = {0, 0, 0, 0, 0, 0, 0, 0};
-
-/* the four 4-double rows at p0..p3 as lanes of their components 0..3 */
-#define LANES4(p0, p1, p2, p3, c0, c1, c2, c3) do {                             \
-    __m256d r0_ = _mm256_load_pd(p0), r1_ = _mm256_load_pd(p1);                \
-    __m256d r2_ = _mm256_load_pd(p2), r3_ = _mm256_load_pd(p3);                \
-    __m256d t0_ = _mm256_unpacklo_pd(r0_, r1_), t1_ = _mm256_unpackhi_pd(r0_, r1_); \
-    __m256d t2_ = _mm256_unpacklo_pd(r2_, r3_), t3_ = _mm256_unpackhi_pd(r2_, r3_); \
-    c0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);                               \
-    c1 = _mm256_permute2f128_pd(t1_, t3_, 0x20);                               \
-    c2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);                               \
-    c3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);                               \
-  } while (0)
 
 /* the ring slots of v[0..3] and their degrees, and the largest degree */
 #define RINGS4(m, v)                                                           \
