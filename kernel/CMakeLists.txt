@@ -9,10 +9,14 @@ add_library(tt_kernel STATIC
   energy.c
   sim.c
   moves.c
+  team.c
   activity.c
 )
 target_include_directories(tt_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tt_kernel PUBLIC GSL::gsl m)
+# Threads: the second half of a split sweep (team.c, POSIX threads).
+set(THREADS_PREFER_PTHREAD_FLAG ON)
+find_package(Threads REQUIRED)
+target_link_libraries(tt_kernel PUBLIC GSL::gsl m Threads::Threads)
 set_target_properties(tt_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # GCC's straight-line (SLP) vectorizer packs pairs of the rows' scalar
 # products into 2-lane vectors and pays more in shuffles than it saves: off,

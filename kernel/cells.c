@@ -114,18 +114,21 @@ void tt_cells_move(tt_cells *c, int v, const double p[3]) {
   put(c, v, p, b);
 }
 
-/* exact test of the vertices of bucket b (slots and overflow) */
-static int clash_exact(const tt_cells *c, unsigned b, const double *x, const double p[3],
-                       int skip) {
+/* exact test of the vertices of bucket b (slots and overflow), leaving
+** out those with side[w] == other (none if side is NULL) before reading
+** their positions */
+static inline __attribute__((always_inline)) int clash_exact(const tt_cells *c, unsigned b, const double *x, const double p[3],
+                       int skip, const signed char *side, int other) {
   int hit = 0;
   for (int s = 0; s < TT_SLOTS; s++) {
     int w = c->b[b].id[s];
-    if (w < 0 || w == skip) continue;
+    if (w < 0 || w == skip || (side && side[w] == other)) continue;
     const double *q = x + 3 * w;
     double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
     hit |= dx * dx + dy * dy + dz * dz < 1.0;
   }
   for (int w = c->head[b]; w >= 0; w = c->next[w]) {
+    if (side && side[w] == other) continue;
     const double *q = x + 3 * w;
     double dx = q[0] - p[0], dy = q[1] - p[1], dz = q[2] - p[2];
     hit |= (dx * dx + dy * dy + dz * dz < 1.0) & (w != skip);
@@ -133,8 +136,10 @@ static int clash_exact(const tt_cells *c, unsigned b, const double *x, const dou
   return hit;
 }
 
-int tt_cells_clash(const tt_cells *c, const double *x, const double p[3],
-                   int skip) {
+/* (in line in both entry points, so the serial one has no side tests) */
+static inline __attribute__((always_inline)) int clash(const tt_cells *c, const double *x,
+                                                       const double p[3], int skip,
+                                                       const signed char *side, int other) {
   /* along each axis: the cube of p and the neighbour on p's nearer side */
   long ic[3];
   unsigned step[3];
@@ -172,8 +177,17 @@ int tt_cells_clash(const tt_cells *c, const double *x, const double p[3],
   /* near: the buckets with a candidate; clashes are rare, so mostly none */
   int hit = 0;
   for (unsigned n = 0; n < 8; n++)
-    if (near >> n & 1) hit |= clash_exact(c, bs[n], x, p, skip);
+    if (near >> n & 1) hit |= clash_exact(c, bs[n], x, p, skip, side, other);
   return hit;
+}
+
+int tt_cells_clash(const tt_cells *c, const double *x, const double p[3], int skip) {
+  return clash(c, x, p, skip, NULL, 0);
+}
+
+int tt_cells_clash_except(const tt_cells *c, const double *x, const double p[3], int skip,
+                          const signed char *side, int other) {
+  return clash(c, x, p, skip, side, other);
 }
 
 size_t tt_cells_bytes(const tt_cells *c) {

@@ -43,6 +43,11 @@ void tt_cells_move(tt_cells *c, int v, const double p[3]);
 /* 1 if some vertex other than skip is closer than 1 to p, else 0 */
 int tt_cells_clash(const tt_cells *c, const double *x, const double p[3],
                    int skip);
+/* the same, leaving out every vertex w with side[w] == other: their
+** positions are not read (a split sweep's other thread may be writing
+** them; it never brings them near p) */
+int tt_cells_clash_except(const tt_cells *c, const double *x, const double p[3], int skip,
+                          const signed char *side, int other);
 size_t tt_cells_bytes(const tt_cells *c);
 
 #endif

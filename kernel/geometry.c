@@ -87,9 +87,9 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
 ** every operation the one of face1, edge1, vertex1 in the same order (the
 ** same fused multiply-adds, no others; the kernel is built without
 ** contraction), so each row has the same bits either way (test
-** geom_lanes). Inputs are read 4 doubles at a time (a position's fourth is
-** the next one's first, or the mesh's spare) and turned into lanes by
-** in-lane unpacks and a cross-lane permute; results go back the same way.
+** geom_lanes). Inputs are read 4 doubles at a time (a position as three
+** and a zero, by a masked load) and turned into lanes by in-lane unpacks
+** and a cross-lane permute; results go back the same way.
 ** A remainder of 1-3 rows goes one at a time (padding it to 4 lanes was
 ** slower). Measured on a Zen 3: 0.88 of the time of one row at a time for
 ** the Helfrich bench, 0.93 for the full model (README, Performance);
@@ -97,10 +97,9 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
 */
 #define LANES 4
 
-/* components 0..3 of the 4-double rows at p0..p3 as lanes */
-#define LANES4(p0, p1, p2, p3, c0, c1, c2, c3) do {                             \
-    __m256d r0_ = _mm256_loadu_pd(p0), r1_ = _mm256_loadu_pd(p1);              \
-    __m256d r2_ = _mm256_loadu_pd(p2), r3_ = _mm256_loadu_pd(p3);              \
+/* components 0..3 of the 4-double rows at p0..p3, read by load, as lanes */
+#define LANES4L(load, p0, p1, p2, p3, c0, c1, c2, c3) do {                      \
+    __m256d r0_ = load(p0), r1_ = load(p1), r2_ = load(p2), r3_ = load(p3);    \
     __m256d t0_ = _mm256_unpacklo_pd(r0_, r1_), t1_ = _mm256_unpackhi_pd(r0_, r1_); \
     __m256d t2_ = _mm256_unpacklo_pd(r2_, r3_), t3_ = _mm256_unpackhi_pd(r2_, r3_); \
     c0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);                               \
@@ -108,11 +107,27 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
     c2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);                               \
     c3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);                               \
   } while (0)
+#define LANES4(p0, p1, p2, p3, c0, c1, c2, c3) \
+  LANES4L(_mm256_loadu_pd, p0, p1, p2, p3, c0, c1, c2, c3)
 
 /* components 0, 1, 2 alone (the compiler drops the fourth's permute) */
 #define LANES3(p0, p1, p2, p3, c0, c1, c2) do {                                 \
     __m256d c3_;                                                               \
     LANES4(p0, p1, p2, p3, c0, c1, c2, c3_);                                   \
+    (void)c3_;                                                                 \
+  } while (0)
+
+/* the first three doubles at p, the fourth lane zero: a position, with
+** no read of the next one (the other half of a split sweep may be
+** writing it) */
+static inline __m256d load3(const double *p) {
+  return _mm256_maskload_pd(p, _mm256_set_epi64x(0, -1, -1, -1));
+}
+
+/* the positions at p0..p3 as lanes */
+#define POS3(p0, p1, p2, p3, c0, c1, c2) do {                                   \
+    __m256d c3_;                                                               \
+    LANES4L(load3, p0, p1, p2, p3, c0, c1, c2, c3_);                           \
     (void)c3_;                                                                 \
   } while (0)
 
@@ -136,11 +151,11 @@ TT_HOT void face4(tt_geom *g, const tt_mesh *m, const int *f) {
   const double *x = m->x;
   int h0 = m->f_he[f[0]], h1 = m->f_he[f[1]], h2 = m->f_he[f[2]], h3 = m->f_he[f[3]];
   __m256d a0, a1, a2, b0, b1, b2, c0, c1, c2;
-  LANES3(x + 3 * TT_IX(to[h0 ^ 1]), x + 3 * TT_IX(to[h1 ^ 1]), x + 3 * TT_IX(to[h2 ^ 1]),
+  POS3(x + 3 * TT_IX(to[h0 ^ 1]), x + 3 * TT_IX(to[h1 ^ 1]), x + 3 * TT_IX(to[h2 ^ 1]),
          x + 3 * TT_IX(to[h3 ^ 1]), a0, a1, a2);
-  LANES3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
+  POS3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
          x + 3 * TT_IX(to[h3]), b0, b1, b2);
-  LANES3(x + 3 * TT_IX(to[nx[h0]]), x + 3 * TT_IX(to[nx[h1]]), x + 3 * TT_IX(to[nx[h2]]),
+  POS3(x + 3 * TT_IX(to[nx[h0]]), x + 3 * TT_IX(to[nx[h1]]), x + 3 * TT_IX(to[nx[h2]]),
          x + 3 * TT_IX(to[nx[h3]]), c0, c1, c2);
   __m256d u0 = _mm256_sub_pd(b0, a0), u1 = _mm256_sub_pd(b1, a1), u2 = _mm256_sub_pd(b2, a2);
   __m256d w0 = _mm256_sub_pd(c0, a0), w1 = _mm256_sub_pd(c1, a1), w2 = _mm256_sub_pd(c2, a2);
@@ -161,9 +176,9 @@ TT_HOT double edge4(tt_geom *g, const tt_mesh *m, const int *e) {
   const double *x = m->x, *fn = g->fn;
   size_t h0 = 2 * TT_IX(e[0]), h1 = 2 * TT_IX(e[1]), h2 = 2 * TT_IX(e[2]), h3 = 2 * TT_IX(e[3]);
   __m256d xa0, xa1, xa2, xb0, xb1, xb2, n10, n11, n12, n20, n21, n22;
-  LANES3(x + 3 * TT_IX(to[h0 + 1]), x + 3 * TT_IX(to[h1 + 1]), x + 3 * TT_IX(to[h2 + 1]),
+  POS3(x + 3 * TT_IX(to[h0 + 1]), x + 3 * TT_IX(to[h1 + 1]), x + 3 * TT_IX(to[h2 + 1]),
          x + 3 * TT_IX(to[h3 + 1]), xa0, xa1, xa2);
-  LANES3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
+  POS3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
          x + 3 * TT_IX(to[h3]), xb0, xb1, xb2);
   LANES3(fn + TT_FN * TT_IX(fc[h0]), fn + TT_FN * TT_IX(fc[h1]), fn + TT_FN * TT_IX(fc[h2]),
          fn + TT_FN * TT_IX(fc[h3]), n10, n11, n12);

@@ -30,7 +30,10 @@
 #include "energy.h"
 #include "rng.h"
 #include "status.h"
+#include "team.h"
 
+#include <gsl/gsl_randist.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,6 +54,45 @@ typedef struct undo {
   double eb[MAXV], ea[2 * MAXV], dir[3 * MAXV], md[3 * MAXV];
   double ell[MAXB];                 /* the bonds' new energies (kept on commit) */
 } undo;
+
+/*
+** What a move reads and writes beyond the mesh and its caches: the
+** generator, the cell list, the bond stamps, where accepted changes and
+** counts go, and the targets a sweep draws from. A serial sweep and the
+** single moves use the sim's own (ctx_serial); each half of a split sweep
+** has its own, confined to its side of the slabs (see the split sweep).
+*/
+typedef struct ctx {
+  gsl_rng *rng;
+  tt_cells *cells;          /* queried and updated */
+  tt_cells *mirror;         /* a second list kept in step, or NULL */
+  unsigned *stamp, step;    /* stamps run *stamp + step, + 2 step, ... */
+  double *e, *area, *volume;
+  long long *att, *acc;
+  const int *verts;         /* shift and rotation targets */
+  const int *edges;         /* flip targets, or NULL for all edges */
+  int nverts, nedges;
+  const signed char *side;  /* split: each vertex's side (-1: in a buffer), or NULL */
+  int me;                   /* split: this half's side */
+  double u[3], off, w, h;   /* split: the slabs (see side_of) */
+} ctx;
+
+static void ctx_serial(tt_sim *s, ctx *c) {
+  memset(c, 0, sizeof *c);
+  c->rng = s->rng;
+  c->cells = &s->cells;
+  c->mirror = s->split ? tt_split_cells(s->split) : NULL;
+  c->stamp = &s->stamp;
+  c->step = 1;
+  c->e = s->e;
+  c->area = &s->area;
+  c->volume = &s->volume;
+  c->att = s->att;
+  c->acc = s->acc;
+  c->verts = s->movable;
+  c->nverts = s->nmovable;
+  c->nedges = s->m->ne;
+}
 
 /* ---------------------------------------------------------------- */
 /* undo records                                                      */
@@ -137,13 +179,15 @@ static void redo_vertices(tt_sim *s, undo *u, const int *v, int n, double de[3])
     }
 }
 
-/* stamp for the bond set of one move */
-static unsigned next_stamp(tt_sim *s) {
-  if (++s->stamp == 0) {
+/* stamp for the bond set of one move (a split sweep leaves room for its
+** stamps before it starts: only a serial one wraps) */
+static unsigned next_stamp(tt_sim *s, ctx *c) {
+  unsigned t = *c->stamp + c->step;
+  if (t < c->step) {
     memset(s->emark, 0, sizeof(unsigned) * (size_t)s->m->ne);
-    s->stamp = 1;
+    t = c->step;
   }
-  return s->stamp;
+  return *c->stamp = t;
 }
 
 /* add the bonds of v, with their ends, to the undo record (each once
@@ -187,7 +231,7 @@ static inline int ring_slot(const int *r, int h) {
 ** only when it joins two neighbours of v that are not ring-adjacent (a
 ** chord of the ring): the stamps list that once.
 */
-static void shift_bonds(tt_sim *s, undo *u, int v, const int *hs, const int *nb,
+static void shift_bonds(tt_sim *s, ctx *c, undo *u, int v, const int *hs, const int *nb,
                         const int *es, int d) {
   const tt_mesh *m = s->m;
   int n = 0;
@@ -195,7 +239,7 @@ static void shift_bonds(tt_sim *s, undo *u, int v, const int *hs, const int *nb,
     u->b[n] = es[2 * k]; u->bi[n] = v; u->bj[n++] = nb[k];
     u->b[n] = es[2 * k + 1]; u->bi[n] = nb[k]; u->bj[n++] = nb[k + 1 < d ? k + 1 : 0];
   }
-  unsigned stamp = next_stamp(s);
+  unsigned stamp = next_stamp(s, c);
   for (int k = 0; k < d; k++) {
     int w = nb[k], dw = m->deg[w];
     const int *r = TT_RING(m, w);
@@ -242,21 +286,21 @@ static double area_delta(const tt_sim *s, const undo *u) {
   return d;
 }
 
-static int metropolis(tt_sim *s, double de) {
+static int metropolis(const tt_sim *s, ctx *c, double de) {
   if (de <= 0) return 1;
   double x = s->beta * de;
   if (x > 745.0) return 0;  /* exp(-x) is below the smallest double */
-  return tt_rng_uniform(s->rng) < exp(-x);
+  return tt_rng_uniform(c->rng) < exp(-x);
 }
 
 /* keep an accepted move: per-term changes into the running totals, the
 ** volume change dv, the area change of the faces in the undo record */
-static void commit(tt_sim *s, const undo *u, const double de[TT_NENERGY], double dv,
+static void commit(tt_sim *s, ctx *c, const undo *u, const double de[TT_NENERGY], double dv,
                    double dE, double *de_out) {
-  for (int k = 0; k < TT_NENERGY; k++) s->e[k] += de[k];
+  for (int k = 0; k < TT_NENERGY; k++) c->e[k] += de[k];
   for (int i = 0; i < u->nb; i++) s->ell[TT_IX(u->b[i])] = u->ell[i];
-  s->volume += dv;
-  s->area += area_delta(s, u);
+  *c->volume += dv;
+  *c->area += area_delta(s, u);
   if (de_out) *de_out = dE;
 }
 
@@ -287,17 +331,28 @@ static double triple(const double *a, const double *b, const double *c) {
 /* vertex shift                                                      */
 
 /* accepted iff dE <= thr (thr < 0: the Metropolis draw when needed) */
-static int accept(tt_sim *s, double dE, double thr) {
-  return thr >= 0 ? dE <= thr : metropolis(s, dE);
+static int accept(const tt_sim *s, ctx *c, double dE, double thr) {
+  return thr >= 0 ? dE <= thr : metropolis(s, c, dE);
+}
+
+/* the side of the slabs point x is on in a split sweep: slabs of width w
+** across direction u, shifted by off, alternate between sides 0 and 1;
+** within h of a slab's face is a buffer (-1) */
+static int side_of(const ctx *c, const double *x) {
+  double t = TT_DOT3(c->u[0], c->u[1], c->u[2], x[0], x[1], x[2]) + c->off;
+  double k = floor(t / c->w), r = t - k * c->w;
+  if (!(r >= c->h && r <= c->w - c->h)) return -1;
+  return (int)((long long)k & 1);
 }
 
 /* the shift with a threshold: -ln(u) / beta for a uniform u drawn ahead
 ** (accepting iff dE <= it has probability min(1, exp(-beta dE))), or
 ** negative to draw when needed */
-static int shift(tt_sim *s, int v, const double y[3], int force, double thr,
+TT_HOT int shift(tt_sim *s, ctx *c, int split, int v, const double y[3], int force, double thr,
                  double *de_out) {
   tt_mesh *m = s->m;
   if (s->pinned[v]) return TT_REJ_PINNED;
+  if (split && side_of(c, y) != c->me) return TT_REJ_REGION;
   const int *hs = TT_RING(m, v);
   int nb[TT_DEG_MAX], d = m->deg[v];
   for (int k = 0; k < d; k++) {
@@ -313,14 +368,14 @@ static int shift(tt_sim *s, int v, const double y[3], int force, double thr,
   double *xv = m->x + 3 * v, xold[3] = {xv[0], xv[1], xv[2]};
   double dv = 0;
   if (s->terms & TRACK_VOLUME) {
-    double c[3] = {0, 0, 0};
+    double cs[3] = {0, 0, 0};
     for (int k = 0; k < d; k++) {
       const double *p = m->x + 3 * nb[k], *q = m->x + 3 * nb[(k + 1) % d];
-      c[0] += p[1] * q[2] - p[2] * q[1];
-      c[1] += p[2] * q[0] - p[0] * q[2];
-      c[2] += p[0] * q[1] - p[1] * q[0];
+      cs[0] += p[1] * q[2] - p[2] * q[1];
+      cs[1] += p[2] * q[0] - p[0] * q[2];
+      cs[2] += p[0] * q[1] - p[1] * q[0];
     }
-    dv = ((y[0] - xold[0]) * c[0] + (y[1] - xold[1]) * c[1] + (y[2] - xold[2]) * c[2]) / 6.0;
+    dv = ((y[0] - xold[0]) * cs[0] + (y[1] - xold[1]) * cs[1] + (y[2] - xold[2]) * cs[2]) / 6.0;
   }
   int fs[MAXF], es[MAXE], vs[MAXV];
   vs[0] = v;
@@ -335,16 +390,19 @@ static int shift(tt_sim *s, int v, const double y[3], int force, double thr,
   redo_faces(s, &u, fs, d);
   if (!redo_edges(s, &u, es, 2 * d)) goto reject;
   double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0};
-  if (s->ell) shift_bonds(s, &u, v, hs, nb, es, d);
+  if (s->ell) shift_bonds(s, c, &u, v, hs, nb, es, d);
   redo_vertices(s, &u, vs, d + 1, de);
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
   double dE = total_delta(s, dv, de);
   rej = TT_REJ_ENERGY;
-  if (!force && !accept(s, dE, thr)) goto reject;
+  if (!force && !accept(s, c, dE, thr)) goto reject;
   rej = TT_REJ_BEAD;
-  if (tt_cells_clash(&s->cells, m->x, y, v)) goto reject;
-  tt_cells_move(&s->cells, v, y);
-  commit(s, &u, de, dv, dE, de_out);
+  if (split ? tt_cells_clash_except(c->cells, m->x, y, v, c->side, 1 - c->me)
+            : tt_cells_clash(c->cells, m->x, y, v))
+    goto reject;
+  tt_cells_move(c->cells, v, y);
+  if (!split && c->mirror) tt_cells_move(c->mirror, v, y);
+  commit(s, c, &u, de, dv, dE, de_out);
   return TT_ACCEPT;
 reject:
   xv[0] = xold[0]; xv[1] = xold[1]; xv[2] = xold[2];
@@ -353,13 +411,16 @@ reject:
 }
 
 int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out) {
-  return shift(s, v, y, force, -1.0, de_out);
+  ctx c;
+  ctx_serial(s, &c);
+  return shift(s, &c, 0, v, y, force, -1.0, de_out);
 }
 
 /* ---------------------------------------------------------------- */
 /* director rotation                                                 */
 
-static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *de_out) {
+static int rotate(tt_sim *s, ctx *cx, int v, double ang, int force, double thr,
+                  double *de_out) {
   if (!s->dir) return TT_REJ_PINNED;
   if (s->pinned[v]) return TT_REJ_PINNED;
   undo u;
@@ -391,7 +452,7 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
     de[TT_E_LL] = tt_energy_bonds_at(s, v, u.b, u.bj, u.nb, u.ell);
   }
   double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL];  /* no global term moves */
-  if (!force && !accept(s, dE, thr)) {
+  if (!force && !accept(s, cx, dE, thr)) {
     memcpy(n, old, sizeof old);
     memcpy(md, mold, sizeof mold);
     restore(s, &u);
@@ -399,12 +460,14 @@ static int rotate(tt_sim *s, int v, double ang, int force, double thr, double *d
   }
   s->ea[2 * v] = e[0];
   s->ea[2 * v + 1] = e[1];
-  commit(s, &u, de, 0, dE, de_out);
+  commit(s, cx, &u, de, 0, dE, de_out);
   return TT_ACCEPT;
 }
 
 int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
-  return rotate(s, v, ang, force, -1.0, de_out);
+  ctx c;
+  ctx_serial(s, &c);
+  return rotate(s, &c, v, ang, force, -1.0, de_out);
 }
 
 /* ---------------------------------------------------------------- */
@@ -427,7 +490,7 @@ static inline int flip_tether(const tt_mesh *m, int e) {
 }
 
 /* the flip of e after its tether passed */
-static int flip(tt_sim *s, int e, int force, double *de_out) {
+static int flip(tt_sim *s, ctx *cx, int split, int e, int force, double *de_out) {
   tt_mesh *m = s->m;
   int h = 2 * e, t = h ^ 1;
   int h1 = m->he_next[h], t1 = m->he_next[t];
@@ -436,6 +499,9 @@ static int flip(tt_sim *s, int e, int force, double *de_out) {
   int h2 = m->he_next[h1], t2 = m->he_next[t1];
   int a = m->he_to[t], b = m->he_to[h];
   if (s->pinned[a] | s->pinned[b] | s->pinned[c] | s->pinned[d]) return TT_REJ_PINNED;
+  if (split && (cx->side[a] != cx->me || cx->side[b] != cx->me || cx->side[c] != cx->me ||
+                   cx->side[d] != cx->me))
+    return TT_REJ_REGION;
   if (m->deg[a] <= TT_DEG_MIN || m->deg[b] <= TT_DEG_MIN ||
       m->deg[c] >= TT_DEG_MAX || m->deg[d] >= TT_DEG_MAX) return TT_REJ_DEGREE;
   if (tt_mesh_find_he(m, c, d) >= 0) return TT_REJ_EXISTS;
@@ -467,7 +533,7 @@ static int flip(tt_sim *s, int e, int force, double *de_out) {
   }
   tt_mesh_flip(m, e);
   if (s->ell) {  /* after the flip: the bonds' ends as they are now */
-    unsigned stamp = next_stamp(s);
+    unsigned stamp = next_stamp(s, cx);
     for (int i = 0; i < 4; i++) collect_bonds(s, &u, vs[i], stamp);
   }
   int rej = TT_REJ_HINGE;
@@ -478,8 +544,8 @@ static int flip(tt_sim *s, int e, int force, double *de_out) {
   if (s->ell) de[TT_E_LL] = redo_bonds(s, &u);
   double dE = total_delta(s, dv, de);
   rej = TT_REJ_ENERGY;
-  if (!force && !metropolis(s, dE)) goto reject;
-  commit(s, &u, de, dv, dE, de_out);
+  if (!force && !metropolis(s, cx, dE)) goto reject;
+  commit(s, cx, &u, de, dv, dE, de_out);
   return TT_ACCEPT;
 reject:
   for (int i = 0; i < 6; i++) {
@@ -498,7 +564,9 @@ reject:
 }
 
 int tt_move_flip(tt_sim *s, int e, int force, double *de_out) {
-  return flip_tether(s->m, e) ? flip(s, e, force, de_out) : TT_REJ_TETHER;
+  ctx c;
+  ctx_serial(s, &c);
+  return flip_tether(s->m, e) ? flip(s, &c, 0, e, force, de_out) : TT_REJ_TETHER;
 }
 
 /* ---------------------------------------------------------------- */
@@ -579,36 +647,37 @@ static void prefetch_edge(const tt_sim *s, int e) {
   PREFETCH(m->he_to + 2 * TT_IX(e));
 }
 
-static void draw(tt_sim *s, int k, pending *p) {
-  const gsl_rng *r = s->rng;
+TT_HOT void draw(tt_sim *s, const ctx *c, int split, int k, pending *p) {
+  const gsl_rng *r = c->rng;
   p->kind = k;
   if (k == TT_MOVE_FLIP) {
-    p->target = (int)tt_rng_int(r, (unsigned long)s->m->ne);
+    int i = (int)tt_rng_int(r, (unsigned long)c->nedges);
+    p->target = split ? c->edges[i] : i;
     prefetch_edge(s, p->target);
     return;
   }
-  p->target = s->movable[tt_rng_int(r, (unsigned long)s->nmovable)];
+  p->target = c->verts[tt_rng_int(r, (unsigned long)c->nverts)];
   int nu = k == TT_MOVE_SHIFT ? 3 : 1;
-  for (int c = 0; c < nu; c++) p->u[c] = tt_rng_uniform(r);
+  for (int j = 0; j < nu; j++) p->u[j] = tt_rng_uniform(r);
   p->thr = -log(tt_rng_uniform(r)) / s->beta;
   prefetch_vertex(s, p->target);
 }
 
 /* carry out a drawn attempt */
-static void run(tt_sim *s, const pending *p) {
+TT_HOT void run(tt_sim *s, ctx *cx, int split, const pending *p) {
   int v = p->target, res;
   if (p->kind == TT_MOVE_SHIFT) {
     const double *x = s->m->x + 3 * v;
     double y[3];
     for (int c = 0; c < 3; c++) y[c] = x[c] + s->sigma * (2.0 * p->u[c] - 1.0);
-    res = shift(s, v, y, 0, p->thr, NULL);
+    res = shift(s, cx, split, v, y, 0, p->thr, NULL);
   } else if (p->kind == TT_MOVE_ROTATE) {
-    res = rotate(s, v, s->sigma_phi * (2.0 * p->u[0] - 1.0), 0, p->thr, NULL);
+    res = rotate(s, cx, v, s->sigma_phi * (2.0 * p->u[0] - 1.0), 0, p->thr, NULL);
   } else {
-    res = flip_tether(s->m, v) ? flip(s, v, 0, NULL) : TT_REJ_TETHER;
+    res = flip_tether(s->m, v) ? flip(s, cx, split, v, 0, NULL) : TT_REJ_TETHER;
   }
-  s->att[p->kind]++;
-  s->acc[p->kind] += res == TT_ACCEPT;
+  cx->att[p->kind]++;
+  cx->acc[p->kind] += res == TT_ACCEPT;
 }
 
 /* the kind furthest behind its share, least (done + 1/2) / want,
@@ -637,21 +706,241 @@ static const unsigned char *sweep_plan(tt_sim *s, const long want[TT_NMOVE], lon
   return p;
 }
 
-void tt_sweep(tt_sim *s) {
-  tt_mesh *m = s->m;
-  tt_sim_update_movable(s);
-  long want[TT_NMOVE], done[TT_NMOVE] = {0, 0, 0};
-  want[TT_MOVE_SHIFT] = s->nmovable ? quota(s->weight[TT_MOVE_SHIFT], m->nv) : 0;
-  want[TT_MOVE_ROTATE] = s->dir && s->nmovable ? quota(s->weight[TT_MOVE_ROTATE], m->nv) : 0;
-  want[TT_MOVE_FLIP] = quota(s->weight[TT_MOVE_FLIP], m->ne);
-  long total = want[0] + want[1] + want[2];
-  const unsigned char *plan = sweep_plan(s, want, total);
+/* the attempts of quotas want through the queue, kinds in the order of
+** plan (NULL: picked as they go); split constant, so the serial sweep
+** has its own copy without the split sweep's tests */
+TT_HOT void attempts(tt_sim *s, ctx *c, int split, const long want[TT_NMOVE],
+                     const unsigned char *plan) {
+  long total = want[0] + want[1] + want[2], done[TT_NMOVE] = {0, 0, 0};
   pending q[AHEAD];
   for (long i = 0; i < total + AHEAD; i++) {
     pending *p = q + i % AHEAD;
     if (i >= AHEAD - STAGE2 && i + STAGE2 < total + AHEAD) prefetch_ring(s, q + (i + STAGE2) % AHEAD);
-    if (i >= AHEAD) run(s, p);
-    if (i < total) draw(s, plan ? plan[i] : next_kind(want, done), p);
+    if (i >= AHEAD) run(s, c, split, p);
+    if (i < total) draw(s, c, split, plan ? plan[i] : next_kind(want, done), p);
+  }
+}
+
+/* ---------------------------------------------------------------- */
+/* split sweep                                                       */
+
+/*
+** With two threads (tt_sim_set_threads) a sweep is split in two halves
+** that run at once. The sweep draws a random direction u and offset;
+** planes across u cut space into slabs of width w, alternately of side 0
+** and side 1, and the band within h of every plane is a buffer. Each
+** vertex gets its side from its position when the sweep starts; buffer
+** vertices are not moved in that sweep. Half k draws its shift and
+** rotation targets uniformly from the movable vertices of side k, and
+** its flip targets from the edges with both ends on side k; a shift whose
+** new position leaves the side, or a flip with an opposite vertex off it,
+** is refused (TT_REJ_REGION). So every vertex stays on its side, the
+** sides stay as they were drawn, and the two halves touch disjoint data:
+** a move reads and writes nothing beyond two edges from the vertices it
+** moves or flips, two vertices on opposite sides are more than 2 h =
+** 4 sqrt 3 apart, so more than four edges apart (tethers are shorter
+** than sqrt 3), and the cell-list queries of one half skip the other
+** half's vertices (tt_cells_clash_except; each half has its own cell
+** list, brought up to date when both are done).
+**
+** Exactness: u and the offset are drawn independently of the state; for
+** a given draw the sides are a function of the state that no move of
+** the sweep changes, and within each such class every move is a
+** symmetric, restricted Metropolis step (the refusals depend on the old
+** and new state alike), so the sweep leaves the Boltzmann distribution
+** invariant, as a serial sweep does. The halves' attempts are in
+** proportion to their targets (each vertex on a side gets N / (N_0 +
+** N_1) shift attempts in expectation), the halves have their own
+** generators (seeded from the sim's), and the trajectory is the same
+** for the same seed whatever the timing of the threads. It differs from
+** the serial one. Sweeps with a volume or pressure term (a global
+** coupling) stay serial.
+*/
+#define SPLIT_H 3.5  /* > 2 sqrt 3 */
+
+/* what one half writes as it goes, on cache lines of its own */
+typedef struct half_state {
+  _Alignas(64) ctx c;
+  long want[TT_NMOVE];
+  long long att[TT_NMOVE], acc[TT_NMOVE];
+  double e[TT_NENERGY], area, volume;
+  unsigned stamp;
+  tt_signal ran;       /* this half has made its attempts */
+  char pad[64];
+} half_state;
+
+struct tt_split {
+  half_state h[2];
+  tt_sim *s;
+  tt_team *team;
+  tt_cells cells;      /* side 1's cell list (side 0 uses the sim's) */
+  gsl_rng *rng;        /* side 1's generator */
+  signed char *side;   /* nv */
+  int *verts;          /* nv: side 0's targets from the front, side 1's from the back */
+  int *edges;          /* ne: the same for flips */
+  unsigned long gen;
+};
+
+tt_cells *tt_split_cells(tt_split *p) { return &p->cells; }
+
+/* half k of the sweep: its attempts, then (once the other half is done
+** too) its cell list brought up to date with the other half's moves */
+static void half(tt_split *p, int k) {
+  tt_sim *s = p->s;
+  half_state *me = &p->h[k];
+  attempts(s, &me->c, 1, me->want, NULL);
+  tt_signal_raise(&me->ran, p->gen);
+  tt_signal_wait(&p->h[1 - k].ran, p->gen);
+  const ctx *o = &p->h[1 - k].c;
+  for (int i = 0; i < o->nverts; i++) {
+    int v = o->verts[i];
+    tt_cells_move(me->c.cells, v, s->m->x + 3 * (size_t)v);
+  }
+}
+
+static void second_half(void *arg) { half(arg, 1); }
+
+void tt_split_free(tt_split *p) {
+  if (!p) return;
+  tt_team_free(p->team);
+  tt_cells_destroy(&p->cells);
+  if (p->rng) gsl_rng_free(p->rng);
+  free(p->side); free(p->verts); free(p->edges);
+  free(p);
+}
+
+size_t tt_split_bytes(const tt_split *p) {
+  const tt_mesh *m = p->s->m;
+  return sizeof *p + tt_cells_bytes(&p->cells) + (size_t)m->nv * (1 + sizeof(int)) +
+         (size_t)m->ne * sizeof(int);
+}
+
+int tt_split_new(tt_sim *s, tt_split **out) {
+  *out = NULL;
+  tt_split *p = aligned_alloc(64, (sizeof *p + 63) / 64 * 64);
+  if (!p) return TT_ENOMEM;
+  memset(p, 0, sizeof *p);
+  p->s = s;
+  int nv = s->m->nv, ne = s->m->ne;
+  p->side = malloc((size_t)nv);
+  p->verts = malloc(sizeof(int) * (size_t)nv);
+  p->edges = malloc(sizeof(int) * (size_t)ne);
+  p->rng = gsl_rng_alloc(gsl_rng_taus2);
+  int st = !p->side || !p->verts || !p->edges || !p->rng ? TT_ENOMEM : TT_OK;
+  if (st == TT_OK) st = tt_cells_init(&p->cells, nv, s->m->x);
+  else p->cells.b = NULL;
+  if (st == TT_OK) {
+    tt_signal_init(&p->h[0].ran);
+    tt_signal_init(&p->h[1].ran);
+    st = tt_team_new(second_half, p, &p->team);
+  }
+  if (st != TT_OK) { tt_split_free(p); return st; }
+  *out = p;
+  return TT_OK;
+}
+
+/* quota q split in proportion n0 : n1 */
+static long share(long q, int n0, int n1) {
+  return n0 + n1 > 0 ? (long)((double)q * n0 / (n0 + n1) + 0.5) : 0;
+}
+
+static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
+  tt_split *p = s->split;
+  tt_mesh *m = s->m;
+  int nv = m->nv, ne = m->ne;
+  double u[3];
+  gsl_ran_dir_3d(s->rng, &u[0], &u[1], &u[2]);
+  double w = 0.36 * sqrt((double)nv);
+  if (w < 4 * SPLIT_H) w = 4 * SPLIT_H;
+  double off = 2.0 * w * tt_rng_uniform(s->rng);
+  gsl_rng_set(p->rng, tt_rng_get(s->rng));
+  for (int k = 0; k < 2; k++) {
+    ctx *c = &p->h[k].c;
+    memset(c, 0, sizeof *c);
+    memcpy(c->u, u, sizeof u);
+    c->off = off;
+    c->w = w;
+    c->h = SPLIT_H;
+    c->me = k;
+    c->side = p->side;
+  }
+  for (int v = 0; v < nv; v++) p->side[v] = (signed char)side_of(&p->h[0].c, m->x + 3 * (size_t)v);
+  int n[2] = {0, 0}, ns[2] = {0, 0};
+  for (int i = 0; i < s->nmovable; i++) {
+    int v = s->movable[i], k = p->side[v];
+    if (k == 0) p->verts[n[0]++] = v;
+    else if (k == 1) p->verts[nv - 1 - n[1]++] = v;
+  }
+  for (int e = 0; e < ne; e++) {
+    int k = p->side[m->he_to[2 * e]];
+    if (k < 0 || p->side[m->he_to[2 * e + 1]] != k) continue;
+    if (k == 0) p->edges[ns[0]++] = e;
+    else p->edges[ne - 1 - ns[1]++] = e;
+  }
+  for (int j = 0; j < TT_NMOVE; j++) {
+    int a = j == TT_MOVE_FLIP ? ns[0] : n[0], b = j == TT_MOVE_FLIP ? ns[1] : n[1];
+    p->h[0].want[j] = share(want[j], a, b);
+    p->h[1].want[j] = a + b > 0 ? want[j] - p->h[0].want[j] : 0;
+  }
+  /* stamps: base + 2, + 4, ... for side 0, base + 3, + 5, ... for side 1
+  ** (a move takes at most one), all above every stamp in use; none wraps */
+  long total = want[0] + want[1] + want[2];
+  if ((unsigned long long)UINT_MAX - s->stamp < 2ULL * (unsigned long long)total + 4) {
+    memset(s->emark, 0, sizeof(unsigned) * (size_t)ne);
+    s->stamp = 0;
+  }
+  for (int k = 0; k < 2; k++) {
+    half_state *hs = &p->h[k];
+    ctx *c = &hs->c;
+    hs->stamp = s->stamp + (unsigned)k;
+    c->rng = k ? p->rng : s->rng;
+    c->cells = k ? &p->cells : &s->cells;
+    c->stamp = &hs->stamp;
+    c->step = 2;
+    memset(hs->e, 0, sizeof hs->e);
+    hs->area = hs->volume = 0;
+    memset(hs->att, 0, sizeof hs->att);
+    memset(hs->acc, 0, sizeof hs->acc);
+    c->e = hs->e;
+    c->area = &hs->area;
+    c->volume = &hs->volume;
+    c->att = hs->att;
+    c->acc = hs->acc;
+    c->verts = k ? p->verts + nv - n[1] : p->verts;
+    c->nverts = n[k];
+    c->edges = k ? p->edges + ne - ns[1] : p->edges;
+    c->nedges = ns[k];
+  }
+  p->gen++;
+  tt_team_start(p->team);
+  half(p, 0);
+  tt_team_finish(p->team);
+  for (int k = 0; k < 2; k++) {
+    const half_state *hs = &p->h[k];
+    for (int j = 0; j < TT_NENERGY; j++) s->e[j] += hs->e[j];
+    s->area += hs->area;
+    s->volume += hs->volume;
+    for (int j = 0; j < TT_NMOVE; j++) {
+      s->att[j] += hs->att[j];
+      s->acc[j] += hs->acc[j];
+    }
+  }
+  s->stamp = p->h[0].stamp > p->h[1].stamp ? p->h[0].stamp : p->h[1].stamp;
+}
+
+void tt_sweep(tt_sim *s) {
+  tt_mesh *m = s->m;
+  tt_sim_update_movable(s);
+  long want[TT_NMOVE];
+  want[TT_MOVE_SHIFT] = s->nmovable ? quota(s->weight[TT_MOVE_SHIFT], m->nv) : 0;
+  want[TT_MOVE_ROTATE] = s->dir && s->nmovable ? quota(s->weight[TT_MOVE_ROTATE], m->nv) : 0;
+  want[TT_MOVE_FLIP] = quota(s->weight[TT_MOVE_FLIP], m->ne);
+  if (s->split && !(s->terms & TRACK_VOLUME)) {
+    split_sweep(s, want);
+  } else {
+    ctx c;
+    ctx_serial(s, &c);
+    attempts(s, &c, 0, want, sweep_plan(s, want, want[0] + want[1] + want[2]));
   }
   s->sweeps++;
 }

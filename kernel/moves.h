@@ -19,7 +19,8 @@
 
 /* why a move was refused (>= 0 means accepted: TT_ACCEPT) */
 enum { TT_ACCEPT = 0, TT_REJ_ENERGY, TT_REJ_PINNED, TT_REJ_TETHER,
-       TT_REJ_BEAD, TT_REJ_HINGE, TT_REJ_DEGREE, TT_REJ_EXISTS };
+       TT_REJ_BEAD, TT_REJ_HINGE, TT_REJ_DEGREE, TT_REJ_EXISTS,
+       TT_REJ_REGION /* split sweep: it would leave its half's side */ };
 
 /*
 ** Propose moving vertex v to y / rotating its director by angle ang /
@@ -32,7 +33,14 @@ int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de);
 int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de);
 int tt_move_flip(tt_sim *s, int e, int force, double *de);
 
-/* one sweep with random proposals from the sim's generator */
+/* the second thread of split sweeps (tt_sim_set_threads; moves.c) */
+int tt_split_new(tt_sim *s, tt_split **out);
+void tt_split_free(tt_split *p);
+size_t tt_split_bytes(const tt_split *p);
+tt_cells *tt_split_cells(tt_split *p);
+
+/* one sweep with random proposals from the sim's generator (split in two
+** halves running at once with two threads: see moves.c) */
 void tt_sweep(tt_sim *s);
 /* n sweeps; stops early when *cancel (may be NULL) becomes nonzero
 ** between sweeps; returns the number of sweeps done */

@@ -5,6 +5,7 @@
 */
 #include "sim.h"
 #include "energy.h"
+#include "moves.h"
 #include "status.h"
 
 #include <gsl/gsl_randist.h>
@@ -14,6 +15,7 @@
 
 void tt_sim_free(tt_sim *s) {
   if (!s) return;
+  tt_split_free(s->split);
   tt_mesh_free(s->m);
   tt_geom_destroy(&s->g);
   tt_cells_destroy(&s->cells);
@@ -70,8 +72,22 @@ size_t tt_sim_bytes(const tt_sim *s) {
   if (s->dir) b += nv * sizeof(double) * (3 + 3 + 4 + 2);
   if (s->ell) b += ne * sizeof(double);
   if (s->plan) b += (size_t)(s->plan_want[0] + s->plan_want[1] + s->plan_want[2]);
+  if (s->split) b += tt_split_bytes(s->split);
   return b;
 }
+
+int tt_sim_set_threads(tt_sim *s, int threads) {
+  if (threads != 1 && threads != 2) return TT_EINVAL;
+  if (threads == 1) {
+    tt_split_free(s->split);
+    s->split = NULL;
+    return TT_OK;
+  }
+  if (s->split) return TT_OK;
+  return tt_split_new(s, &s->split);
+}
+
+int tt_sim_threads(const tt_sim *s) { return s->split ? 2 : 1; }
 
 /* a random unit vector in the tangent plane of v */
 static void random_tangent(tt_sim *s, int v, double d[3]) {

@@ -33,6 +33,7 @@ enum { TT_E_BEND, TT_E_PAR, TT_E_PERP, TT_E_LL, TT_E_VOLUME, TT_E_PRESSURE,
 enum { TT_MOVE_SHIFT, TT_MOVE_ROTATE, TT_MOVE_FLIP, TT_NMOVE };
 
 typedef struct tt_sim tt_sim;
+typedef struct tt_split tt_split;
 /* the vertex energies (bending, H_par, H_perp) of v[0..n-1], n <=
 ** TT_BATCH, into e[0][i], e[1][i], e[2][i] */
 typedef void (*tt_vertex_energy_fn)(const tt_sim *s, const int *v, int n,
@@ -87,6 +88,7 @@ struct tt_sim {
   int movable_stale;        /* pins changed: rebuild movable before a sweep */
   unsigned char *plan;      /* the kinds of a sweep's attempts, in order, or NULL */
   long plan_want[TT_NMOVE]; /* the quotas plan was made for */
+  tt_split *split;          /* the second thread of split sweeps, or NULL */
 };
 
 /* Take ownership of mesh m (also on failure) and build the state around
@@ -111,6 +113,13 @@ int tt_sim_pin(tt_sim *s, int v, int pinned);
 ** there are no directors or d is along the normal. Call tt_sim_refresh
 ** after setting directors. */
 int tt_sim_set_director(tt_sim *s, int v, const double d[3]);
+/* 1: serial sweeps (the default); 2: each sweep split in two halves that
+** run at once on two threads (moves.c: a different, equally exact
+** trajectory; sweeps with a volume or pressure term stay serial).
+** TT_EINVAL for other counts, TT_ENOMEM if the thread or its cell list
+** cannot be made. */
+int tt_sim_set_threads(tt_sim *s, int threads);
+int tt_sim_threads(const tt_sim *s);
 /* rebuild the list of movable vertices if pins changed (sweeps do it) */
 void tt_sim_update_movable(tt_sim *s);
 /* After changing per-vertex parameters or global coefficients directly,

@@ -5,6 +5,7 @@ add_executable(tt_tests
   fixtures.c
   test_geometry.c
   test_moves.c
+  test_split.c
   test_nematic.c
   test_build.c
   test_activity.c

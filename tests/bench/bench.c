@@ -6,9 +6,11 @@
 ** acceptance per move kind, and memory (kernel bytes per vertex and the
 ** process's peak resident set). Not a test: it prints figures.
 **
-**   tt_bench [--quick] [--nu K] [--count] [case ...]
+**   tt_bench [--quick] [--nu K] [--threads T] [--count] [case ...]
 **     cases: helfrich, full (default: all); --nu K: only the icosphere of
 **     subdivision K (N = 10 K^2 + 2; default 14 and 28, N = 1962 and 7842);
+**     --threads T: only serial sweeps (1) or only split sweeps on two
+**     threads (2; default: both, serial first);
 **     --count: instead of timing, run COUNT_SWEEPS sweeps inside
 **     measured() (never in line) after the same tuning and warm-up, for an
 **     instruction count under callgrind (scripts/bench --instructions).
@@ -63,11 +65,11 @@ __attribute__((noinline)) long measured(tt_sim *s, long sweeps) {
   return tt_sweeps(s, sweeps, NULL);
 }
 
-static int run_case(const bcase *c, int nu, int quick, int count) {
+static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
   tt_mesh *m;
   int st = tt_build_icosphere(nu, &m, NULL);
   tt_sim *s;
-  if (st || (st = tt_sim_new(m, 2024, &s))) {
+  if (st || (st = tt_sim_new(m, 2024, &s)) || (st = tt_sim_set_threads(s, threads))) {
     fprintf(stderr, "bench: cannot build N = %d: %s\n", 10 * nu * nu + 2, tt_strerror(st));
     return 1;
   }
@@ -77,7 +79,7 @@ static int run_case(const bcase *c, int nu, int quick, int count) {
   tt_sweeps(s, quick ? 20 : 100, NULL);  /* warm up at the tuned steps */
   if (count) {
     long k = measured(s, COUNT_SWEEPS(n));
-    printf("%-9s N=%-6d  counted sweeps %ld  vertices %d\n", c->name, n, k, n);
+    printf("%-9s N=%-6d threads %d  counted sweeps %ld  vertices %d\n", c->name, n, threads, k, n);
     tt_sim_free(s);
     return 0;
   }
@@ -87,9 +89,9 @@ static int run_case(const bcase *c, int nu, int quick, int count) {
   bu_time_blocks(s, 5, sweeps, bu_wall, t, a0, t0);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
-  printf("%-9s N=%-6d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "
+  printf("%-9s N=%-6d threads %d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "
          "acc shift %.3f rot %.3f flip %.3f  sigma %.3f  kernel %4.0f B/vertex  peak RSS %ld KiB\n",
-         c->name, n, t[2], t[0], t[4], bu_rate(s, TT_MOVE_SHIFT, a0, t0),
+         c->name, n, threads, t[2], t[0], t[4], bu_rate(s, TT_MOVE_SHIFT, a0, t0),
          bu_rate(s, TT_MOVE_ROTATE, a0, t0), bu_rate(s, TT_MOVE_FLIP, a0, t0), s->sigma,
          (double)tt_sim_bytes(s) / n, ru.ru_maxrss);
   tt_sim_free(s);
@@ -99,7 +101,7 @@ static int run_case(const bcase *c, int nu, int quick, int count) {
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
   int quick = 0, count = 0, nu = 0, ncase = (int)(sizeof cases / sizeof cases[0]), want = 0,
-      bad = 0;
+      bad = 0, threads = 0;
   for (int a = 1; a < argc; a++) {
     if (strcmp(argv[a], "--quick") == 0) { quick = 1; continue; }
     if (strcmp(argv[a], "--count") == 0) { count = 1; continue; }
@@ -114,6 +116,14 @@ int main(int argc, char **argv) {
       a++;
       continue;
     }
+    if (strcmp(argv[a], "--threads") == 0) {
+      if (a + 1 >= argc || (strcmp(argv[a + 1], "1") && strcmp(argv[a + 1], "2"))) {
+        fprintf(stderr, "tt_bench: --threads needs 1 or 2\n");
+        return 2;
+      }
+      threads = argv[++a][0] - '0';
+      continue;
+    }
     int found = 0;
     for (int i = 0; i < ncase; i++) found |= strcmp(argv[a], cases[i].name) == 0;
     if (!found) {
@@ -125,17 +135,21 @@ int main(int argc, char **argv) {
     want++;
   }
   printf("# one sweep = N shift attempts + N rotation attempts (with directors) + N_L flip attempts\n");
+  printf("# threads 1: serial sweeps; threads 2: each sweep split in two halves on two threads\n");
   for (int i = 0; i < ncase; i++) {
     int sel = !want;
     for (int a = 1; a < argc; a++) sel |= strcmp(argv[a], cases[i].name) == 0;
     if (!sel) continue;
     printf("# %s: %s\n", cases[i].name, cases[i].what);
-    if (nu) {
-      bad |= run_case(&cases[i], nu, quick, count);
-      continue;
+    for (int t = 1; t <= 2; t++) {
+      if (threads && t != threads) continue;
+      if (nu) {
+        bad |= run_case(&cases[i], nu, t, quick, count);
+        continue;
+      }
+      bad |= run_case(&cases[i], 14, t, quick, count);  /* N = 1962 */
+      bad |= run_case(&cases[i], 28, t, quick, count);  /* N = 7842 */
     }
-    bad |= run_case(&cases[i], 14, quick, count);  /* N = 1962 */
-    bad |= run_case(&cases[i], 28, quick, count);  /* N = 7842 */
   }
   return bad;
 }
