@@ -27,7 +27,7 @@ static tt_mesh *mesh_alloc(int nv, int nf, int ne) {
   tt_mesh *m = calloc(1, sizeof *m);
   if (!m) return NULL;
   m->nv = nv; m->nf = nf; m->ne = ne;
-  m->x = calloc(3 * (size_t)nv + 1, sizeof(double));  /* + 1: see mesh.h */
+  m->x = calloc(3 * (size_t)nv, sizeof(double));
   m->he_to = malloc(sizeof(int) * 2 * (size_t)ne);
   m->he_next = malloc(sizeof(int) * 2 * (size_t)ne);
   m->he_face = malloc(sizeof(int) * 2 * (size_t)ne);

@@ -24,9 +24,7 @@ enum { TT_TAG_NONE = 0, TT_TAG_APEX, TT_TAG_CAP, TT_TAG_CYLINDER,
 
 typedef struct tt_mesh {
   int nv, nf, ne;      /* vertices, faces, edges (half-edges: 2 ne) */
-  double *x;           /* 3 nv positions and one spare 0 (never a position:
-                          the geometry's 4-lane loads read 4 doubles at
-                          x + 3 v) */
+  double *x;           /* 3 nv positions */
   int *he_to;          /* 2 ne: head vertex of each half-edge */
   int *he_next;        /* 2 ne: next half-edge in its face */
   int *he_face;        /* 2 ne: face on the left of each half-edge */
