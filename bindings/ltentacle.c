@@ -415,14 +415,16 @@ static void parse_moves(lua_State *L, int arg, double w[TT_NMOVE]) {
 
 /*
 ** sim:set{eps_ll, beta | temperature, kv, v0, dp, sigma, sigma_phi,
-** moves = {shift, rotate, flip}}: global coefficients (k_B T units),
-** the shift half width sigma (a0) in (0, 1], the rotation half width
-** sigma_phi (rad) in (0, pi], the default move weights (attempts per N
-** for shift and rotate, per edge for flip). Recomputes the energy.
+** moves = {shift, rotate, flip}, threads}: global coefficients (k_B T
+** units), the shift half width sigma (a0) in (0, 1], the rotation half
+** width sigma_phi (rad) in (0, pi], the default move weights (attempts
+** per N for shift and rotate, per edge for flip), threads 1 (serial
+** sweeps) or 2 (split sweeps: each sweep in two halves at once).
+** Recomputes the energy.
 */
 static int sim_set(lua_State *L) {
   static const char *const keys[] = {"eps_ll", "beta", "temperature", "kv", "v0", "dp",
-                                     "sigma", "sigma_phi", "moves", NULL};
+                                     "sigma", "sigma_phi", "moves", "threads", NULL};
   tt_sim *s = check_sim(L, 1)->s;
   ltt_opt_keys(L, 2, keys);
   if (ltt_opt_has(L, 2, "beta") && ltt_opt_has(L, 2, "temperature"))
@@ -439,6 +441,9 @@ static int sim_set(lua_State *L) {
   double w[TT_NMOVE];
   memcpy(w, s->weight, sizeof w);
   parse_moves(L, 2, w);
+  int threads = (int)ltt_opt_integer(L, 2, "threads", tt_sim_threads(s), 1, 2);
+  int st = tt_sim_set_threads(s, threads);
+  if (st != TT_OK) return kernel_error(L, "sim:set{threads}", st);
   s->eps_ll = eps; s->beta = beta; s->kv = kv; s->v0 = v0; s->dp = dp;
   s->sigma = sigma; s->sigma_phi = sigma_phi;
   memcpy(s->weight, w, sizeof w);
@@ -448,11 +453,12 @@ static int sim_set(lua_State *L) {
 
 /*
 ** sim:get() -> {eps_ll, beta, temperature, kv, v0, dp, sigma, sigma_phi,
-** moves = {shift, rotate, flip}}
+** moves = {shift, rotate, flip}, threads}
 */
 static int sim_get(lua_State *L) {
   tt_sim *s = check_sim(L, 1)->s;
-  lua_createtable(L, 0, 9);
+  lua_createtable(L, 0, 10);
+  lua_pushinteger(L, tt_sim_threads(s)); lua_setfield(L, -2, "threads");
   lua_pushnumber(L, s->eps_ll); lua_setfield(L, -2, "eps_ll");
   lua_pushnumber(L, s->beta); lua_setfield(L, -2, "beta");
   lua_pushnumber(L, 1.0 / s->beta); lua_setfield(L, -2, "temperature");

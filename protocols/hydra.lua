@@ -90,6 +90,8 @@ local function shared()
     {"temperature", "number", 1, "kT", "temperature (beta = 1/T)", above = 0},
     {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0, max = 1},
     {"sigma_phi", "number", 0.5, "rad", "half width of a director rotation", above = 0, max = PI},
+    {"threads", "integer", 1, "", "1: serial sweeps; 2: each sweep in two halves on two threads",
+     min = 1, max = 2},
   }
 end
 
@@ -160,7 +162,7 @@ function hydra.build(P, opts)
   local Z = sim:info()
   sim:set_terms{aniso = true, ll = true}
   sim:set{eps_ll = C.eps_ll, temperature = P.temperature, sigma = P.sigma,
-          sigma_phi = P.sigma_phi, moves = {flip = P.flips}}
+          sigma_phi = P.sigma_phi, moves = {flip = P.flips}, threads = P.threads}
   sim:set_vertex(sim:all(), {kpar = C.kpar, kperp = C.kperp, cpar = 0})
   Z.cap = sim:tag("cap", "apex")
   Z.body = sim:tag("cylinder", "foot")

@@ -119,6 +119,12 @@ sim:set{eps_ll = 6, temperature = 2, sigma = 0.12, sigma_phi = 0.4, kv = 0, dp =
 local g = sim:get()
 T.eq(g.eps_ll, 6, "eps") T.eq(g.beta, 0.5, "beta") T.eq(g.temperature, 2, "T")
 T.eq(g.sigma, 0.12, "sigma") T.eq(g.sigma_phi, 0.4, "sigma_phi") T.eq(g.moves.rotate, 2, "rotate weight")
+T.eq(g.threads, 1, "serial by default")
+sim:set{threads = 2}
+T.eq(sim:get().threads, 2, "split sweeps")
+sim:set{threads = 1}
+T.eq(sim:get().threads, 1, "serial again")
+T.raises(function() sim:set{threads = 3} end, "option 'threads' must be in [1, 2], got 3")
 T.raises(function() sim:set{temperature = 0} end,
   "bad argument #1 to 'set' (option 'temperature' must be in (0, inf], got 0")
 T.raises(function() sim:set{temperature = -1} end, "option 'temperature' must be in (0, inf]")
@@ -346,6 +352,18 @@ T.eq(T.read(T.tmp .. "/api/a/x.json"), '{\n  "a": "q\\"",\n  "b": [1, 2, 3],\n  
 local nilv, msg = tentacle.write_json("/nonexistent/dir/x.json", {})
 T.eq(nilv, nil, "write_json failure") T.ok(msg:find("/nonexistent/dir/x.json", 1, true), "message names the path")
 T.raises(function() tentacle.write_json(T.tmp .. "/api/y.json", {f = print}) end, "cannot encode a function")
+
+-- split sweeps from Lua -------------------------------------------------------------
+local sp = tentacle.icosphere{nu = 6, seed = 4}
+sp:set_terms{aniso = true, ll = true}
+sp:set_vertex(sp:all(), {kappa = 10, kpar = 20, kperp = 30, cperp = 1})
+sp:set{eps_ll = 6, threads = 2}
+sp:run{sweeps = 20}
+local es, efs = sp:energy(), sp:energy_full()
+T.near(es.total, efs.total, 1e-9 * math.abs(efs.total), "split sweeps keep the running energy")
+T.eq(sp:check(), true, "split sweeps keep the invariants")
+T.eq(sp:acceptance().attempts.shift, 20 * 362, "split sweeps make their quotas (N = 362)")
+sp:close()
 
 sim:close()
 ico:close()
