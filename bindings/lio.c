@@ -159,6 +159,15 @@ static int sim_restore(lua_State *L) {
     free(extra);
     return 2;
   }
+  int st = tt_sim_set_threads(s, tt_sim_threads(u->s));  /* a setting of the host's run */
+  if (st != TT_OK) {
+    tt_activity_free(a);
+    tt_sim_free(s);
+    free(extra);
+    lua_pushnil(L);
+    lua_pushfstring(L, "%s: cannot start the second thread: %s", path, tt_strerror(st));
+    return 2;
+  }
   tt_activity_free(u->act);
   tt_sim_free(u->s);
   u->s = s;

@@ -2,8 +2,9 @@
 -- S2 sweeps equals, bit for bit (every section of the final checkpoint
 -- but the host's blob: mesh, parameters, directors, activity, generator,
 -- counters) and row for row (series.csv byte for byte), the same run
--- stopped part-way (stop_after, in either stage), interrupted by SIGTERM,
--- or killed with SIGKILL (twice) and resumed with resume=DIR. Corrupted
+-- stopped part-way (stop_after, in either stage; also with threads=2),
+-- interrupted by SIGTERM, or killed with SIGKILL (twice) and resumed with
+-- resume=DIR. Corrupted
 -- and truncated checkpoints are refused with the kernel's message and exit
 -- status 1, never a crash; resume rejects parameters that would change
 -- the run; resuming a finished run changes nothing.
@@ -65,6 +66,18 @@ for _, S in ipairs{250, 30} do
   local rec = require("tentacle").read_json(dir .. "/params.json")
   T.ok(rec.resumed and #rec.resumed == 1 and rec.resume == dir, "params.json records the resume")
 end
+
+-- the same with split sweeps (threads=2): the second thread's generator is
+-- seeded from the sim's every sweep, so the checkpoint holds all there is
+rc, out = run(small .. " threads=2", tmp .. "/full2")
+T.eq(rc, 0, "full run, two threads\n" .. out)
+T.ok(state(tmp .. "/full2/checkpoint.tt") ~= state(tmp .. "/full/checkpoint.tt"),
+     "two threads: another chain")
+rc, out = run(small .. " threads=2 stop_after=250", tmp .. "/stop2")
+T.eq(rc, 0, "stopped run, two threads\n" .. out)
+rc, out = T.sh(H .. " run " .. proto .. " resume=" .. tmp .. "/stop2 quiet=1")
+T.eq(rc, 0, "resumed run, two threads\n" .. out)
+same_run(tmp .. "/full2", tmp .. "/stop2", "threads=2: stop_after=250 + resume")
 
 -- resuming a finished run changes nothing
 local before = T.read(tmp .. "/stop250/series.csv")
