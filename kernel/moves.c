@@ -765,6 +765,7 @@ typedef struct half_state {
   long long att[TT_NMOVE], acc[TT_NMOVE];
   double e[TT_NENERGY], area, volume;
   unsigned stamp;
+  tt_signal listed;    /* this half has its targets */
   tt_signal ran;       /* this half has made its attempts */
   char pad[64];
 } half_state;
@@ -778,16 +779,47 @@ struct tt_split {
   signed char *side;   /* nv */
   int *verts;          /* nv: side 0's targets from the front, side 1's from the back */
   int *edges;          /* ne: the same for flips */
+  long want[TT_NMOVE]; /* the sweep's quotas */
   unsigned long gen;
 };
 
 tt_cells *tt_split_cells(tt_split *p) { return &p->cells; }
 
-/* half k of the sweep: its attempts, then (once the other half is done
-** too) its cell list brought up to date with the other half's moves */
+/* quota q split in proportion n0 : n1 */
+static long share(long q, int n0, int n1) {
+  return n0 + n1 > 0 ? (long)((double)q * n0 / (n0 + n1) + 0.5) : 0;
+}
+
+/* half k of the sweep (the sides drawn): its targets (side 0 at the
+** front of the target arrays, side 1 at the back), its quotas once both
+** halves know their targets, its attempts, then (once the other half is
+** done too) its cell list brought up to date with the other half's moves */
 static void half(tt_split *p, int k) {
   tt_sim *s = p->s;
+  const tt_mesh *m = s->m;
+  int nv = m->nv, ne = m->ne, n = 0, ns = 0;
+  const signed char *side = p->side;
   half_state *me = &p->h[k];
+  for (int i = 0; i < s->nmovable; i++) {
+    int v = s->movable[i];
+    if (side[v] == k) p->verts[k ? nv - 1 - n++ : n++] = v;
+  }
+  for (int e = 0; e < ne; e++)
+    if (side[m->he_to[2 * e]] == k && side[m->he_to[2 * e + 1]] == k)
+      p->edges[k ? ne - 1 - ns++ : ns++] = e;
+  me->c.verts = k ? p->verts + nv - n : p->verts;
+  me->c.nverts = n;
+  me->c.edges = k ? p->edges + ne - ns : p->edges;
+  me->c.nedges = ns;
+  tt_signal_raise(&me->listed, p->gen);
+  tt_signal_wait(&p->h[1 - k].listed, p->gen);
+  const ctx *c0 = &p->h[0].c, *c1 = &p->h[1].c;
+  for (int j = 0; j < TT_NMOVE; j++) {
+    int a = j == TT_MOVE_FLIP ? c0->nedges : c0->nverts;
+    int b = j == TT_MOVE_FLIP ? c1->nedges : c1->nverts;
+    long q0 = share(p->want[j], a, b);
+    me->want[j] = k == 0 ? q0 : a + b > 0 ? p->want[j] - q0 : 0;
+  }
   attempts(s, &me->c, 1, me->want, NULL);
   tt_signal_raise(&me->ran, p->gen);
   tt_signal_wait(&p->h[1 - k].ran, p->gen);
@@ -830,18 +862,15 @@ int tt_split_new(tt_sim *s, tt_split **out) {
   if (st == TT_OK) st = tt_cells_init(&p->cells, nv, s->m->x);
   else p->cells.b = NULL;
   if (st == TT_OK) {
-    tt_signal_init(&p->h[0].ran);
-    tt_signal_init(&p->h[1].ran);
+    for (int k = 0; k < 2; k++) {
+      tt_signal_init(&p->h[k].listed);
+      tt_signal_init(&p->h[k].ran);
+    }
     st = tt_team_new(second_half, p, &p->team);
   }
   if (st != TT_OK) { tt_split_free(p); return st; }
   *out = p;
   return TT_OK;
-}
-
-/* quota q split in proportion n0 : n1 */
-static long share(long q, int n0, int n1) {
-  return n0 + n1 > 0 ? (long)((double)q * n0 / (n0 + n1) + 0.5) : 0;
 }
 
 static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
@@ -865,23 +894,7 @@ static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
     c->side = p->side;
   }
   for (int v = 0; v < nv; v++) p->side[v] = (signed char)side_of(&p->h[0].c, m->x + 3 * (size_t)v);
-  int n[2] = {0, 0}, ns[2] = {0, 0};
-  for (int i = 0; i < s->nmovable; i++) {
-    int v = s->movable[i], k = p->side[v];
-    if (k == 0) p->verts[n[0]++] = v;
-    else if (k == 1) p->verts[nv - 1 - n[1]++] = v;
-  }
-  for (int e = 0; e < ne; e++) {
-    int k = p->side[m->he_to[2 * e]];
-    if (k < 0 || p->side[m->he_to[2 * e + 1]] != k) continue;
-    if (k == 0) p->edges[ns[0]++] = e;
-    else p->edges[ne - 1 - ns[1]++] = e;
-  }
-  for (int j = 0; j < TT_NMOVE; j++) {
-    int a = j == TT_MOVE_FLIP ? ns[0] : n[0], b = j == TT_MOVE_FLIP ? ns[1] : n[1];
-    p->h[0].want[j] = share(want[j], a, b);
-    p->h[1].want[j] = a + b > 0 ? want[j] - p->h[0].want[j] : 0;
-  }
+  memcpy(p->want, want, sizeof p->want);
   /* stamps: base + 2, + 4, ... for side 0, base + 3, + 5, ... for side 1
   ** (a move takes at most one), all above every stamp in use; none wraps */
   long total = want[0] + want[1] + want[2];
@@ -906,10 +919,6 @@ static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
     c->volume = &hs->volume;
     c->att = hs->att;
     c->acc = hs->acc;
-    c->verts = k ? p->verts + nv - n[1] : p->verts;
-    c->nverts = n[k];
-    c->edges = k ? p->edges + ne - ns[1] : p->edges;
-    c->nedges = ns[k];
   }
   p->gen++;
   tt_team_start(p->team);
