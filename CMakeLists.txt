@@ -8,6 +8,7 @@ endif()
 option(TT_WERROR "Treat warnings as errors" OFF)
 option(TT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TT_NATIVE "Optimize for the building machine's processor (-march=native)" ON)
+option(TT_TSAN "Build with ThreadSanitizer (the split sweeps' two threads)" OFF)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -21,6 +22,13 @@ if(TT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(TT_TSAN)
+  if(TT_SANITIZE)
+    message(FATAL_ERROR "TT_TSAN and TT_SANITIZE cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 # -O2 keeps floating point strict (no -ffast-math; ISO C11 mode leaves
 # FMA contraction off): the same seed gives the same bits on the same build.
