@@ -84,7 +84,8 @@ int test_split_invariants(void) {
 
 /* the same seed gives the same trajectory bit for bit (whatever the
 ** threads' timing); a serial run from the same start differs; switching
-** back to one thread and on again works, and 3 threads are refused */
+** back to one thread and on again works, 3 threads are refused, and
+** serial sweeps under a volume term keep both cell lists true */
 int test_split_seed(void) {
   fx_snap snap;
   tt_sim *s[3];
@@ -107,6 +108,19 @@ int test_split_seed(void) {
   ASSERT(fx_brute_check(s[0]->m) == 0);
   ASSERT(fx_energy_drift(s[0]) < 1e-9);
   ASSERT(cells_true(s[0], 7) == 0);
+  /* a volume term keeps the sweeps serial; they keep the second cell list
+  ** in step, and split sweeps take over from it when the term goes */
+  ASSERT_OK(tt_sim_set_terms(s[0], TT_TERM_ANISO | TT_TERM_LL | TT_TERM_VOLUME));
+  s[0]->kv = 100.0;
+  tt_sim_refresh(s[0]);
+  tt_sweeps(s[0], 20, NULL);
+  ASSERT(fx_energy_drift(s[0]) < 1e-9);
+  ASSERT(cells_true(s[0], 8) == 0);
+  ASSERT_OK(tt_sim_set_terms(s[0], TT_TERM_ANISO | TT_TERM_LL));
+  tt_sweeps(s[0], 20, NULL);
+  ASSERT(fx_brute_check(s[0]->m) == 0);
+  ASSERT(fx_energy_drift(s[0]) < 1e-9);
+  ASSERT(cells_true(s[0], 9) == 0);
   for (int i = 0; i < 3; i++) tt_sim_free(s[i]);
   return 0;
 }
