@@ -146,8 +146,9 @@ static void batch_stats(const double *x, long n, int nb, double *mean, double *s
 ** bending (kappa 10) and Lebwohl-Lasher (eps 2) terms, 4000 sweeps each
 ** after 500 of warm-up, the means of the bending energy, the LL energy
 ** and the area agree within 4 combined standard errors (25 batch means
-** of 160 sweeps each; an error in the split sweep's balance, such as a
-** 20% easier acceptance on one side, moves them by far more).
+** of 160 sweeps each; an error in the split sweep's balance, such as
+** Metropolis thresholds 1.2 times too lenient in the halves, moves the
+** bending energy by 22 errors).
 */
 int test_split_equilibrium(void) {
   enum { WARM = 500, RUN = 4000, NB = 25, NQ = 3 };
