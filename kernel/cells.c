@@ -117,8 +117,10 @@ void tt_cells_move(tt_cells *c, int v, const double p[3]) {
 /* exact test of the vertices of bucket b (slots and overflow), leaving
 ** out those with side[w] == other (none if side is NULL) before reading
 ** their positions */
-static inline __attribute__((always_inline)) int clash_exact(const tt_cells *c, unsigned b, const double *x, const double p[3],
-                       int skip, const signed char *side, int other) {
+static inline __attribute__((always_inline)) int clash_exact(const tt_cells *c, unsigned b,
+                                                             const double *x, const double p[3],
+                                                             int skip, const signed char *side,
+                                                             int other) {
   int hit = 0;
   for (int s = 0; s < TT_SLOTS; s++) {
     int w = c->b[b].id[s];

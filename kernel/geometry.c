@@ -111,11 +111,13 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
   LANES4L(_mm256_loadu_pd, p0, p1, p2, p3, c0, c1, c2, c3)
 
 /* components 0, 1, 2 alone (the compiler drops the fourth's permute) */
-#define LANES3(p0, p1, p2, p3, c0, c1, c2) do {                                 \
+#define LANES3L(load, p0, p1, p2, p3, c0, c1, c2) do {                          \
     __m256d c3_;                                                               \
-    LANES4(p0, p1, p2, p3, c0, c1, c2, c3_);                                   \
+    LANES4L(load, p0, p1, p2, p3, c0, c1, c2, c3_);                            \
     (void)c3_;                                                                 \
   } while (0)
+#define LANES3(p0, p1, p2, p3, c0, c1, c2) \
+  LANES3L(_mm256_loadu_pd, p0, p1, p2, p3, c0, c1, c2)
 
 /* the first three doubles at p, the fourth lane zero: a position, with
 ** no read of the next one (the other half of a split sweep may be
@@ -125,11 +127,7 @@ static inline __m256d load3(const double *p) {
 }
 
 /* the positions at p0..p3 as lanes */
-#define POS3(p0, p1, p2, p3, c0, c1, c2) do {                                   \
-    __m256d c3_;                                                               \
-    LANES4L(load3, p0, p1, p2, p3, c0, c1, c2, c3_);                           \
-    (void)c3_;                                                                 \
-  } while (0)
+#define POS3(p0, p1, p2, p3, c0, c1, c2) LANES3L(load3, p0, p1, p2, p3, c0, c1, c2)
 
 /* rows q0..q3 get lane l of (a, b, c, d) at offset o */
 #define ROWS4(q0, q1, q2, q3, o, a, b, c, d) do {                               \

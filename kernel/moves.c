@@ -70,7 +70,7 @@ typedef struct ctx {
   double *e, *area, *volume;
   long long *att, *acc;
   const int *verts;         /* shift and rotation targets */
-  const int *edges;         /* flip targets, or NULL for all edges */
+  const int *edges;         /* split: flip targets (serial: all edges) */
   int nverts, nedges;
   const signed char *side;  /* split: each vertex's side (-1: in a buffer), or NULL */
   int me;                   /* split: this half's side */
@@ -860,7 +860,6 @@ int tt_split_new(tt_sim *s, tt_split **out) {
   p->rng = gsl_rng_alloc(gsl_rng_taus2);
   int st = !p->side || !p->verts || !p->edges || !p->rng ? TT_ENOMEM : TT_OK;
   if (st == TT_OK) st = tt_cells_init(&p->cells, nv, s->m->x);
-  else p->cells.b = NULL;
   if (st == TT_OK) {
     for (int k = 0; k < 2; k++) {
       tt_signal_init(&p->h[k].listed);
@@ -883,17 +882,6 @@ static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
   if (w < 4 * SPLIT_H) w = 4 * SPLIT_H;
   double off = 2.0 * w * tt_rng_uniform(s->rng);
   gsl_rng_set(p->rng, tt_rng_get(s->rng));
-  for (int k = 0; k < 2; k++) {
-    ctx *c = &p->h[k].c;
-    memset(c, 0, sizeof *c);
-    memcpy(c->u, u, sizeof u);
-    c->off = off;
-    c->w = w;
-    c->h = SPLIT_H;
-    c->me = k;
-    c->side = p->side;
-  }
-  for (int v = 0; v < nv; v++) p->side[v] = (signed char)side_of(&p->h[0].c, m->x + 3 * (size_t)v);
   memcpy(p->want, want, sizeof p->want);
   /* stamps: base + 2, + 4, ... for side 0, base + 3, + 5, ... for side 1
   ** (a move takes at most one), all above every stamp in use; none wraps */
@@ -905,6 +893,13 @@ static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
   for (int k = 0; k < 2; k++) {
     half_state *hs = &p->h[k];
     ctx *c = &hs->c;
+    memset(c, 0, sizeof *c);
+    memcpy(c->u, u, sizeof u);
+    c->off = off;
+    c->w = w;
+    c->h = SPLIT_H;
+    c->me = k;
+    c->side = p->side;
     hs->stamp = s->stamp + (unsigned)k;
     c->rng = k ? p->rng : s->rng;
     c->cells = k ? &p->cells : &s->cells;
@@ -920,6 +915,7 @@ static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
     c->att = hs->att;
     c->acc = hs->acc;
   }
+  for (int v = 0; v < nv; v++) p->side[v] = (signed char)side_of(&p->h[0].c, m->x + 3 * (size_t)v);
   p->gen++;
   tt_team_start(p->team);
   half(p, 0);
