@@ -4,7 +4,8 @@
 ** icosphere, tune the shift step (and rotation step) for the target
 ** acceptance, warm up, then time 5 runs and print the median, min and max,
 ** acceptance per move kind, and memory (kernel bytes per vertex and the
-** process's peak resident set). Not a test: it prints figures.
+** peak resident set of a process that ran that case alone: each timed
+** case runs in a child process of its own). Not a test: it prints figures.
 **
 **   tt_bench [--quick] [--nu K] [--threads T] [--count] [case ...]
 **     cases: helfrich, full (default: all); --nu K: only the icosphere of
@@ -23,12 +24,15 @@
 #include "sim.h"
 #include "status.h"
 
+#include <errno.h>
 #include <gsl/gsl_errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 typedef struct bcase {
   const char *name;
@@ -98,6 +102,34 @@ static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
   return 0;
 }
 
+/* a timed case in a child process, so that its peak RSS is its own; an
+   instruction count stays in this process (callgrind writes one file) */
+static int run_alone(const bcase *c, int nu, int threads, int quick, int count) {
+  if (count) return run_case(c, nu, threads, quick, count);
+  fflush(stdout);
+  pid_t pid = fork();
+  if (pid < 0) {
+    perror("tt_bench: fork");
+    return 1;
+  }
+  if (pid == 0) {
+    int bad = run_case(c, nu, threads, quick, count);
+    fflush(stdout);
+    _exit(bad);
+  }
+  int ws;
+  while (waitpid(pid, &ws, 0) < 0) {
+    if (errno == EINTR) continue;
+    perror("tt_bench: waitpid");
+    return 1;
+  }
+  if (!WIFEXITED(ws) || WEXITSTATUS(ws)) {
+    fprintf(stderr, "tt_bench: the %s case at N = %d failed\n", c->name, 10 * nu * nu + 2);
+    return 1;
+  }
+  return 0;
+}
+
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
   int quick = 0, count = 0, nu = 0, ncase = (int)(sizeof cases / sizeof cases[0]), want = 0,
@@ -144,11 +176,11 @@ int main(int argc, char **argv) {
     for (int t = 1; t <= 2; t++) {
       if (threads && t != threads) continue;
       if (nu) {
-        bad |= run_case(&cases[i], nu, t, quick, count);
+        bad |= run_alone(&cases[i], nu, t, quick, count);
         continue;
       }
-      bad |= run_case(&cases[i], 14, t, quick, count);  /* N = 1962 */
-      bad |= run_case(&cases[i], 28, t, quick, count);  /* N = 7842 */
+      bad |= run_alone(&cases[i], 14, t, quick, count);  /* N = 1962 */
+      bad |= run_alone(&cases[i], 28, t, quick, count);  /* N = 7842 */
     }
   }
   return bad;
