@@ -692,17 +692,20 @@ static int next_kind(const long want[TT_NMOVE], long done[TT_NMOVE]) {
   return k;
 }
 
-/* the sequence of kinds depends only on the quotas: kept in the sim and
-** made again when they change (NULL if there is no memory for it: the
-** sweep then picks each kind as it goes, the same sequence) */
-static const unsigned char *sweep_plan(tt_sim *s, const long want[TT_NMOVE], long total) {
-  if (s->plan && !memcmp(s->plan_want, want, sizeof s->plan_want)) return s->plan;
-  unsigned char *p = realloc(s->plan, (size_t)(total > 0 ? total : 1));
+/* the sequence of kinds depends only on the quotas: kept (in the sim,
+** or in a half of the split sweep) and made again when they change (NULL
+** if there is no memory for it: the sweep then picks each kind as it
+** goes, the same sequence) */
+static const unsigned char *plan_for(unsigned char **plan, long plan_want[TT_NMOVE],
+                                     const long want[TT_NMOVE]) {
+  if (*plan && !memcmp(plan_want, want, sizeof(long) * TT_NMOVE)) return *plan;
+  long total = want[0] + want[1] + want[2];
+  unsigned char *p = realloc(*plan, (size_t)(total > 0 ? total : 1));
   if (!p) return NULL;
   long done[TT_NMOVE] = {0, 0, 0};
   for (long i = 0; i < total; i++) p[i] = (unsigned char)next_kind(want, done);
-  s->plan = p;
-  memcpy(s->plan_want, want, sizeof s->plan_want);
+  *plan = p;
+  memcpy(plan_want, want, sizeof(long) * TT_NMOVE);
   return p;
 }
 
@@ -748,9 +751,14 @@ TT_HOT void attempts(tt_sim *s, ctx *c, int split, const long want[TT_NMOVE],
 ** the sweep changes, and within each such class every move is a
 ** symmetric, restricted Metropolis step (the refusals depend on the old
 ** and new state alike), so the sweep leaves the Boltzmann distribution
-** invariant, as a serial sweep does. The halves' attempts are in
-** proportion to their targets (each vertex on a side gets N / (N_0 +
-** N_1) shift attempts in expectation), the halves have their own
+** invariant, as a serial sweep does. For each kind the halves split the
+** sweep's quota evenly, so that they finish together, when the smaller
+** side has at least a third of that kind's targets (each vertex on side
+** k then gets N / (2 N_k) shift attempts in expectation), and in
+** proportion to their targets otherwise (N / (N_0 + N_1) each: on small
+** surfaces, where one side can have a handful of vertices); either rule
+** depends only on the sides, so it keeps the sweep exact. Each half keeps
+** the plan of its kinds while its quotas stay the same. The halves have their own
 ** generators (seeded from the sim's), and the trajectory is the same
 ** for the same seed whatever the timing of the threads. It differs from
 ** the serial one. Sweeps with a volume or pressure term (a global
@@ -765,6 +773,9 @@ typedef struct half_state {
   long long att[TT_NMOVE], acc[TT_NMOVE];
   double e[TT_NENERGY], area, volume;
   unsigned stamp;
+  unsigned char *plan; /* the kinds of this half's attempts, for plan_want */
+  long plan_want[TT_NMOVE];
+  tt_signal sided;     /* this half has the sides of its share of the vertices */
   tt_signal listed;    /* this half has its targets */
   tt_signal ran;       /* this half has made its attempts */
   char pad[64];
@@ -785,12 +796,17 @@ struct tt_split {
 
 tt_cells *tt_split_cells(tt_split *p) { return &p->cells; }
 
-/* quota q split in proportion n0 : n1 */
+/* side 0's part of quota q when the sides have n0 and n1 targets: half
+** (rounded up) if the smaller side has at least a third of them, else in
+** proportion n0 : n1 */
 static long share(long q, int n0, int n1) {
+  int lo = n0 < n1 ? n0 : n1;
+  if (lo > 0 && 3L * lo >= (long)n0 + n1) return q - q / 2;
   return n0 + n1 > 0 ? (long)((double)q * n0 / (n0 + n1) + 0.5) : 0;
 }
 
-/* half k of the sweep (the sides drawn): its targets (side 0 at the
+/* half k of the sweep (the slabs drawn): the sides of its share of the
+** vertices, its targets once both halves have the sides (side 0 at the
 ** front of the target arrays, side 1 at the back), its quotas once both
 ** halves know their targets, its attempts, then (once the other half is
 ** done too) its cell list brought up to date with the other half's moves */
@@ -798,8 +814,12 @@ static void half(tt_split *p, int k) {
   tt_sim *s = p->s;
   const tt_mesh *m = s->m;
   int nv = m->nv, ne = m->ne, n = 0, ns = 0;
-  const signed char *side = p->side;
+  signed char *side = p->side;
   half_state *me = &p->h[k];
+  for (int v = k ? nv / 2 : 0, end = k ? nv : nv / 2; v < end; v++)
+    side[v] = (signed char)side_of(&me->c, m->x + 3 * (size_t)v);
+  tt_signal_raise(&me->sided, p->gen);
+  tt_signal_wait(&p->h[1 - k].sided, p->gen);
   for (int i = 0; i < s->nmovable; i++) {
     int v = s->movable[i];
     if (side[v] == k) p->verts[k ? nv - 1 - n++ : n++] = v;
@@ -820,7 +840,7 @@ static void half(tt_split *p, int k) {
     long q0 = share(p->want[j], a, b);
     me->want[j] = k == 0 ? q0 : a + b > 0 ? p->want[j] - q0 : 0;
   }
-  attempts(s, &me->c, 1, me->want, NULL);
+  attempts(s, &me->c, 1, me->want, plan_for(&me->plan, me->plan_want, me->want));
   tt_signal_raise(&me->ran, p->gen);
   tt_signal_wait(&p->h[1 - k].ran, p->gen);
   const ctx *o = &p->h[1 - k].c;
@@ -838,13 +858,18 @@ void tt_split_free(tt_split *p) {
   tt_cells_destroy(&p->cells);
   if (p->rng) gsl_rng_free(p->rng);
   free(p->side); free(p->verts); free(p->edges);
+  free(p->h[0].plan); free(p->h[1].plan);
   free(p);
 }
 
 size_t tt_split_bytes(const tt_split *p) {
   const tt_mesh *m = p->s->m;
-  return sizeof *p + tt_cells_bytes(&p->cells) + (size_t)m->nv * (1 + sizeof(int)) +
-         (size_t)m->ne * sizeof(int);
+  size_t b = sizeof *p + tt_cells_bytes(&p->cells) + (size_t)m->nv * (1 + sizeof(int)) +
+             (size_t)m->ne * sizeof(int);
+  for (int k = 0; k < 2; k++)
+    if (p->h[k].plan)
+      b += (size_t)(p->h[k].plan_want[0] + p->h[k].plan_want[1] + p->h[k].plan_want[2]);
+  return b;
 }
 
 int tt_split_new(tt_sim *s, tt_split **out) {
@@ -862,6 +887,7 @@ int tt_split_new(tt_sim *s, tt_split **out) {
   if (st == TT_OK) st = tt_cells_init(&p->cells, nv, s->m->x);
   if (st == TT_OK) {
     for (int k = 0; k < 2; k++) {
+      tt_signal_init(&p->h[k].sided);
       tt_signal_init(&p->h[k].listed);
       tt_signal_init(&p->h[k].ran);
     }
@@ -915,7 +941,6 @@ static void split_sweep(tt_sim *s, const long want[TT_NMOVE]) {
     c->att = hs->att;
     c->acc = hs->acc;
   }
-  for (int v = 0; v < nv; v++) p->side[v] = (signed char)side_of(&p->h[0].c, m->x + 3 * (size_t)v);
   p->gen++;
   tt_team_start(p->team);
   half(p, 0);
@@ -945,7 +970,7 @@ void tt_sweep(tt_sim *s) {
   } else {
     ctx c;
     ctx_serial(s, &c);
-    attempts(s, &c, 0, want, sweep_plan(s, want, want[0] + want[1] + want[2]));
+    attempts(s, &c, 0, want, plan_for(&s->plan, s->plan_want, want));
   }
   s->sweeps++;
 }

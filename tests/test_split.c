@@ -148,7 +148,10 @@ static void batch_stats(const double *x, long n, int nb, double *mean, double *s
 ** and the area agree within 4 combined standard errors (25 batch means
 ** of 160 sweeps each; an error in the split sweep's balance, such as
 ** Metropolis thresholds 1.2 times too lenient in the halves, moves the
-** bending energy by 22 errors).
+** bending energy by 31 errors and the LL energy by 50). At this size the
+** halves split their quotas evenly in about a quarter of the sweeps and
+** in proportion to their targets in the rest (moves.c), so both rules
+** are in the comparison.
 */
 int test_split_equilibrium(void) {
   enum { WARM = 500, RUN = 4000, NB = 25, NQ = 3 };
