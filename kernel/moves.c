@@ -840,7 +840,8 @@ static void half(tt_split *p, int k) {
     long q0 = share(p->want[j], a, b);
     me->want[j] = k == 0 ? q0 : a + b > 0 ? p->want[j] - q0 : 0;
   }
-  attempts(s, &me->c, 1, me->want, plan_for(&me->plan, me->plan_want, me->want));
+  ctx c = me->c;  /* a local copy: nothing the attempts write can alias it */
+  attempts(s, &c, 1, me->want, plan_for(&me->plan, me->plan_want, me->want));
   tt_signal_raise(&me->ran, p->gen);
   tt_signal_wait(&p->h[1 - k].ran, p->gen);
   const ctx *o = &p->h[1 - k].c;
