@@ -352,7 +352,6 @@ TT_HOT int shift(tt_sim *s, ctx *c, int split, int v, const double y[3], int for
                  double *de_out) {
   tt_mesh *m = s->m;
   if (s->pinned[v]) return TT_REJ_PINNED;
-  if (split && side_of(c, y) != c->me) return TT_REJ_REGION;
   const int *hs = TT_RING(m, v);
   int nb[TT_DEG_MAX], d = m->deg[v];
   for (int k = 0; k < d; k++) {
@@ -362,6 +361,8 @@ TT_HOT int shift(tt_sim *s, ctx *c, int split, int v, const double y[3], int for
     double l2 = dx * dx + dy * dy + dz * dz;
     if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2) return TT_REJ_TETHER;
   }
+  /* after the tether test, which refuses a third of the shifts at less cost */
+  if (split && side_of(c, y) != c->me) return TT_REJ_REGION;
 
   undo u;
   u.nf = u.ne = u.nv = u.nb = 0;
