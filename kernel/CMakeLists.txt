@@ -58,3 +58,5 @@ endif()
 
 # Defect charges and tubes (analysis.c).
 target_sources(tt_kernel PRIVATE analysis.c)
+# Tentacle observables on top of them (observe.c).
+target_sources(tt_kernel PRIVATE observe.c)

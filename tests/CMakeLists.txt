@@ -51,3 +51,6 @@ target_link_libraries(tt_pay PRIVATE tt_kernel)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
+
+# Tentacle observables (test_observe.c).
+target_sources(tt_tests PRIVATE test_observe.c)
