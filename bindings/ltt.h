@@ -2,7 +2,8 @@
 ** ltt.h: internals shared by the files of the Lua module `tentacle`
 ** (ltentacle.c: the module and the Sim type; lsel.c: selections;
 ** lparams.c: declared protocol parameters, the run record, JSON; lio.c:
-** frames, checkpoints, pictures; lanalysis.c: defects and tubes).
+** frames, checkpoints, pictures; lanalysis.c: defects and tubes;
+** lobserve.c: the tentacle observables).
 ** Nothing here is exported from tentacle.so: only luaopen_tentacle is.
 */
 #ifndef LTT_H
@@ -49,6 +50,10 @@ extern const luaL_Reg ltt_io_methods[];
 /* ---- defects and tubes (lanalysis.c) ---- */
 
 extern const luaL_Reg ltt_analysis_methods[];
+
+/* ---- tentacle observables (lobserve.c) ---- */
+
+extern const luaL_Reg ltt_observe_methods[];
 
 /* ---- selections (lsel.c) ---- */
 
