@@ -14,7 +14,8 @@ hydra.lua: the shared pieces of the hydra protocols (Mukherjee & Sain,
       picture_size, picture_view); hydra.declare adds them
   hydra.series(path, columns [, keep]) -> a CSV writer (:row(t), :close())
   hydra.read_series(path) -> the rows of a series.csv
-  hydra.sample(sim, stage, c_ref) -> one row of hydra.COLUMNS
+  hydra.sample(sim, stage, c_ref [, ctx]) -> one row of hydra.COLUMNS
+      (with ctx, an observe.context, the observables' columns too)
   hydra.analyse(sim, c_ref) -> charged defects, tubes, total charge
   hydra.run(sim, P, Z [, {stages =, hooks =, quiet =, on_sample =,
       summary =}]) -> result
@@ -46,6 +47,7 @@ reads the paper's numbers in the R2010 lineage's form (no 1/2, -eps P2),
 i.e. kpar x 2, kperp x 2, eps_ll x 1.5 here (20, 30, 6 -> 40, 60, 9).
 ]]
 local tentacle = require "tentacle"
+local observe = require "observe"
 
 local hydra = {}
 
@@ -175,6 +177,7 @@ function hydra.build(P, opts)
   apply_zones(sim, Z, C)
   Z.C = C
   Z.active = active
+  Z.frame = observe.frame_reference(sim, Z)
   -- activity
   if active == "all" then
     sim:set_vertex(sim:all(), {cperp = P.c_perp})
@@ -278,10 +281,12 @@ end
 -- series.csv: energies in kT, area a0^2, volume a0^3, acceptance ratios
 -- since the start of the run (the counters travel in checkpoints); tubes,
 -- defects (charged ones) and charge (their total, in units) are empty
--- without directors
+-- without directors; then the observables of observe.COLUMNS
+-- (docs/observables.md)
 hydra.COLUMNS = {"sweep", "stage", "e_bend", "e_par", "e_perp", "e_ll", "e_volume",
                  "e_pressure", "e_total", "nplus", "fraction", "A", "acc_shift", "acc_rotate",
                  "acc_flip", "area", "volume", "tubes", "defects", "charge"}
+for _, c in ipairs(observe.COLUMNS) do hydra.COLUMNS[#hydra.COLUMNS + 1] = c end
 
 -- the charged defects and the tubes now (nil, nil without directors);
 -- tubes are looked for at curvature c_ref (1/a0)
@@ -296,23 +301,34 @@ function hydra.analyse(sim, c_ref)
   return defects, tubes, total
 end
 
--- one row of the standard columns; c_ref as for hydra.analyse
-function hydra.sample(sim, stage, c_ref)
+-- one row of the standard columns; c_ref as for hydra.analyse; with ctx
+-- (observe.context) also the observables' columns, and ctx logs events
+function hydra.sample(sim, stage, c_ref, ctx)
   local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
-  local defects, tubes, charge = hydra.analyse(sim, c_ref)
-  return {sweep = sim:sweeps(), stage = stage, e_bend = e.bend, e_par = e.par,
-          e_perp = e.perp, e_ll = e.ll, e_volume = e.volume, e_pressure = e.pressure,
-          e_total = e.total, nplus = act and act.nplus or 0,
-          fraction = act and act.fraction or 0, A = act and act.A or 0,
-          acc_shift = a.shift, acc_rotate = a.rotate, acc_flip = a.flip,
-          area = sim:area(), volume = sim:volume(), tubes = tubes and #tubes,
-          defects = defects and #defects, charge = charge}
+  local defects, tubes, charge, cols
+  if ctx then
+    local r
+    r, cols = ctx:sample(sim, c_ref)
+    defects, tubes, charge = r.defects, r.tubes, r.total_charge
+    if not defects then tubes = nil end
+  else
+    defects, tubes, charge = hydra.analyse(sim, c_ref)
+  end
+  local row = {sweep = sim:sweeps(), stage = stage, e_bend = e.bend, e_par = e.par,
+               e_perp = e.perp, e_ll = e.ll, e_volume = e.volume, e_pressure = e.pressure,
+               e_total = e.total, nplus = act and act.nplus or 0,
+               fraction = act and act.fraction or 0, A = act and act.A or 0,
+               acc_shift = a.shift, acc_rotate = a.rotate, acc_flip = a.flip,
+               area = sim:area(), volume = sim:volume(), tubes = tubes and #tubes,
+               defects = defects and #defects, charge = charge}
+  for k, v in pairs(cols or {}) do row[k] = v end
+  return row
 end
 
 -- the output and checkpoint parameters every run has (hydra.declare adds
 -- them; other protocols append hydra.run_params() to their declarations)
 function hydra.run_params()
-  return {
+  local decl = {
     {"frame_every", "integer", 1000, "sweeps",
      "VTU frame interval within a stage (frames also at the start and at each stage end; 0: none)",
      min = 0},
@@ -329,6 +345,8 @@ function hydra.run_params()
     {"picture_view", "string", "front", "", "viewpoint of final.png (front: along +y, z up)",
      choices = {"front", "side", "top", "iso"}},
   }
+  for _, d in ipairs(observe.params()) do decl[#decl + 1] = d end
+  return decl
 end
 
 -- the host's position in the run, as the checkpoint's blob: "key value"
@@ -387,6 +405,9 @@ sweeps, activity off) then 'grow' (P.sweeps, activity on when there is
 one)) with the full run directory in P.out:
 
   series.csv       a row every P.sample_every sweeps of a stage
+  events.csv       the defect and tube events between those samples,
+  defects.csv      each sample's tracked defects, each sample's tubes
+  tubes.csv        (observe.lua; docs/observables.md)
   frames/*.vtu     frames at the start, every P.frame_every sweeps of a
   run.pvd          stage and at each stage end; the collection by sweep
   checkpoint.tt    every P.checkpoint_every sweeps of a stage, every
@@ -460,6 +481,7 @@ function hydra.run(sim, P, Z, opts)
 
   if P.frame_every > 0 then assert(tentacle.mkdir(out .. "/frames")) end
   local series = hydra.series(out .. "/series.csv", hydra.COLUMNS, resumed and pos.rows or nil)
+  local ctx = observe.context(P, Z, out, resumed and pos.obs or nil)
 
   -- frames and the collection
   local frame_names, frame_times = {}, {}
@@ -488,6 +510,7 @@ function hydra.run(sim, P, Z, opts)
   -- checkpoints
   local function checkpoint(s)
     pos.rows = series.rows
+    pos.obs = ctx:rows()
     pos.wall = pos.wall + (tentacle.clock() - wall0)
     pos.cpu = pos.cpu + (os.clock() - cpu0)
     wall0, cpu0 = tentacle.clock(), os.clock()
@@ -563,7 +586,7 @@ function hydra.run(sim, P, Z, opts)
         sweeps = upto, start = start, activity = st.activity, hooks = hooks,
         every = P.sample_every,
         sample = function(s)
-          local row = hydra.sample(s, st.name, c_ref)
+          local row = hydra.sample(s, st.name, c_ref, ctx)
           if opts.on_sample then opts.on_sample(row) end
           series:row(row)
           last_row = row
@@ -579,6 +602,7 @@ function hydra.run(sim, P, Z, opts)
   if not interrupted and not stopped then pos.stage, pos.k = #stages + 1, 0 end
   checkpoint(sim)
   series:close()
+  ctx:close()
 
   -- the summary and the picture
   local wall = pos.wall  -- every invocation's, this one included (checkpoint added it)
@@ -612,6 +636,7 @@ function hydra.run(sim, P, Z, opts)
     end
     summary.tube_c_ref = c_ref
   end
+  summary.observables = observe.summary(ctx, sim, c_ref, out)
   if opts.summary then opts.summary(summary, sim) end
   local ok, err = tentacle.write_json(out .. "/summary.json", summary)
   if not ok then error(err, 0) end

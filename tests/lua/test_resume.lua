@@ -1,7 +1,8 @@
 -- test_resume.lua: checkpoints and resume through the host. A run of S1 +
 -- S2 sweeps equals, bit for bit (every section of the final checkpoint
 -- but the host's blob: mesh, parameters, directors, activity, generator,
--- counters) and row for row (series.csv byte for byte), the same run
+-- counters) and row for row (series.csv and the observables' logs
+-- events.csv, defects.csv, tubes.csv byte for byte), the same run
 -- stopped part-way (stop_after, in either stage; also with threads=2),
 -- interrupted by SIGTERM, or killed with SIGKILL (twice) and resumed with
 -- resume=DIR. Corrupted
@@ -36,6 +37,10 @@ local function same_run(a, b, what)
   T.ok(#sa > 1000, "state sections")
   T.ok(sa == sb, what .. ": final state bit-identical")
   T.eq(T.read(b .. "/series.csv"), T.read(a .. "/series.csv"), what .. ": series.csv identical")
+  for _, log in ipairs{"events", "defects", "tubes"} do
+    T.eq(T.read(b .. "/" .. log .. ".csv"), T.read(a .. "/" .. log .. ".csv"),
+         what .. ": " .. log .. ".csv identical")
+  end
   T.eq(T.read(b .. "/run.pvd"), T.read(a .. "/run.pvd"), what .. ": run.pvd identical")
   local sm = require("tentacle").read_json(b .. "/summary.json")
   T.ok(sm and sm.complete, what .. ": summary says complete")
