@@ -11,7 +11,8 @@ hydra.lua: the shared pieces of the hydra protocols (Mukherjee & Sain,
       selections (cap, body, head, zone) and the geometry (sim:info())
   hydra.run_params() -> the declarations every run has (frame_every,
       frame_format, checkpoint_every, checkpoint_seconds, stop_after,
-      picture_size, picture_view); hydra.declare adds them
+      picture_size, picture_view, and observe.params()); hydra.declare
+      adds them
   hydra.series(path, columns [, keep]) -> a CSV writer (:row(t), :close())
   hydra.read_series(path) -> the rows of a series.csv
   hydra.sample(sim, stage, c_ref [, ctx]) -> one row of hydra.COLUMNS
