@@ -69,7 +69,8 @@ typedef struct tt_obs_tube {
 ** within reach x t[i].radius of t[i].base and that has no vertex in
 ** another tube; its charge is the sum of q over those faces (a tube with
 ** a +1 tip and two -1/2 defects at its neck has 0). A face with vertices
-** in two tubes counts for the lower-numbered one. q (face charges from
+** in two tubes, or near the bases of two, counts for the lower-numbered
+** one. q (face charges from
 ** tt_face_charges) may be NULL: charges 0, region_faces still counted.
 ** Local axis: the distance from the tube's base ring (its vertices with
 ** a neighbour outside the tube) over one- and two-ring neighbours within

@@ -463,6 +463,8 @@ end
 
 --[[ observe.summary(ctx, sim, c_ref, out) -> the summary's observables:
 {frame, first_tube_sweep (the first sample of series.csv with a tube),
+apex_charge (now), apex_charge_mean and apex_plus_one (the mean apex
+charge over the samples of series.csv, and the fraction of them at +1),
 tubes (now: id-free, longest first: length, radius, radius_c1,
 polar_deg, azimuth_deg, tip_charge, region_charge, director_angle_deg),
 spacing (of the tubes' azimuths, degrees), apex_charge, clusters
@@ -473,12 +475,17 @@ function observe.summary(ctx, sim, c_ref, out)
   local P = ctx.P
   local r, f = ctx:observe(sim, c_ref)
   local S = {frame = f, apex_charge = r.apex_charge, apex_reach = P.apex_reach}
+  local na, plus, sum = 0, 0, 0
   for _, row_ in ipairs(hydra.read_series(out .. "/series.csv")) do
-    if type(row_.tubes) == "number" and row_.tubes > 0 then
+    if not S.first_tube_sweep and type(row_.tubes) == "number" and row_.tubes > 0 then
       S.first_tube_sweep = row_.sweep
-      break
+    end
+    if type(row_.apex_charge) == "number" then
+      na, sum = na + 1, sum + row_.apex_charge
+      if row_.apex_charge == 1 then plus = plus + 1 end
     end
   end
+  if na > 0 then S.apex_charge_mean, S.apex_plus_one = sum / na, plus / na end
   S.tubes = {}
   local az = {}
   for i, t in ipairs(r.tubes) do

@@ -200,4 +200,11 @@ local sm = tentacle.read_json(out .. "/summary.json")
 T.ok(sm.observables and sm.observables.frame and sm.observables.apex_charge ~= nil,
      "summary observables")
 T.near(sm.observables.frame.axis[3], 1, 1e-3, "summary frame axis")
+local na, plus, asum = 0, 0, 0
+for _, row in ipairs(series) do
+  na, asum = na + 1, asum + row.apex_charge
+  if row.apex_charge == 1 then plus = plus + 1 end
+end
+T.near(sm.observables.apex_charge_mean, asum / na, 1e-12, "apex charge mean over the series")
+T.near(sm.observables.apex_plus_one, plus / na, 1e-12, "fraction of samples at +1")
 T.done("observe")
