@@ -242,7 +242,7 @@ static int l_icosphere(lua_State *L) {
 
 /*
 ** tentacle.hydra{n = 2500, length_ratio = 1.5, seed = 1} -> Sim. The body
-** plan of MODEL.md section 6 (tags apex, cap, cylinder, foot); its
+** plan of docs/model.md section 6 (tags apex, cap, cylinder, foot); its
 ** geometry is in sim:info() (radius, length, z_cap, z_foot, corner,
 ** apex as a 1-based index).
 */
@@ -1043,7 +1043,7 @@ static double opt_n0plus(lua_State *L, int arg, int n, double def) {
 /*
 ** sim:activity{zone = sel, fraction = f | n0plus = k, c_on = 1, mu = 10/N,
 ** f_switch = 0.1, local = true, initial = round(N0+) | initial_fraction,
-** exclude = sel}: set up the activity of MODEL.md section 5 on the zone
+** exclude = sel}: set up the activity of docs/model.md section 5 on the zone
 ** (N = its size), replacing any previous one. N0+/N in [0, 1]; c_on
 ** (1/a0) is cperp of an active vertex; mu >= 0; f_switch in [0, 1] of the
 ** zone tried after each sweep; local = false drops n+/n (mean field). The

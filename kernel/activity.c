@@ -1,5 +1,5 @@
 /*
-** activity.c: the non-equilibrium '+'/'-' switching of MODEL.md section 5
+** activity.c: the non-equilibrium '+'/'-' switching of docs/model.md section 5
 ** (contract in activity.h). The zone is an index list plus per-vertex
 ** member and state bytes, so N+ is kept exact by counting every switch.
 ** A switch rewrites cperp of one vertex and recomputes that vertex's

@@ -1,5 +1,5 @@
 /*
-** activity.h: the non-equilibrium switching of MODEL.md section 5. An
+** activity.h: the non-equilibrium switching of docs/model.md section 5. An
 ** activity zone is a set of vertices, each '+' (active: cperp = c_on) or
 ** '-' (inactive: cperp = 0). After every sweep a fraction f_switch of the
 ** zone's vertices is drawn at random (with replacement) and each is

@@ -1,5 +1,5 @@
 /*
-** analysis.h: what a run is measured by (MODEL.md section 7). Owns the
+** analysis.h: what a run is measured by (docs/model.md section 7). Owns the
 ** topological charge of the director field face by face, the clustering
 ** of charged faces into defects, and the detection of tubes (cylindrical
 ** protrusions) with their length, radius and the charges at their tips
@@ -101,7 +101,7 @@ typedef struct tt_tube {
 } tt_tube;
 
 /*
-** Find the tubes (MODEL.md section 7). Per vertex the shape operator is
+** Find the tubes (docs/model.md section 7). Per vertex the shape operator is
 ** smoothed o->smooth times over the closed one-ring (each neighbour's
 ** operator rotated by the minimal rotation taking its normal onto the
 ** vertex's, so cylinders and spheres are left exact), and its principal

@@ -1,7 +1,7 @@
 /*
 ** build.h: mesh builders. The geodesic icosphere, the hydra body plan
 ** and a sphere with grafted tubes of known size (for the tube tests)
-** (MODEL.md section 6). Every builder returns a mesh that passes
+** (docs/model.md section 6). Every builder returns a mesh that passes
 ** tt_mesh_check with geometry on: every tether in [1, sqrt 3), every vertex
 ** pair at distance >= 1, degrees in [3, 9], no folded hinge.
 */

@@ -3,7 +3,7 @@
 **   bending    A_v kappa_v / 2 (2H_v)^2
 **   anisotropy A_v kpar_v / 2 (H_par - cpar_v)^2 + A_v kperp_v / 2 (H_perp - cperp_v)^2
 **   alignment  -eps_LL cos^2 phi_ij per bond, phi_ij after parallel
-**              transport along the chord (MODEL.md section 3)
+**              transport along the chord (docs/model.md section 3)
 **   volume     K_V / (2 V0) (V - V0)^2;  pressure -dP V
 */
 #include "energy.h"

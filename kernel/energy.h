@@ -1,5 +1,5 @@
 /*
-** energy.h: the Hamiltonian of MODEL.md section 3, term by term. Vertex
+** energy.h: the Hamiltonian of docs/model.md section 3, term by term. Vertex
 ** terms (isotropic bending, and anisotropic bending when directors exist)
 ** are evaluated by one kernel chosen from a static table by the terms
 ** that are on, so a scene pays only for what it uses; the Lebwohl-Lasher

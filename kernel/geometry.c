@@ -1,6 +1,6 @@
 /*
 ** geometry.c: face, edge and vertex caches and the vertex shape operator
-** S_v = (1/A_v) sum_e (N_v.N_e) h_e (P_v b_e)(P_v b_e)^T of MODEL.md
+** S_v = (1/A_v) sum_e (N_v.N_e) h_e (P_v b_e)(P_v b_e)^T of docs/model.md
 ** section 2. Edge curvature uses |N_f1 - N_f2|, never acos, so flat
 ** hinges give exactly zero.
 */

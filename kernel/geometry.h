@@ -1,5 +1,5 @@
 /*
-** geometry.h: discrete differential geometry of the surface (MODEL.md
+** geometry.h: discrete differential geometry of the surface (docs/model.md
 ** section 2). Owns the geometry caches: unit face normals and areas, the
 ** per-edge hinge data (the edge normal scaled by the signed edge
 ** curvature, the in-hinge binormal, the sign, the dot of the two face
@@ -76,7 +76,7 @@ double tt_geom_volume(const tt_mesh *m);
 ** over vector lanes (geometry.c), with the same operations in the same
 ** order as one row alone, so a row has the same bits either way.
 **
-** Edge rows: the sign of h_e. MODEL.md takes it from (N_f1 - N_f2).(x_k -
+** Edge rows: the sign of h_e. docs/model.md takes it from (N_f1 - N_f2).(x_k -
 ** x_l), k and l the opposite vertices; for every hinge the constraints
 ** allow (face normals at less than 120 degrees) that has the sign of
 ** (N_f1 x N_f2).(x_b - x_a), which needs no further vertex. The row keeps

@@ -1,5 +1,5 @@
 /*
-** moves.h: the Monte Carlo moves of MODEL.md section 4 and the sweep.
+** moves.h: the Monte Carlo moves of docs/model.md section 4 and the sweep.
 ** Each move updates positions, topology, directors, geometry caches and
 ** energy caches in place, computes the energy change from the pieces it
 ** touched, and either keeps the result (Metropolis, min(1, exp(-beta dE)))

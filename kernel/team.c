@@ -1,7 +1,7 @@
 /*
 ** team.c: the worker thread of a split sweep (see team.h). POSIX threads
 ** (rather than C11's <threads.h>, which ThreadSanitizer cannot follow:
-** the split sweep is checked under it, README) and C11 atomics.
+** the split sweep is checked under it, docs/testing.md) and C11 atomics.
 */
 #define _POSIX_C_SOURCE 200809L
 #include "team.h"

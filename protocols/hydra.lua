@@ -1,6 +1,6 @@
 --[[
 hydra.lua: the shared pieces of the hydra protocols (Mukherjee & Sain,
-"Actin driven morphogenesis in hydra"; MODEL.md section 6).
+"Actin driven morphogenesis in hydra"; docs/model.md section 6).
 
   hydra.declare{protocol=, about=, defaults={...}, extra={...}} -> P
       declares the shared parameters (the paper's values as defaults) plus
@@ -41,7 +41,7 @@ the activity zone follow), since the paper notes that vertices are drawn
 from the cylinder into the growing tubes.
 
 Coefficients: reading=literal takes kpar, kperp, eps_ll in the form of
-MODEL.md section 3 (kpar/2 (H_par - cpar)^2, -eps cos^2); reading=r2010
+docs/model.md section 3 (kpar/2 (H_par - cpar)^2, -eps cos^2); reading=r2010
 reads the paper's numbers in the R2010 lineage's form (no 1/2, -eps P2),
 i.e. kpar x 2, kperp x 2, eps_ll x 1.5 here (20, 30, 6 -> 40, 60, 9).
 ]]
@@ -64,7 +64,8 @@ local function shared()
     {"sweeps", "integer", 60000, "sweeps", "production sweeps (activity on)", min = 0},
     {"equilibrate", "integer", 1000, "sweeps", "sweeps before the activity starts", min = 0},
     {"sample_every", "integer", 100, "sweeps", "sampling interval of series.csv", min = 1},
-    {"reading", "string", "literal", "", "how to read kpar, kperp, eps_ll (MODEL.md 6 caveat)",
+    {"reading", "string", "literal", "",
+     "how to read kpar, kperp, eps_ll (docs/model.md section 3)",
      choices = {"literal", "r2010"}},
     {"kappa", "number", 10, "kT", "bending rigidity of the cap", min = 0},
     {"body_ratio", "number", 100, "1", "body (and head) kappa over cap kappa", min = 0},
@@ -116,7 +117,7 @@ function hydra.declare(spec)
 end
 
 --[[ hydra.coefficients(P) -> {kappa_cap, kappa_body, kpar, kperp, eps_ll},
-in the form of MODEL.md section 3 ]]
+in the form of docs/model.md section 3 ]]
 function hydra.coefficients(P)
   local c = {kappa_cap = P.kappa, kappa_body = P.kappa * P.body_ratio,
              kpar = P.kpar, kperp = P.kperp, eps_ll = P.eps_ll}

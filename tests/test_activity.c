@@ -1,5 +1,5 @@
 /*
-** test_activity.c: the activity switching of MODEL.md section 5. The
+** test_activity.c: the activity switching of docs/model.md section 5. The
 ** logistic is exact at its limits, the rates match the formula on
 ** constructed neighbourhoods, the mean-field limit keeps <N+> at N0+, and
 ** switching keeps the running energy equal to a full recomputation.

@@ -385,7 +385,7 @@ static void f_wind(const double rel[3], const double e1[3], const double e2[3],
 ** fixed vector rotated by theta about c) gives +1 too, theta / 2 gives
 ** +1/2, -theta / 2 gives -1/2 and -theta gives -1, each alone within 0.4
 ** R. Totals are +4 throughout (the rest of the sphere compensates). Then
-** the body plan's head (MODEL.md section 6): an aster and a ring about
+** the body plan's head (docs/model.md section 6): an aster and a ring about
 ** the apex give +1 at the apex.
 */
 int test_analysis_defect_constructed(void) {

@@ -1,4 +1,4 @@
--- test_activity.lua: activity rates against the formula of MODEL.md
+-- test_activity.lua: activity rates against the formula of docs/model.md
 -- section 5 on constructed neighbourhoods, the logistic's limits, the
 -- mean-field limit, and energy consistency, all through the Lua API
 local T = require "check"
