@@ -51,3 +51,12 @@ target_link_libraries(tt_pay PRIVATE tt_kernel)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
+
+# The repository itself (label repo): no tracked file refers to a path
+# outside it, and README.md stays short (check_repo.sh).
+add_test(NAME repo_paths
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} paths)
+add_test(NAME readme_length
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} readme)
+set_tests_properties(repo_paths readme_length PROPERTIES LABELS repo)
+set_tests_properties(repo_paths PROPERTIES SKIP_RETURN_CODE 77)

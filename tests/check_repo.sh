@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Checks on the repository itself (ctest, label repo):
+#   check_repo.sh SRC paths    no tracked text file names a path outside the
+#                              repository: the sibling directory of sources
+#                              the project was written from, a machine's
+#                              home or work area (absolute paths under /work,
+#                              /home, /root, /Users, /mnt, /media, /srv,
+#                              /scratch, /nfs, or ~/), or a relative path
+#                              whose leading ../ components climb above the
+#                              root from the file's own directory (also
+#                              after $(dirname "$0")/, ${CMAKE_CURRENT_*_DIR}/
+#                              and, from the root, ${PROJECT_SOURCE_DIR}/).
+#                              System paths (/usr, /tmp, /dev, ...) are fine.
+#   check_repo.sh SRC readme   README.md has at most 160 lines.
+# Binary files (git's own test: a NUL byte) are the only ones skipped.
+# Exit status 0: pass, 1: fail, 77: no git or not a git checkout (skipped).
+set -euo pipefail
+src=${1:?usage: check_repo.sh SRC paths|readme}
+what=${2:?usage: check_repo.sh SRC paths|readme}
+cd "$src"
+
+if [[ $what == readme ]]; then
+  max=160
+  n=$(wc -l < README.md)
+  if ((n > max)); then
+    echo "README.md has $n lines, more than $max: move the detail into docs/"
+    exit 1
+  fi
+  echo "README.md: $n lines (at most $max)"
+  exit 0
+fi
+[[ $what == paths ]] || { echo "check_repo.sh: unknown check '$what'" >&2; exit 2; }
+
+if ! command -v git >/dev/null; then
+  echo "git is not installed: cannot list the tracked files"
+  exit 77
+fi
+if ! git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+  echo "not a git checkout: nothing to check"
+  exit 77
+fi
+
+# the patterns are spelt so that this file does not match them itself
+up='\.\.'
+sibling="$up/shared"
+abs='(^|[^A-Za-z0-9_.~$}-])(/(work|home|root|Users|mnt|media|srv|scratch|nfs)(/|$|[^A-Za-z0-9_.-])|~/)'
+# leading ../ runs: at the start of a path token, or after the file's
+# own directory spelt as a shell or cmake expression
+lead='(^|[][ '$'\t''"'"'"'`(=:,<>{}|;])'
+here='(\$\(dirname "?\$(0|\{BASH_SOURCE\[0\]\})"?\)|\$\{CMAKE_CURRENT_(SOURCE|LIST)_DIR\})'
+root='\$\{(PROJECT|CMAKE)_SOURCE_DIR\}'
+
+files() { git ls-files -z | xargs -0 -r sh -c 'for f; do [ -f "$f" ] && printf "%s\0" "$f"; done' sh; }
+# grep -I skips binary files; -H names the file, -n the line
+hits() { files | xargs -0 -r grep -IHn "$@" || true; }
+
+bad=0
+while IFS= read -r hit; do
+  echo "names a sibling directory of the repository: $hit"; bad=1
+done < <(hits -E "$sibling")
+while IFS= read -r hit; do
+  echo "names an absolute path outside the repository: $hit"; bad=1
+done < <(hits -E "$abs")
+while IFS= read -r hit; do
+  echo "climbs above the root: $hit"; bad=1
+done < <(hits -oE "$root/$up(/|$|[^.])")
+# a leading run of ../ (or a run after the file's directory) may climb
+# as many directories as the file lies below the root
+while IFS= read -r hit; do
+  echo "climbs above the root from its own directory: $hit"; bad=1
+done < <({ hits -oE "$lead($up/)+"; hits -oE "$here(/$up)+"; } | awk -F: '{
+    file = $1; depth = gsub("/", "", file)
+    run = $0; sub("^[^:]*:[^:]*:", "", run)
+    if (gsub("[.][.]", "", run) > depth) print
+  }')
+
+if ((bad)); then
+  echo "tracked files refer to paths outside the repository (see above)"
+  exit 1
+fi
+echo "no tracked file refers to a path outside the repository ($(git ls-files | wc -l) files)"
