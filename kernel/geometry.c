@@ -90,10 +90,9 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
 ** geom_lanes). Inputs are read 4 doubles at a time (a position as three
 ** and a zero, by a masked load) and turned into lanes by in-lane unpacks
 ** and a cross-lane permute; results go back the same way.
-** A remainder of 1-3 rows goes one at a time (padding it to 4 lanes was
-** slower). Measured on a Zen 3: 0.88 of the time of one row at a time for
-** the Helfrich bench, 0.93 for the full model (README, Performance);
-** -DTT_NO_LANES builds the one-at-a-time code alone, for comparison.
+** A remainder of 1-3 rows goes one at a time (padding it to 4 lanes costs
+** more than it saves); -DTT_NO_LANES builds the one-at-a-time code alone,
+** for comparison (docs/performance.md).
 */
 #define LANES 4
 

@@ -9,22 +9,12 @@
 ** tether lengths before geometry, hinges before energy, self-avoidance
 ** (a cell-list query) only for a move the energy test has accepted.
 **
-** Measured on the bench and kept: the step of the generator in line
-** (rng.h), targets drawn ahead with their first rows prefetched and the
+** For speed (docs/performance.md): the generator's step in line (rng.h),
+** targets drawn ahead with their first rows prefetched and the
 ** neighbours' rows a few attempts later, the Metropolis test as dE <=
 ** -ln(u)/beta with u drawn ahead, the sweep's kind sequence kept as a
 ** plan, the flip's tether test in line in the sweep, a shift's bonds
-** read off the rings. Measured and dropped (slower or no faster):
-** recomputing rows over compiler-filled vector lanes (the hand-written
-** lanes of geometry.c are kept), a third prefetch stage (the
-** neighbours' hinge rows, the spokes' half-edges), prefetching the cell
-** buckets, asking the cell list before the energy, branch-free
-** de-duplication of bonds, fixed-length ring loops, bond energies summed
-** per vertex, the generator's state held across one attempt's draws,
-** GSL's integer scale computed once per sweep, all shifts before all
-** flips; on a Zen 3 also the rows' square roots and divisions over four
-** vector lanes, the spokes' edge rows or a flip's far ends prefetched in
-** the second stage (README, Performance).
+** read off the rings.
 */
 #include "moves.h"
 #include "energy.h"
@@ -606,8 +596,8 @@ typedef struct pending {
   double thr;   /* shift, rotate: the Metropolis threshold */
 } pending;
 
-/* what an attempt reads first (prefetching further, the neighbours' rows
-** a few attempts ahead, or the cell buckets, measured slower) */
+/* what an attempt reads first (its neighbours' rows come later, in the
+** second stage) */
 static void prefetch_vertex(const tt_sim *s, int iv) {
   const tt_mesh *m = s->m;
   size_t v = TT_IX(iv);
