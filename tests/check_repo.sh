@@ -3,9 +3,9 @@
 #   check_repo.sh SRC paths    no tracked text file names a path outside the
 #                              repository: the sibling directory of sources
 #                              the project was written from, a machine's
-#                              home or work area (absolute paths under /work,
-#                              /home, /root, /Users, /mnt, /media, /srv,
-#                              /scratch, /nfs, or ~/), or a relative path
+#                              home or work area (an absolute path under one
+#                              of the directories listed in abs below, or a
+#                              path from the user's home), or a relative path
 #                              whose leading ../ components climb above the
 #                              root from the file's own directory (also
 #                              after $(dirname "$0")/, ${CMAKE_CURRENT_*_DIR}/
@@ -43,7 +43,7 @@ fi
 # the patterns are spelt so that this file does not match them itself
 up='\.\.'
 sibling="$up/shared"
-abs='(^|[^A-Za-z0-9_.~$}-])(/(work|home|root|Users|mnt|media|srv|scratch|nfs)(/|$|[^A-Za-z0-9_.-])|~/)'
+abs='(^|[^A-Za-z0-9_.~$}-])([/](work|home|root|Users|mnt|media|srv|scratch|nfs)(/|$|[^A-Za-z0-9_.-])|~[/])'
 # leading ../ runs: at the start of a path token, or after the file's
 # own directory spelt as a shell or cmake expression
 lead='(^|[][ '$'\t''"'"'"'`(=:,<>{}|;])'
