@@ -33,9 +33,15 @@ static int charges(lua_State *L, const tt_sim *s, signed char **q, int *total,
   int st = tt_face_charges(s, *q, total);
   if (st == TT_ENOMEM) luaL_error(L, "charges: out of memory");
   if (st == TT_EGEOM)
-    *warn = lua_pushfstring(L, "the face charges do not sum to +2 (%d half-units) or a face "
-                               "is too coarse for its curvature", *total);
+    luaL_error(L, "charges: a degenerate corner or an edge along its vertex normal");
   else if (st != TT_OK) luaL_error(L, "charges: %s", tt_strerror(st));
+  for (int f = 0; f < s->m->nf; f++)
+    if ((*q)[f] < -1 || (*q)[f] > 1) {
+      *warn = lua_pushfstring(L, "face %d carries charge %f: its share of the curvature "
+                                 "exceeds pi/2 (the mesh is too coarse there)", f + 1,
+                              0.5 * (*q)[f]);
+      break;
+    }
   return 1;
 }
 
@@ -51,8 +57,9 @@ static int defects(lua_State *L, const tt_sim *s, const signed char *q, double l
 
 /*
 ** sim:charges() -> list of nf face charges (0, +-0.5; in units), their
-** total, and nil or a warning (kernel: the total is not +2 or a face is
-** too coarse). nil without directors.
+** total (+2 exactly: kernel/analysis.h), and nil or a warning (a face
+** carrying more than +-1/2, its share of the curvature being above pi /
+** 2). nil without directors.
 */
 static int sim_charges(lua_State *L) {
   tt_sim *s = ltt_sim_check(L, 1)->s;

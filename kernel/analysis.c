@@ -1,6 +1,6 @@
 /*
-** analysis.c: face charges of the director field by integer-counted
-** wraps, defects by union-find over charged faces, tubes by hysteresis
+** analysis.c: face charges of the director field through the discrete
+** connection of rescaled corner angles, wraps counted as integers; defects by union-find over charged faces, tubes by hysteresis
 ** thresholds on the smoothed principal curvatures, one-ring and two-ring
 ** Dijkstra from the base ring, and the band circumference of the
 ** piecewise-linear distance field. Scratch is allocated per call and
@@ -43,64 +43,130 @@ static void an_frame(const double *n, double e1[3], double e2[3]) {
 /* ---------------------------------------------------------------- */
 /* face charges                                                      */
 
+/*
+** The chart of vertex v: its corner angles theta_k (between ring
+** half-edges k and k + 1) rescaled by s = 2 pi / sum theta, so the ring
+** half-edge k sits at phi_k = s (theta_0 + ... + theta_{k-1}) in
+** [0, 2 pi). phi goes to phi[h] for each half-edge h leaving v; the face
+** of the last ring half-edge (the corner where the chart wraps) gets
+** one count in wrapf. The director's angle: its angle psi about N_v from
+** the projection of ring half-edge 0, mapped sector by sector (the
+** projected ring edges psi_k onto phi_k, linearly in between; psi
+** itself where the projected ring folds over) and symmetrized, u =
+** (f(psi) + f(psi + pi) - pi) / 2, so that n and -n give the same line.
+** Returns 0, or -1 for a degenerate corner or edge.
+*/
+static int an_chart(const tt_sim *s, int v, double *phi, int *wrapf,
+                    double *u) {
+  const tt_mesh *m = s->m;
+  const int d = m->deg[v];
+  const int *r = TT_RING(m, v);
+  const double *xv = m->x + 3 * v, *N = s->g.vn + TT_VN * v;
+  double a[TT_DEG_MAX][3], th[TT_DEG_MAX], ps[TT_DEG_MAX + 1];
+  double tot = 0;
+  for (int k = 0; k < d; k++) {
+    const double *xu = m->x + 3 * m->he_to[r[k]];
+    for (int t = 0; t < 3; t++) a[k][t] = xu[t] - xv[t];
+  }
+  for (int k = 0; k < d; k++) {
+    const double *p = a[k], *q = a[(k + 1) % d];
+    double c[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2],
+                   p[0] * q[1] - p[1] * q[0]};
+    th[k] = atan2(sqrt(dot3(c, c)), dot3(p, q));
+    tot += th[k];
+  }
+  if (!(tot > 0) || !isfinite(tot)) return -1;
+  const double sc = 2 * AN_PI / tot;
+  double cum = 0;
+  for (int k = 0; k < d; k++) {
+    phi[r[k]] = sc * cum;
+    cum += th[k];
+  }
+  wrapf[m->he_face[r[d - 1]]]++;
+  /* the tangent frame of ring half-edge 0 and the projected ring */
+  double e1[3], e2[3], z[3];
+  double an = dot3(a[0], N);
+  for (int t = 0; t < 3; t++) e1[t] = a[0][t] - an * N[t];
+  double l = sqrt(dot3(e1, e1));
+  if (!(l > 1e-9 * sqrt(dot3(a[0], a[0])))) return -1;
+  for (int t = 0; t < 3; t++) e1[t] /= l;
+  e2[0] = N[1] * e1[2] - N[2] * e1[1];
+  e2[1] = N[2] * e1[0] - N[0] * e1[2];
+  e2[2] = N[0] * e1[1] - N[1] * e1[0];
+  ps[0] = 0;
+  int folded = 0;
+  for (int k = 1; k < d; k++) {
+    double ak = dot3(a[k], N);
+    for (int t = 0; t < 3; t++) z[t] = a[k][t] - ak * N[t];
+    double p = atan2(dot3(z, e2), dot3(z, e1));
+    if (p < 0) p += 2 * AN_PI;
+    folded |= !(p > ps[k - 1]);
+    ps[k] = p;
+  }
+  ps[d] = 2 * AN_PI;
+  folded |= !(ps[d] > ps[d - 1]);
+  const double *n = s->dir + 3 * v;
+  double psi = atan2(dot3(n, e2), dot3(n, e1));
+  if (psi < 0) psi += 2 * AN_PI;
+  if (psi >= 2 * AN_PI) psi = 0;  /* a tiny negative angle rounds to 2 pi */
+  double f[2];
+  for (int w = 0; w < 2; w++) {
+    double p = psi + w * AN_PI, lift = 0;
+    if (p >= 2 * AN_PI) { p -= 2 * AN_PI; lift = 2 * AN_PI; }
+    if (folded) { f[w] = p + lift; continue; }
+    int k = 0;
+    while (k < d - 1 && p >= ps[k + 1]) k++;
+    double frac = (p - ps[k]) / (ps[k + 1] - ps[k]);
+    f[w] = phi[r[k]] + sc * th[k] * frac + lift;
+  }
+  *u = 0.5 * (f[0] + f[1] - AN_PI);
+  return 0;
+}
+
 int tt_face_charges(const tt_sim *s, signed char *q, int *total) {
   if (!s || !q || !s->dir) return TT_EINVAL;
   const tt_mesh *m = s->m;
   const int nv = m->nv, ne = m->ne, nf = m->nf;
-  double *fr = malloc(sizeof(double) * 7 * (size_t)nv);  /* e1, e2, theta */
-  double *om = malloc(sizeof(double) * (size_t)ne);
+  double *phi = malloc(sizeof(double) * 2 * (size_t)ne);
+  double *u = malloc(sizeof(double) * (size_t)nv);
   int *ke = malloc(sizeof(int) * (size_t)ne);
-  if (!fr || !om || !ke) { free(fr); free(om); free(ke); return TT_ENOMEM; }
-  /* the director's angle in each vertex's frame */
-  for (int v = 0; v < nv; v++) {
-    double *f = fr + 7 * v;
-    const double *n = s->dir + 3 * v;
-    an_frame(s->g.vn + TT_VN * v, f, f + 3);
-    f[6] = atan2(dot3(n, f + 3), dot3(n, f));
+  int *wrapf = calloc((size_t)nf, sizeof(int));
+  if (!phi || !u || !ke || !wrapf) {
+    free(phi); free(u); free(ke); free(wrapf);
+    return TT_ENOMEM;
   }
-  /* per edge i -> j (the even half-edge's direction): the connection
-  ** angle omega (i's frame angle phi arrives at j as phi + omega) and the
-  ** half-turns k that wrap the nematic difference into [-pi/2, pi/2) */
   int st = TT_OK;
+  for (int v = 0; v < nv && st == TT_OK; v++)
+    if (an_chart(s, v, phi, wrapf, u + v)) st = TT_EGEOM;
+  /* per edge i -> j (the even half-edge's direction): the transport
+  ** rho = phi_ji + pi - phi_ij (a chart angle alpha at i arrives at j as
+  ** alpha + rho) and the half-turns k that wrap the nematic difference
+  ** u_j - u_i - rho into [-pi/2, pi/2) */
   for (int e = 0; e < ne && st == TT_OK; e++) {
     int i = m->he_to[2 * e + 1], j = m->he_to[2 * e];
-    const double *xi = m->x + 3 * i, *xj = m->x + 3 * j;
-    const double *ni = s->g.vn + TT_VN * i, *nj = s->g.vn + TT_VN * j;
-    const double *fi = fr + 7 * i, *fj = fr + 7 * j;
-    double r[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-    double rr = dot3(r, r), ri = dot3(r, ni), rj = dot3(r, nj);
-    double zi[3], zj[3];
-    for (int k = 0; k < 3; k++) { zi[k] = r[k] - ri * ni[k]; zj[k] = r[k] - rj * nj[k]; }
-    if (!(dot3(zi, zi) > 1e-12 * rr && dot3(zj, zj) > 1e-12 * rr)) {
-      st = TT_EGEOM;
-      break;
-    }
-    double alpha = atan2(dot3(zi, fi + 3), dot3(zi, fi));
-    double beta = atan2(dot3(zj, fj + 3), dot3(zj, fj));
-    om[e] = beta - alpha;
-    double d = fj[6] - fi[6] - om[e];
-    ke[e] = -(int)floor((d + 0.5 * AN_PI) / AN_PI);
+    double rho = phi[2 * e + 1] + AN_PI - phi[2 * e];
+    double dd = u[j] - u[i] - rho;
+    ke[e] = -(int)floor((dd + 0.5 * AN_PI) / AN_PI);
   }
-  int sum = 0, bad = 0;
+  /* per face: the edge half-turns (negated for half-edges against their
+  ** edge's direction) plus twice the full turns of the holonomy, counted
+  ** as wraps of the charts and reversed half-edges */
+  int sum = 0;
   for (int f = 0; f < nf && st == TT_OK; f++) {
-    int h = m->f_he[f], kf = 0;
-    double hol = 0;
+    int h = m->f_he[f], kf = 0, rev = 0;
     for (int c = 0; c < 3; c++, h = m->he_next[h]) {
       int sg = h & 1 ? -1 : 1;
-      hol += sg * om[h >> 1];
       kf += sg * ke[h >> 1];
+      rev += h & 1;
     }
-    /* full turns that wrap the holonomy into (-pi, pi] */
-    int mf = (int)floor((AN_PI - hol) / (2 * AN_PI));
-    int qf = kf + 2 * mf;
-    bad |= qf < -1 || qf > 1;
+    int qf = kf + 2 * (wrapf[f] + rev - 2);
     q[f] = (signed char)qf;
     sum += qf;
   }
-  free(fr); free(om); free(ke);
+  free(phi); free(u); free(ke); free(wrapf);
   if (st != TT_OK) return st;
   if (total) *total = sum;
-  return bad || sum != 4 ? TT_EGEOM : TT_OK;
+  return TT_OK;
 }
 
 /* ---------------------------------------------------------------- */

@@ -18,31 +18,43 @@
 #include "sim.h"
 
 /*
-** Per-face charge of the nematic director field. Each vertex v gets a
-** reference tangent frame; along each edge (i, j) the chord transport of
-** the Lebwohl-Lasher term (zeta = normalized tangent projections of the
-** chord at both ends, frames (zeta, N x zeta)) rotates i's frame into j's
-** by a connection angle omega_ij. The nematic angle difference from the
-** transported n_i to n_j is taken once per edge, wrapped into [-pi/2,
-** pi/2), and negated for the reverse direction; the face's holonomy is
-** omega_ab + omega_bc + omega_ca wrapped into (-pi, pi]. Angles are
-** counter-clockwise about the normals (faces are counter-clockwise seen
-** from outside), so an aster is positive. The charge of a face is (sum
-** of its three angle differences + holonomy) / 2 pi; both wraps are
-** counted as integers, so q[f] = 2 x charge is exact by construction:
-**   q[f] = sum of the three edges' half-turn counts + 2 x the holonomy's
-**          full-turn count,
-** and, the edge terms cancelling in pairs, the total is 2 x the sum of
-** the wrapped face holonomies / 2 pi for ANY director field: an exact
-** integer, +4 (charge 2) whenever every face's holonomy is below pi in
-** size (the chord-transport version of Gauss-Bonnet).
+** Per-face charge of the nematic director field, from a discrete
+** connection whose holonomy around each face is that face's share of the
+** Gaussian curvature (Crane, Desbrun & Schroeder 2010; Knoeppel et al.
+** 2013). Each vertex v has a chart: its corner angles theta (between
+** consecutive ring edges) rescaled by 2 pi / Theta_v, Theta_v their sum,
+** so that the ring edges sit at chart angles phi_vk from 0 (ring edge 0)
+** around to 2 pi. A director's chart angle u_v maps its angle about N_v
+** (from the tangent projection of ring edge 0) sector by sector onto the
+** chart, the projected ring edges onto their phi, symmetrized so n and
+** -n give the same line (the projected angle itself where the projected
+** ring folds over). Along edge i -> j the transport rho_ij = phi_ji + pi
+** - phi_ij takes chart angle a at i to a + rho_ij at j; its holonomy
+** around a face is, modulo 2 pi, Omega_f = sum over the face's corners
+** of theta (2 pi - Theta_v) / Theta_v: the angle defects of the vertices
+** shared among their faces in proportion to the corner angles, summing
+** to 2 pi chi = 4 pi over the surface. Angles run counter-clockwise
+** about the outward normals, so an aster is positive.
 **
-** q: nf entries (caller's), each -1, 0 or +1 on a sane mesh; *total (may
-** be NULL) gets their sum. Returns TT_EINVAL without directors, TT_EGEOM
-** (with q and *total filled) if some face has |q| > 1 or the total is not
-** +4 (a face too coarse for its curvature), or if a chord lies along a
-** vertex normal (no transport defined; q is then unspecified), TT_ENOMEM.
-** Uses the sim's cached normals: they are current between moves.
+** The charge of face f is (sum over its edges of the nematic difference
+** u_j - u_i - rho_ij wrapped into [-pi/2, pi/2), plus Omega_f, not
+** wrapped) / 2 pi. The wraps are counted as integers: each edge is
+** taken once, i -> j along its even half-edge, with k_e half-turns, and
+** negated against it; then
+**   q[f] = sum over f's half-edges of +-k_e + 2 (w_f + r_f - 2),
+** w_f the number of f's corners where a chart wraps (the corner after a
+** vertex's last ring edge), r_f the number of f's half-edges against
+** their edge. The edge terms cancel in pairs, every vertex wraps once
+** and every edge is reversed once, so the total is 2 (V + E - 2 F) = +4
+** (charge 2) exactly, on every closed triangulation of genus 0 and for
+** every field; |q[f]| <= 1 wherever |Omega_f| < pi / 2, which holds on
+** any mesh the tethers allow short of cones with Theta_v far below 2 pi.
+**
+** q: nf entries (caller's), 2 x each face's charge; *total (may be
+** NULL) gets their sum. Returns TT_EINVAL without directors, TT_EGEOM
+** for a degenerate corner or an edge along its vertex normal (q is then
+** unspecified), TT_ENOMEM. Uses the sim's cached normals: they are
+** current between moves.
 */
 int tt_face_charges(const tt_sim *s, signed char *q, int *total);
 

@@ -373,7 +373,7 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
 
 #define GR_R_MIN 4.0       /* body radius range */
 #define GR_R_MAX 200.0
-#define GR_TR_MIN 2.0      /* least tube radius */
+#define GR_TR_MIN 1.0      /* least tube radius */
 #define GR_TR_MAX 0.35     /* most tube radius over body radius */
 #define GR_LEN_MAX 1000.0  /* most tube length */
 #define GR_FLARE_H 1.05    /* rise per flare ring */

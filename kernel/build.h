@@ -66,7 +66,7 @@ typedef struct tt_graft_opts {
   double radius;       /* body sphere radius, a0, in [4, 200] (default 10;
                           the nearest icosphere is used: body_radius) */
   int k;               /* number of tubes, 0 .. TT_GRAFT_K_MAX (default 1) */
-  double tube_radius;  /* r, a0, in [2, 0.35 radius] (default 2.5) */
+  double tube_radius;  /* r, a0, in [1, 0.35 radius] (default 2.5) */
   double tube_length;  /* arc length of each tube's profile from its first
                           ring to its tip vertex: flare + cylinder + pi r / 2,
                           a0, at most 1000 (default 12) */

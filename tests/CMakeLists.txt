@@ -51,3 +51,5 @@ target_link_libraries(tt_pay PRIVATE tt_kernel)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
+# Frames grown by the protocols, kept as checkpoints (tests/data/README.md).
+target_compile_definitions(tt_tests PRIVATE TT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

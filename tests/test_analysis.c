@@ -1,15 +1,18 @@
 /*
 ** test_analysis.c: defect charges and tubes (kernel/analysis.h) and the
 ** sphere-with-tubes builder (tt_build_tubes). Charges are integers, so
-** the charge tests are exact: the total is +4 half-units (charge 2) and
-** every face carries -1, 0 or +1, for random fields, constructed
-** defects, and fields and shapes after thermal sweeps. Tubes are checked
+** the charge tests are exact: the total is +4 half-units (charge 2),
+** every face carries -1, 0 or +1 and equals the definition recomputed
+** in real numbers, for random fields, constructed defects, fields and
+** shapes after thermal sweeps, thin tubes and frames the protocols grew. Tubes are checked
 ** against the builder's known lengths and radii, on the built meshes and
 ** after thermal sweeps.
 */
 #include "test.h"
 #include "analysis.h"
+#include "activity.h"
 #include "build.h"
+#include "checkpoint.h"
 #include "fixtures.h"
 #include "moves.h"
 #include "sim.h"
@@ -95,62 +98,103 @@ static int check_charges(const tt_sim *s, const char *what, int *np, int *nm) {
 }
 
 /*
-** The definition, computed the long way for comparison: per face, for
-** each directed edge i -> j the chord transport as vectors (zeta and
-** N x zeta at both ends), the signed angle from the transported n_i to
-** n_j about N_j wrapped into [-pi/2, pi/2); the holonomy by transporting
-** a tangent vector around the face and measuring its turn about N_a,
-** wrapped into (-pi, pi]. The sum over pi must be within 1e-6 of an
-** integer; returns that integer (2 x charge), or -99 if it is not.
+** The definition, computed the long way for comparison (kernel/analysis.h):
+** per vertex the chart (corner angles by acos, rescaled to 2 pi), the
+** chart angle of its ring edges, the director's chart angle by the
+** sector map; per face, for each directed edge i -> j (looked up in the
+** rings) the transport rho = phi_ji + pi - phi_ij and the nematic
+** difference u_j - u_i - rho wrapped into [-pi/2, pi/2) by loops; the
+** holonomy Omega_f = sum over the corners of theta (2 pi - Theta_v) /
+** Theta_v straight from the angle defects. (sum + Omega_f) / pi must be
+** within 1e-6 of an integer; returns that integer (2 x charge), or -99.
 */
-static void transport(const tt_sim *s, int i, int j, const double *u, double *w) {
-  const double *xi = s->m->x + 3 * i, *xj = s->m->x + 3 * j;
-  const double *Ni = s->g.vn + TT_VN * i, *Nj = s->g.vn + TT_VN * j;
-  double r[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-  double zi[3], zj[3], mi[3], mj[3];
-  double ri = dot(r, Ni), rj = dot(r, Nj);
-  for (int k = 0; k < 3; k++) { zi[k] = r[k] - ri * Ni[k]; zj[k] = r[k] - rj * Nj[k]; }
-  double li = sqrt(dot(zi, zi)), lj = sqrt(dot(zj, zj));
-  for (int k = 0; k < 3; k++) { zi[k] /= li; zj[k] /= lj; }
-  cross(Ni, zi, mi);
-  cross(Nj, zj, mj);
-  double a = dot(u, zi), b = dot(u, mi);
-  for (int k = 0; k < 3; k++) w[k] = a * zj[k] + b * mj[k];
-}
-
 static double signed_angle(const double *u, const double *w, const double *n) {
   double c[3];
   cross(u, w, c);
   return atan2(dot(c, n), dot(u, w));
 }
 
+static double corner(const double *x, int v, int a, int b) {
+  double p[3], r[3];
+  for (int k = 0; k < 3; k++) {
+    p[k] = x[3 * a + k] - x[3 * v + k];
+    r[k] = x[3 * b + k] - x[3 * v + k];
+  }
+  double c = dot(p, r) / sqrt(dot(p, p) * dot(r, r));
+  return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+}
+
+/* Theta_v, the chart angle of neighbour w (-1: none) and the director's
+** chart angle at v */
+static void chart(const tt_sim *s, int v, int w, double *theta, double *phiw,
+                  double *u) {
+  const tt_mesh *m = s->m;
+  int nb[TT_DEG_MAX], d = tt_mesh_ring(m, v, nb);
+  double th[TT_DEG_MAX], tot = 0;
+  for (int k = 0; k < d; k++) tot += th[k] = corner(m->x, v, nb[k], nb[(k + 1) % d]);
+  *theta = tot;
+  double acc = 0;
+  for (int k = 0; k < d; k++) {
+    if (nb[k] == w) *phiw = 2 * PI * acc / tot;
+    acc += th[k];
+  }
+  const double *N = s->g.vn + TT_VN * v;
+  double e[TT_DEG_MAX + 1][3], ang[TT_DEG_MAX + 1];
+  for (int k = 0; k < d; k++) {
+    for (int t = 0; t < 3; t++) e[k][t] = m->x[3 * nb[k] + t] - m->x[3 * v + t];
+    double p = dot(e[k], N);
+    for (int t = 0; t < 3; t++) e[k][t] -= p * N[t];
+  }
+  /* angle about N from projected edge 0, in [0, 2 pi) */
+  for (int k = 0; k < d; k++) {
+    ang[k] = signed_angle(e[0], e[k], N);
+    if (ang[k] < 0) ang[k] += 2 * PI;
+  }
+  ang[0] = 0;
+  ang[d] = 2 * PI;
+  int folded = 0;
+  for (int k = 0; k < d; k++) folded |= !(ang[k + 1] > ang[k]);
+  double f[2] = {0, 0};
+  for (int w2 = 0; w2 < 2; w2++) {
+    double n[3];
+    for (int t = 0; t < 3; t++) n[t] = (w2 ? -1 : 1) * s->dir[3 * v + t];
+    double p = signed_angle(e[0], n, N);
+    if (p < 0) p += 2 * PI;
+    if (p >= 2 * PI) p = 0;  /* -0 and below: rounds to 2 pi */
+    if (folded) { f[w2] = p; continue; }
+    double lo = 0;
+    for (int k = 0; k < d; k++) {
+      if (p >= ang[k] && p < ang[k + 1]) {
+        f[w2] = 2 * PI * (lo + th[k] * (p - ang[k]) / (ang[k + 1] - ang[k])) / tot;
+        break;
+      }
+      lo += th[k];
+    }
+  }
+  /* f[1] belongs to the direction pi ahead of f[0]: lift it there */
+  while (f[1] < f[0]) f[1] += 2 * PI;
+  while (f[1] >= f[0] + 2 * PI) f[1] -= 2 * PI;
+  *u = 0.5 * (f[0] + f[1] - PI);
+}
+
 static int face_charge_direct(const tt_sim *s, int f) {
   const tt_mesh *m = s->m;
   int v[3], h = m->f_he[f];
   for (int k = 0; k < 3; k++, h = m->he_next[h]) v[k] = tt_he_from(m, h);
-  double sum = 0;
+  double sum = 0, omega = 0;
   for (int k = 0; k < 3; k++) {
     int i = v[k], j = v[(k + 1) % 3];
-    double t[3];
-    transport(s, i, j, s->dir + 3 * i, t);
-    double dl = signed_angle(t, s->dir + 3 * j, s->g.vn + TT_VN * j);
+    double ti, tj, pij = -1, pji = -1, ui, uj;
+    chart(s, i, j, &ti, &pij, &ui);
+    chart(s, j, i, &tj, &pji, &uj);
+    if (pij < 0 || pji < 0) return -99;
+    double dl = uj - ui - (pji + PI - pij);
     while (dl >= PI / 2) dl -= PI;
     while (dl < -PI / 2) dl += PI;
     sum += dl;
+    omega += corner(m->x, i, j, v[(k + 2) % 3]) * (2 * PI - ti) / ti;
   }
-  double u[3], w[3], t0[3];
-  const double *xa = m->x + 3 * v[0], *xb = m->x + 3 * v[1], *Na = s->g.vn + TT_VN * v[0];
-  for (int k = 0; k < 3; k++) u[k] = xb[k] - xa[k];
-  double p = dot(u, Na);
-  for (int k = 0; k < 3; k++) t0[k] = u[k] - p * Na[k];
-  memcpy(u, t0, sizeof u);
-  for (int k = 0; k < 3; k++) {
-    transport(s, v[k], v[(k + 1) % 3], u, w);
-    memcpy(u, w, sizeof u);
-  }
-  double hol = signed_angle(t0, u, Na);
-  if (hol <= -PI) hol += 2 * PI;
-  double x = (sum + hol) / PI, r = floor(x + 0.5);
+  double x = (sum + omega) / PI, r = floor(x + 0.5);
   return fabs(x - r) < 1e-6 ? (int)r : -99;
 }
 
@@ -160,7 +204,11 @@ static int check_direct(const tt_sim *s) {
   ASSERT(q);
   ASSERT_OK(tt_face_charges(s, q, NULL));
   int bad = 0;
-  for (int f = 0; f < s->m->nf; f++) bad += face_charge_direct(s, f) != q[f];
+  for (int f = 0; f < s->m->nf; f++) {
+    int dq = face_charge_direct(s, f);
+    if (dq != q[f] && bad < 5) fprintf(stderr, "face %d: kernel %d, direct %d\n", f, q[f], dq);
+    bad += dq != q[f];
+  }
   free(q);
   ASSERT(bad == 0);
   return 0;
@@ -169,30 +217,47 @@ static int check_direct(const tt_sim *s) {
 /* ---------------------------------------------------------------- */
 /* charges of arbitrary fields                                       */
 
+/* a sphere with thin grafted tubes: {body radius, k, tube radius, length} */
+static int thin_graft(const double *c, tt_mesh **m) {
+  tt_graft_opts o;
+  tt_graft_defaults(&o);
+  o.radius = c[0];
+  o.k = (int)c[1];
+  o.tube_radius = c[2];
+  o.tube_length = c[3];
+  ASSERT_OK(tt_build_tubes(&o, m));
+  return 0;
+}
+
 /*
 ** Random director fields (20 per mesh) on icospheres of frequency 1 (the
-** icosahedron, the coarsest: 20 faces), 3, 8 and 16, and on the body plan
-** at n = 300 and 3000: exact total +4, every face -1, 0 or +1, and every
-** face's charge equal to the definition computed the long way (sum of
-** the wrapped angles plus the wrapped holonomy, over pi, an integer to
-** 1e-6). A
-** constant 3D direction projected everywhere, and the same with every
-** director flipped (head-tail symmetry) give the same charges.
+** icosahedron, the coarsest: 20 faces), 3, 8 and 16, on the body plan at
+** n = 300 and 3000, and on spheres with thin grafted tubes (6 of radius
+** 1.0 on R = 8, 12 of radius 1.25 on R = 10, 3 of radius 1.5 on R = 6;
+** 6 to 9 vertices around): exact total +4, every face -1, 0 or +1, and
+** every face's charge equal to the definition computed the long way
+** (the wrapped transported angles plus the face's share of the angle
+** defects, over pi, an integer to 1e-6). A constant 3D direction
+** projected everywhere, and the same with every director flipped
+** (head-tail symmetry) give the same charges.
 */
 int test_analysis_charge_random(void) {
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 5);
   static const int nus[] = {1, 3, 8, 16};
   static const int ns[] = {300, 3000};
-  for (int mesh = 0; mesh < 6; mesh++) {
+  static const double thin[][4] = {{8, 6, 1.0, 12}, {10, 12, 1.25, 15}, {6, 3, 1.5, 10}};
+  for (int mesh = 0; mesh < 9; mesh++) {
     tt_mesh *m;
     if (mesh < 4) {
       ASSERT_OK(tt_build_icosphere(nus[mesh], &m, NULL));
-    } else {
+    } else if (mesh < 6) {
       tt_hydra_opts o;
       tt_hydra_defaults(&o);
       o.n = ns[mesh - 4];
       ASSERT_OK(tt_build_hydra(&o, &m));
+    } else {
+      if (thin_graft(thin[mesh - 6], &m)) return 1;
     }
     tt_sim *s;
     ASSERT_OK(nematic_sim(m, 3, &s));
@@ -205,7 +270,8 @@ int test_analysis_charge_random(void) {
       pmax = np > pmax ? np : pmax;
     }
     printf("%s N=%d: random fields, up to %d +1/2 faces of %d\n",
-           mesh < 4 ? "icosphere" : "body plan", s->m->nv, pmax, s->m->nf);
+           mesh < 4 ? "icosphere" : mesh < 6 ? "body plan" : "thin tubes",
+           s->m->nv, pmax, s->m->nf);
     /* a constant direction, projected, and its negative */
     signed char *q1 = malloc((size_t)s->m->nf), *q2 = malloc((size_t)s->m->nf);
     ASSERT(q1 && q2);
@@ -265,6 +331,53 @@ int test_analysis_charge_sweeps(void) {
     ASSERT(fx_brute_check(s->m) == 0);
     tt_sim_free(s);
   }
+  return 0;
+}
+
+/* a frame grown by a protocol (tests/data/README.md) */
+static int load_frame(const char *name, tt_sim **s) {
+  char path[1024], msg[256];
+  snprintf(path, sizeof path, "%s/%s", TT_TEST_DATA_DIR, name);
+  tt_activity *a = NULL;
+  int st = tt_checkpoint_load(path, s, &a, NULL, NULL, msg, sizeof msg);
+  if (st) fprintf(stderr, "%s: %s\n", path, msg);
+  ASSERT_OK(st);
+  tt_activity_free(a);
+  return 0;
+}
+
+/*
+** Frames the overexpression protocol grew (tests/data/README.md): at N =
+** 2000 after 31000 sweeps (nine tubes of radius 1.4-1.8 on the body, the
+** scene where the chord-transport count of the previous method totalled
+** +1 instead of +2, for its own field and for every random field tried)
+** and at N = 1000 after 41000 sweeps (the whole surface a branched tube
+** of radius ~1.4). The frame's own field and 10 random fields on each:
+** exact total +4, every face -1, 0 or +1, every face equal to the
+** definition computed the long way.
+*/
+int test_analysis_charge_frames(void) {
+  static const char *const names[] = {"overexpress_n2000_31k.tt",
+                                      "overexpress_n1000_41k.tt"};
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  ASSERT(rng);
+  gsl_rng_set(rng, 9);
+  for (int i = 0; i < 2; i++) {
+    tt_sim *s;
+    if (load_frame(names[i], &s)) return 1;
+    ASSERT(s->dir);
+    int np, nm;
+    if (check_charges(s, names[i], &np, &nm)) return 1;
+    if (check_direct(s)) return 1;
+    printf("%s: its own field has %d +1/2 and %d -1/2 faces\n", names[i], np, nm);
+    for (int rep = 0; rep < 10; rep++) {
+      random_field(s, rng);
+      if (check_charges(s, "random field on a frame", NULL, NULL)) return 1;
+      if (check_direct(s)) return 1;
+    }
+    tt_sim_free(s);
+  }
+  gsl_rng_free(rng);
   return 0;
 }
 
@@ -521,7 +634,8 @@ int test_analysis_defect_clusters(void) {
 int test_analysis_build_tubes(void) {
   static const struct { double R, r, L; int kmax; } cases[] = {
     {10, 2.5, 15, 3}, {10, 2, 8, 3}, {8, 2.5, 10, 3}, {12, 3, 15, 3},
-    {15, 2.2, 20, 12}, {20, 4, 25, 6}, {30, 2.5, 12, 12}, {14, 4.5, 20, 2}};
+    {15, 2.2, 20, 12}, {20, 4, 25, 6}, {30, 2.5, 12, 12}, {14, 4.5, 20, 2},
+    {8, 1.0, 12, 12}, {10, 1.25, 15, 12}, {6, 1.5, 10, 3}};
   char msg[256];
   int built = 0;
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
@@ -570,7 +684,7 @@ int test_analysis_build_tubes(void) {
   printf("%d graft meshes pass every invariant\n", built);
   /* out of range */
   static const double bad[][4] = {
-    {3, 1, 2, 6}, {10, -1, 2.5, 12}, {10, 13, 2.5, 12}, {10, 1, 1.5, 12},
+    {3, 1, 2, 6}, {10, -1, 2.5, 12}, {10, 13, 2.5, 12}, {10, 1, 0.9, 12},
     {10, 1, 3.6, 12}, {10, 1, 2.5, 3}, {10, 1, 2.5, 1001}, {NAN, 1, 2.5, 12},
     {6, 12, 2, 12} /* twelve tubes of radius 2 on R = 6 do not fit */};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
