@@ -118,15 +118,17 @@ static int sim_defects(lua_State *L) {
 
 /*
 ** sim:tubes{c_ref = 1, seed = 0.6, aniso = 0.5, grow = 0.4, smooth = 1,
-** min_nv = 20, min_aspect = 1, reach = 2, link = 2.5} -> list of tubes,
-** longest first: {nv, nbase, length, radius, radius_c1, tip = {x, y, z},
-** base = {x, y, z}, tip_vertex, tip_charge, base_charge} (lengths in a0;
-** charges in units, nil without directors). The options are those of
-** tt_tube_opts (kernel/analysis.h); link is the defects' linking distance.
+** min_nv = 20, min_aspect = 1, reach = 2, branch = 2, link = 2.5} -> list
+** of tubes, longest first: {nv, nbase, length, radius, radius_c1, tip =
+** {x, y, z}, base = {x, y, z}, tip_vertex, parent, tip_charge,
+** base_charge} (lengths in a0; parent the index in this list of the tube
+** it branches off, nil when it stands on the body; charges in units, nil
+** without directors). The options are those of tt_tube_opts
+** (kernel/analysis.h); link is the defects' linking distance.
 */
 static int sim_tubes(lua_State *L) {
   static const char *const keys[] = {"c_ref", "seed", "aniso", "grow", "smooth", "min_nv",
-                                     "min_aspect", "reach", "link", NULL};
+                                     "min_aspect", "reach", "branch", "link", NULL};
   tt_sim *s = ltt_sim_check(L, 1)->s;
   tt_tube_opts o;
   tt_tube_defaults(&o);
@@ -141,6 +143,7 @@ static int sim_tubes(lua_State *L) {
     o.min_nv = (int)ltt_opt_integer(L, 2, "min_nv", o.min_nv, 1, 1 << 30);
     o.min_aspect = ltt_opt_number(L, 2, "min_aspect", o.min_aspect, 0, HUGE_VAL);
     o.reach = ltt_opt_number(L, 2, "reach", o.reach, 0, HUGE_VAL);
+    o.branch = ltt_opt_number(L, 2, "branch", o.branch, 0, HUGE_VAL);
     link = ltt_opt_number(L, 2, "link", link, 1e-9, HUGE_VAL);
   }
   lua_settop(L, 1);
@@ -157,7 +160,7 @@ static int sim_tubes(lua_State *L) {
   if (n > MAXTUBE) n = MAXTUBE;
   lua_createtable(L, n, 0);
   for (int i = 0; i < n; i++) {
-    lua_createtable(L, 0, 10);
+    lua_createtable(L, 0, 11);
     lua_pushinteger(L, t[i].nv); lua_setfield(L, -2, "nv");
     lua_pushinteger(L, t[i].nbase); lua_setfield(L, -2, "nbase");
     lua_pushnumber(L, t[i].length); lua_setfield(L, -2, "length");
@@ -166,6 +169,10 @@ static int sim_tubes(lua_State *L) {
     ltt_set_vec(L, "tip", t[i].tip);
     ltt_set_vec(L, "base", t[i].base);
     lua_pushinteger(L, t[i].tip_vertex + 1); lua_setfield(L, -2, "tip_vertex");
+    if (t[i].parent >= 0) {
+      lua_pushinteger(L, t[i].parent + 1);
+      lua_setfield(L, -2, "parent");
+    }
     if (have) {
       lua_pushnumber(L, 0.5 * t[i].tip_charge2); lua_setfield(L, -2, "tip_charge");
       lua_pushnumber(L, 0.5 * t[i].base_charge2); lua_setfield(L, -2, "base_charge");

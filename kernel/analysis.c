@@ -271,6 +271,7 @@ void tt_tube_defaults(tt_tube_opts *o) {
   o->min_nv = 20;
   o->min_aspect = 1;
   o->reach = 2;
+  o->branch = 2;
 }
 
 /* packed symmetric (xx, yy, zz, xy, xz, yz) to full and back */
@@ -451,31 +452,63 @@ static double band_c1(int nv, const int *lab, const double *dist,
   return cnt ? sum / cnt : 0;
 }
 
+/* Dijkstra over one- and two-ring neighbours within each label, from the
+** sources already in q (dist 0, the rest INFINITY, pos -1 off the heap) */
+static void an_dijkstra(const tt_mesh *m, const int *lab, double *dist,
+                        an_heap *q) {
+  int *pos = q->pos;
+  while (q->n > 0) {
+    int v = heap_pop(q);
+    const int *r = TT_RING(m, v);
+    for (int k = 0; k < m->deg[v]; k++) {
+      int w = m->he_to[r[k]];
+      if (lab[w] != lab[v]) continue;
+      /* w itself, then the two-ring through w */
+      for (int k2 = -1; k2 < m->deg[w]; k2++) {
+        int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
+        if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
+        double nd2 = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
+        if (nd2 < dist[u]) { dist[u] = nd2; heap_push(q, u); }
+      }
+    }
+  }
+}
+
 int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
              int nd, tt_tube *out, int max, int *n, int *vtube) {
   if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 ||
       (nd > 0 && !d) || !(o->c_ref > 0) || !(o->grow > 0) ||
       !(o->seed >= o->grow) || !(o->aniso > 0) || o->smooth < 0 ||
-      o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0))
+      o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0) ||
+      !(o->branch >= 0))
     return TT_EINVAL;
   const tt_mesh *m = s->m;
   const int nv = m->nv;
   *n = 0;
   double *cc = malloc(sizeof(double) * 2 * (size_t)nv);
   double *buf = malloc(sizeof(double) * 12 * (size_t)nv);
-  int *lab = malloc(sizeof(int) * (size_t)nv);
+  int *lab = calloc((size_t)nv, sizeof(int));
   int *ntl = malloc(sizeof(int) * (size_t)nv);
   int *queue = malloc(sizeof(int) * (size_t)nv);
   int *heap = malloc(sizeof(int) * (size_t)nv);
   int *pos = malloc(sizeof(int) * (size_t)nv);
   int *csize = malloc(sizeof(int) * (size_t)nv);   /* per component */
   int *cadj = malloc(sizeof(int) * (size_t)nv);
+  int *seed = malloc(sizeof(int) * (size_t)nv);    /* per component */
+  int *uf = malloc(sizeof(int) * (size_t)nv);
+  int *tipv = malloc(sizeof(int) * (size_t)nv);
+  int *par = malloc(sizeof(int) * (size_t)nv);
+  int *nlab = malloc(sizeof(int) * (size_t)nv);
+  int *bpar = malloc(sizeof(int) * (size_t)nv);    /* per branch */
+  unsigned char *flag = malloc((size_t)nv);
+  an_key *key = malloc(sizeof(an_key) * (size_t)nv);
   an_tube *tb = NULL;
   int st = TT_ENOMEM;
   if (!cc || !buf || !lab || !ntl || !queue || !heap || !pos || !csize ||
-      !cadj)
+      !cadj || !seed || !uf || !tipv || !par || !nlab || !bpar || !flag || !key)
     goto done;
-  double *dist = buf;  /* reuses the smoothing scratch afterwards */
+  /* the smoothing scratch, reused afterwards */
+  double *dist = buf, *tiph = buf + nv;
   smoothed_principal(s, o->smooth, cc, buf);
   /* hysteresis: components of grow vertices that hold a seed */
   const double tseed = o->seed * o->c_ref, tgrow = o->grow * o->c_ref;
@@ -523,8 +556,11 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   for (int v = 0; v < nv; v++)
     if (lab[v] == -1 && ntl[v] != body && cadj[ntl[v]] >= 0)
       lab[v] = cadj[ntl[v]];
-  /* Dijkstra from every base ring at once, each tube on its own */
+  /* Dijkstra from every base ring at once, each component on its own; a
+  ** component that touches no rest (the whole surface tubular) starts
+  ** from its flattest vertex */
   an_heap q = {heap, pos, 0, dist};
+  for (int c = 0; c < nt; c++) seed[c] = -1;
   for (int v = 0; v < nv; v++) {
     dist[v] = INFINITY;
     pos[v] = -1;
@@ -532,23 +568,87 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++)
       if (lab[m->he_to[r[k]]] == -1) { dist[v] = 0; break; }
-    if (dist[v] == 0) heap_push(&q, v);
+    if (dist[v] == 0) { heap_push(&q, v); seed[lab[v]] = -2; }
   }
-  while (q.n > 0) {
-    int v = heap_pop(&q);
+  for (int v = 0; v < nv; v++) {
+    int c = lab[v];
+    if (c >= 0 && seed[c] != -2 && (seed[c] < 0 || cc[2 * v] < cc[2 * seed[c]]))
+      seed[c] = v;
+  }
+  for (int c = 0; c < nt; c++)
+    if (seed[c] >= 0) { dist[seed[c]] = 0; heap_push(&q, seed[c]); }
+  an_dijkstra(m, lab, dist, &q);
+  /* branches: the superlevel sets of the distance grow from the tips
+  ** down; where two meet, the one with the lower tip ends there if it
+  ** stands at least o->branch / c_ref above the junction (a side tube,
+  ** whose parent is the other), else it joins the other (a bump) */
+  int nk0 = 0;
+  for (int v = 0; v < nv; v++)
+    if (lab[v] >= 0 && isfinite(dist[v])) {
+      key[nk0].x = -dist[v];
+      key[nk0].i = v;
+      nk0++;
+    }
+  qsort(key, (size_t)nk0, sizeof *key, an_key_cmp);
+  const double hmin = o->branch / o->c_ref;
+  for (int v = 0; v < nv; v++) { uf[v] = -1; flag[v] = 0; par[v] = -1; }
+  for (int a = 0; a < nk0; a++) {
+    int v = key[a].i, roots[TT_DEG_MAX], nr = 0, best = -1;
+    uf[v] = v;
+    tiph[v] = dist[v];
+    tipv[v] = v;
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++) {
-      int w = m->he_to[r[k]];
-      if (lab[w] != lab[v]) continue;
-      /* w itself, then the two-ring through w */
-      for (int k2 = -1; k2 < m->deg[w]; k2++) {
-        int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
-        if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
-        double nd2 = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
-        if (nd2 < dist[u]) { dist[u] = nd2; heap_push(&q, u); }
-      }
+      int u = m->he_to[r[k]];
+      if (lab[u] != lab[v] || uf[u] < 0) continue;
+      int ru = uf_find(uf, u);
+      if (flag[ru]) continue;  /* a finished side branch */
+      int dup = 0;
+      for (int i = 0; i < nr; i++) dup |= roots[i] == ru;
+      if (dup) continue;
+      roots[nr++] = ru;
+      if (best < 0 || tiph[ru] > tiph[best] ||
+          (tiph[ru] == tiph[best] && tipv[ru] < tipv[best]))
+        best = ru;
     }
+    if (best < 0) continue;  /* a new tip */
+    for (int i = 0; i < nr; i++) {
+      int b = roots[i];
+      if (b == best) continue;
+      if (tiph[b] - dist[v] >= hmin) { flag[b] = 1; par[b] = best; }
+      else uf[b] = best;
+    }
+    uf[v] = best;
   }
+  /* one label per branch, in the order of the roots' vertices; a side
+  ** branch's parent is the branch its junction partner ended in */
+  int nbr = 0;
+  for (int v = 0; v < nv; v++) nlab[v] = -1;
+  for (int v = 0; v < nv; v++)
+    if (uf[v] == v) nlab[v] = nbr++;
+  for (int v = 0; v < nv; v++)
+    if (uf[v] >= 0 && uf[v] != v) nlab[v] = nlab[uf_find(uf, v)];
+  for (int v = 0; v < nv; v++)
+    if (uf[v] == v) bpar[nlab[v]] = par[v] >= 0 ? nlab[uf_find(uf, par[v])] : -1;
+  /* Dijkstra again within each branch, from its base: its vertices next
+  ** to the rest or to its parent, or the component's seed for a main
+  ** branch that touches no rest */
+  for (int v = 0; v < nv; v++) { dist[v] = INFINITY; pos[v] = -1; }
+  q.n = 0;
+  for (int v = 0; v < nv; v++) {
+    int b = nlab[v];
+    if (b < 0) continue;
+    int base = bpar[b] < 0 && seed[lab[v]] == v;
+    const int *r = TT_RING(m, v);
+    for (int k = 0; k < m->deg[v] && !base; k++) {
+      int u = m->he_to[r[k]];
+      base = lab[u] == -1 || (bpar[b] >= 0 && nlab[u] == bpar[b]);
+    }
+    if (base) { dist[v] = 0; heap_push(&q, v); }
+  }
+  for (int v = 0; v < nv; v++) lab[v] = nlab[v];
+  nt = nbr;
+  an_dijkstra(m, lab, dist, &q);
   /* per tube: base, length, tip, radius */
   tb = calloc((size_t)(nt > 0 ? nt : 1), sizeof *tb);
   if (!tb) goto done;
@@ -634,6 +734,7 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
     u->tip_vertex = t->tip;
     memcpy(u->tip, m->x + 3 * t->tip, sizeof u->tip);
     memcpy(u->base, t->base, sizeof u->base);
+    u->parent = bpar[t->label] >= 0 ? cadj[bpar[t->label]] : -1;
     u->tip_charge2 = u->base_charge2 = 0;
     double reach = o->reach * t->radius;
     for (int k = 0; k < nd; k++) {
@@ -645,6 +746,7 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   st = TT_OK;
 done:
   free(cc); free(buf); free(lab); free(ntl); free(queue); free(heap);
-  free(pos); free(csize); free(cadj); free(tb);
+  free(pos); free(csize); free(cadj); free(tb); free(seed); free(uf);
+  free(tipv); free(par); free(nlab); free(bpar); free(flag); free(key);
   return st;
 }

@@ -94,6 +94,8 @@ typedef struct tt_tube_opts {
   double reach;       /* defects within reach x radius of the tip (or of
                          the base ring's centre) count as the tip's (the
                          base's) charge (2) */
+  double branch;      /* least height of a side branch above its junction,
+                         in units of 1 / c_ref (2) */
 } tt_tube_opts;
 
 void tt_tube_defaults(tt_tube_opts *o);
@@ -110,46 +112,73 @@ typedef struct tt_tube {
   int tip_vertex;     /* its index */
   int tip_charge2;    /* charge near the tip, half-units */
   int base_charge2;   /* charge near the base, half-units */
+  int parent;         /* the tube this one branches off (its index in the
+                         output), or -1: it stands on the body (or its
+                         parent was dropped) */
 } tt_tube;
 
 /*
-** Find the tubes (MODEL.md section 7). Per vertex the shape operator is
-** smoothed o->smooth times over the closed one-ring (each neighbour's
-** operator rotated by the minimal rotation taking its normal onto the
-** vertex's, so cylinders and spheres are left exact), and its principal
-** curvatures c1 >= c2 are taken in the vertex's tangent plane. Seeds
-** have c1 > seed c_ref and |c2| < aniso c1; a tube is a connected set
-** (over edges) of vertices with c1 > grow c_ref holding a seed
-** (hysteresis: cylinders seed, the umbilic tip and the neck join through
-** the lower threshold, which has no |c2| condition). The body is the
-** largest connected set of the remaining vertices; a set enclosed by a
-** single tube with at most a quarter of its vertices is a hole and joins
-** it. The base ring is the tube's vertices next to the rest of the
-** surface (the body, or any set too large to be a hole).
+** Find the tubes (MODEL.md section 7): elongated protrusions, each with a
+** tip, whatever the size of the body they stand on (or none at all).
 **
-** Geodesic distance from the base: Dijkstra over one- and two-ring
-** neighbours within the tube, weighted by chord length (12 directions
-** on a regular lattice: at most 3.5% long, where edges alone give up to
-** 15%). length is the largest distance, the tip the vertex that has it.
-** The radius is circumference / 2 pi along the cylinder: the band of
-** distances from max(0.3 length, 1.5 radius_c1) (clear of the neck) to
-** length - 1.7 radius_c1 (clear of the tip's cap, a quarter circle of
-** 1.57 radii) is cut in bins of about 1 a0, each bin's area is the exact
-** area of the piecewise-linear distance field between its levels, and
-** the median bin's area over its width gives the circumference.
-** radius_c1 is 1 / the mean smoothed c1 over the same band (iterated
-** with the band three times; over the whole tube, and radius =
-** radius_c1, when the band is shorter than 1 a0). Tubes with fewer than
-** min_nv vertices, no base, or length < min_aspect radius are dropped.
-** Charges: the sums of d[].charge2 (nd defects; d may be NULL when nd is
-** 0) within reach x radius of the tip, and of the base centroid (a
-** short tube may count a defect at both).
+** Candidates. Per vertex the shape operator is smoothed o->smooth times
+** over the closed one-ring (each neighbour's operator rotated by the
+** minimal rotation taking its normal onto the vertex's, so cylinders and
+** spheres are left exact), and its principal curvatures c1 >= c2 are
+** taken in the vertex's tangent plane. Seeds have c1 > seed c_ref and
+** |c2| < aniso c1; a component is a connected set (over edges) of
+** vertices with c1 > grow c_ref holding a seed (hysteresis: cylinders
+** seed, the umbilic tip and the neck join through the lower threshold).
+** The rest of the surface falls into connected sets; the largest stays
+** rest, and any other set enclosed by a single component with at most a
+** quarter of its vertices is a hole and joins it.
+**
+** Branches. Geodesic distance from the base of each component (its
+** vertices next to the rest; the component's flattest vertex when it
+** touches none, as when the whole surface is tubular): Dijkstra over
+** one- and two-ring neighbours within the component, weighted by chord
+** length (12 directions on a regular lattice: at most 3.5% long, where
+** edges alone give up to 15%). Vertices are then taken from the farthest
+** down, each joining the branch of its already-taken neighbours; a
+** vertex with none starts a branch (a tip). Where two branches meet, the
+** one whose tip is lower ends there when its tip stands at least
+** o->branch / c_ref above the junction (a side tube, branching off the
+** other), else it is a bump and joins the other. Each branch that ends,
+** and the one that reaches the base, is a tube. A merged network of
+** tubes thus splits into its arms, however little of the surface is
+** left as body.
+**
+** Measures, per tube. Its base ring is its vertices next to the rest or
+** to the tube it branches off (the flattest vertex for a base-less main
+** branch); distance is measured again within the tube from there (same
+** Dijkstra). length is the largest distance, the tip the vertex that has
+** it. Two radii, over the band of distances from max(0.3 length, 1.5
+** radius_c1) (clear of the neck) to length - 1.7 radius_c1 (clear of the
+** tip's cap, a quarter circle of 1.57 radii):
+**   radius     circumference / 2 pi: the band is cut in bins of about
+**              1 a0, each bin's area is the exact area of the piecewise
+**              linear distance field between its levels, and the median
+**              bin's area over its width is the circumference. It is the
+**              mean radius of the cross-section; a flattened (elliptic)
+**              tube has it above radius_c1.
+**   radius_c1  1 / the mean smoothed c1 over the band (iterated with the
+**              band three times): the radius of curvature across the
+**              tube, what c_perp acts on. On a coarse cylinder (a few
+**              vertices around) the discrete shape operator runs a little
+**              high: built tubes of radius 1, 1.25, 1.5 with 9 vertices
+**              around give radius_c1 13%, 6%, 5% above the radius.
+** When the band is shorter than 1 a0 both are 1 / the mean c1 over the
+** whole tube. Tubes with fewer than min_nv vertices, no base, or length
+** < min_aspect radius are dropped. Charges: the sums of d[].charge2 (nd
+** defects; d may be NULL when nd is 0) within reach x radius of the
+** tip, and of the base centroid (a short tube may count a defect at
+** both).
 **
 ** Tubes come longest first. *n gets their number; the first min(*n, max)
 ** go to out. vtube (nv, may be NULL) gets each vertex's tube index in
 ** that order, or -1. TT_EINVAL for bad options (c_ref, grow or aniso not
-** positive, seed below grow, smooth outside [0, 100], negative reach or
-** min_aspect) or arguments, TT_ENOMEM.
+** positive, seed below grow, smooth outside [0, 100], negative reach,
+** min_aspect or branch) or arguments, TT_ENOMEM.
 */
 int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
              int nd, tt_tube *out, int max, int *n, int *vtube);

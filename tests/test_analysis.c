@@ -735,10 +735,10 @@ static int match(const tt_sim *s, const tt_graft_opts *o, const double *p) {
 ** Check the detected tubes against the builder's: exactly k, each
 ** matched to a distinct built tube by its tip (within tip_tol of the
 ** built apex vertex), length within ltol and radius within rtol of the
-** nominal ones (relative). Prints the numbers.
+** nominal ones (relative), radius_c1 within c1tol. Prints the numbers.
 */
 static int check_tubes(const tt_sim *s, const tt_graft_opts *o, double ltol,
-                       double rtol, double tip_tol, const char *what) {
+                       double rtol, double c1tol, double tip_tol, const char *what) {
   tt_tube t[TT_GRAFT_K_MAX + 2];
   int n, *vt = malloc(sizeof(int) * (size_t)s->m->nv);
   ASSERT(vt);
@@ -758,7 +758,7 @@ static int check_tubes(const tt_sim *s, const tt_graft_opts *o, double ltol,
     ASSERT(vt[o->tip[b]] == i);
     ASSERT_REL(t[i].length, o->tube_length, ltol);
     ASSERT_REL(t[i].radius, o->tube_radius, rtol);
-    ASSERT_REL(t[i].radius_c1, o->tube_radius, rtol);
+    ASSERT_REL(t[i].radius_c1, o->tube_radius, c1tol);
     ASSERT(i == 0 || t[i].length <= t[i - 1].length);
     int cnt = 0;
     for (int v = 0; v < s->m->nv; v++) cnt += vt[v] == i;
@@ -813,13 +813,13 @@ int test_analysis_tubes_built(void) {
   for (int k = 1; k <= 3; k++) {
     tt_graft_opts o;
     ASSERT_OK(graft_sim(k, 1, &o, &s));
-    if (check_tubes(s, &o, 0.1, 0.1, 0.5, "built")) return 1;
+    if (check_tubes(s, &o, 0.1, 0.1, 0.1, 0.5, "built")) return 1;
     tt_sim_free(s);
     tt_graft_defaults(&o);
     o.radius = 12; o.tube_radius = 2; o.tube_length = 10; o.k = k;
     ASSERT_OK(tt_build_tubes(&o, &m));
     ASSERT_OK(tt_sim_new(m, 1, &s));
-    if (check_tubes(s, &o, 0.1, 0.1, 0.5, "built, thin")) return 1;
+    if (check_tubes(s, &o, 0.1, 0.1, 0.1, 0.5, "built, thin")) return 1;
     tt_sim_free(s);
   }
   return 0;
@@ -875,7 +875,7 @@ int test_analysis_tubes_thermal(void) {
     if (stabilize(s, &o)) return 1;
     tt_sweeps(s, 200, NULL);
     ASSERT(fx_energy_drift(s) < 1e-8);
-    if (check_tubes(s, &o, 0.1, 0.1, 2.0, "200 sweeps")) return 1;
+    if (check_tubes(s, &o, 0.1, 0.1, 0.1, 2.0, "200 sweeps")) return 1;
     tt_sim_free(s);
   }
   tt_mesh *m;
@@ -943,6 +943,93 @@ int test_analysis_tube_charges(void) {
   return 0;
 }
 
+/*
+** Tubes holding more area than the body: 3 tubes of radius 1.5 and
+** length 20 on a body of R = 6 (tube area 1.2 x the body's), 12 of
+** radius 1.0 and length 15 on R = 8 (1.6 x), with c_ref = 1 / r: k
+** tubes, tips on the apexes, lengths within 10% (the base sits in the
+** flare), the circumference radius within 10% (9 vertices around: the
+** inscribed polygon is 2% short) and radius_c1 within 15% (the
+** discrete shape operator of a 9-sided prism runs 5-13% high). The
+** areas are summed in the test from the builder's tags.
+*/
+int test_analysis_tubes_dominate(void) {
+  static const double cases[][4] = {{6, 3, 1.5, 20}, {8, 12, 1.0, 15}};
+  for (int i = 0; i < 2; i++) {
+    tt_graft_opts o;
+    tt_graft_defaults(&o);
+    o.radius = cases[i][0];
+    o.k = (int)cases[i][1];
+    o.tube_radius = cases[i][2];
+    o.tube_length = cases[i][3];
+    tt_mesh *m;
+    ASSERT_OK(tt_build_tubes(&o, &m));
+    tt_sim *s;
+    ASSERT_OK(tt_sim_new(m, 1, &s));
+    double at = 0, ab = 0;
+    for (int f = 0; f < s->m->nf; f++) {
+      int h = s->m->f_he[f], tube = 0;
+      for (int c = 0; c < 3; c++, h = s->m->he_next[h])
+        tube |= s->m->tag[s->m->he_to[h]] != TT_TAG_NONE;
+      if (tube) at += s->g.fn[TT_FN * f + 3]; else ab += s->g.fn[TT_FN * f + 3];
+    }
+    printf("tube area %.0f, body area %.0f\n", at, ab);
+    ASSERT(at > ab);
+    if (check_tubes(s, &o, 0.1, 0.1, 0.15, 0.5, "tubes dominate")) return 1;
+    tt_sim_free(s);
+  }
+  return 0;
+}
+
+/*
+** The tube detector on the frames the overexpression protocol grew
+** (tests/data/README.md; c_perp = 1, kappa 10, kperp 30: the mean-field
+** optimum radius sqrt((kappa + kperp) / kperp) / c_perp is 1.15, thermal
+** tubes run wider). At N = 1000 the whole surface is a branched network
+** of tubes with a few vertices of rest: the detector must split it into
+** its arms (at least 5 counted by eye on a picture; a single component
+** taken as one tube, as before the branch decomposition, covers 992 of
+** 1000 vertices with a circumference radius of 4.9). At N = 2000 there
+** are nine or more protrusions. On both: every tube holds its tip, no
+** tube holds half the surface, both radii lie in [1, 2.6] (a tube that
+** is two merged arms gives a circumference radius of 3 to 5), length at
+** least a radius, parents from the list.
+*/
+int test_analysis_tubes_frames(void) {
+  static const char *const names[] = {"overexpress_n1000_41k.tt",
+                                      "overexpress_n2000_31k.tt"};
+  static const int least[] = {5, 9};
+  for (int i = 0; i < 2; i++) {
+    tt_sim *s;
+    if (load_frame(names[i], &s)) return 1;
+    static tt_defect d[256];
+    int nd;
+    if (defects(s, d, &nd)) return 1;
+    tt_tube t[64];
+    int n, *vt = malloc(sizeof(int) * (size_t)s->m->nv);
+    ASSERT(vt);
+    ASSERT_OK(find_tubes(s, 1.0, d, nd, t, 64, &n, vt));
+    printf("%s: %d tubes\n", names[i], n);
+    ASSERT(n >= least[i] && n <= 64);
+    for (int k = 0; k < n; k++) {
+      int cnt = 0;
+      for (int v = 0; v < s->m->nv; v++) cnt += vt[v] == k;
+      printf("  L %5.2f r %.2f (c1: %.2f) N %3d parent %2d tip %+d base %+d\n",
+             t[k].length, t[k].radius, t[k].radius_c1, t[k].nv, t[k].parent,
+             t[k].tip_charge2, t[k].base_charge2);
+      ASSERT(cnt == t[k].nv && vt[t[k].tip_vertex] == k);
+      ASSERT(2 * t[k].nv < s->m->nv);
+      ASSERT(t[k].radius >= 1 && t[k].radius <= 2.6);
+      ASSERT(t[k].radius_c1 >= 1 && t[k].radius_c1 <= 2.6);
+      ASSERT(t[k].parent >= -1 && t[k].parent < n && t[k].parent != k);
+      ASSERT(t[k].length >= t[k].radius);
+    }
+    free(vt);
+    tt_sim_free(s);
+  }
+  return 0;
+}
+
 /* bad tube options */
 int test_analysis_tubes_rejects(void) {
   tt_mesh *m;
@@ -954,7 +1041,8 @@ int test_analysis_tubes_rejects(void) {
   int n = -1;
   tt_tube_defaults(&o);
   ASSERT(o.c_ref == 1 && o.seed == 0.6 && o.grow == 0.4 && o.aniso == 0.5 &&
-         o.smooth == 1 && o.min_nv == 20 && o.min_aspect == 1 && o.reach == 2);
+         o.smooth == 1 && o.min_nv == 20 && o.min_aspect == 1 && o.reach == 2 &&
+         o.branch == 2);
   ASSERT_OK(tt_tubes(s, &o, NULL, 0, NULL, 0, &n, NULL));
   ASSERT(n == 0);
   tt_tube_opts b = o;
@@ -965,6 +1053,9 @@ int test_analysis_tubes_rejects(void) {
   ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
   b = o;
   b.smooth = -1;
+  ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
+  b = o;
+  b.branch = -0.5;
   ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
   ASSERT(tt_tubes(s, &o, NULL, 1, t, 2, &n, NULL) == TT_EINVAL);
   ASSERT(tt_tubes(s, &o, NULL, 0, NULL, 2, &n, NULL) == TT_EINVAL);
