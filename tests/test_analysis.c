@@ -1030,6 +1030,73 @@ int test_analysis_tubes_frames(void) {
   return 0;
 }
 
+/*
+** Nematic on a rigid sphere (Lubensky & Prost 1992; Nelson 2002): an
+** icosphere of frequency 8 (N = 642, R = 8), Lebwohl-Lasher only, no
+** shifts and no flips, annealed from random directors with beta eps_LL
+** rising geometrically from 0.5 to 20 over 5000 sweeps in 20 steps. The
+** ground state of a nematic on a sphere has four +1/2 defects at the
+** corners of a regular tetrahedron, 109.47 degrees apart seen from the
+** centre. Checked: positions and topology unchanged bit for bit, four
+** charged clusters each of +1/2 (total +2 exactly), the mean of their six
+** pairwise angles within 10 degrees of 109.47 (measured over seeds 1-16:
+** 108.7-117.7, 15 of them within 1.3 degrees; a near-planar metastable
+** arrangement gives the rest, random positions would average 90). Under
+** 0.3 s in Release.
+*/
+int test_analysis_nematic_shell(void) {
+  tt_mesh *m;
+  double R;
+  ASSERT_OK(tt_build_icosphere(8, &m, &R));
+  tt_sim *s;
+  ASSERT_OK(tt_sim_new(m, 1, &s));
+  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_LL));
+  const tt_mesh *mm = s->m;
+  double *x0 = malloc(sizeof(double) * 3 * (size_t)mm->nv);
+  int *he0 = malloc(sizeof(int) * 2 * (size_t)mm->ne);
+  ASSERT(x0 && he0);
+  memcpy(x0, mm->x, sizeof(double) * 3 * (size_t)mm->nv);
+  memcpy(he0, mm->he_to, sizeof(int) * 2 * (size_t)mm->ne);
+  s->eps_ll = 1;
+  s->weight[TT_MOVE_SHIFT] = 0;
+  s->weight[TT_MOVE_FLIP] = 0;
+  s->sigma_phi = 1.0;
+  const int steps = 20;
+  for (int k = 0; k < steps; k++) {
+    s->beta = 0.5 * pow(20 / 0.5, (double)k / (steps - 1));
+    tt_sim_refresh(s);
+    tt_sweeps(s, 5000 / steps, NULL);
+  }
+  ASSERT(memcmp(x0, mm->x, sizeof(double) * 3 * (size_t)mm->nv) == 0);
+  ASSERT(memcmp(he0, mm->he_to, sizeof(int) * 2 * (size_t)mm->ne) == 0);
+  free(x0);
+  free(he0);
+  static tt_defect d[256];
+  int nd;
+  if (defects(s, d, &nd)) return 1;
+  double p[4][3];
+  int nc = 0;
+  for (int i = 0; i < nd; i++) {
+    if (!d[i].charge2) continue;
+    ASSERT(d[i].charge2 == 1);
+    ASSERT(nc < 4);
+    memcpy(p[nc++], d[i].x, sizeof p[0]);
+  }
+  ASSERT(nc == 4);
+  double mean = 0;
+  for (int i = 0; i < 4; i++)
+    for (int j = i + 1; j < 4; j++) {
+      double c = dot(p[i], p[j]) / sqrt(dot(p[i], p[i]) * dot(p[j], p[j]));
+      mean += acos(c > 1 ? 1 : c) * 180 / PI / 6;
+    }
+  printf("nematic shell N=%d: 4 +1/2 defects, mean angle %.1f degrees "
+         "(tetrahedron 109.47), LL energy per bond %.3f\n", mm->nv, mean,
+         s->e[TT_E_LL] / mm->ne);
+  ASSERT(fabs(mean - 109.47) <= 10);
+  tt_sim_free(s);
+  return 0;
+}
+
 /* bad tube options */
 int test_analysis_tubes_rejects(void) {
   tt_mesh *m;
