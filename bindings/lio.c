@@ -181,8 +181,8 @@ static int sim_restore(lua_State *L) {
 /* pictures                                                                */
 
 static const char *const color_names[] = {"activity", "H", "K", "c1", "c2", "kappa", "cperp",
-                                          NULL};
-enum { C_ACTIVITY, C_H, C_K, C_C1, C_C2, C_KAPPA, C_CPERP };
+                                          "charge", NULL};
+enum { C_ACTIVITY, C_H, C_K, C_C1, C_C2, C_KAPPA, C_CPERP, C_CHARGE };
 
 /* the options table at arg into o and *color */
 static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
@@ -200,7 +200,8 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
       if (!strcmp(c, color_names[i])) k = i;
     if (k < 0)
       luaL_argerror(L, arg, lua_pushfstring(L, "invalid color '%s' (activity, H, K, c1, c2, "
-                                               "kappa, cperp)", c ? c : luaL_typename(L, -1)));
+                                               "kappa, cperp, charge)",
+                                            c ? c : luaL_typename(L, -1)));
     *color = k;
   }
   lua_pop(L, 1);
@@ -227,8 +228,10 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
 ** height = 800, fill = 0.8, edges = false, min =, max =}) -> true, or nil
 ** and a message. A PNG of the surface (kernel/render.h): coloured by
 ** activity (yellow active, blue inactive; uniform without an activity)
-** or by a per-vertex scalar (H, K, c1, c2, kappa, cperp) through viridis
-** with a colour bar over [min, max] (default: the data's range).
+** or by a per-vertex scalar (H, K, c1, c2, kappa, cperp; charge: a third
+** of the charge of each face around the vertex, kernel/analysis.h, in
+** units, which shows the defects; needs directors) through viridis with a
+** colour bar over [min, max] (default: the data's range).
 */
 static int sim_render(lua_State *L) {
   ltt_sim *u = ltt_sim_check(L, 1);
@@ -242,7 +245,17 @@ static int sim_render(lua_State *L) {
   int *faces = scratch(L, sizeof(int) * 3 * (size_t)nf);
   tt_mesh_faces(m, faces);
   double *scalar = NULL;
-  if (color != C_ACTIVITY) {
+  if (color == C_CHARGE) {
+    if (!s->dir) return luaL_argerror(L, 3, "option 'color': 'charge' needs directors");
+    signed char *q = scratch(L, (size_t)nf);
+    int st = tt_face_charges(s, q, NULL);
+    if (st != TT_OK) return luaL_error(L, "render: charges: %s", tt_strerror(st));
+    scalar = scratch(L, sizeof(double) * (size_t)nv);
+    for (int v = 0; v < nv; v++) scalar[v] = 0;
+    for (int f = 0; f < nf; f++)
+      for (int c = 0; c < 3; c++) scalar[faces[3 * f + c]] += q[f] / 6.0;
+    o.label = "charge";
+  } else if (color != C_ACTIVITY) {
     scalar = scratch(L, sizeof(double) * (size_t)nv);
     for (int v = 0; v < nv; v++) {
       double c1, c2, h, k;
@@ -265,7 +278,8 @@ static int sim_render(lua_State *L) {
 /*
 ** tentacle.render_vtu(frame, path, opts) -> true, or nil and a message.
 ** The same picture from a .vtu frame (read with the kernel's reader; the
-** colour arrays are the frame's: activity, H, K, c1, c2, kappa, cperp).
+** colour arrays are the frame's: activity, H, K, c1, c2, kappa, cperp,
+** and for charge its cell array, a third of each face's to its vertices).
 */
 static int l_render_vtu(lua_State *L) {
   const char *frame = luaL_checkstring(L, 1);
@@ -276,12 +290,21 @@ static int l_render_vtu(lua_State *L) {
   char msg[MSG];
   tt_vtu *f;
   if (tt_vtu_read(frame, &f, msg, sizeof msg) != TT_OK) return fail(L, msg);
-  const tt_vtu_array *a = tt_vtu_find(f, color_names[color], 0);
+  const tt_vtu_array *a = tt_vtu_find(f, color_names[color], color == C_CHARGE);
   unsigned char *act = NULL;
+  double *spread = NULL;
   int st = TT_OK;
   if (!a || a->ncomp != 1) {
-    snprintf(msg, sizeof msg, "%s: no point array '%s'", frame, color_names[color]);
+    snprintf(msg, sizeof msg, "%s: no %s array '%s'", frame,
+             color == C_CHARGE ? "cell" : "point", color_names[color]);
     st = TT_ECORRUPT;
+  } else if (color == C_CHARGE) {
+    /* a third of each face's charge to each of its vertices */
+    spread = calloc((size_t)f->nv, sizeof *spread);
+    if (!spread) { st = TT_ENOMEM; snprintf(msg, sizeof msg, "%s: out of memory", frame); }
+    for (int t = 0; spread && t < f->nf; t++)
+      for (int c = 0; c < 3; c++) spread[f->faces[3 * t + c]] += a->v[t] / 3;
+    o.label = "charge";
   } else if (color == C_ACTIVITY) {
     act = malloc((size_t)f->nv);
     if (!act) { st = TT_ENOMEM; snprintf(msg, sizeof msg, "%s: out of memory", frame); }
@@ -290,9 +313,11 @@ static int l_render_vtu(lua_State *L) {
     o.label = color_names[color];
   }
   if (st == TT_OK)
-    st = tt_render_png(f->nv, f->x, f->nf, f->faces, color == C_ACTIVITY ? NULL : a->v, act, &o,
-                       path, msg, sizeof msg);
+    st = tt_render_png(f->nv, f->x, f->nf, f->faces,
+                       color == C_ACTIVITY ? NULL : spread ? spread : a->v, act, &o, path, msg,
+                       sizeof msg);
   free(act);
+  free(spread);
   tt_vtu_free(f);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
