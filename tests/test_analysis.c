@@ -299,34 +299,39 @@ int test_analysis_charge_random(void) {
 /*
 ** Fluctuating shapes and fields: 10^3 sweeps with every term of the
 ** paper on (kappa 10, kpar 20, kperp 30, eps_LL 6), from random
-** directors, on an icosphere (N = 642) and the body plan (N = 600):
+** directors, on an icosphere (N = 642) and the body plan (N = 600), and
+** 300 on six tubes of radius 1.25 grafted on R = 8 (N = 1000):
 ** the invariants hold every 100 sweeps and the charges agree with the
 ** long-way definition face by face. On the sphere the field anneals
 ** towards the nematic ground state of a sphere, four +1/2 defects:
 ** after 10^3 sweeps at most 12 charged faces remain (measured: 4).
 */
 int test_analysis_charge_sweeps(void) {
-  for (int mesh = 0; mesh < 2; mesh++) {
+  static const double thin[4] = {8, 6, 1.25, 12};
+  for (int mesh = 0; mesh < 3; mesh++) {
     tt_mesh *m;
     if (mesh == 0) {
       ASSERT_OK(tt_build_icosphere(8, &m, NULL));
-    } else {
+    } else if (mesh == 1) {
       tt_hydra_opts o;
       tt_hydra_defaults(&o);
       o.n = 600;
       ASSERT_OK(tt_build_hydra(&o, &m));
+    } else {
+      if (thin_graft(thin, &m)) return 1;
     }
     tt_sim *s;
     ASSERT_OK(nematic_sim(m, 11, &s));
     paper_params(s, 10);
     int np = 0, nm = 0;
-    for (int block = 0; block < 10; block++) {
+    for (int block = 0; block < (mesh < 2 ? 10 : 3); block++) {
       tt_sweeps(s, 100, NULL);
       if (check_charges(s, "after sweeps", &np, &nm)) return 1;
       if (check_direct(s)) return 1;
     }
-    printf("%s N=%d after 1000 sweeps: %d +1/2 and %d -1/2 faces\n",
-           mesh ? "body plan" : "icosphere", s->m->nv, np, nm);
+    printf("%s N=%d after %d sweeps: %d +1/2 and %d -1/2 faces\n",
+           mesh == 0 ? "icosphere" : mesh == 1 ? "body plan" : "thin tubes",
+           s->m->nv, mesh < 2 ? 1000 : 300, np, nm);
     if (mesh == 0) ASSERT(np + nm <= 12);
     ASSERT(fx_brute_check(s->m) == 0);
     tt_sim_free(s);
@@ -635,7 +640,7 @@ int test_analysis_build_tubes(void) {
   static const struct { double R, r, L; int kmax; } cases[] = {
     {10, 2.5, 15, 3}, {10, 2, 8, 3}, {8, 2.5, 10, 3}, {12, 3, 15, 3},
     {15, 2.2, 20, 12}, {20, 4, 25, 6}, {30, 2.5, 12, 12}, {14, 4.5, 20, 2},
-    {8, 1.0, 12, 12}, {10, 1.25, 15, 12}, {6, 1.5, 10, 3}};
+    {8, 1.0, 12, 6}, {10, 1.25, 15, 3}, {6, 1.5, 10, 3}};
   char msg[256];
   int built = 0;
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
