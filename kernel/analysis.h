@@ -47,8 +47,9 @@
 ** their edge. The edge terms cancel in pairs, every vertex wraps once
 ** and every edge is reversed once, so the total is 2 (V + E - 2 F) = +4
 ** (charge 2) exactly, on every closed triangulation of genus 0 and for
-** every field; |q[f]| <= 1 wherever |Omega_f| < pi / 2, which holds on
-** any mesh the tethers allow short of cones with Theta_v far below 2 pi.
+** every field; |q[f]| <= 1 wherever |Omega_f| < pi / 2 (the three
+** wrapped differences stay within 3 pi / 2), as on every mesh and frame
+** in the tests; a sharper face can carry +-2 legitimately.
 **
 ** q: nf entries (caller's), 2 x each face's charge; *total (may be
 ** NULL) gets their sum. Returns TT_EINVAL without directors, TT_EGEOM
