@@ -64,8 +64,7 @@ static int sim_write_vtu(lua_State *L) {
   signed char *q = NULL;
   if (u->s->dir) {
     q = scratch(L, (size_t)u->s->m->nf);
-    int total, cs = tt_face_charges(u->s, q, &total);
-    if (cs != TT_OK && cs != TT_EGEOM) q = NULL;  /* TT_EGEOM: charges filled, total off */
+    if (tt_face_charges(u->s, q, NULL) != TT_OK) q = NULL;  /* degenerate: zeros written */
   }
   char msg[MSG];
   int st = tt_vtu_write(u->s, u->act ? u->act->state : NULL, q, path, ascii, msg, sizeof msg);

@@ -608,7 +608,8 @@ function hydra.run(sim, P, Z, opts)
     for i, t in ipairs(tubes) do
       summary.tubes[i] = {length = t.length, radius = t.radius, radius_c1 = t.radius_c1,
                           vertices = t.nv, tip = t.tip, base = t.base,
-                          tip_charge = t.tip_charge, base_charge = t.base_charge}
+                          tip_charge = t.tip_charge, base_charge = t.base_charge,
+                          parent = t.parent}
     end
     summary.tube_c_ref = c_ref
   end

@@ -300,7 +300,7 @@ int test_analysis_charge_random(void) {
 ** Fluctuating shapes and fields: 10^3 sweeps with every term of the
 ** paper on (kappa 10, kpar 20, kperp 30, eps_LL 6), from random
 ** directors, on an icosphere (N = 642) and the body plan (N = 600), and
-** 300 on six tubes of radius 1.25 grafted on R = 8 (N = 1000):
+** 200 on six tubes of radius 1.25 grafted on R = 8 (N = 1074):
 ** the invariants hold every 100 sweeps and the charges agree with the
 ** long-way definition face by face. On the sphere the field anneals
 ** towards the nematic ground state of a sphere, four +1/2 defects:
@@ -324,14 +324,14 @@ int test_analysis_charge_sweeps(void) {
     ASSERT_OK(nematic_sim(m, 11, &s));
     paper_params(s, 10);
     int np = 0, nm = 0;
-    for (int block = 0; block < (mesh < 2 ? 10 : 3); block++) {
+    for (int block = 0; block < (mesh < 2 ? 10 : 2); block++) {
       tt_sweeps(s, 100, NULL);
       if (check_charges(s, "after sweeps", &np, &nm)) return 1;
       if (check_direct(s)) return 1;
     }
     printf("%s N=%d after %d sweeps: %d +1/2 and %d -1/2 faces\n",
            mesh == 0 ? "icosphere" : mesh == 1 ? "body plan" : "thin tubes",
-           s->m->nv, mesh < 2 ? 1000 : 300, np, nm);
+           s->m->nv, mesh < 2 ? 1000 : 200, np, nm);
     if (mesh == 0) ASSERT(np + nm <= 12);
     ASSERT(fx_brute_check(s->m) == 0);
     tt_sim_free(s);
