@@ -998,7 +998,11 @@ int test_analysis_tubes_dominate(void) {
 ** are nine or more protrusions. On both: every tube holds its tip, no
 ** tube holds half the surface, both radii lie in [1, 2.6] (a tube that
 ** is two merged arms gives a circumference radius of 3 to 5), length at
-** least a radius, parents from the list.
+** least a radius, parents from the list, and the tip is a closed cap:
+** the angle defects (the discrete Gaussian curvature, computed here
+** from the corner angles) of the tube's vertices within 2 radius_c1 of
+** the tip sum to at least pi, half a hemisphere's 2 pi (measured:
+** 0.72-0.92 of 2 pi; a tip on the flank of a tube would give about 0).
 */
 int test_analysis_tubes_frames(void) {
   static const char *const names[] = {"overexpress_n1000_41k.tt",
@@ -1028,6 +1032,16 @@ int test_analysis_tubes_frames(void) {
       ASSERT(t[k].radius_c1 >= 1 && t[k].radius_c1 <= 2.6);
       ASSERT(t[k].parent >= -1 && t[k].parent < n && t[k].parent != k);
       ASSERT(t[k].length >= t[k].radius);
+      double kcap = 0, rcap = 2 * t[k].radius_c1;
+      for (int v = 0; v < s->m->nv; v++) {
+        if (vt[v] != k || dist(s->m->x + 3 * v, t[k].tip) > rcap) continue;
+        int nb[TT_DEG_MAX], dg = tt_mesh_ring(s->m, v, nb);
+        double th = 0;
+        for (int j = 0; j < dg; j++) th += corner(s->m->x, v, nb[j], nb[(j + 1) % dg]);
+        kcap += 2 * PI - th;
+      }
+      printf("    cap: angle defect %.2f x 2 pi\n", kcap / (2 * PI));
+      ASSERT(kcap >= PI);
     }
     free(vt);
     tt_sim_free(s);
