@@ -49,7 +49,8 @@
 ** (charge 2) exactly, on every closed triangulation of genus 0 and for
 ** every field; |q[f]| <= 1 wherever |Omega_f| < pi / 2 (the three
 ** wrapped differences stay within 3 pi / 2), as on every mesh and frame
-** in the tests; a sharper face can carry +-2 legitimately.
+** in the tests but the regular tetrahedron (Omega_f = pi: a face can
+** carry +2 there, the total staying +4).
 **
 ** q: nf entries (caller's), 2 x each face's charge; *total (may be
 ** NULL) gets their sum. Returns TT_EINVAL without directors, TT_EGEOM

@@ -339,6 +339,46 @@ int test_analysis_charge_sweeps(void) {
   return 0;
 }
 
+/*
+** The coarsest closed mesh, a regular tetrahedron (edge 1.2): every
+** vertex has Theta = pi, so every face's holonomy is Omega_f = 3 (pi/3)
+** (2 pi - pi) / pi = pi, and its index (sum of three wrapped differences
+** in [-3 pi/2, 3 pi/2) + pi) / 2 pi lies in [-1/4, 5/4): twice it is 0,
+** 1 or 2. Over 500 random fields: the total is +4, every face is 0, 1 or
+** 2 and equals the long-way definition, and both 2 (a face carrying +1
+** alone) and 0 occur.
+*/
+int test_analysis_charge_tetra(void) {
+  const int f[] = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
+  const double x[] = {0, 0, 0, 1.2, 0, 0, 0.6, 1.0392304845413264, 0,
+                      0.6, 0.34641016151377546, 0.9797958971132712};
+  tt_mesh *m;
+  ASSERT_OK(tt_mesh_new(4, x, 4, f, &m));
+  tt_sim *s;
+  ASSERT_OK(nematic_sim(m, 8, &s));
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  ASSERT(rng);
+  gsl_rng_set(rng, 17);
+  int seen[3] = {0, 0, 0};
+  for (int rep = 0; rep < 500; rep++) {
+    random_field(s, rng);
+    signed char q[4];
+    int total = -99;
+    ASSERT_OK(tt_face_charges(s, q, &total));
+    ASSERT(total == 4);
+    for (int k = 0; k < 4; k++) {
+      ASSERT(q[k] >= 0 && q[k] <= 2);
+      seen[q[k]]++;
+      ASSERT(face_charge_direct(s, k) == q[k]);
+    }
+  }
+  printf("tetrahedron: faces with charge2 0, 1, 2: %d, %d, %d\n", seen[0], seen[1], seen[2]);
+  ASSERT(seen[0] > 0 && seen[2] > 0);
+  gsl_rng_free(rng);
+  tt_sim_free(s);
+  return 0;
+}
+
 /* a frame grown by a protocol (tests/data/README.md) */
 static int load_frame(const char *name, tt_sim **s) {
   char path[1024], msg[256];
