@@ -30,6 +30,8 @@ target_link_libraries(tt_bench PRIVATE tt_kernel)
 # (Debian python3-vtk9), after io_vtk_frames has written them.
 target_sources(tt_tests PRIVATE test_io.c)
 target_compile_definitions(tt_tests PRIVATE TT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+# Frames grown by the protocols, kept as checkpoints (tests/data/README.md).
+target_compile_definitions(tt_tests PRIVATE TT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 execute_process(COMMAND /usr/bin/python3 -c "import vtk"
                 RESULT_VARIABLE tt_python_vtk OUTPUT_QUIET ERROR_QUIET)
 set_tests_properties(io_vtk_frames PROPERTIES FIXTURES_SETUP io_frames)
@@ -51,5 +53,3 @@ target_link_libraries(tt_pay PRIVATE tt_kernel)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
-# Frames grown by the protocols, kept as checkpoints (tests/data/README.md).
-target_compile_definitions(tt_tests PRIVATE TT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
