@@ -166,13 +166,16 @@ static int sim_observe(lua_State *L) {
   if (have) {
     q = scratch(L, (size_t)s->m->nf);
     int st = tt_face_charges(s, q, &total);
-    if (st == TT_EGEOM) {
-      lua_pushfstring(L, "the face charges do not sum to +2 (%d half-units) or a face is too "
-                         "coarse for its curvature", total);
-      w = lua_gettop(L);
-    } else if (st != TT_OK) {
-      return luaL_error(L, "observe: %s", tt_strerror(st));
-    }
+    if (st == TT_EGEOM)
+      return luaL_error(L, "observe: a degenerate corner or an edge along its vertex normal");
+    if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
+    for (int f = 0; f < s->m->nf; f++)
+      if (q[f] < -1 || q[f] > 1) {
+        lua_pushfstring(L, "face %d carries charge %f: its share of the curvature exceeds "
+                           "pi/2 (the mesh is too coarse there)", f + 1, 0.5 * q[f]);
+        w = lua_gettop(L);
+        break;
+      }
     d = scratch(L, sizeof(tt_defect) * MAXDEF);
     st = tt_defects(s, q, link, d, MAXDEF, &nd);
     if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));

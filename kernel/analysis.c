@@ -1,6 +1,6 @@
 /*
-** analysis.c: face charges of the director field by integer-counted
-** wraps, defects by union-find over charged faces, tubes by hysteresis
+** analysis.c: face charges of the director field through the discrete
+** connection of rescaled corner angles, wraps counted as integers; defects by union-find over charged faces, tubes by hysteresis
 ** thresholds on the smoothed principal curvatures, one-ring and two-ring
 ** Dijkstra from the base ring, and the band circumference of the
 ** piecewise-linear distance field. Scratch is allocated per call and
@@ -43,64 +43,130 @@ static void an_frame(const double *n, double e1[3], double e2[3]) {
 /* ---------------------------------------------------------------- */
 /* face charges                                                      */
 
+/*
+** The chart of vertex v: its corner angles theta_k (between ring
+** half-edges k and k + 1) rescaled by s = 2 pi / sum theta, so the ring
+** half-edge k sits at phi_k = s (theta_0 + ... + theta_{k-1}) in
+** [0, 2 pi). phi goes to phi[h] for each half-edge h leaving v; the face
+** of the last ring half-edge (the corner where the chart wraps) gets
+** one count in wrapf. The director's angle: its angle psi about N_v from
+** the projection of ring half-edge 0, mapped sector by sector (the
+** projected ring edges psi_k onto phi_k, linearly in between; psi
+** itself where the projected ring folds over) and symmetrized, u =
+** (f(psi) + f(psi + pi) - pi) / 2, so that n and -n give the same line.
+** Returns 0, or -1 for a degenerate corner or edge.
+*/
+static int an_chart(const tt_sim *s, int v, double *phi, int *wrapf,
+                    double *u) {
+  const tt_mesh *m = s->m;
+  const int d = m->deg[v];
+  const int *r = TT_RING(m, v);
+  const double *xv = m->x + 3 * v, *N = s->g.vn + TT_VN * v;
+  double a[TT_DEG_MAX][3], th[TT_DEG_MAX], ps[TT_DEG_MAX + 1];
+  double tot = 0;
+  for (int k = 0; k < d; k++) {
+    const double *xu = m->x + 3 * m->he_to[r[k]];
+    for (int t = 0; t < 3; t++) a[k][t] = xu[t] - xv[t];
+  }
+  for (int k = 0; k < d; k++) {
+    const double *p = a[k], *q = a[(k + 1) % d];
+    double c[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2],
+                   p[0] * q[1] - p[1] * q[0]};
+    th[k] = atan2(sqrt(dot3(c, c)), dot3(p, q));
+    tot += th[k];
+  }
+  if (!(tot > 0) || !isfinite(tot)) return -1;
+  const double sc = 2 * AN_PI / tot;
+  double cum = 0;
+  for (int k = 0; k < d; k++) {
+    phi[r[k]] = sc * cum;
+    cum += th[k];
+  }
+  wrapf[m->he_face[r[d - 1]]]++;
+  /* the tangent frame of ring half-edge 0 and the projected ring */
+  double e1[3], e2[3], z[3];
+  double an = dot3(a[0], N);
+  for (int t = 0; t < 3; t++) e1[t] = a[0][t] - an * N[t];
+  double l = sqrt(dot3(e1, e1));
+  if (!(l > 1e-9 * sqrt(dot3(a[0], a[0])))) return -1;
+  for (int t = 0; t < 3; t++) e1[t] /= l;
+  e2[0] = N[1] * e1[2] - N[2] * e1[1];
+  e2[1] = N[2] * e1[0] - N[0] * e1[2];
+  e2[2] = N[0] * e1[1] - N[1] * e1[0];
+  ps[0] = 0;
+  int folded = 0;
+  for (int k = 1; k < d; k++) {
+    double ak = dot3(a[k], N);
+    for (int t = 0; t < 3; t++) z[t] = a[k][t] - ak * N[t];
+    double p = atan2(dot3(z, e2), dot3(z, e1));
+    if (p < 0) p += 2 * AN_PI;
+    folded |= !(p > ps[k - 1]);
+    ps[k] = p;
+  }
+  ps[d] = 2 * AN_PI;
+  folded |= !(ps[d] > ps[d - 1]);
+  const double *n = s->dir + 3 * v;
+  double psi = atan2(dot3(n, e2), dot3(n, e1));
+  if (psi < 0) psi += 2 * AN_PI;
+  if (psi >= 2 * AN_PI) psi = 0;  /* a tiny negative angle rounds to 2 pi */
+  double f[2];
+  for (int w = 0; w < 2; w++) {
+    double p = psi + w * AN_PI, lift = 0;
+    if (p >= 2 * AN_PI) { p -= 2 * AN_PI; lift = 2 * AN_PI; }
+    if (folded) { f[w] = p + lift; continue; }
+    int k = 0;
+    while (k < d - 1 && p >= ps[k + 1]) k++;
+    double frac = (p - ps[k]) / (ps[k + 1] - ps[k]);
+    f[w] = phi[r[k]] + sc * th[k] * frac + lift;
+  }
+  *u = 0.5 * (f[0] + f[1] - AN_PI);
+  return 0;
+}
+
 int tt_face_charges(const tt_sim *s, signed char *q, int *total) {
   if (!s || !q || !s->dir) return TT_EINVAL;
   const tt_mesh *m = s->m;
   const int nv = m->nv, ne = m->ne, nf = m->nf;
-  double *fr = malloc(sizeof(double) * 7 * (size_t)nv);  /* e1, e2, theta */
-  double *om = malloc(sizeof(double) * (size_t)ne);
+  double *phi = malloc(sizeof(double) * 2 * (size_t)ne);
+  double *u = malloc(sizeof(double) * (size_t)nv);
   int *ke = malloc(sizeof(int) * (size_t)ne);
-  if (!fr || !om || !ke) { free(fr); free(om); free(ke); return TT_ENOMEM; }
-  /* the director's angle in each vertex's frame */
-  for (int v = 0; v < nv; v++) {
-    double *f = fr + 7 * v;
-    const double *n = s->dir + 3 * v;
-    an_frame(s->g.vn + TT_VN * v, f, f + 3);
-    f[6] = atan2(dot3(n, f + 3), dot3(n, f));
+  int *wrapf = calloc((size_t)nf, sizeof(int));
+  if (!phi || !u || !ke || !wrapf) {
+    free(phi); free(u); free(ke); free(wrapf);
+    return TT_ENOMEM;
   }
-  /* per edge i -> j (the even half-edge's direction): the connection
-  ** angle omega (i's frame angle phi arrives at j as phi + omega) and the
-  ** half-turns k that wrap the nematic difference into [-pi/2, pi/2) */
   int st = TT_OK;
+  for (int v = 0; v < nv && st == TT_OK; v++)
+    if (an_chart(s, v, phi, wrapf, u + v)) st = TT_EGEOM;
+  /* per edge i -> j (the even half-edge's direction): the transport
+  ** rho = phi_ji + pi - phi_ij (a chart angle alpha at i arrives at j as
+  ** alpha + rho) and the half-turns k that wrap the nematic difference
+  ** u_j - u_i - rho into [-pi/2, pi/2) */
   for (int e = 0; e < ne && st == TT_OK; e++) {
     int i = m->he_to[2 * e + 1], j = m->he_to[2 * e];
-    const double *xi = m->x + 3 * i, *xj = m->x + 3 * j;
-    const double *ni = s->g.vn + TT_VN * i, *nj = s->g.vn + TT_VN * j;
-    const double *fi = fr + 7 * i, *fj = fr + 7 * j;
-    double r[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-    double rr = dot3(r, r), ri = dot3(r, ni), rj = dot3(r, nj);
-    double zi[3], zj[3];
-    for (int k = 0; k < 3; k++) { zi[k] = r[k] - ri * ni[k]; zj[k] = r[k] - rj * nj[k]; }
-    if (!(dot3(zi, zi) > 1e-12 * rr && dot3(zj, zj) > 1e-12 * rr)) {
-      st = TT_EGEOM;
-      break;
-    }
-    double alpha = atan2(dot3(zi, fi + 3), dot3(zi, fi));
-    double beta = atan2(dot3(zj, fj + 3), dot3(zj, fj));
-    om[e] = beta - alpha;
-    double d = fj[6] - fi[6] - om[e];
-    ke[e] = -(int)floor((d + 0.5 * AN_PI) / AN_PI);
+    double rho = phi[2 * e + 1] + AN_PI - phi[2 * e];
+    double dd = u[j] - u[i] - rho;
+    ke[e] = -(int)floor((dd + 0.5 * AN_PI) / AN_PI);
   }
-  int sum = 0, bad = 0;
+  /* per face: the edge half-turns (negated for half-edges against their
+  ** edge's direction) plus twice the full turns of the holonomy, counted
+  ** as wraps of the charts and reversed half-edges */
+  int sum = 0;
   for (int f = 0; f < nf && st == TT_OK; f++) {
-    int h = m->f_he[f], kf = 0;
-    double hol = 0;
+    int h = m->f_he[f], kf = 0, rev = 0;
     for (int c = 0; c < 3; c++, h = m->he_next[h]) {
       int sg = h & 1 ? -1 : 1;
-      hol += sg * om[h >> 1];
       kf += sg * ke[h >> 1];
+      rev += h & 1;
     }
-    /* full turns that wrap the holonomy into (-pi, pi] */
-    int mf = (int)floor((AN_PI - hol) / (2 * AN_PI));
-    int qf = kf + 2 * mf;
-    bad |= qf < -1 || qf > 1;
+    int qf = kf + 2 * (wrapf[f] + rev - 2);
     q[f] = (signed char)qf;
     sum += qf;
   }
-  free(fr); free(om); free(ke);
+  free(phi); free(u); free(ke); free(wrapf);
   if (st != TT_OK) return st;
   if (total) *total = sum;
-  return bad || sum != 4 ? TT_EGEOM : TT_OK;
+  return TT_OK;
 }
 
 /* ---------------------------------------------------------------- */
@@ -205,6 +271,7 @@ void tt_tube_defaults(tt_tube_opts *o) {
   o->min_nv = 20;
   o->min_aspect = 1;
   o->reach = 2;
+  o->branch = 2;
 }
 
 /* packed symmetric (xx, yy, zz, xy, xz, yz) to full and back */
@@ -385,31 +452,63 @@ static double band_c1(int nv, const int *lab, const double *dist,
   return cnt ? sum / cnt : 0;
 }
 
+/* Dijkstra over one- and two-ring neighbours within each label, from the
+** sources already in q (dist 0, the rest INFINITY, pos -1 off the heap) */
+static void an_dijkstra(const tt_mesh *m, const int *lab, double *dist,
+                        an_heap *q) {
+  int *pos = q->pos;
+  while (q->n > 0) {
+    int v = heap_pop(q);
+    const int *r = TT_RING(m, v);
+    for (int k = 0; k < m->deg[v]; k++) {
+      int w = m->he_to[r[k]];
+      if (lab[w] != lab[v]) continue;
+      /* w itself, then the two-ring through w */
+      for (int k2 = -1; k2 < m->deg[w]; k2++) {
+        int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
+        if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
+        double nd2 = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
+        if (nd2 < dist[u]) { dist[u] = nd2; heap_push(q, u); }
+      }
+    }
+  }
+}
+
 int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
              int nd, tt_tube *out, int max, int *n, int *vtube) {
   if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 ||
       (nd > 0 && !d) || !(o->c_ref > 0) || !(o->grow > 0) ||
       !(o->seed >= o->grow) || !(o->aniso > 0) || o->smooth < 0 ||
-      o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0))
+      o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0) ||
+      !(o->branch >= 0))
     return TT_EINVAL;
   const tt_mesh *m = s->m;
   const int nv = m->nv;
   *n = 0;
   double *cc = malloc(sizeof(double) * 2 * (size_t)nv);
   double *buf = malloc(sizeof(double) * 12 * (size_t)nv);
-  int *lab = malloc(sizeof(int) * (size_t)nv);
+  int *lab = calloc((size_t)nv, sizeof(int));
   int *ntl = malloc(sizeof(int) * (size_t)nv);
   int *queue = malloc(sizeof(int) * (size_t)nv);
   int *heap = malloc(sizeof(int) * (size_t)nv);
   int *pos = malloc(sizeof(int) * (size_t)nv);
   int *csize = malloc(sizeof(int) * (size_t)nv);   /* per component */
   int *cadj = malloc(sizeof(int) * (size_t)nv);
+  int *seed = malloc(sizeof(int) * (size_t)nv);    /* per component */
+  int *uf = malloc(sizeof(int) * (size_t)nv);
+  int *tipv = malloc(sizeof(int) * (size_t)nv);
+  int *par = malloc(sizeof(int) * (size_t)nv);
+  int *nlab = malloc(sizeof(int) * (size_t)nv);
+  int *bpar = malloc(sizeof(int) * (size_t)nv);    /* per branch */
+  unsigned char *flag = malloc((size_t)nv);
+  an_key *key = malloc(sizeof(an_key) * (size_t)nv);
   an_tube *tb = NULL;
   int st = TT_ENOMEM;
   if (!cc || !buf || !lab || !ntl || !queue || !heap || !pos || !csize ||
-      !cadj)
+      !cadj || !seed || !uf || !tipv || !par || !nlab || !bpar || !flag || !key)
     goto done;
-  double *dist = buf;  /* reuses the smoothing scratch afterwards */
+  /* the smoothing scratch, reused afterwards */
+  double *dist = buf, *tiph = buf + nv;
   smoothed_principal(s, o->smooth, cc, buf);
   /* hysteresis: components of grow vertices that hold a seed */
   const double tseed = o->seed * o->c_ref, tgrow = o->grow * o->c_ref;
@@ -457,8 +556,11 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   for (int v = 0; v < nv; v++)
     if (lab[v] == -1 && ntl[v] != body && cadj[ntl[v]] >= 0)
       lab[v] = cadj[ntl[v]];
-  /* Dijkstra from every base ring at once, each tube on its own */
+  /* Dijkstra from every base ring at once, each component on its own; a
+  ** component that touches no rest (the whole surface tubular) starts
+  ** from its flattest vertex */
   an_heap q = {heap, pos, 0, dist};
+  for (int c = 0; c < nt; c++) seed[c] = -1;
   for (int v = 0; v < nv; v++) {
     dist[v] = INFINITY;
     pos[v] = -1;
@@ -466,23 +568,87 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++)
       if (lab[m->he_to[r[k]]] == -1) { dist[v] = 0; break; }
-    if (dist[v] == 0) heap_push(&q, v);
+    if (dist[v] == 0) { heap_push(&q, v); seed[lab[v]] = -2; }
   }
-  while (q.n > 0) {
-    int v = heap_pop(&q);
+  for (int v = 0; v < nv; v++) {
+    int c = lab[v];
+    if (c >= 0 && seed[c] != -2 && (seed[c] < 0 || cc[2 * v] < cc[2 * seed[c]]))
+      seed[c] = v;
+  }
+  for (int c = 0; c < nt; c++)
+    if (seed[c] >= 0) { dist[seed[c]] = 0; heap_push(&q, seed[c]); }
+  an_dijkstra(m, lab, dist, &q);
+  /* branches: the superlevel sets of the distance grow from the tips
+  ** down; where two meet, the one with the lower tip ends there if it
+  ** stands at least o->branch / c_ref above the junction (a side tube,
+  ** whose parent is the other), else it joins the other (a bump) */
+  int nk0 = 0;
+  for (int v = 0; v < nv; v++)
+    if (lab[v] >= 0 && isfinite(dist[v])) {
+      key[nk0].x = -dist[v];
+      key[nk0].i = v;
+      nk0++;
+    }
+  qsort(key, (size_t)nk0, sizeof *key, an_key_cmp);
+  const double hmin = o->branch / o->c_ref;
+  for (int v = 0; v < nv; v++) { uf[v] = -1; flag[v] = 0; par[v] = -1; }
+  for (int a = 0; a < nk0; a++) {
+    int v = key[a].i, roots[TT_DEG_MAX], nr = 0, best = -1;
+    uf[v] = v;
+    tiph[v] = dist[v];
+    tipv[v] = v;
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++) {
-      int w = m->he_to[r[k]];
-      if (lab[w] != lab[v]) continue;
-      /* w itself, then the two-ring through w */
-      for (int k2 = -1; k2 < m->deg[w]; k2++) {
-        int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
-        if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
-        double nd2 = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
-        if (nd2 < dist[u]) { dist[u] = nd2; heap_push(&q, u); }
-      }
+      int u = m->he_to[r[k]];
+      if (lab[u] != lab[v] || uf[u] < 0) continue;
+      int ru = uf_find(uf, u);
+      if (flag[ru]) continue;  /* a finished side branch */
+      int dup = 0;
+      for (int i = 0; i < nr; i++) dup |= roots[i] == ru;
+      if (dup) continue;
+      roots[nr++] = ru;
+      if (best < 0 || tiph[ru] > tiph[best] ||
+          (tiph[ru] == tiph[best] && tipv[ru] < tipv[best]))
+        best = ru;
     }
+    if (best < 0) continue;  /* a new tip */
+    for (int i = 0; i < nr; i++) {
+      int b = roots[i];
+      if (b == best) continue;
+      if (tiph[b] - dist[v] >= hmin) { flag[b] = 1; par[b] = best; }
+      else uf[b] = best;
+    }
+    uf[v] = best;
   }
+  /* one label per branch, in the order of the roots' vertices; a side
+  ** branch's parent is the branch its junction partner ended in */
+  int nbr = 0;
+  for (int v = 0; v < nv; v++) nlab[v] = -1;
+  for (int v = 0; v < nv; v++)
+    if (uf[v] == v) nlab[v] = nbr++;
+  for (int v = 0; v < nv; v++)
+    if (uf[v] >= 0 && uf[v] != v) nlab[v] = nlab[uf_find(uf, v)];
+  for (int v = 0; v < nv; v++)
+    if (uf[v] == v) bpar[nlab[v]] = par[v] >= 0 ? nlab[uf_find(uf, par[v])] : -1;
+  /* Dijkstra again within each branch, from its base: its vertices next
+  ** to the rest or to its parent, or the component's seed for a main
+  ** branch that touches no rest */
+  for (int v = 0; v < nv; v++) { dist[v] = INFINITY; pos[v] = -1; }
+  q.n = 0;
+  for (int v = 0; v < nv; v++) {
+    int b = nlab[v];
+    if (b < 0) continue;
+    int base = bpar[b] < 0 && seed[lab[v]] == v;
+    const int *r = TT_RING(m, v);
+    for (int k = 0; k < m->deg[v] && !base; k++) {
+      int u = m->he_to[r[k]];
+      base = lab[u] == -1 || (bpar[b] >= 0 && nlab[u] == bpar[b]);
+    }
+    if (base) { dist[v] = 0; heap_push(&q, v); }
+  }
+  for (int v = 0; v < nv; v++) lab[v] = nlab[v];
+  nt = nbr;
+  an_dijkstra(m, lab, dist, &q);
   /* per tube: base, length, tip, radius */
   tb = calloc((size_t)(nt > 0 ? nt : 1), sizeof *tb);
   if (!tb) goto done;
@@ -568,6 +734,7 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
     u->tip_vertex = t->tip;
     memcpy(u->tip, m->x + 3 * t->tip, sizeof u->tip);
     memcpy(u->base, t->base, sizeof u->base);
+    u->parent = bpar[t->label] >= 0 ? cadj[bpar[t->label]] : -1;
     u->tip_charge2 = u->base_charge2 = 0;
     double reach = o->reach * t->radius;
     for (int k = 0; k < nd; k++) {
@@ -579,6 +746,7 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   st = TT_OK;
 done:
   free(cc); free(buf); free(lab); free(ntl); free(queue); free(heap);
-  free(pos); free(csize); free(cadj); free(tb);
+  free(pos); free(csize); free(cadj); free(tb); free(seed); free(uf);
+  free(tipv); free(par); free(nlab); free(bpar); free(flag); free(key);
   return st;
 }

@@ -1,15 +1,18 @@
 /*
 ** test_analysis.c: defect charges and tubes (kernel/analysis.h) and the
 ** sphere-with-tubes builder (tt_build_tubes). Charges are integers, so
-** the charge tests are exact: the total is +4 half-units (charge 2) and
-** every face carries -1, 0 or +1, for random fields, constructed
-** defects, and fields and shapes after thermal sweeps. Tubes are checked
+** the charge tests are exact: the total is +4 half-units (charge 2),
+** every face carries -1, 0 or +1 and equals the definition recomputed
+** in real numbers, for random fields, constructed defects, fields and
+** shapes after thermal sweeps, thin tubes and frames the protocols grew. Tubes are checked
 ** against the builder's known lengths and radii, on the built meshes and
 ** after thermal sweeps.
 */
 #include "test.h"
 #include "analysis.h"
+#include "activity.h"
 #include "build.h"
+#include "checkpoint.h"
 #include "fixtures.h"
 #include "moves.h"
 #include "sim.h"
@@ -95,62 +98,103 @@ static int check_charges(const tt_sim *s, const char *what, int *np, int *nm) {
 }
 
 /*
-** The definition, computed the long way for comparison: per face, for
-** each directed edge i -> j the chord transport as vectors (zeta and
-** N x zeta at both ends), the signed angle from the transported n_i to
-** n_j about N_j wrapped into [-pi/2, pi/2); the holonomy by transporting
-** a tangent vector around the face and measuring its turn about N_a,
-** wrapped into (-pi, pi]. The sum over pi must be within 1e-6 of an
-** integer; returns that integer (2 x charge), or -99 if it is not.
+** The definition, computed the long way for comparison (kernel/analysis.h):
+** per vertex the chart (corner angles by acos, rescaled to 2 pi), the
+** chart angle of its ring edges, the director's chart angle by the
+** sector map; per face, for each directed edge i -> j (looked up in the
+** rings) the transport rho = phi_ji + pi - phi_ij and the nematic
+** difference u_j - u_i - rho wrapped into [-pi/2, pi/2) by loops; the
+** holonomy Omega_f = sum over the corners of theta (2 pi - Theta_v) /
+** Theta_v straight from the angle defects. (sum + Omega_f) / pi must be
+** within 1e-6 of an integer; returns that integer (2 x charge), or -99.
 */
-static void transport(const tt_sim *s, int i, int j, const double *u, double *w) {
-  const double *xi = s->m->x + 3 * i, *xj = s->m->x + 3 * j;
-  const double *Ni = s->g.vn + TT_VN * i, *Nj = s->g.vn + TT_VN * j;
-  double r[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-  double zi[3], zj[3], mi[3], mj[3];
-  double ri = dot(r, Ni), rj = dot(r, Nj);
-  for (int k = 0; k < 3; k++) { zi[k] = r[k] - ri * Ni[k]; zj[k] = r[k] - rj * Nj[k]; }
-  double li = sqrt(dot(zi, zi)), lj = sqrt(dot(zj, zj));
-  for (int k = 0; k < 3; k++) { zi[k] /= li; zj[k] /= lj; }
-  cross(Ni, zi, mi);
-  cross(Nj, zj, mj);
-  double a = dot(u, zi), b = dot(u, mi);
-  for (int k = 0; k < 3; k++) w[k] = a * zj[k] + b * mj[k];
-}
-
 static double signed_angle(const double *u, const double *w, const double *n) {
   double c[3];
   cross(u, w, c);
   return atan2(dot(c, n), dot(u, w));
 }
 
+static double corner(const double *x, int v, int a, int b) {
+  double p[3], r[3];
+  for (int k = 0; k < 3; k++) {
+    p[k] = x[3 * a + k] - x[3 * v + k];
+    r[k] = x[3 * b + k] - x[3 * v + k];
+  }
+  double c = dot(p, r) / sqrt(dot(p, p) * dot(r, r));
+  return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+}
+
+/* Theta_v, the chart angle of neighbour w (-1: none) and the director's
+** chart angle at v */
+static void chart(const tt_sim *s, int v, int w, double *theta, double *phiw,
+                  double *u) {
+  const tt_mesh *m = s->m;
+  int nb[TT_DEG_MAX], d = tt_mesh_ring(m, v, nb);
+  double th[TT_DEG_MAX], tot = 0;
+  for (int k = 0; k < d; k++) tot += th[k] = corner(m->x, v, nb[k], nb[(k + 1) % d]);
+  *theta = tot;
+  double acc = 0;
+  for (int k = 0; k < d; k++) {
+    if (nb[k] == w) *phiw = 2 * PI * acc / tot;
+    acc += th[k];
+  }
+  const double *N = s->g.vn + TT_VN * v;
+  double e[TT_DEG_MAX + 1][3], ang[TT_DEG_MAX + 1];
+  for (int k = 0; k < d; k++) {
+    for (int t = 0; t < 3; t++) e[k][t] = m->x[3 * nb[k] + t] - m->x[3 * v + t];
+    double p = dot(e[k], N);
+    for (int t = 0; t < 3; t++) e[k][t] -= p * N[t];
+  }
+  /* angle about N from projected edge 0, in [0, 2 pi) */
+  for (int k = 0; k < d; k++) {
+    ang[k] = signed_angle(e[0], e[k], N);
+    if (ang[k] < 0) ang[k] += 2 * PI;
+  }
+  ang[0] = 0;
+  ang[d] = 2 * PI;
+  int folded = 0;
+  for (int k = 0; k < d; k++) folded |= !(ang[k + 1] > ang[k]);
+  double f[2] = {0, 0};
+  for (int w2 = 0; w2 < 2; w2++) {
+    double n[3];
+    for (int t = 0; t < 3; t++) n[t] = (w2 ? -1 : 1) * s->dir[3 * v + t];
+    double p = signed_angle(e[0], n, N);
+    if (p < 0) p += 2 * PI;
+    if (p >= 2 * PI) p = 0;  /* -0 and below: rounds to 2 pi */
+    if (folded) { f[w2] = p; continue; }
+    double lo = 0;
+    for (int k = 0; k < d; k++) {
+      if (p >= ang[k] && p < ang[k + 1]) {
+        f[w2] = 2 * PI * (lo + th[k] * (p - ang[k]) / (ang[k + 1] - ang[k])) / tot;
+        break;
+      }
+      lo += th[k];
+    }
+  }
+  /* f[1] belongs to the direction pi ahead of f[0]: lift it there */
+  while (f[1] < f[0]) f[1] += 2 * PI;
+  while (f[1] >= f[0] + 2 * PI) f[1] -= 2 * PI;
+  *u = 0.5 * (f[0] + f[1] - PI);
+}
+
 static int face_charge_direct(const tt_sim *s, int f) {
   const tt_mesh *m = s->m;
   int v[3], h = m->f_he[f];
   for (int k = 0; k < 3; k++, h = m->he_next[h]) v[k] = tt_he_from(m, h);
-  double sum = 0;
+  double sum = 0, omega = 0;
   for (int k = 0; k < 3; k++) {
     int i = v[k], j = v[(k + 1) % 3];
-    double t[3];
-    transport(s, i, j, s->dir + 3 * i, t);
-    double dl = signed_angle(t, s->dir + 3 * j, s->g.vn + TT_VN * j);
+    double ti, tj, pij = -1, pji = -1, ui, uj;
+    chart(s, i, j, &ti, &pij, &ui);
+    chart(s, j, i, &tj, &pji, &uj);
+    if (pij < 0 || pji < 0) return -99;
+    double dl = uj - ui - (pji + PI - pij);
     while (dl >= PI / 2) dl -= PI;
     while (dl < -PI / 2) dl += PI;
     sum += dl;
+    omega += corner(m->x, i, j, v[(k + 2) % 3]) * (2 * PI - ti) / ti;
   }
-  double u[3], w[3], t0[3];
-  const double *xa = m->x + 3 * v[0], *xb = m->x + 3 * v[1], *Na = s->g.vn + TT_VN * v[0];
-  for (int k = 0; k < 3; k++) u[k] = xb[k] - xa[k];
-  double p = dot(u, Na);
-  for (int k = 0; k < 3; k++) t0[k] = u[k] - p * Na[k];
-  memcpy(u, t0, sizeof u);
-  for (int k = 0; k < 3; k++) {
-    transport(s, v[k], v[(k + 1) % 3], u, w);
-    memcpy(u, w, sizeof u);
-  }
-  double hol = signed_angle(t0, u, Na);
-  if (hol <= -PI) hol += 2 * PI;
-  double x = (sum + hol) / PI, r = floor(x + 0.5);
+  double x = (sum + omega) / PI, r = floor(x + 0.5);
   return fabs(x - r) < 1e-6 ? (int)r : -99;
 }
 
@@ -160,7 +204,11 @@ static int check_direct(const tt_sim *s) {
   ASSERT(q);
   ASSERT_OK(tt_face_charges(s, q, NULL));
   int bad = 0;
-  for (int f = 0; f < s->m->nf; f++) bad += face_charge_direct(s, f) != q[f];
+  for (int f = 0; f < s->m->nf; f++) {
+    int dq = face_charge_direct(s, f);
+    if (dq != q[f] && bad < 5) fprintf(stderr, "face %d: kernel %d, direct %d\n", f, q[f], dq);
+    bad += dq != q[f];
+  }
   free(q);
   ASSERT(bad == 0);
   return 0;
@@ -169,30 +217,47 @@ static int check_direct(const tt_sim *s) {
 /* ---------------------------------------------------------------- */
 /* charges of arbitrary fields                                       */
 
+/* a sphere with thin grafted tubes: {body radius, k, tube radius, length} */
+static int thin_graft(const double *c, tt_mesh **m) {
+  tt_graft_opts o;
+  tt_graft_defaults(&o);
+  o.radius = c[0];
+  o.k = (int)c[1];
+  o.tube_radius = c[2];
+  o.tube_length = c[3];
+  ASSERT_OK(tt_build_tubes(&o, m));
+  return 0;
+}
+
 /*
 ** Random director fields (20 per mesh) on icospheres of frequency 1 (the
-** icosahedron, the coarsest: 20 faces), 3, 8 and 16, and on the body plan
-** at n = 300 and 3000: exact total +4, every face -1, 0 or +1, and every
-** face's charge equal to the definition computed the long way (sum of
-** the wrapped angles plus the wrapped holonomy, over pi, an integer to
-** 1e-6). A
-** constant 3D direction projected everywhere, and the same with every
-** director flipped (head-tail symmetry) give the same charges.
+** icosahedron, the coarsest: 20 faces), 3, 8 and 16, on the body plan at
+** n = 300 and 3000, and on spheres with thin grafted tubes (6 of radius
+** 1.0 on R = 8, 12 of radius 1.25 on R = 10, 3 of radius 1.5 on R = 6;
+** 6 to 9 vertices around): exact total +4, every face -1, 0 or +1, and
+** every face's charge equal to the definition computed the long way
+** (the wrapped transported angles plus the face's share of the angle
+** defects, over pi, an integer to 1e-6). A constant 3D direction
+** projected everywhere, and the same with every director flipped
+** (head-tail symmetry) give the same charges.
 */
 int test_analysis_charge_random(void) {
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(rng, 5);
   static const int nus[] = {1, 3, 8, 16};
   static const int ns[] = {300, 3000};
-  for (int mesh = 0; mesh < 6; mesh++) {
+  static const double thin[][4] = {{8, 6, 1.0, 12}, {10, 12, 1.25, 15}, {6, 3, 1.5, 10}};
+  for (int mesh = 0; mesh < 9; mesh++) {
     tt_mesh *m;
     if (mesh < 4) {
       ASSERT_OK(tt_build_icosphere(nus[mesh], &m, NULL));
-    } else {
+    } else if (mesh < 6) {
       tt_hydra_opts o;
       tt_hydra_defaults(&o);
       o.n = ns[mesh - 4];
       ASSERT_OK(tt_build_hydra(&o, &m));
+    } else {
+      if (thin_graft(thin[mesh - 6], &m)) return 1;
     }
     tt_sim *s;
     ASSERT_OK(nematic_sim(m, 3, &s));
@@ -205,7 +270,8 @@ int test_analysis_charge_random(void) {
       pmax = np > pmax ? np : pmax;
     }
     printf("%s N=%d: random fields, up to %d +1/2 faces of %d\n",
-           mesh < 4 ? "icosphere" : "body plan", s->m->nv, pmax, s->m->nf);
+           mesh < 4 ? "icosphere" : mesh < 6 ? "body plan" : "thin tubes",
+           s->m->nv, pmax, s->m->nf);
     /* a constant direction, projected, and its negative */
     signed char *q1 = malloc((size_t)s->m->nf), *q2 = malloc((size_t)s->m->nf);
     ASSERT(q1 && q2);
@@ -233,38 +299,130 @@ int test_analysis_charge_random(void) {
 /*
 ** Fluctuating shapes and fields: 10^3 sweeps with every term of the
 ** paper on (kappa 10, kpar 20, kperp 30, eps_LL 6), from random
-** directors, on an icosphere (N = 642) and the body plan (N = 600):
+** directors, on an icosphere (N = 642) and the body plan (N = 600), and
+** 200 on six tubes of radius 1.25 grafted on R = 8 (N = 1074):
 ** the invariants hold every 100 sweeps and the charges agree with the
 ** long-way definition face by face. On the sphere the field anneals
 ** towards the nematic ground state of a sphere, four +1/2 defects:
 ** after 10^3 sweeps at most 12 charged faces remain (measured: 4).
 */
 int test_analysis_charge_sweeps(void) {
-  for (int mesh = 0; mesh < 2; mesh++) {
+  static const double thin[4] = {8, 6, 1.25, 12};
+  for (int mesh = 0; mesh < 3; mesh++) {
     tt_mesh *m;
     if (mesh == 0) {
       ASSERT_OK(tt_build_icosphere(8, &m, NULL));
-    } else {
+    } else if (mesh == 1) {
       tt_hydra_opts o;
       tt_hydra_defaults(&o);
       o.n = 600;
       ASSERT_OK(tt_build_hydra(&o, &m));
+    } else {
+      if (thin_graft(thin, &m)) return 1;
     }
     tt_sim *s;
     ASSERT_OK(nematic_sim(m, 11, &s));
     paper_params(s, 10);
     int np = 0, nm = 0;
-    for (int block = 0; block < 10; block++) {
+    for (int block = 0; block < (mesh < 2 ? 10 : 2); block++) {
       tt_sweeps(s, 100, NULL);
       if (check_charges(s, "after sweeps", &np, &nm)) return 1;
       if (check_direct(s)) return 1;
     }
-    printf("%s N=%d after 1000 sweeps: %d +1/2 and %d -1/2 faces\n",
-           mesh ? "body plan" : "icosphere", s->m->nv, np, nm);
+    printf("%s N=%d after %d sweeps: %d +1/2 and %d -1/2 faces\n",
+           mesh == 0 ? "icosphere" : mesh == 1 ? "body plan" : "thin tubes",
+           s->m->nv, mesh < 2 ? 1000 : 200, np, nm);
     if (mesh == 0) ASSERT(np + nm <= 12);
     ASSERT(fx_brute_check(s->m) == 0);
     tt_sim_free(s);
   }
+  return 0;
+}
+
+/*
+** The coarsest closed mesh, a regular tetrahedron (edge 1.2): every
+** vertex has Theta = pi, so every face's holonomy is Omega_f = 3 (pi/3)
+** (2 pi - pi) / pi = pi, and its index (sum of three wrapped differences
+** in [-3 pi/2, 3 pi/2) + pi) / 2 pi lies in [-1/4, 5/4): twice it is 0,
+** 1 or 2. Over 500 random fields: the total is +4, every face is 0, 1 or
+** 2 and equals the long-way definition, and both 2 (a face carrying +1
+** alone) and 0 occur.
+*/
+int test_analysis_charge_tetra(void) {
+  const int f[] = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
+  const double x[] = {0, 0, 0, 1.2, 0, 0, 0.6, 1.0392304845413264, 0,
+                      0.6, 0.34641016151377546, 0.9797958971132712};
+  tt_mesh *m;
+  ASSERT_OK(tt_mesh_new(4, x, 4, f, &m));
+  tt_sim *s;
+  ASSERT_OK(nematic_sim(m, 8, &s));
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  ASSERT(rng);
+  gsl_rng_set(rng, 17);
+  int seen[3] = {0, 0, 0};
+  for (int rep = 0; rep < 500; rep++) {
+    random_field(s, rng);
+    signed char q[4];
+    int total = -99;
+    ASSERT_OK(tt_face_charges(s, q, &total));
+    ASSERT(total == 4);
+    for (int k = 0; k < 4; k++) {
+      ASSERT(q[k] >= 0 && q[k] <= 2);
+      seen[q[k]]++;
+      ASSERT(face_charge_direct(s, k) == q[k]);
+    }
+  }
+  printf("tetrahedron: faces with charge2 0, 1, 2: %d, %d, %d\n", seen[0], seen[1], seen[2]);
+  ASSERT(seen[0] > 0 && seen[2] > 0);
+  gsl_rng_free(rng);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* a frame grown by a protocol (tests/data/README.md) */
+static int load_frame(const char *name, tt_sim **s) {
+  char path[1024], msg[256];
+  snprintf(path, sizeof path, "%s/%s", TT_TEST_DATA_DIR, name);
+  tt_activity *a = NULL;
+  int st = tt_checkpoint_load(path, s, &a, NULL, NULL, msg, sizeof msg);
+  if (st) fprintf(stderr, "%s: %s\n", path, msg);
+  ASSERT_OK(st);
+  tt_activity_free(a);
+  return 0;
+}
+
+/*
+** Frames the overexpression protocol grew (tests/data/README.md): at N =
+** 2000 after 31000 sweeps (nine tubes of radius 1.4-1.8 on the body, the
+** scene where the chord-transport count of the previous method totalled
+** +1 instead of +2, for its own field and for every random field tried)
+** and at N = 1000 after 41000 sweeps (the whole surface a branched tube
+** of radius ~1.4). The frame's own field and 10 random fields on each:
+** exact total +4, every face -1, 0 or +1, every face equal to the
+** definition computed the long way.
+*/
+int test_analysis_charge_frames(void) {
+  static const char *const names[] = {"overexpress_n2000_31k.tt",
+                                      "overexpress_n1000_41k.tt"};
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  ASSERT(rng);
+  gsl_rng_set(rng, 9);
+  for (int i = 0; i < 2; i++) {
+    tt_sim *s;
+    if (load_frame(names[i], &s)) return 1;
+    ASSERT(s->dir);
+    int np, nm;
+    if (check_charges(s, names[i], &np, &nm)) return 1;
+    if (check_direct(s)) return 1;
+    printf("%s: its own field has %d +1/2 and %d -1/2 faces\n", names[i], np, nm);
+    for (int rep = 0; rep < 10; rep++) {
+      random_field(s, rng);
+      if (check_charges(s, "random field on a frame", NULL, NULL)) return 1;
+      if (check_direct(s)) return 1;
+    }
+    tt_sim_free(s);
+  }
+  gsl_rng_free(rng);
   return 0;
 }
 
@@ -521,7 +679,8 @@ int test_analysis_defect_clusters(void) {
 int test_analysis_build_tubes(void) {
   static const struct { double R, r, L; int kmax; } cases[] = {
     {10, 2.5, 15, 3}, {10, 2, 8, 3}, {8, 2.5, 10, 3}, {12, 3, 15, 3},
-    {15, 2.2, 20, 12}, {20, 4, 25, 6}, {30, 2.5, 12, 12}, {14, 4.5, 20, 2}};
+    {15, 2.2, 20, 12}, {20, 4, 25, 6}, {30, 2.5, 12, 12}, {14, 4.5, 20, 2},
+    {8, 1.0, 12, 6}, {10, 1.25, 15, 3}, {6, 1.5, 10, 3}};
   char msg[256];
   int built = 0;
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
@@ -570,7 +729,7 @@ int test_analysis_build_tubes(void) {
   printf("%d graft meshes pass every invariant\n", built);
   /* out of range */
   static const double bad[][4] = {
-    {3, 1, 2, 6}, {10, -1, 2.5, 12}, {10, 13, 2.5, 12}, {10, 1, 1.5, 12},
+    {3, 1, 2, 6}, {10, -1, 2.5, 12}, {10, 13, 2.5, 12}, {10, 1, 0.9, 12},
     {10, 1, 3.6, 12}, {10, 1, 2.5, 3}, {10, 1, 2.5, 1001}, {NAN, 1, 2.5, 12},
     {6, 12, 2, 12} /* twelve tubes of radius 2 on R = 6 do not fit */};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
@@ -621,10 +780,10 @@ static int match(const tt_sim *s, const tt_graft_opts *o, const double *p) {
 ** Check the detected tubes against the builder's: exactly k, each
 ** matched to a distinct built tube by its tip (within tip_tol of the
 ** built apex vertex), length within ltol and radius within rtol of the
-** nominal ones (relative). Prints the numbers.
+** nominal ones (relative), radius_c1 within c1tol. Prints the numbers.
 */
 static int check_tubes(const tt_sim *s, const tt_graft_opts *o, double ltol,
-                       double rtol, double tip_tol, const char *what) {
+                       double rtol, double c1tol, double tip_tol, const char *what) {
   tt_tube t[TT_GRAFT_K_MAX + 2];
   int n, *vt = malloc(sizeof(int) * (size_t)s->m->nv);
   ASSERT(vt);
@@ -644,7 +803,7 @@ static int check_tubes(const tt_sim *s, const tt_graft_opts *o, double ltol,
     ASSERT(vt[o->tip[b]] == i);
     ASSERT_REL(t[i].length, o->tube_length, ltol);
     ASSERT_REL(t[i].radius, o->tube_radius, rtol);
-    ASSERT_REL(t[i].radius_c1, o->tube_radius, rtol);
+    ASSERT_REL(t[i].radius_c1, o->tube_radius, c1tol);
     ASSERT(i == 0 || t[i].length <= t[i - 1].length);
     int cnt = 0;
     for (int v = 0; v < s->m->nv; v++) cnt += vt[v] == i;
@@ -699,13 +858,13 @@ int test_analysis_tubes_built(void) {
   for (int k = 1; k <= 3; k++) {
     tt_graft_opts o;
     ASSERT_OK(graft_sim(k, 1, &o, &s));
-    if (check_tubes(s, &o, 0.1, 0.1, 0.5, "built")) return 1;
+    if (check_tubes(s, &o, 0.1, 0.1, 0.1, 0.5, "built")) return 1;
     tt_sim_free(s);
     tt_graft_defaults(&o);
     o.radius = 12; o.tube_radius = 2; o.tube_length = 10; o.k = k;
     ASSERT_OK(tt_build_tubes(&o, &m));
     ASSERT_OK(tt_sim_new(m, 1, &s));
-    if (check_tubes(s, &o, 0.1, 0.1, 0.5, "built, thin")) return 1;
+    if (check_tubes(s, &o, 0.1, 0.1, 0.1, 0.5, "built, thin")) return 1;
     tt_sim_free(s);
   }
   return 0;
@@ -761,7 +920,7 @@ int test_analysis_tubes_thermal(void) {
     if (stabilize(s, &o)) return 1;
     tt_sweeps(s, 200, NULL);
     ASSERT(fx_energy_drift(s) < 1e-8);
-    if (check_tubes(s, &o, 0.1, 0.1, 2.0, "200 sweeps")) return 1;
+    if (check_tubes(s, &o, 0.1, 0.1, 0.1, 2.0, "200 sweeps")) return 1;
     tt_sim_free(s);
   }
   tt_mesh *m;
@@ -829,6 +988,174 @@ int test_analysis_tube_charges(void) {
   return 0;
 }
 
+/*
+** Tubes holding more area than the body: 3 tubes of radius 1.5 and
+** length 20 on a body of R = 6 (tube area 1.2 x the body's), 12 of
+** radius 1.0 and length 15 on R = 8 (1.6 x), with c_ref = 1 / r: k
+** tubes, tips on the apexes, lengths within 10% (the base sits in the
+** flare), the circumference radius within 10% (9 vertices around: the
+** inscribed polygon is 2% short) and radius_c1 within 15% (the
+** discrete shape operator of a 9-sided prism runs 5-13% high). The
+** areas are summed in the test from the builder's tags.
+*/
+int test_analysis_tubes_dominate(void) {
+  static const double cases[][4] = {{6, 3, 1.5, 20}, {8, 12, 1.0, 15}};
+  for (int i = 0; i < 2; i++) {
+    tt_graft_opts o;
+    tt_graft_defaults(&o);
+    o.radius = cases[i][0];
+    o.k = (int)cases[i][1];
+    o.tube_radius = cases[i][2];
+    o.tube_length = cases[i][3];
+    tt_mesh *m;
+    ASSERT_OK(tt_build_tubes(&o, &m));
+    tt_sim *s;
+    ASSERT_OK(tt_sim_new(m, 1, &s));
+    double at = 0, ab = 0;
+    for (int f = 0; f < s->m->nf; f++) {
+      int h = s->m->f_he[f], tube = 0;
+      for (int c = 0; c < 3; c++, h = s->m->he_next[h])
+        tube |= s->m->tag[s->m->he_to[h]] != TT_TAG_NONE;
+      if (tube) at += s->g.fn[TT_FN * f + 3]; else ab += s->g.fn[TT_FN * f + 3];
+    }
+    printf("tube area %.0f, body area %.0f\n", at, ab);
+    ASSERT(at > ab);
+    if (check_tubes(s, &o, 0.1, 0.1, 0.15, 0.5, "tubes dominate")) return 1;
+    tt_sim_free(s);
+  }
+  return 0;
+}
+
+/*
+** The tube detector on the frames the overexpression protocol grew
+** (tests/data/README.md; c_perp = 1, kappa 10, kperp 30: the mean-field
+** optimum radius sqrt((kappa + kperp) / kperp) / c_perp is 1.15, thermal
+** tubes run wider). At N = 1000 the whole surface is a branched network
+** of tubes with a few vertices of rest: the detector must split it into
+** its arms (at least 5 counted by eye on a picture; a single component
+** taken as one tube, as before the branch decomposition, covers 992 of
+** 1000 vertices with a circumference radius of 4.9). At N = 2000 there
+** are nine or more protrusions. On both: every tube holds its tip, no
+** tube holds half the surface, both radii lie in [1, 2.6] (a tube that
+** is two merged arms gives a circumference radius of 3 to 5), length at
+** least a radius, parents from the list, and the tip is a closed cap:
+** the angle defects (the discrete Gaussian curvature, computed here
+** from the corner angles) of the tube's vertices within 2 radius_c1 of
+** the tip sum to at least pi, half a hemisphere's 2 pi (measured:
+** 0.72-0.92 of 2 pi; a tip on the flank of a tube would give about 0).
+*/
+int test_analysis_tubes_frames(void) {
+  static const char *const names[] = {"overexpress_n1000_41k.tt",
+                                      "overexpress_n2000_31k.tt"};
+  static const int least[] = {5, 9};
+  for (int i = 0; i < 2; i++) {
+    tt_sim *s;
+    if (load_frame(names[i], &s)) return 1;
+    static tt_defect d[256];
+    int nd;
+    if (defects(s, d, &nd)) return 1;
+    tt_tube t[64];
+    int n, *vt = malloc(sizeof(int) * (size_t)s->m->nv);
+    ASSERT(vt);
+    ASSERT_OK(find_tubes(s, 1.0, d, nd, t, 64, &n, vt));
+    printf("%s: %d tubes\n", names[i], n);
+    ASSERT(n >= least[i] && n <= 64);
+    for (int k = 0; k < n; k++) {
+      int cnt = 0;
+      for (int v = 0; v < s->m->nv; v++) cnt += vt[v] == k;
+      printf("  L %5.2f r %.2f (c1: %.2f) N %3d parent %2d tip %+d base %+d\n",
+             t[k].length, t[k].radius, t[k].radius_c1, t[k].nv, t[k].parent,
+             t[k].tip_charge2, t[k].base_charge2);
+      ASSERT(cnt == t[k].nv && vt[t[k].tip_vertex] == k);
+      ASSERT(2 * t[k].nv < s->m->nv);
+      ASSERT(t[k].radius >= 1 && t[k].radius <= 2.6);
+      ASSERT(t[k].radius_c1 >= 1 && t[k].radius_c1 <= 2.6);
+      ASSERT(t[k].parent >= -1 && t[k].parent < n && t[k].parent != k);
+      ASSERT(t[k].length >= t[k].radius);
+      double kcap = 0, rcap = 2 * t[k].radius_c1;
+      for (int v = 0; v < s->m->nv; v++) {
+        if (vt[v] != k || dist(s->m->x + 3 * v, t[k].tip) > rcap) continue;
+        int nb[TT_DEG_MAX], dg = tt_mesh_ring(s->m, v, nb);
+        double th = 0;
+        for (int j = 0; j < dg; j++) th += corner(s->m->x, v, nb[j], nb[(j + 1) % dg]);
+        kcap += 2 * PI - th;
+      }
+      printf("    cap: angle defect %.2f x 2 pi\n", kcap / (2 * PI));
+      ASSERT(kcap >= PI);
+    }
+    free(vt);
+    tt_sim_free(s);
+  }
+  return 0;
+}
+
+/*
+** Nematic on a rigid sphere (Lubensky & Prost 1992; Nelson 2002): an
+** icosphere of frequency 8 (N = 642, R = 8), Lebwohl-Lasher only, no
+** shifts and no flips, annealed from random directors with beta eps_LL
+** rising geometrically from 0.5 to 20 over 5000 sweeps in 20 steps. The
+** ground state of a nematic on a sphere has four +1/2 defects at the
+** corners of a regular tetrahedron, 109.47 degrees apart seen from the
+** centre. Checked: positions and topology unchanged bit for bit, four
+** charged clusters each of +1/2 (total +2 exactly), the mean of their six
+** pairwise angles within 10 degrees of 109.47 (measured over seeds 1-16:
+** 108.7-117.7, 15 of them within 1.3 degrees; a near-planar metastable
+** arrangement gives the rest, random positions would average 90). Under
+** 0.3 s in Release.
+*/
+int test_analysis_nematic_shell(void) {
+  tt_mesh *m;
+  double R;
+  ASSERT_OK(tt_build_icosphere(8, &m, &R));
+  tt_sim *s;
+  ASSERT_OK(tt_sim_new(m, 1, &s));
+  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_LL));
+  const tt_mesh *mm = s->m;
+  double *x0 = malloc(sizeof(double) * 3 * (size_t)mm->nv);
+  int *he0 = malloc(sizeof(int) * 2 * (size_t)mm->ne);
+  ASSERT(x0 && he0);
+  memcpy(x0, mm->x, sizeof(double) * 3 * (size_t)mm->nv);
+  memcpy(he0, mm->he_to, sizeof(int) * 2 * (size_t)mm->ne);
+  s->eps_ll = 1;
+  s->weight[TT_MOVE_SHIFT] = 0;
+  s->weight[TT_MOVE_FLIP] = 0;
+  s->sigma_phi = 1.0;
+  const int steps = 20;
+  for (int k = 0; k < steps; k++) {
+    s->beta = 0.5 * pow(20 / 0.5, (double)k / (steps - 1));
+    tt_sim_refresh(s);
+    tt_sweeps(s, 5000 / steps, NULL);
+  }
+  ASSERT(memcmp(x0, mm->x, sizeof(double) * 3 * (size_t)mm->nv) == 0);
+  ASSERT(memcmp(he0, mm->he_to, sizeof(int) * 2 * (size_t)mm->ne) == 0);
+  free(x0);
+  free(he0);
+  static tt_defect d[256];
+  int nd;
+  if (defects(s, d, &nd)) return 1;
+  double p[4][3];
+  int nc = 0;
+  for (int i = 0; i < nd; i++) {
+    if (!d[i].charge2) continue;
+    ASSERT(d[i].charge2 == 1);
+    ASSERT(nc < 4);
+    memcpy(p[nc++], d[i].x, sizeof p[0]);
+  }
+  ASSERT(nc == 4);
+  double mean = 0;
+  for (int i = 0; i < 4; i++)
+    for (int j = i + 1; j < 4; j++) {
+      double c = dot(p[i], p[j]) / sqrt(dot(p[i], p[i]) * dot(p[j], p[j]));
+      mean += acos(c > 1 ? 1 : c) * 180 / PI / 6;
+    }
+  printf("nematic shell N=%d: 4 +1/2 defects, mean angle %.1f degrees "
+         "(tetrahedron 109.47), LL energy per bond %.3f\n", mm->nv, mean,
+         s->e[TT_E_LL] / mm->ne);
+  ASSERT(fabs(mean - 109.47) <= 10);
+  tt_sim_free(s);
+  return 0;
+}
+
 /* bad tube options */
 int test_analysis_tubes_rejects(void) {
   tt_mesh *m;
@@ -840,7 +1167,8 @@ int test_analysis_tubes_rejects(void) {
   int n = -1;
   tt_tube_defaults(&o);
   ASSERT(o.c_ref == 1 && o.seed == 0.6 && o.grow == 0.4 && o.aniso == 0.5 &&
-         o.smooth == 1 && o.min_nv == 20 && o.min_aspect == 1 && o.reach == 2);
+         o.smooth == 1 && o.min_nv == 20 && o.min_aspect == 1 && o.reach == 2 &&
+         o.branch == 2);
   ASSERT_OK(tt_tubes(s, &o, NULL, 0, NULL, 0, &n, NULL));
   ASSERT(n == 0);
   tt_tube_opts b = o;
@@ -851,6 +1179,9 @@ int test_analysis_tubes_rejects(void) {
   ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
   b = o;
   b.smooth = -1;
+  ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
+  b = o;
+  b.branch = -0.5;
   ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
   ASSERT(tt_tubes(s, &o, NULL, 1, t, 2, &n, NULL) == TT_EINVAL);
   ASSERT(tt_tubes(s, &o, NULL, 0, NULL, 2, &n, NULL) == TT_EINVAL);
