@@ -169,10 +169,10 @@ static int sim_observe(lua_State *L) {
     if (st == TT_EGEOM)
       return luaL_error(L, "observe: a degenerate corner or an edge along its vertex normal");
     if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
-    for (int f = 0; f < s->m->nf; f++)
-      if (q[f] < -1 || q[f] > 1) {
+    for (int k = 0; k < s->m->nf; k++)
+      if (q[k] < -1 || q[k] > 1) {
         lua_pushfstring(L, "face %d carries charge %f: its share of the curvature exceeds "
-                           "pi/2 (the mesh is too coarse there)", f + 1, 0.5 * q[f]);
+                           "pi/2 (the mesh is too coarse there)", k + 1, 0.5 * q[k]);
         w = lua_gettop(L);
         break;
       }
