@@ -11,6 +11,7 @@ add_library(tt_kernel STATIC
   moves.c
   team.c
   activity.c
+  shape.c
 )
 target_include_directories(tt_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Threads: the second half of a split sweep (team.c, POSIX threads).

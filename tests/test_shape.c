@@ -1,0 +1,181 @@
+/*
+** test_shape.c: the spherical-harmonic transform of the radius
+** (kernel/shape.h). Surfaces are built as known combinations of
+** harmonics written out here independently of GSL (closed Cartesian
+** forms for l = 2, 3; Bonnet's recurrence for Y_l0; the sectoral
+** formula for Y_ll), and the transform must give the amplitudes back.
+*/
+#include "test.h"
+#include "build.h"
+#include "moves.h"
+#include "shape.h"
+#include "sim.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+#define LMAX 12
+#define NC ((LMAX + 1) * (LMAX + 1))
+
+/* real orthonormal Y_lm at the unit vector (x, y, z), for the modes the
+** tests use, each from its own formula */
+static double ylm(int l, int m, double x, double y, double z) {
+  if (l == 2 && m == 0) return sqrt(5 / (16 * PI)) * (3 * z * z - 1);
+  if (l == 2 && m == 2) return sqrt(15 / (16 * PI)) * (x * x - y * y);
+  if (l == 2 && m == -2) return sqrt(15 / (4 * PI)) * x * y;
+  if (l == 3 && m == -1) return sqrt(21 / (32 * PI)) * y * (5 * z * z - 1);
+  if (m == 0) {  /* Bonnet: (n + 1) P_n+1 = (2n + 1) z P_n - n P_n-1 */
+    double p0 = 1, p1 = z;
+    for (int n = 1; n < l; n++) {
+      double p2 = ((2 * n + 1) * z * p1 - n * p0) / (n + 1);
+      p0 = p1;
+      p1 = p2;
+    }
+    return sqrt((2 * l + 1) / (4 * PI)) * (l == 0 ? 1 : p1);
+  }
+  if (m == l) {  /* sqrt 2 N_ll (2l - 1)!! sin^l t cos(l p) */
+    double f = 1, df = 1;
+    for (int k = 2; k <= 2 * l; k++) f *= k;
+    for (int k = 2 * l - 1; k > 1; k -= 2) df *= k;
+    double st = sqrt(x * x + y * y);
+    return sqrt(2.0) * sqrt((2 * l + 1) / (4 * PI) / f) * df * pow(st, l) *
+           cos(l * atan2(y, x));
+  }
+  return NAN;
+}
+
+/* the modes put on the surfaces: (l, m, amplitude) */
+static const struct { int l, m; double c; } modes[] = {
+  {2, 0, 0.02}, {2, 2, 0.015}, {2, -2, -0.01}, {3, -1, 0.012},
+  {12, 0, 0.004}, {12, 12, 0.004},
+};
+#define NMODES ((int)(sizeof modes / sizeof modes[0]))
+
+/* every vertex of m moved along its direction from the origin to radius
+** r0 (1 + sum c Y_lm) */
+static void put_modes(tt_mesh *m, double r0) {
+  for (int v = 0; v < m->nv; v++) {
+    double *p = m->x + 3 * v;
+    double r = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    double x = p[0] / r, y = p[1] / r, z = p[2] / r, u = 0;
+    for (int k = 0; k < NMODES; k++) u += modes[k].c * ylm(modes[k].l, modes[k].m, x, y, z);
+    p[0] = r0 * (1 + u) * x;
+    p[1] = r0 * (1 + u) * y;
+    p[2] = r0 * (1 + u) * z;
+  }
+}
+
+/* the largest error of the put modes' amplitudes, and of every other
+** coefficient with l = 2 .. LMAX */
+static void errors(const double *a, double *emode, double *eother) {
+  double want[NC];
+  memset(want, 0, sizeof want);
+  for (int k = 0; k < NMODES; k++) want[modes[k].l * modes[k].l + modes[k].l + modes[k].m] = modes[k].c;
+  *emode = *eother = 0;
+  for (int i = 4; i < NC; i++) {
+    double e = fabs(a[i] - want[i]);
+    if (want[i] != 0) { if (e > *emode) *emode = e; }
+    else if (e > *eother) *eother = e;
+  }
+}
+
+/*
+** A regular icosphere (nu = 16, N = 2562, R = 14.7) carrying six known
+** modes of amplitude 0.004-0.02 up to l = 12. The transform returns them
+** within 1e-4 (measured 1.8e-5), every other coefficient of l = 2..12
+** below 1e-4 (measured 3.9e-5): 2.5% of the smallest amplitude. The
+** residue is second order in the amplitudes (the centre and R move with
+** the shape) plus the quadrature's error; a wrong normalization, sign,
+** phase convention or index mapping of any one mode is off by >= 20%.
+** The solid angles sum to 4 pi to 1e-12 (the exact sum of a closed
+** star-shaped surface), and a sphere's own coefficients (l >= 1) stay
+** below 1e-5 (measured 3e-6: the quadrature of the icosahedral invariants
+** of l = 6, 10, 12 times u = R0 / R - 1 = 5e-4).
+*/
+int test_shape_modes_regular(void) {
+  tt_mesh *m;
+  double r0;
+  ASSERT_OK(tt_build_icosphere(16, &m, &r0));
+  double a[NC];
+  tt_shape_info in;
+  ASSERT_OK(tt_shape_modes(m, LMAX, a, &in));
+  ASSERT_NEAR(in.solid, 4 * PI, 1e-12);
+  ASSERT_REL(in.radius, r0, 2e-3);  /* flat faces enclose a little less */
+  for (int i = 1; i < NC; i++) ASSERT_NEAR(a[i], 0, 1e-5);
+  put_modes(m, r0);
+  ASSERT_OK(tt_shape_modes(m, LMAX, a, &in));
+  ASSERT_NEAR(in.solid, 4 * PI, 1e-12);
+  double emode, eother;
+  errors(a, &emode, &eother);
+  ASSERT_NEAR(emode, 0, 1e-4);
+  ASSERT_NEAR(eother, 0, 1e-4);
+  double p[LMAX + 1];
+  tt_shape_power(a, LMAX, p);
+  ASSERT_REL(p[12], (0.004 * 0.004 * 2) / 25, 0.1);
+  tt_mesh_free(m);
+  return 0;
+}
+
+/*
+** The same modes on an irregular triangulation: an icosphere (nu = 12, N
+** = 1442) after 300 fluid sweeps at kappa = 10 (vertices displaced in the
+** plane, edges flipped, degrees 4-8), every vertex then moved along its
+** direction from the vertices' mean onto r0 (1 + sum c Y_lm). The solid
+** angle weights now vary from vertex to vertex by ~20%, and the lumped
+** quadrature errs more: the amplitudes come back within 1.5e-4 (measured
+** 3e-5), every other coefficient below 2e-4 (measured 8e-5).
+*/
+int test_shape_modes_irregular(void) {
+  tt_mesh *m0;
+  ASSERT_OK(tt_build_icosphere(12, &m0, NULL));
+  tt_sim *s;
+  ASSERT_OK(tt_sim_new(m0, 5, &s));
+  for (int k = 0; k < 300; k++) tt_sweep(s);
+  tt_mesh *m;
+  ASSERT_OK(tt_mesh_clone(s->m, &m));
+  tt_sim_free(s);
+  double c[3] = {0, 0, 0}, r0 = 0;
+  for (int v = 0; v < m->nv; v++)
+    for (int k = 0; k < 3; k++) c[k] += m->x[3 * v + k] / m->nv;
+  for (int v = 0; v < m->nv; v++) {
+    double *p = m->x + 3 * v;
+    for (int k = 0; k < 3; k++) p[k] -= c[k];
+    r0 += sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) / m->nv;
+  }
+  put_modes(m, r0);
+  double a[NC];
+  tt_shape_info in;
+  ASSERT_OK(tt_shape_modes(m, LMAX, a, &in));
+  ASSERT_NEAR(in.solid, 4 * PI, 1e-12);
+  double emode, eother;
+  errors(a, &emode, &eother);
+  ASSERT_NEAR(emode, 0, 1.5e-4);
+  ASSERT_NEAR(eother, 0, 2e-4);
+  tt_mesh_free(m);
+  return 0;
+}
+
+/*
+** Bad arguments: lmax outside [0, 64] (TT_EINVAL); a surface that is not
+** star-shaped about its centre (one vertex of an icosphere pulled through
+** to the far side, so its faces are seen from inside: TT_EGEOM); GSL
+** status failures cannot be provoked with valid arguments (the cosine is
+** clamped to [-1, 1]).
+*/
+int test_shape_modes_rejects(void) {
+  tt_mesh *m;
+  ASSERT_OK(tt_build_icosphere(3, &m, NULL));
+  double a[(TT_SHAPE_LMAX + 2) * (TT_SHAPE_LMAX + 2)];
+  ASSERT(tt_shape_modes(m, -1, a, NULL) == TT_EINVAL);
+  ASSERT(tt_shape_modes(m, TT_SHAPE_LMAX + 1, a, NULL) == TT_EINVAL);
+  ASSERT_OK(tt_shape_modes(m, TT_SHAPE_LMAX, a, NULL));
+  for (int k = 0; k < 3; k++) m->x[k] *= -0.5;
+  tt_shape_info in;
+  ASSERT(tt_shape_modes(m, 4, a, &in) == TT_EGEOM);
+  ASSERT(in.solid < 4 * PI - 1e-3);
+  tt_mesh_free(m);
+  return 0;
+}
