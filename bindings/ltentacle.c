@@ -1738,6 +1738,7 @@ LTT_EXPORT int luaopen_tentacle(lua_State *L) {
   luaL_setfuncs(L, sim_methods, 0);
   luaL_setfuncs(L, ltt_io_methods, 0);
   luaL_setfuncs(L, ltt_analysis_methods, 0);
+  luaL_setfuncs(L, ltt_shape_methods, 0);
   lua_setfield(L, -2, "__index");
   lua_pop(L, 1);
   ltt_sel_open(L);

@@ -50,6 +50,10 @@ extern const luaL_Reg ltt_io_methods[];
 
 extern const luaL_Reg ltt_analysis_methods[];
 
+/* ---- shape modes, director curvatures (lshape.c) ---- */
+
+extern const luaL_Reg ltt_shape_methods[];
+
 /* ---- selections (lsel.c) ---- */
 
 /* a set of vertices of an nv-vertex mesh: one byte per vertex */

@@ -1,0 +1,105 @@
+/*
+** lshape.c: shape measurements bound for Lua: the spherical-harmonic
+** modes of the radius (kernel/shape.h) and, with directors, each
+** vertex's curvature along and across its director (H_par, H_perp) with
+** its area. Every call computes afresh and returns copies (tables).
+*/
+#include "ltt.h"
+
+#include "geometry.h"
+#include "shape.h"
+#include "status.h"
+
+#include <stdlib.h>
+
+/*
+** sim:shape_modes{lmax = 12} -> {a = {...}, power = {...}, radius,
+** volume, centre = {x, y, z}, solid, lmax}: a[l^2 + l + m + 1] the
+** coefficient (l, m) of u = r / R - 1 in real orthonormal harmonics
+** (kernel/shape.h), power[l + 1] = sum_m a_lm^2 / (2l + 1) for l = 0 ..
+** lmax. nil and a message when the surface is not star-shaped about its
+** centre.
+*/
+static int sim_shape_modes(lua_State *L) {
+  static const char *const keys[] = {"lmax", NULL};
+  tt_sim *s = ltt_sim_check(L, 1)->s;
+  int lmax = 12;
+  if (!lua_isnoneornil(L, 2)) {
+    ltt_opt_keys(L, 2, keys);
+    lmax = (int)ltt_opt_integer(L, 2, "lmax", lmax, 0, TT_SHAPE_LMAX);
+  }
+  lua_settop(L, 1);
+  int nc = (lmax + 1) * (lmax + 1);
+  double *a = lua_newuserdatauv(L, sizeof(double) * (size_t)(nc + lmax + 1), 0);
+  double *p = a + nc;
+  tt_shape_info in;
+  int st = tt_shape_modes(s->m, lmax, a, &in);
+  if (st == TT_EGEOM) {
+    lua_pushnil(L);
+    lua_pushfstring(L, "shape_modes: the surface is not star-shaped about its centre "
+                       "(some face is seen from inside; solid angle %f of 4 pi)", in.solid);
+    return 2;
+  }
+  if (st == TT_ENOMEM) return luaL_error(L, "shape_modes: out of memory");
+  if (st != TT_OK) return luaL_error(L, "shape_modes: %s", tt_strerror(st));
+  tt_shape_power(a, lmax, p);
+  lua_createtable(L, 0, 7);
+  lua_createtable(L, nc, 0);
+  for (int k = 0; k < nc; k++) {
+    lua_pushnumber(L, a[k]);
+    lua_rawseti(L, -2, k + 1);
+  }
+  lua_setfield(L, -2, "a");
+  lua_createtable(L, lmax + 1, 0);
+  for (int l = 0; l <= lmax; l++) {
+    lua_pushnumber(L, p[l]);
+    lua_rawseti(L, -2, l + 1);
+  }
+  lua_setfield(L, -2, "power");
+  lua_pushnumber(L, in.radius);
+  lua_setfield(L, -2, "radius");
+  lua_pushnumber(L, in.volume);
+  lua_setfield(L, -2, "volume");
+  lua_pushnumber(L, in.solid);
+  lua_setfield(L, -2, "solid");
+  lua_pushinteger(L, lmax);
+  lua_setfield(L, -2, "lmax");
+  ltt_set_vec(L, "centre", in.centre);
+  return 1;
+}
+
+/*
+** sim:director_curvatures() -> {H_par = {...}, H_perp = {...}, area =
+** {...}}: per vertex n^T S n and m^T S m (m = N x n; H_par + H_perp =
+** 2H), the curvatures the anisotropic terms see, and the vertex area
+** (a0^2). nil without directors.
+*/
+static int sim_director_curvatures(lua_State *L) {
+  tt_sim *s = ltt_sim_check(L, 1)->s;
+  if (!s->dir) { lua_pushnil(L); return 1; }
+  int nv = s->m->nv;
+  lua_createtable(L, 0, 3);
+  lua_createtable(L, nv, 0);
+  lua_createtable(L, nv, 0);
+  lua_createtable(L, nv, 0);
+  for (int v = 0; v < nv; v++) {
+    double h2, hpar;
+    tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * TT_IX(v), &h2, &hpar);
+    lua_pushnumber(L, hpar);
+    lua_rawseti(L, -4, v + 1);
+    lua_pushnumber(L, h2 - hpar);
+    lua_rawseti(L, -3, v + 1);
+    lua_pushnumber(L, s->g.vn[TT_VN * TT_IX(v) + 3]);
+    lua_rawseti(L, -2, v + 1);
+  }
+  lua_setfield(L, -4, "area");
+  lua_setfield(L, -3, "H_perp");
+  lua_setfield(L, -2, "H_par");
+  return 1;
+}
+
+const luaL_Reg ltt_shape_methods[] = {
+  {"shape_modes", sim_shape_modes},
+  {"director_curvatures", sim_director_curvatures},
+  {NULL, NULL}
+};
