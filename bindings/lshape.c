@@ -1,8 +1,8 @@
 /*
 ** lshape.c: shape measurements bound for Lua: the spherical-harmonic
-** modes of the radius (kernel/shape.h) and, with directors, each
-** vertex's curvature along and across its director (H_par, H_perp) with
-** its area. Every call computes afresh and returns copies (tables).
+** modes of the radius (kernel/shape.h) and each vertex's area and
+** curvatures (with directors also along and across its director: H_par,
+** H_perp). Every call computes afresh and returns copies (tables).
 */
 #include "ltt.h"
 
@@ -69,37 +69,45 @@ static int sim_shape_modes(lua_State *L) {
 }
 
 /*
-** sim:director_curvatures() -> {H_par = {...}, H_perp = {...}, area =
-** {...}}: per vertex n^T S n and m^T S m (m = N x n; H_par + H_perp =
-** 2H), the curvatures the anisotropic terms see, and the vertex area
-** (a0^2). nil without directors.
+** sim:vertex_curvatures() -> {area, H, c1, c2 [, H_par, H_perp]}: per
+** vertex lists of the vertex area (a0^2), the mean curvature and the
+** principal curvatures c1 >= c2 of the shape operator (1/a0), and with
+** directors n^T S n and m^T S m (m = N x n; H_par + H_perp = 2H), the
+** curvatures the anisotropic terms see.
 */
-static int sim_director_curvatures(lua_State *L) {
+static int sim_vertex_curvatures(lua_State *L) {
   tt_sim *s = ltt_sim_check(L, 1)->s;
-  if (!s->dir) { lua_pushnil(L); return 1; }
-  int nv = s->m->nv;
-  lua_createtable(L, 0, 3);
-  lua_createtable(L, nv, 0);
-  lua_createtable(L, nv, 0);
-  lua_createtable(L, nv, 0);
-  for (int v = 0; v < nv; v++) {
-    double h2, hpar;
-    tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * TT_IX(v), &h2, &hpar);
-    lua_pushnumber(L, hpar);
-    lua_rawseti(L, -4, v + 1);
-    lua_pushnumber(L, h2 - hpar);
-    lua_rawseti(L, -3, v + 1);
-    lua_pushnumber(L, s->g.vn[TT_VN * TT_IX(v) + 3]);
-    lua_rawseti(L, -2, v + 1);
+  static const char *const names[6] = {"area", "H", "c1", "c2", "H_par", "H_perp"};
+  int nv = s->m->nv, nk = s->dir ? 6 : 4;
+  lua_settop(L, 1);
+  lua_createtable(L, 0, nk);
+  for (int k = 0; k < nk; k++) {
+    lua_createtable(L, nv, 0);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, 2, names[k]);  /* the lists at 3 .. 2 + nk */
   }
-  lua_setfield(L, -4, "area");
-  lua_setfield(L, -3, "H_perp");
-  lua_setfield(L, -2, "H_par");
+  for (int v = 0; v < nv; v++) {
+    double x[6];
+    x[0] = s->g.vn[TT_VN * TT_IX(v) + 3];
+    double k;
+    tt_geom_principal(&s->g, s->m, v, x + 2, x + 3, NULL, NULL, x + 1, &k);
+    if (s->dir) {
+      double h2, hpar;
+      tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * TT_IX(v), &h2, &hpar);
+      x[4] = hpar;
+      x[5] = h2 - hpar;
+    }
+    for (int j = 0; j < nk; j++) {
+      lua_pushnumber(L, x[j]);
+      lua_rawseti(L, 3 + j, v + 1);
+    }
+  }
+  lua_settop(L, 2);
   return 1;
 }
 
 const luaL_Reg ltt_shape_methods[] = {
   {"shape_modes", sim_shape_modes},
-  {"director_curvatures", sim_director_curvatures},
+  {"vertex_curvatures", sim_vertex_curvatures},
   {NULL, NULL}
 };

@@ -31,15 +31,21 @@ T.ok(h.power[3] > 1e-4, "body plan l = 2 power " .. h.power[3])
 T.raises(function() sim:shape_modes{lmax = 65} end, "option 'lmax' must be in [0, 64], got 65")
 T.raises(function() sim:shape_modes{l = 3} end, "unknown option 'l'")
 
--- director curvatures: nil without directors; with them H_par + H_perp is
--- 2H of sim:curvatures() vertex by vertex (the same shape operator: to
--- rounding), the areas sum to the area, and on a sphere the area-weighted
--- mean of each is 1/R within 2% (the icosphere's curvature error at nu = 8)
-T.eq(sim:director_curvatures(), nil, "no directors")
-sim:set_terms{aniso = true, ll = true}
-local d = sim:director_curvatures()
-local c = sim:curvatures()
+-- vertex curvatures: H, c1, c2 as sim:curvatures() gives them, no H_par
+-- without directors; with them H_par + H_perp is 2H vertex by vertex (the
+-- same shape operator: to rounding), the areas sum to the area, and on a
+-- sphere the area-weighted mean of each is 1/R within 2% (the icosphere's
+-- curvature error at nu = 8)
 local N = sim:size()
+local v0 = sim:vertex_curvatures()
+local c = sim:curvatures()
+T.eq(v0.H_par, nil, "no directors")
+for i = 1, N do
+  T.eq(v0.H[i], c.H[i], "H") T.eq(v0.c1[i], c.c1[i], "c1") T.eq(v0.c2[i], c.c2[i], "c2")
+  T.near(v0.area[i], sim:vertex(i).area, 1e-14, "area")
+end
+sim:set_terms{aniso = true, ll = true}
+local d = sim:vertex_curvatures()
 T.eq(#d.H_par, N, "H_par") T.eq(#d.H_perp, N, "H_perp") T.eq(#d.area, N, "area")
 local a, hp, hq = 0, 0, 0
 for i = 1, N do
