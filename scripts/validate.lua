@@ -1,0 +1,535 @@
+--[[
+validate.lua: validation of the kernel's statistics against known physics
+(issue 15 parts 3, 5, 6), run by scripts/validate [--quick]:
+
+  1. Helfrich fluctuation spectrum: a quasi-spherical vesicle (N = 2562,
+     volume held by the volume term) at kappa = 10 and 20; <|u_lm|^2> of
+     the radius for l = 2..12 (sim:shape_modes), a weighted least-squares
+     fit of the Milner-Safran form
+       1 / <|u_lm|^2> = kappa (l-1)(l+2) l(l+1) + sigma R^2 (l-1)(l+2)
+     (kT = 1) with kappa and sigma R^2 free; the check passes when the
+     fitted kappa is within 10% of the input.
+  2. Equilibrium tables: plain Helfrich spheres (N = 492, 642, 2562; kappa =
+     5, 10, 20) and the full nematic model on a sphere (the paper's
+     coefficients, c_perp = 0.5 and 1.0 on every vertex), every quantity
+     with its block-averaged error and integrated autocorrelation time.
+  3. The nematic shell on a rigid sphere (issue 15 part 4): a marked step
+     (nematic_shell below) for the check the `charges` branch provides.
+
+Writes <docs>/validation.md and <docs>/spectrum.png (gnuplot, pngcairo),
+and the raw series summaries to <out>/ (spectrum.dat, results.json).
+
+  tentacle run scripts/validate.lua [quick=true] [docs=docs] [seed=1] [out=out/validate]
+]]
+local tentacle = require "tentacle"
+
+local here = (arg and arg[0] or ""):match("^(.*)/[^/]*$") or "."
+package.path = here .. "/../protocols/?.lua;" .. package.path
+local stats = require "stats"
+
+local P = tentacle.params{
+  protocol = "validate",
+  about = "statistics against known physics: fluctuation spectrum, equilibrium tables",
+  {"quick", "boolean", false, "", "short runs (minutes; indicative numbers only)"},
+  {"docs", "string", "docs", "path", "where validation.md and spectrum.png go"},
+  {"command", "string", "", "", "the command line to print in the report (scripts/validate sets it)"},
+}
+
+local PI = math.pi
+local t_start = tentacle.clock()
+local cpu_start = os.clock()
+
+-- run lengths (sweeps): full, then quick
+local L = P.quick and {
+  spec_equil = 2000, spec_sweeps = 8000, spec_every = 20,
+  tab_equil = 500, tab_sweeps = 2000, tab_every = 10,
+  nem_equil = 500, nem_sweeps = 2000, nem_every = 10,
+} or {
+  spec_equil = 50000, spec_sweeps = 200000, spec_every = 20,
+  tab_equil = 2000, tab_sweeps = 20000, tab_every = 10,
+  nem_equil = 2000, nem_sweeps = 20000, nem_every = 10,
+}
+local NBLOCKS = 20
+local KV = 1000      -- volume modulus of the spectrum runs: <dV^2> = V0 / KV
+local LMAX = 12
+
+local function log(fmt, ...)
+  if not P.quiet then io.stderr:write(string.format(fmt, ...), "\n") end
+end
+
+local function sh(cmd)
+  local p = io.popen(cmd .. " 2>/dev/null")
+  if not p then return "" end
+  local s = p:read("a") or ""
+  p:close()
+  return (s:gsub("%s+$", ""))
+end
+
+--[[ a production run: equil sweeps, counters reset, then sweeps sweeps
+with sample(sim, series) every `every` sweeps; returns the series (name ->
+list), the acceptance over the production and its CPU seconds ]]
+local function produce(sim, equil, sweeps, every, sample)
+  local c0 = os.clock()
+  sim:run{sweeps = equil}
+  sim:reset_counters()
+  local series = {}
+  sim:run{sweeps = sweeps, every = every, sample = function(s)
+    for k, v in pairs(sample(s)) do
+      local t = series[k]
+      if not t then t = {}; series[k] = t end
+      t[#t + 1] = v
+    end
+  end}
+  return series, sim:acceptance(), os.clock() - c0
+end
+
+local function summarize(series, every)
+  local out = {}
+  for k, x in pairs(series) do out[k] = stats.summary(x, every, NBLOCKS) end
+  return out
+end
+
+-- "1.2345(67)": the value with its error in the last two digits
+local function pm(s, digits)
+  local m, e = s.mean, s.err
+  if not (e > 0) then return string.format("%.6g", m) end
+  local d = math.max(0, (digits or 2) - 1 - math.floor(math.log(e, 10)))
+  if d > 12 then d = 12 end
+  local scale = 10 ^ d
+  return string.format("%." .. d .. "f(%d)", m, math.floor(e * scale + 0.5))
+end
+
+local function tau_cell(s)
+  return string.format("%.0f%s", s.tau, s.tau_ok and "" or "+")
+end
+
+-- area-weighted mean of x and the vertices' mean of |c1 - c2|
+local function weighted(area, x)
+  local a, s = 0, 0
+  for i = 1, #area do a = a + area[i]; s = s + area[i] * x[i] end
+  return s / a, a
+end
+
+------------------------------------------------------------------------
+-- 1. the fluctuation spectrum
+
+local function spectrum_run(kappa, seed)
+  local sim <close> = tentacle.icosphere{nu = 16, seed = seed}
+  sim:set_vertex(sim:all(), {kappa = kappa})
+  sim:set_terms{volume = true}  -- v0 = the icosphere's volume
+  sim:set{kv = KV}
+  local N = sim:size()
+  log("spectrum: kappa = %g, N = %d, %d + %d sweeps", kappa, N, L.spec_equil, L.spec_sweeps)
+  local series, acc, cpu = produce(sim, L.spec_equil, L.spec_sweeps, L.spec_every, function(s)
+    local r = assert(s:shape_modes{lmax = LMAX})
+    local A = s:area()
+    local out = {R = r.radius, area = A, v = 6 * math.sqrt(PI) * r.volume / A ^ 1.5}
+    for l = 2, LMAX do out["P" .. l] = r.power[l + 1] end
+    return out
+  end)
+  local S = summarize(series, L.spec_every)
+  local R = S.R.mean
+  -- y_l = 1 / P_l with the delta-method error; the error of P_l is the
+  -- larger of the block estimate and the one from tau (a block shorter
+  -- than a few tau underestimates it)
+  local a, b, y, sy, rows = {}, {}, {}, {}, {}
+  for l = 2, LMAX do
+    local s = S["P" .. l]
+    local err = math.max(s.err, s.err_tau)
+    a[#a + 1] = (l - 1) * (l + 2) * l * (l + 1)
+    b[#b + 1] = (l - 1) * (l + 2)
+    y[#y + 1] = 1 / s.mean
+    sy[#sy + 1] = err / s.mean ^ 2
+    -- the two halves of the production apart: a slow mode still
+    -- relaxing shows as a ratio away from 1
+    local x, h = series["P" .. l], {{}, {}}
+    for i = 1, #x do table.insert(h[i <= #x // 2 and 1 or 2], x[i]) end
+    rows[#rows + 1] = {l = l, P = s.mean, err = err, err_block = s.err, tau = s.tau,
+                       tau_ok = s.tau_ok, halves = stats.mean(h[2]) / stats.mean(h[1])}
+  end
+  local kfit, sfit, cov, chi2, dof = stats.wls2(a, b, y, sy)
+  -- a diagnostic fit of the upper half only (not the check)
+  local a2, b2, y2, s2 = {}, {}, {}, {}
+  for i = 1, #rows do
+    if rows[i].l >= 6 then
+      a2[#a2 + 1] = a[i]; b2[#b2 + 1] = b[i]; y2[#y2 + 1] = y[i]; s2[#s2 + 1] = sy[i]
+    end
+  end
+  local khi, shi, covhi, chi2hi, dofhi = stats.wls2(a2, b2, y2, s2)
+  for _, r in ipairs(rows) do
+    r.fit = 1 / (kfit * (r.l - 1) * (r.l + 2) * r.l * (r.l + 1) + sfit * (r.l - 1) * (r.l + 2))
+    r.bare = 1 / (kappa * (r.l - 1) * (r.l + 2) * r.l * (r.l + 1))
+  end
+  local rel = math.abs(kfit - kappa) / kappa
+  log("spectrum: kappa = %g: fitted %.3f +- %.3f, sigma R^2 = %.2f +- %.2f, chi2 %.1f / %d (%.0f s)",
+      kappa, kfit, math.sqrt(cov[1][1]), sfit, math.sqrt(cov[2][2]), chi2, dof, cpu)
+  return {kappa = kappa, N = N, R = R, v = S.v, area = S.area, rows = rows,
+          kfit = kfit, kerr = math.sqrt(cov[1][1]), sfit = sfit, serr = math.sqrt(cov[2][2]),
+          chi2 = chi2, dof = dof, rel = rel, pass = rel <= 0.10,
+          khi = khi, khi_err = math.sqrt(covhi[1][1]), shi = shi, shi_err = math.sqrt(covhi[2][2]),
+          chi2hi = chi2hi, dofhi = dofhi, acc = acc, cpu = cpu}
+end
+
+local function spectrum_plot(runs, dat, png)
+  local f = assert(io.open(dat, "w"))
+  f:write("# l  P  err  fit  bare(kappa, sigma = 0)   one block per kappa\n")
+  for i, r in ipairs(runs) do
+    f:write(string.format("# kappa = %g\n", r.kappa))
+    for _, row in ipairs(r.rows) do
+      f:write(string.format("%d %.8e %.8e %.8e %.8e\n", row.l, row.P, row.err, row.fit, row.bare))
+    end
+    if i < #runs then f:write("\n\n") end
+  end
+  f:close()
+  local plots = {}
+  local colours = {"#1f4e9e", "#b2182b"}
+  for i, r in ipairs(runs) do
+    local c = colours[(i - 1) % #colours + 1]
+    plots[#plots + 1] = string.format(
+      [["%s" index %d using 1:2:3 title "{/Symbol k} = %g: measured" with yerrorbars pointtype 7 linecolor rgb "%s"]],
+      dat, i - 1, r.kappa, c)
+    plots[#plots + 1] = string.format(
+      [["%s" index %d using 1:4 title "fit: {/Symbol k} = %.2f, {/Symbol s}R^2 = %.1f" with lines linecolor rgb "%s"]],
+      dat, i - 1, r.kfit, r.sfit, c)
+    plots[#plots + 1] = string.format(
+      [["%s" index %d using 1:5 title "input {/Symbol k} = %g, {/Symbol s} = 0" with lines dashtype 2 linecolor rgb "%s"]],
+      dat, i - 1, r.kappa, c)
+  end
+  local gp = assert(io.popen("gnuplot", "w"))
+  gp:write(string.format([[
+set terminal pngcairo size 800,560 font "Sans,11"
+set output "%s"
+set title "quasi-spherical vesicle, N = %d: <|u_{lm}|^2> against l (Milner-Safran fits, l = 2..%d)"
+set xlabel "l"
+set ylabel "<|u_{lm}|^2>"
+set logscale xy
+set xrange [1.8:13]
+set xtics (2, 3, 4, 5, 6, 8, 10, 12)
+set format y "10^{%%L}"
+set key bottom left
+set grid
+plot %s
+]], png, runs[1].N, LMAX, table.concat(plots, ", \\\n     ")))
+  local ok = gp:close()
+  return ok
+end
+
+------------------------------------------------------------------------
+-- 2. equilibrium tables
+
+local function helfrich_run(nu, kappa, seed)
+  local sim <close> = tentacle.icosphere{nu = nu, seed = seed}
+  sim:set_vertex(sim:all(), {kappa = kappa})
+  local N = sim:size()
+  log("helfrich: N = %d, kappa = %g, %d + %d sweeps", N, kappa, L.tab_equil, L.tab_sweeps)
+  local series, acc, cpu = produce(sim, L.tab_equil, L.tab_sweeps, L.tab_every, function(s)
+    local A, V = s:area(), s:volume()
+    local c = s:vertex_curvatures()
+    local d = 0
+    for i = 1, N do d = d + math.abs(c.c1[i] - c.c2[i]) end
+    local h = weighted(c.area, c.H)
+    return {eb = s:energy().bend / (8 * PI * kappa), av = A / N,
+            v = 6 * math.sqrt(PI) * V / A ^ 1.5, dc = d / N, h = h * math.sqrt(A / (4 * PI))}
+  end)
+  return {N = N, kappa = kappa, S = summarize(series, L.tab_every), acc = acc, cpu = cpu}
+end
+
+local NEMATIC = {nu = 10, kappa = 10, kpar = 20, kperp = 30, eps_ll = 6}
+
+local function nematic_run(cperp, seed)
+  local sim <close> = tentacle.icosphere{nu = NEMATIC.nu, seed = seed}
+  sim:set_terms{aniso = true, ll = true}
+  sim:set{eps_ll = NEMATIC.eps_ll}
+  sim:set_vertex(sim:all(), {kappa = NEMATIC.kappa, kpar = NEMATIC.kpar,
+                             kperp = NEMATIC.kperp, cpar = 0, cperp = cperp})
+  local N, NL = sim:size()
+  log("nematic: N = %d, c_perp = %g, %d + %d sweeps", N, cperp, L.nem_equil, L.nem_sweeps)
+  local series, acc, cpu = produce(sim, L.nem_equil, L.nem_sweeps, L.nem_every, function(s)
+    local e, A = s:energy(), s:area()
+    local c = s:vertex_curvatures()
+    local hp = weighted(c.area, c.H_par)
+    local hq = weighted(c.area, c.H_perp)
+    return {ll = e.ll / NL, cos2 = 2 * (-e.ll / (NEMATIC.eps_ll * NL)) - 1, hpar = hp, hperp = hq,
+            epar = e.par / A, eperp = e.perp / A, eb = e.bend / (8 * PI * NEMATIC.kappa),
+            v = 6 * math.sqrt(PI) * s:volume() / A ^ 1.5}
+  end)
+  return {N = N, NL = NL, cperp = cperp, S = summarize(series, L.nem_every), acc = acc, cpu = cpu}
+end
+
+------------------------------------------------------------------------
+-- 3. the nematic shell on a rigid sphere (issue 15 part 4)
+
+--[[ >>> PART 4 GOES HERE <<<
+The `charges` branch provides the check of issue 15 part 4 (directors on a
+fixed sphere, Lebwohl-Lasher only, annealed from random: four +1/2 defects
+near the vertices of a tetrahedron, total charge 2, mean angle between the
+defects within 10 degrees of 109.5) as a unit test plus something callable.
+After merging, the lead replaces the body of this function with a call to
+it; it must return a table {ran = true, lines = {Markdown lines}, pass =
+bool}. Until then it reports that the step was not run. ]]
+local function nematic_shell()
+  return {ran = false, lines = {
+    "Not run by this script yet: the check of issue 15 part 4 comes from the",
+    "`charges` branch and is wired in here (`nematic_shell` in",
+    "`scripts/validate.lua`) after it is merged.",
+  }}
+end
+
+------------------------------------------------------------------------
+-- the runs
+
+local results = {quick = P.quick, seed = P.seed, lengths = L}
+
+results.spectrum = {}
+for i, kappa in ipairs{10, 20} do
+  results.spectrum[i] = spectrum_run(kappa, P.seed + i - 1)
+end
+
+results.helfrich = {}
+for _, nu in ipairs{7, 8, 16} do
+  for _, kappa in ipairs{5, 10, 20} do
+    results.helfrich[#results.helfrich + 1] = helfrich_run(nu, kappa, P.seed)
+  end
+end
+
+results.nematic = {}
+for _, c in ipairs{0.5, 1.0} do
+  results.nematic[#results.nematic + 1] = nematic_run(c, P.seed)
+end
+
+results.shell = nematic_shell()
+
+------------------------------------------------------------------------
+-- the report
+
+os.execute("mkdir -p '" .. P.docs .. "'")
+local png = P.docs .. "/spectrum.png"
+local dat = P.out .. "/spectrum.dat"
+local plotted = spectrum_plot(results.spectrum, dat, png)
+
+local wall = tentacle.clock() - t_start
+local cpu = os.clock() - cpu_start
+local machine = sh("'" .. here .. "/machine-line'")
+local commit = sh("git -C '" .. here .. "' rev-parse --short HEAD")
+local dirty = sh("git -C '" .. here .. "' status --porcelain --untracked-files=no -- kernel bindings protocols scripts")
+
+local md = {}
+local function w(fmt, ...) md[#md + 1] = string.format(fmt, ...) end
+
+w("# Validation")
+w("")
+if P.quick then
+  w("**QUICK RUN: indicative numbers only.** These are the short runs of")
+  w("`scripts/validate --quick` (%d to %d sweeps per run); the errors are", L.tab_sweeps, L.spec_sweeps)
+  w("large and the slow modes are not equilibrated. The full run is `scripts/validate`.")
+  w("")
+end
+w("Every number on this page was written by `scripts/validate.lua` in one run:")
+w("")
+w("- command: `%s`", P.command ~= "" and P.command or ("tentacle run scripts/validate.lua quick=" .. tostring(P.quick)))
+w("- machine: %s", machine ~= "" and machine or "unknown")
+w("- commit: %s%s; tentacle %s; seed %d", commit ~= "" and commit or "unknown",
+  dirty ~= "" and " (with uncommitted changes to the sources)" or "", tentacle.version, P.seed)
+w("- wall time %.0f s, CPU time %.0f s (one core, under nice)", wall, cpu)
+w("")
+w("Errors are standard errors of the mean from %d equal blocks of the", NBLOCKS)
+w("production series (samples every %d sweeps in the tables, every %d in the", L.tab_every, L.spec_every)
+w("spectrum). tau is the integrated autocorrelation time in sweeps (Sokal's")
+w("windowed estimator, window >= 6 tau); a `+` marks a window that did not fit")
+w("in a quarter of the series (tau is then a lower bound and the error may be")
+w("too small). Each run starts from a regular icosphere; its equilibration")
+w("sweeps are discarded, acceptance ratios are those of the production sweeps.")
+w("")
+
+-- spectrum
+w("## 1. Helfrich fluctuation spectrum")
+w("")
+w("**Compares** the measured mean square amplitudes of the radius of a")
+w("quasi-spherical vesicle with the Milner-Safran spectrum (Milner & Safran,")
+w("Phys. Rev. A 36, 4371 (1987)), with kT = 1:")
+w("")
+w("    <|u_lm|^2> = 1 / (kappa (l-1)(l+2) [l(l+1) + sigma R^2 / kappa])")
+w("")
+w("u = r / R - 1 is the radius about the centroid of the enclosed solid, R =")
+w("(3V/4pi)^(1/3), expanded in real orthonormal spherical harmonics")
+w("(`sim:shape_modes`: GSL's normalized Legendre functions, each vertex")
+w("weighted by a third of its faces' solid angles; the unit tests recover known")
+w("modes to 1e-4 on regular and thermally disordered meshes). <|u_lm|^2> at")
+w("each l is the mean over m and over the samples. 1/<|u_lm|^2> is linear in")
+w("kappa and sigma R^2; both are fitted by weighted least squares over l =")
+w("2..%d, the error of each point the larger of the block error and the one", LMAX)
+w("from its tau. Vesicle: icosphere N = %d, volume term K_V = %g", results.spectrum[1].N, KV)
+w("(V0 = the starting volume, <dV^2>^(1/2) / V0 ~ 2e-4), link flips on,")
+w("%d equilibration + %d production sweeps per kappa.", L.spec_equil, L.spec_sweeps)
+w("")
+w("**Tolerance:** the fitted kappa within 10%% of the input.")
+w("")
+w("| input kappa | fitted kappa | sigma R^2 | chi^2 / dof | deviation | check | R | v | acc shift | acc flip |")
+w("| ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: |")
+for _, r in ipairs(results.spectrum) do
+  w("| %g | %.2f +- %.2f | %.1f +- %.1f | %.1f / %d | %+.1f%% | %s | %.3f | %s | %.3f | %.4f |",
+    r.kappa, r.kfit, r.kerr, r.sfit, r.serr, r.chi2, r.dof, 100 * (r.kfit - r.kappa) / r.kappa,
+    r.pass and "pass" or "**FAIL**", r.R, pm(r.v), r.acc.shift, r.acc.flip)
+end
+w("")
+local allpass = true
+for _, r in ipairs(results.spectrum) do allpass = allpass and r.pass end
+if not allpass then
+  w("**Finding:** the fitted kappa is not within 10%% of the input (numbers")
+  w("above). The check was not tuned to pass. Diagnostic (not a check): the")
+  w("same fit over l = 6..12 only gives")
+  for _, r in ipairs(results.spectrum) do
+    w("kappa = %.2f +- %.2f, sigma R^2 = %.1f +- %.1f (chi^2 %.1f / %d) at input %g;",
+      r.khi, r.khi_err, r.shi, r.shi_err, r.chi2hi, r.dofhi, r.kappa)
+  end
+  w("the measured-to-bare ratio column below shows where the spectrum departs")
+  w("from the input kappa at sigma = 0.")
+  w("")
+end
+if plotted then
+  w("![measured and fitted spectra](spectrum.png)")
+else
+  w("(gnuplot failed: no picture)")
+end
+w("")
+w("| l |" .. (function()
+  local t = {}
+  for _, r in ipairs(results.spectrum) do
+    t[#t + 1] = string.format(" kappa %g: <\\|u_lm\\|^2> | tau | halves | fit | measured / bare |", r.kappa)
+  end
+  return table.concat(t)
+end)())
+w("| ---: |" .. string.rep(" ---: | ---: | ---: | ---: | ---: |", #results.spectrum))
+for i = 1, LMAX - 1 do
+  local cells = {}
+  for _, r in ipairs(results.spectrum) do
+    local row = r.rows[i]
+    cells[#cells + 1] = string.format(" %.3e +- %.1e | %s | %.2f | %.3e | %.3f |", row.P, row.err,
+      tau_cell(row), row.halves, row.fit, row.P / row.bare)
+  end
+  w("| %d |%s", results.spectrum[1].rows[i].l, table.concat(cells))
+end
+w("")
+w("\"halves\" is the mean of the second half of the production over the")
+w("first's (1 for a mode in equilibrium, within its noise); \"bare\" is the")
+w("Milner-Safran value at the input kappa with sigma = 0.")
+w("")
+
+-- helfrich table
+w("## 2. Equilibrium tables")
+w("")
+w("### Helfrich spheres")
+w("")
+w("**Reports** (no tolerance: these are reference values) plain Helfrich")
+w("vesicles (isotropic bending only, no volume term, the scene of")
+w("`protocols/vesicle.lua`) at N = 492, 642, 2562 (icosphere nu = 7, 8, 16)")
+w("and kappa = 5, 10, 20: E_b / (8 pi kappa); the mean vertex area A / N; the")
+w("reduced volume v = 6 sqrt(pi) V / A^1.5; the vertices' mean |c1 - c2|;")
+w("the area-weighted mean curvature <H> = sum A_v H_v / A times sqrt(A / 4pi)")
+w("(1 on a sphere); acceptance ratios. %d + %d sweeps per run.", L.tab_equil, L.tab_sweeps)
+w("**Target:** relative errors of E_b below 0.3%% (the `rel err` column).")
+w("")
+w("| N | kappa | E_b / 8 pi kappa | rel err | A / N | v | <\\|c1 - c2\\|> | <H> sqrt(A/4pi) | acc shift | acc flip |")
+w("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+local worst = 0
+for _, r in ipairs(results.helfrich) do
+  local S = r.S
+  local rel = S.eb.err / S.eb.mean
+  if rel > worst then worst = rel end
+  w("| %d | %g | %s | %.2f%% | %s | %s | %s | %s | %.3f | %.4f |", r.N, r.kappa, pm(S.eb),
+    100 * rel, pm(S.av), pm(S.v), pm(S.dc), pm(S.h), r.acc.shift, r.acc.flip)
+end
+w("")
+w("Largest relative error of E_b: %.2f%% (target 0.3%%: %s).", 100 * worst,
+  worst < 0.003 and "met" or "**not met**")
+w("")
+w("Integrated autocorrelation times (sweeps):")
+w("")
+w("| N | kappa | E_b | A / N | v | <\\|c1 - c2\\|> | <H> | CPU s |")
+w("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+for _, r in ipairs(results.helfrich) do
+  local S = r.S
+  w("| %d | %g | %s | %s | %s | %s | %s | %.0f |", r.N, r.kappa, tau_cell(S.eb), tau_cell(S.av),
+    tau_cell(S.v), tau_cell(S.dc), tau_cell(S.h), r.cpu)
+end
+w("")
+
+-- nematic table
+w("### Full nematic model on a sphere")
+w("")
+local n1 = results.nematic[1]
+w("**Reports** the full model (anisotropic bending and Lebwohl-Lasher,")
+w("MODEL.md section 3's literal form) on an icosphere of N = %d at the", n1.N)
+w("paper's coefficients kappa = %g, kpar = %g, kperp = %g, eps_LL = %g, cpar = 0", NEMATIC.kappa,
+  NEMATIC.kpar, NEMATIC.kperp, NEMATIC.eps_ll)
+w("and c_perp = 0.5 or 1.0 on every vertex (no activity; no volume term): the")
+w("Lebwohl-Lasher energy per bond; <cos 2 theta> over the %d bonds, theta the", n1.NL)
+w("transported angle between neighbouring directors (2 <cos^2> - 1, from the")
+w("LL energy); the area-weighted <H_par> and <H_perp>; E_par and E_perp per")
+w("unit area; E_b / (8 pi kappa); v. %d + %d sweeps per run. At c_perp = 1", L.nem_equil, L.nem_sweeps)
+w("the whole sphere prefers tubes of radius 1 (the overexpression scene), so")
+w("the shape may not reach a steady state in the run: read the tau column.")
+w("")
+w("| c_perp | E_LL / bond | <cos 2 theta> | <H_par> | <H_perp> | E_par / A | E_perp / A | E_b / 8 pi kappa | v | acc shift | acc rot | acc flip |")
+w("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+for _, r in ipairs(results.nematic) do
+  local S = r.S
+  w("| %g | %s | %s | %s | %s | %s | %s | %s | %s | %.3f | %.3f | %.4f |", r.cperp, pm(S.ll),
+    pm(S.cos2), pm(S.hpar), pm(S.hperp), pm(S.epar), pm(S.eperp), pm(S.eb), pm(S.v),
+    r.acc.shift, r.acc.rotate, r.acc.flip)
+end
+w("")
+w("Integrated autocorrelation times (sweeps):")
+w("")
+w("| c_perp | E_LL | <H_par> | <H_perp> | E_par | E_perp | E_b | v | CPU s |")
+w("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+for _, r in ipairs(results.nematic) do
+  local S = r.S
+  w("| %g | %s | %s | %s | %s | %s | %s | %s | %.0f |", r.cperp, tau_cell(S.ll), tau_cell(S.hpar),
+    tau_cell(S.hperp), tau_cell(S.epar), tau_cell(S.eperp), tau_cell(S.eb), tau_cell(S.v), r.cpu)
+end
+w("")
+
+-- part 4
+w("## 3. Nematic shell on a rigid sphere")
+w("")
+for _, line in ipairs(results.shell.lines) do w("%s", line) end
+w("")
+
+-- what is in the suite
+w("## What runs where")
+w("")
+w("The fast parts are unit tests in the suite (`scripts/test`): the transform")
+w("(`shape_modes_regular`, `shape_modes_irregular`, `shape_modes_rejects`,")
+w("`lua_test_shape`) and the statistics (`lua_test_stats`: block errors, tau")
+w("and the weighted fit against AR(1) series and synthetic data). The runs on")
+w("this page are too long for the suite; `scripts/validate --quick` takes a")
+w("few minutes, `scripts/validate` the wall time given at the top.")
+w("")
+
+w("## The tools")
+w("")
+w("- `scripts/validate [--quick] [name=value ...]`: builds (as `scripts/setup`),")
+w("  then runs `scripts/validate.lua` with the host program under nice; writes")
+w("  this page and `spectrum.png` into `docs=` (default `docs/`), the spectrum's")
+w("  data (`spectrum.dat`) and every summary (`results.json`) into `out=`")
+w("  (default `out/validate/`). Parameters: `seed` (1), `quiet`, `docs`, `out`.")
+w("- `sim:shape_modes{lmax = 12}` (kernel `tt_shape_modes`, `kernel/shape.h`):")
+w("  `{a, power, radius, volume, centre, solid, lmax}`; `a[l^2 + l + m + 1]` is")
+w("  the coefficient (l, m) of u = r/R - 1 in real orthonormal harmonics without")
+w("  the Condon-Shortley phase (Y_l,m>0 ~ cos m phi, Y_l,-m ~ sin m phi),")
+w("  `power[l + 1]` the mean of a_lm^2 over m; nil and a message when some face")
+w("  is seen from inside from the centre (the radius is then not a function of")
+w("  direction). lmax in [0, 64].")
+w("- `sim:vertex_curvatures()`: per-vertex lists `area`, `H`, `c1`, `c2` and,")
+w("  with directors, `H_par` = n^T S n and `H_perp` = 2H - H_par.")
+w("- `protocols/stats.lua`: `mean`, `tau` (Sokal's window), `blocks`,")
+w("  `summary` (mean, block error, tau in sweeps, the error from tau) and")
+w("  `wls2` (weighted least squares of y = p a + q b with covariance and chi^2).")
+w("")
+
+local f = assert(io.open(P.docs .. "/validation.md", "w"))
+f:write(table.concat(md, "\n"), "\n")
+f:close()
+assert(tentacle.write_json(P.out .. "/results.json", results))
+log("validate: wrote %s/validation.md and %s (%.0f s)", P.docs, png, wall)
