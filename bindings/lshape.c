@@ -14,11 +14,12 @@
 
 /*
 ** sim:shape_modes{lmax = 12} -> {a = {...}, power = {...}, radius,
-** volume, centre = {x, y, z}, solid, lmax}: a[l^2 + l + m + 1] the
+** volume, centre = {x, y, z}, solid, nback, lmax}: a[l^2 + l + m + 1] the
 ** coefficient (l, m) of u = r / R - 1 in real orthonormal harmonics
 ** (kernel/shape.h), power[l + 1] = sum_m a_lm^2 / (2l + 1) for l = 0 ..
-** lmax. nil and a message when the surface is not star-shaped about its
-** centre.
+** lmax; nback the faces seen from inside (folds, counted with negative
+** solid angle). nil and a message when the surface does not wind once
+** around its centre.
 */
 static int sim_shape_modes(lua_State *L) {
   static const char *const keys[] = {"lmax", NULL};
@@ -36,8 +37,8 @@ static int sim_shape_modes(lua_State *L) {
   int st = tt_shape_modes(s->m, lmax, a, &in);
   if (st == TT_EGEOM) {
     lua_pushnil(L);
-    lua_pushfstring(L, "shape_modes: the surface is not star-shaped about its centre "
-                       "(some face is seen from inside; solid angle %f of 4 pi)", in.solid);
+    lua_pushfstring(L, "shape_modes: the surface does not wind once around its centre "
+                       "(signed solid angles sum to %f, not 4 pi)", in.solid);
     return 2;
   }
   if (st == TT_ENOMEM) return luaL_error(L, "shape_modes: out of memory");
@@ -64,6 +65,8 @@ static int sim_shape_modes(lua_State *L) {
   lua_setfield(L, -2, "solid");
   lua_pushinteger(L, lmax);
   lua_setfield(L, -2, "lmax");
+  lua_pushinteger(L, in.nback);
+  lua_setfield(L, -2, "nback");
   ltt_set_vec(L, "centre", in.centre);
   return 1;
 }

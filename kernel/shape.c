@@ -93,10 +93,13 @@ int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info) {
     double lp = sqrt(dot(p, p)), lq = sqrt(dot(q, q)), lr = sqrt(dot(r, r));
     double den = lp * lq * lr + dot(p, q) * lr + dot(p, r) * lq + dot(q, r) * lp;
     double om = 2 * atan2(num, den);
-    if (!(num > 0)) st = TT_EGEOM;
+    if (!(num > 0)) in.nback++;
     in.solid += om;
     for (int k = 0; k < 3; k++) w[i[k]] += om / 3;
   }
+  /* the signed solid angles sum to 4 pi times the number of times the
+  ** surface winds around the centre: once, or the shape has no radius */
+  if (!(fabs(in.solid - 4 * M_PI) <= 1e-6 * 4 * M_PI)) st = TT_EGEOM;
   if (info) *info = in;
   if (st != TT_OK) {
     free(w); free(d); free(leg); free(cm);

@@ -28,22 +28,28 @@ typedef struct tt_shape_info {
   double centre[3];  /* centroid of the enclosed solid (a0) */
   double radius;     /* R = (3 V / 4 pi)^(1/3), V the enclosed volume */
   double volume;     /* V (a0^3) */
-  double solid;      /* total solid angle of the faces seen from the
-                        centre (4 pi when every face is seen from outside) */
+  double solid;      /* sum of the faces' signed solid angles seen from
+                        the centre (4 pi when the surface winds once
+                        around it) */
+  int nback;         /* faces seen from inside (negative solid angle) */
 } tt_shape_info;
 
 /*
 ** Spherical-harmonic coefficients of u = r / R - 1, r the distance of a
 ** vertex from the centre, for l = 0 .. lmax:
 **   a_lm = sum_v w_v u_v Y_lm(direction of v from the centre),
-** w_v = a third of the solid angles of its faces seen from the centre
-** (each face's from Van Oosterom & Strackee's formula; they sum to 4 pi).
-** This is the lumped quadrature of the integral of u Y_lm over the
-** sphere of directions: exact for the constant, accurate for harmonics
-** whose wavelength spans several vertices. The transform needs the
-** surface to be star-shaped about its centre: every face is seen from
-** outside (positive solid angle), else TT_EGEOM (a mode of such a shape
-** has no meaning), with info filled.
+** w_v = a third of the signed solid angles of its faces seen from the
+** centre (each face's from Van Oosterom & Strackee's formula; they sum
+** to 4 pi). This is the lumped quadrature of the integral of u Y_lm over
+** the sphere of directions: exact for the constant, accurate for
+** harmonics whose wavelength spans several vertices. A face seen from
+** inside (a fold at the mesh scale, which thermal meshes have now and
+** then: the hinge rule allows 120 degrees between neighbouring normals)
+** counts with its negative solid angle, so the directions it covers are
+** counted once in all (info->nback counts such faces). The surface must
+** wind exactly once around its centre (signed solid angles summing to 4
+** pi within 1e-6 relative), else TT_EGEOM (the radius is no function of
+** direction), with info filled.
 **
 ** a: (lmax + 1)^2 doubles (caller's); info may be NULL. TT_EINVAL unless
 ** 0 <= lmax <= TT_SHAPE_LMAX and the volume is positive, TT_EGSL if a

@@ -123,7 +123,8 @@ local function spectrum_run(kappa, seed)
   local series, acc, cpu = produce(sim, L.spec_equil, L.spec_sweeps, L.spec_every, function(s)
     local r = assert(s:shape_modes{lmax = LMAX})
     local A = s:area()
-    local out = {R = r.radius, area = A, v = 6 * math.sqrt(PI) * r.volume / A ^ 1.5}
+    local out = {R = r.radius, area = A, v = 6 * math.sqrt(PI) * r.volume / A ^ 1.5,
+                 nback = r.nback}
     for l = 2, LMAX do out["P" .. l] = r.power[l + 1] end
     return out
   end)
@@ -163,7 +164,7 @@ local function spectrum_run(kappa, seed)
   local rel = math.abs(kfit - kappa) / kappa
   log("spectrum: kappa = %g: fitted %.3f +- %.3f, sigma R^2 = %.2f +- %.2f, chi2 %.1f / %d (%.0f s)",
       kappa, kfit, math.sqrt(cov[1][1]), sfit, math.sqrt(cov[2][2]), chi2, dof, cpu)
-  return {kappa = kappa, N = N, R = R, v = S.v, area = S.area, rows = rows,
+  return {kappa = kappa, N = N, R = R, v = S.v, area = S.area, rows = rows, nback = S.nback.mean,
           kfit = kfit, kerr = math.sqrt(cov[1][1]), sfit = sfit, serr = math.sqrt(cov[2][2]),
           chi2 = chi2, dof = dof, rel = rel, pass = rel <= 0.10,
           khi = khi, khi_err = math.sqrt(covhi[1][1]), shi = shi, shi_err = math.sqrt(covhi[2][2]),
@@ -358,18 +359,19 @@ w("modes to 1e-4 on regular and thermally disordered meshes). <|u_lm|^2> at")
 w("each l is the mean over m and over the samples. 1/<|u_lm|^2> is linear in")
 w("kappa and sigma R^2; both are fitted by weighted least squares over l =")
 w("2..%d, the error of each point the larger of the block error and the one", LMAX)
-w("from its tau. Vesicle: icosphere N = %d, volume term K_V = %g", results.spectrum[1].N, KV)
+w("from its tau. \"folds\" is the mean number of faces seen from inside from")
+w("the centre (counted with negative solid angle). Vesicle: icosphere N = %d, volume term K_V = %g", results.spectrum[1].N, KV)
 w("(V0 = the starting volume, <dV^2>^(1/2) / V0 ~ 2e-4), link flips on,")
 w("%d equilibration + %d production sweeps per kappa.", L.spec_equil, L.spec_sweeps)
 w("")
 w("**Tolerance:** the fitted kappa within 10%% of the input.")
 w("")
-w("| input kappa | fitted kappa | sigma R^2 | chi^2 / dof | deviation | check | R | v | acc shift | acc flip |")
-w("| ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: |")
+w("| input kappa | fitted kappa | sigma R^2 | chi^2 / dof | deviation | check | R | v | folds | acc shift | acc flip |")
+w("| ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: |")
 for _, r in ipairs(results.spectrum) do
-  w("| %g | %.2f +- %.2f | %.1f +- %.1f | %.1f / %d | %+.1f%% | %s | %.3f | %s | %.3f | %.4f |",
+  w("| %g | %.2f +- %.2f | %.1f +- %.1f | %.1f / %d | %+.1f%% | %s | %.3f | %s | %.3g | %.3f | %.4f |",
     r.kappa, r.kfit, r.kerr, r.sfit, r.serr, r.chi2, r.dof, 100 * (r.kfit - r.kappa) / r.kappa,
-    r.pass and "pass" or "**FAIL**", r.R, pm(r.v), r.acc.shift, r.acc.flip)
+    r.pass and "pass" or "**FAIL**", r.R, pm(r.v), r.nback, r.acc.shift, r.acc.flip)
 end
 w("")
 local allpass = true
@@ -515,12 +517,13 @@ w("  this page and `spectrum.png` into `docs=` (default `docs/`), the spectrum's
 w("  data (`spectrum.dat`) and every summary (`results.json`) into `out=`")
 w("  (default `out/validate/`). Parameters: `seed` (1), `quiet`, `docs`, `out`.")
 w("- `sim:shape_modes{lmax = 12}` (kernel `tt_shape_modes`, `kernel/shape.h`):")
-w("  `{a, power, radius, volume, centre, solid, lmax}`; `a[l^2 + l + m + 1]` is")
+w("  `{a, power, radius, volume, centre, solid, nback, lmax}`; `a[l^2 + l + m + 1]` is")
 w("  the coefficient (l, m) of u = r/R - 1 in real orthonormal harmonics without")
 w("  the Condon-Shortley phase (Y_l,m>0 ~ cos m phi, Y_l,-m ~ sin m phi),")
-w("  `power[l + 1]` the mean of a_lm^2 over m; nil and a message when some face")
-w("  is seen from inside from the centre (the radius is then not a function of")
-w("  direction). lmax in [0, 64].")
+w("  `power[l + 1]` the mean of a_lm^2 over m; nil and a message when the")
+w("  surface does not wind once around its centre (the radius is then no function of")
+w("  direction). Faces seen from inside (folds at the mesh scale) count with")
+w("  negative solid angle (`nback` counts them). lmax in [0, 64].")
 w("- `sim:vertex_curvatures()`: per-vertex lists `area`, `H`, `c1`, `c2` and,")
 w("  with directors, `H_par` = n^T S n and `H_perp` = 2H - H_par.")
 w("- `protocols/stats.lua`: `mean`, `tau` (Sokal's window), `blocks`,")

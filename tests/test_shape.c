@@ -159,9 +159,9 @@ int test_shape_modes_irregular(void) {
 }
 
 /*
-** Bad arguments: lmax outside [0, 64] (TT_EINVAL); a surface that is not
-** star-shaped about its centre (one vertex of an icosphere pulled through
-** to the far side, so its faces are seen from inside: TT_EGEOM); GSL
+** Bad arguments: lmax outside [0, 64] (TT_EINVAL); a surface that does
+** not wind once around its centre (one vertex of an icosphere pulled
+** through to the far side, its faces seen from inside: TT_EGEOM); GSL
 ** status failures cannot be provoked with valid arguments (the cosine is
 ** clamped to [-1, 1]).
 */
@@ -176,6 +176,40 @@ int test_shape_modes_rejects(void) {
   tt_shape_info in;
   ASSERT(tt_shape_modes(m, 4, a, &in) == TT_EGEOM);
   ASSERT(in.solid < 4 * PI - 1e-3);
+  ASSERT(in.nback > 0);
+  tt_mesh_free(m);
+  return 0;
+}
+
+/*
+** A fold at the mesh scale is measured, not refused: on the regular
+** icosphere with the six modes, one vertex is pushed along the surface
+** past its neighbour (1.6 edge lengths), so some of its faces are seen
+** from inside. The signed solid angles still sum to 4 pi (the surface
+** winds once around the centre), the call succeeds with nback > 0, and
+** every coefficient moves by at most 1e-4: the fold covers a solid angle
+** of ~4pi / 2562 holding u ~ 1e-3 (the change from the unfolded mesh,
+** measured 1.1e-5, is of that order).
+*/
+int test_shape_modes_fold(void) {
+  tt_mesh *m;
+  double r0;
+  ASSERT_OK(tt_build_icosphere(16, &m, &r0));
+  put_modes(m, r0);
+  double a0[NC], a[NC];
+  tt_shape_info in;
+  ASSERT_OK(tt_shape_modes(m, LMAX, a0, &in));
+  ASSERT(in.nback == 0);
+  int v = 100, h = m->v_he[v], j = m->he_to[h];
+  double *p = m->x + 3 * v, *q = m->x + 3 * j;
+  double d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]};
+  for (int k = 0; k < 3; k++) p[k] += 1.6 * d[k];
+  ASSERT_OK(tt_shape_modes(m, LMAX, a, &in));
+  ASSERT(in.nback > 0);
+  ASSERT_NEAR(in.solid, 4 * PI, 1e-9);
+  double dmax = 0;
+  for (int i = 0; i < NC; i++) if (fabs(a[i] - a0[i]) > dmax) dmax = fabs(a[i] - a0[i]);
+  ASSERT_NEAR(dmax, 0, 1e-4);
   tt_mesh_free(m);
   return 0;
 }

@@ -12,6 +12,7 @@ local r = sim:shape_modes()
 T.eq(r.lmax, 12, "default lmax")
 T.eq(#r.a, 169, "coefficients") T.eq(#r.power, 13, "powers")
 T.near(r.solid, 4 * math.pi, 1e-12, "solid angle")
+T.eq(r.nback, 0, "no folds")
 T.near(r.radius, sim:info().radius, 3e-3 * sim:info().radius, "radius")
 T.near(r.volume, sim:volume(), 1e-9 * sim:volume(), "volume")
 for l = 1, 12 do T.ok(r.power[l + 1] < 1e-9, "sphere power l = " .. l) end
