@@ -461,7 +461,7 @@ w("### Full nematic model on a sphere")
 w("")
 local n1 = results.nematic[1]
 w("**Reports** the full model (anisotropic bending and Lebwohl-Lasher,")
-w("MODEL.md section 3's literal form) on an icosphere of N = %d at the", n1.N)
+w("in the literal form kpar/2, kperp/2, -eps_LL cos^2) on an icosphere of N = %d at the", n1.N)
 w("paper's coefficients kappa = %g, kpar = %g, kperp = %g, eps_LL = %g, cpar = 0", NEMATIC.kappa,
   NEMATIC.kpar, NEMATIC.kperp, NEMATIC.eps_ll)
 w("and c_perp = 0.5 or 1.0 on every vertex (no activity; no volume term): the")
