@@ -30,8 +30,16 @@ target_link_libraries(tentacle_module PRIVATE tt_kernel)
 set_target_properties(tentacle_module PROPERTIES OUTPUT_NAME tentacle PREFIX "")
 target_link_options(tentacle_module PRIVATE -Wl,--exclude-libs,ALL)
 
-# the host program
-add_executable(tentacle tentacle.c $<TARGET_OBJECTS:tt_lua>)
+# the host program; `tentacle sweep`'s Lua part (sweep.lua) is compiled in
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sweep_lua.c
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/sweep.lua
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_lua.c -DNAME=tt_sweep_lua
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS sweep.lua embed.cmake
+  COMMENT "Embedding sweep.lua")
+add_executable(tentacle tentacle.c sweep.c ${CMAKE_CURRENT_BINARY_DIR}/sweep_lua.c
+               $<TARGET_OBJECTS:tt_lua>)
+target_include_directories(tentacle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tentacle PRIVATE ${TT_LUA_INCLUDE})
 target_link_libraries(tentacle PRIVATE tt_kernel ${TT_LUA_LIBS} m)
 target_compile_definitions(tentacle PRIVATE TT_VERSION="${PROJECT_VERSION}")

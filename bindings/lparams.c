@@ -708,7 +708,8 @@ static void write_record(lua_State *L) {
 ** seed, start time, arguments, every parameter with value, type, unit,
 ** default; after a resume also `resumed`, a list of {at, args}). With
 ** `tentacle params FILE` it prints the declarations and ends the script
-** instead.
+** instead; under `tentacle check FILE name=value ...` it checks the
+** values as for a run and ends the script before creating anything.
 */
 static int l_params(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -920,6 +921,12 @@ static int l_params(lua_State *L) {
     lua_setfield(L, 8, name);
     lua_settop(L, top - 1);
     lua_pop(L, 1);
+  }
+
+  /* `tentacle check`: every value is checked; stop before anything is written */
+  if (mode && strcmp(mode, "check") == 0) {
+    lua_pushlightuserdata(L, &stop_token);
+    return lua_error(L);
   }
 
   /* the out directory and the record */

@@ -3,6 +3,8 @@
 ** `tentacle` module built in (require "tentacle" finds it preloaded):
 **   tentacle run PROTOCOL.lua [name=value ...]
 **   tentacle params PROTOCOL.lua
+**   tentacle check PROTOCOL.lua [name=value ...]
+**   tentacle sweep PROTOCOL.lua SPEC... | tentacle sweep DIR status|merge|task I
 **   tentacle render FRAME.vtu OUT.png [color=.. view=.. width=.. height=..]
 **   tentacle --help | --version
 ** GSL's abort-on-error handler is switched off; the script runs under
@@ -11,6 +13,7 @@
 ** was written intact. After SIGINT / SIGTERM during a stage the script
 ** finishes its outputs and the program exits 130.
 */
+#include "host.h"
 #include "ltt.h"
 
 #include <gsl/gsl_errno.h>
@@ -26,6 +29,11 @@ static void usage(FILE *f) {
           "usage: %s run PROTOCOL.lua [name=value ...]   run a protocol\n"
           "       %s run PROTOCOL.lua resume=DIR             continue a run from DIR/checkpoint.tt\n"
           "       %s params PROTOCOL.lua                 list its parameters\n"
+          "       %s check PROTOCOL.lua [name=value ...] check the values, run nothing\n"
+          "       %s sweep PROTOCOL.lua name=v1,v2 name=a:b:step seeds=1-5 out=DIR\n"
+          "             [engine=parallel|serial|slurm] [jobs=N] [quiet=1] [wait=1] ...\n"
+          "                                             a grid x replicas of runs\n"
+          "       %s sweep DIR status | merge          a sweep's tasks; its results\n"
           "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
           "       %s --help | --version\n"
           "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
@@ -33,8 +41,9 @@ static void usage(FILE *f) {
           "directory is searched first by require (for protocols/hydra.lua).\n"
           "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
           "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
-          "  min= max= (colour range; default the data's)\n",
-          progname, progname, progname, progname, progname);
+          "  min= max= (colour range; default the data's)\n"
+          "sweep: see docs/sweep.md\n",
+          progname, progname, progname, progname, progname, progname, progname, progname);
 }
 
 /* message handler: the error with a traceback (once), objects with
@@ -91,9 +100,10 @@ static void add_script_dir(lua_State *L, const char *script) {
   lua_pop(L, 3);
 }
 
-/* 0 ok, 1 script error, 130 interrupted */
-static int run_script(lua_State *L, const char *mode, const char *script, int argc,
-                      char **argv) {
+/* 0 ok, 1 script error, 130 interrupted. The error message goes to
+** stderr, or into err (n bytes, truncated) when err is not NULL. */
+int host_run_script(lua_State *L, const char *mode, const char *script, int argc, char **argv,
+                    char *err, size_t n) {
   luaL_openlibs(L);
   luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
   lua_pop(L, 1);
@@ -102,7 +112,8 @@ static int run_script(lua_State *L, const char *mode, const char *script, int ar
   lua_pushcfunction(L, msghandler);
   int h = lua_gettop(L);
   if (luaL_loadfile(L, script) != LUA_OK) {
-    fprintf(stderr, "%s: %s\n", progname, lua_tostring(L, -1));
+    if (err) snprintf(err, n, "%s", lua_tostring(L, -1));
+    else fprintf(stderr, "%s: %s\n", progname, lua_tostring(L, -1));
     return 1;
   }
   if (lua_pcall(L, 0, 0, h) != LUA_OK) {
@@ -110,7 +121,8 @@ static int run_script(lua_State *L, const char *mode, const char *script, int ar
     int stop = lua_rawequal(L, -1, -2);
     lua_pop(L, 1);
     if (stop) return 0;
-    fprintf(stderr, "%s: %s\n", progname, lua_tostring(L, -1));
+    if (err) snprintf(err, n, "%s", lua_tostring(L, -1));
+    else fprintf(stderr, "%s: %s\n", progname, lua_tostring(L, -1));
     return 1;
   }
   lua_getglobal(L, "package");
@@ -217,16 +229,25 @@ int main(int argc, char **argv) {
     lua_close(L);
     return status;
   }
-  int run = !strcmp(cmd, "run"), params = !strcmp(cmd, "params");
-  if ((!run && !params) || argc < 3 || (params && argc > 3)) {
+  if (!strcmp(cmd, "sweep")) {
+    if (argc < 3) {
+      fprintf(stderr, "%s: sweep: wrong number of arguments\n", progname);
+      usage(stderr);
+      return 2;
+    }
+    return host_sweep(argc - 2, argv + 2);
+  }
+  int run = !strcmp(cmd, "run"), params = !strcmp(cmd, "params"), check = !strcmp(cmd, "check");
+  if ((!run && !params && !check) || argc < 3 || (params && argc > 3)) {
     fprintf(stderr, "%s: %s\n", progname,
-            !run && !params ? "unknown command" : "wrong number of arguments");
+            !run && !params && !check ? "unknown command" : "wrong number of arguments");
     usage(stderr);
     return 2;
   }
   lua_State *L = new_state();
   if (!L) return 1;
-  int status = run_script(L, run ? "run" : "params", argv[2], argc - 3, argv + 3);
+  int status = host_run_script(L, run ? "run" : params ? "params" : "check", argv[2], argc - 3,
+                               argv + 3, NULL, 0);
   lua_close(L);
   return status;
 }

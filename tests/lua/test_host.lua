@@ -31,7 +31,7 @@ for _, p in ipairs{"ring", "nodefect", "noflip", "overexpress", "calibrate", "ve
   T.eq(rc, 0, "params " .. p) T.ok(out:find("seed", 1, true), "params " .. p .. " lists seed")
 end
 rc, out = T.sh(H .. " params " .. proto .. "calibrate.lua")
-T.ok(out:find("replicas", 1, true) and out:find("list|point", 1, true), "calibrate's own parameters")
+T.ok(out:find("measure", 1, true) and out:find("(0, 1]", 1, true), "calibrate's own parameters")
 
 -- name=value rejection
 local function bad(args, ...)

@@ -163,22 +163,23 @@ rc, out = T.sh(H .. " run " .. proto .. " resume=" .. dmg .. " quiet=1")
 T.eq(rc, 0, "the intact checkpoint resumes after failed attempts\n" .. out)
 same_run(tmp .. "/full", dmg, "resume after refused attempts")
 
--- 3b. a calibration (several runs, each its own run directory) resumes:
--- the finished runs are kept, the stopped one continues, the rest run
+-- 3b. a calibration point (fraction_mean: the mean of the measured part of
+-- the whole series.csv, written into summary.json) resumes exactly: the
+-- stopped run's summary, after the resume, holds the uninterrupted value
 local cal = T.src .. "/protocols/calibrate.lua"
-local cargs = "n=200 sweeps=200 sample_every=10 fractions=0.3,0.8 replicas=1 plot=false"
+local cargs = "n=200 sweeps=200 sample_every=10 fraction=0.8"
 rc, out = T.sh(H .. " run '" .. cal .. "' " .. cargs .. " out=" .. tmp .. "/cal-full")
 T.eq(rc, 0, "calibration\n" .. out)
 rc, out = T.sh(H .. " run '" .. cal .. "' " .. cargs .. " stop_after=120 out=" .. tmp .. "/cal-part")
 T.eq(rc, 0, "stopped calibration\n" .. out)
-T.eq(T.read(tmp .. "/cal-part/run-0.800-1/series.csv"), nil, "the second run has not started")
 rc, out = T.sh(H .. " run '" .. cal .. "' resume=" .. tmp .. "/cal-part")
 T.eq(rc, 0, "resumed calibration\n" .. out)
-T.eq(T.read(tmp .. "/cal-part/calibrate.csv"), T.read(tmp .. "/cal-full/calibrate.csv"),
-     "calibrate.csv identical")
-for _, r in ipairs{"run-0.300-1", "run-0.800-1"} do
-  same_run(tmp .. "/cal-full/" .. r, tmp .. "/cal-part/" .. r, "calibration " .. r)
-end
+same_run(tmp .. "/cal-full", tmp .. "/cal-part", "calibration point")
+local sf = assert(require("tentacle").read_json(tmp .. "/cal-full/summary.json"))
+local sp = assert(require("tentacle").read_json(tmp .. "/cal-part/summary.json"))
+T.eq(sp.fraction_samples, 10, "the measured half: 10 samples")
+T.eq(string.pack("d", sp.fraction_mean), string.pack("d", sf.fraction_mean),
+     "fraction_mean after the resume")
 
 -- 4. what resume refuses
 rc, out = T.sh(H .. " run " .. proto .. " resume=" .. tmp .. "/full n=300")
