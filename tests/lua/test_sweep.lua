@@ -84,6 +84,14 @@ T.ok(rc == 1 and out:find("a <= b", 1, true), "an empty range\n" .. out)
 rc, out = sweep(ves .. " kappa=5,5 out=" .. tmp .. "/bad")
 T.ok(rc == 1 and out:find("value '5' given twice", 1, true), "a repeated value\n" .. out)
 
+-- tentacle check: the same check for one set of values, nothing written
+rc, out = T.sh(H .. " check " .. ves .. " kappa=3 nu=4 out=" .. tmp .. "/checked")
+T.eq(rc, 0, "check of good values\n" .. out)
+T.eq(out, "", "check prints nothing when the values are good")
+rc, out = T.sh(H .. " check " .. ves .. " nu=0 out=" .. tmp .. "/checked")
+T.ok(rc == 1 and out:find("parameter 'nu' must be in [1, 100], got 0", 1, true), "check of a bad value\n" .. out)
+T.eq(T.read(tmp .. "/checked/params.json"), nil, "check creates no run directory")
+
 -- 3. a serial sweep: 2 kappas x 2 seeds
 local spec = ves .. " kappa=5,10 nu=4 seeds=1-2 sweeps=1500 sample_every=100 " ..
              "checkpoint_every=150 frame_every=100000 picture_size=16"
