@@ -44,12 +44,18 @@ local function body()
                "engine=slurm"
   -- 1. the sweep, waited for
   local A = tmp .. "/a"
-  rc, out = T.sh(env .. H .. " sweep " .. spec .. " wait=1 out=" .. A)
+  -- partition, time limit and extra options pass through unchanged
+  rc, out = T.sh(env .. H .. " sweep " .. spec .. " wait=1 slurm_partition=local " ..
+                 "slurm_time=00:10:00 slurm_args=--comment=tentacle-test out=" .. A)
   T.eq(rc, 0, "slurm sweep\n" .. out)
   T.ok(out:find("submitted Slurm job %d+ %(array 0%-2%)"), "one array job of 3\n" .. out)
   local script = T.read(A .. "/sweep.sbatch")
   T.ok(script:find("#SBATCH --array=0-2\n", 1, true) and
-       script:find("task \"$SLURM_ARRAY_TASK_ID\"", 1, true), "the array script\n" .. script)
+       script:find("task \"$SLURM_ARRAY_TASK_ID\"", 1, true) and
+       script:find("#SBATCH --partition=local\n#SBATCH --time=00:10:00\n", 1, true),
+       "the array script\n" .. script)
+  local jobs = assert(tentacle.read_json(A .. "/slurm.json"))
+  T.eq(jobs[1].args, "--comment=tentacle-test", "slurm.json: the extra sbatch options")
   local m = assert(tentacle.read_json(A .. "/sweep.json"))
   local res = T.read(A .. "/results.csv")
   local rows = 0
