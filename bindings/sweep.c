@@ -331,8 +331,8 @@ static int h_orphan_signal(lua_State *L) {
   pid_t parent = getppid();
   if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0)
     return luaL_error(L, "prctl: %s", strerror(errno));
-  /* the parent died before the call (then no signal would come) */
-  if (getppid() != parent || parent == 1) raise(SIGTERM);
+  /* the parent died between the two calls (then no signal would come) */
+  if (getppid() != parent) raise(SIGTERM);
   return 0;
 }
 
