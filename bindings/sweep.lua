@@ -860,14 +860,31 @@ end
 -- ======================================================================
 -- tentacle sweep PROTOCOL.lua ...
 
+--[[ every task's values checked as `tentacle check` does. Parameters are
+checked one by one (type, range, choices), so a task passes when its grid
+point passes with the first seed and its seed passes with the first grid
+point: one check per grid point and one per seed. ]]
 local function check_tasks(new, dir, tasks)
   local bad, first = 0, nil
-  for _, t in ipairs(tasks) do
+  local cache = {}
+  local function check(values, seed)
     local args = {}
-    for i, a in ipairs(t.args) do args[i] = a end
-    args[#args + 1] = "out=" .. dir .. "/" .. t.name
+    for i = 1, #values do args[i] = values[i] end
+    args[#args + 1] = "seed=" .. seed
+    args[#args + 1] = "out=" .. dir .. "/check"
     args[#args + 1] = "quiet=true"
-    local ok, err = host.check(new.protocol.file, args)
+    local key = table.concat(args, "\0")
+    if not cache[key] then
+      local ok, err = host.check(new.protocol.file, args)
+      cache[key] = {ok = ok, err = err}
+    end
+    return cache[key].ok, cache[key].err
+  end
+  local values0 = {table.unpack(tasks[1].args, 1, #tasks[1].args - 1)}
+  for _, t in ipairs(tasks) do
+    local values = {table.unpack(t.args, 1, #t.args - 1)}  -- without seed=
+    local ok, err = check(values, tasks[1].seed)
+    if ok then ok, err = check(values0, t.seed) end
     if not ok then
       bad = bad + 1
       if not first then
