@@ -7,7 +7,7 @@ command-line arguments after "sweep":
       [engine=parallel|serial|slurm] [jobs=N] [quiet=1] [wait=1] [dry=1]
       [slurm_partition=P] [slurm_time=T] [slurm_mem=M] [slurm_max=K]
       [slurm_args="..."]
-  DIR status | DIR merge | DIR task I
+  DIR status | DIR merge | DIR run [options] | DIR task I
 
 A sweep is a grid (the product of the axes, first axis slowest) times the
 seeds; each task is an ordinary run directory DIR/<task>/ made by
@@ -994,11 +994,41 @@ local function main()
   if #list >= 2 and host.isdir(list[1]) and not list[2]:find("=") then
     local dir = list[1]:gsub("/+$", "")
     local cmd = list[2]
+    if cmd == "run" then
+      -- the manifest's spec again, with the options of its first command
+      -- (engine, jobs, slurm_*, ...) unless given here (all of them when
+      -- engine= is given)
+      local m = load_manifest(dir)
+      local again = {m.protocol.file}
+      for _, ax in ipairs(m.spec.axes) do
+        again[#again + 1] = ax.name .. "=" .. table.concat(ax.values, ",")
+      end
+      again[#again + 1] = "seeds=" .. seeds_text(m.spec.seeds)
+      again[#again + 1] = "out=" .. dir
+      local given = {}
+      for i = 3, #list do
+        local name = list[i]:match("^([%w_]+)=")
+        if not name or not OPTIONS[name] or name == "out" or name == "seeds" then
+          fail("tentacle sweep DIR run: only options may be given (engine, jobs, quiet, wait, "
+               .. "dry, slurm_*), got '" .. list[i] .. "'")
+        end
+        given[name] = true
+        again[#again + 1] = list[i]
+      end
+      for _, a in ipairs(given.engine and {} or m.args or {}) do
+        local name = a:match("^([%w_]+)=")
+        if name and OPTIONS[name] and name ~= "out" and name ~= "seeds" and name ~= "dry" and
+           not given[name] then
+          again[#again + 1] = a
+        end
+      end
+      return run_sweep(again)
+    end
     if cmd == "status" and #list == 2 then return show_status(dir)
     elseif cmd == "merge" and #list == 2 then merge(dir) return 0
     elseif cmd == "task" and #list == 3 then return run_task(dir, list[3])
     end
-    fail("usage: tentacle sweep DIR status | merge | task I", 2)
+    fail("usage: tentacle sweep DIR status | merge | run [options] | task I", 2)
   end
   return run_sweep(list)
 end

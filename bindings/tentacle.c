@@ -33,7 +33,7 @@ static void usage(FILE *f) {
           "       %s sweep PROTOCOL.lua name=v1,v2 name=a:b:step seeds=1-5 out=DIR\n"
           "             [engine=parallel|serial|slurm] [jobs=N] [quiet=1] [wait=1] ...\n"
           "                                             a grid x replicas of runs\n"
-          "       %s sweep DIR status | merge          a sweep's tasks; its results\n"
+          "       %s sweep DIR status | merge | run    a sweep's tasks; its results; again\n"
           "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
           "       %s --help | --version\n"
           "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"

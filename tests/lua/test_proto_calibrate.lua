@@ -34,6 +34,7 @@ local rc, out = T.sh("'" .. T.host .. "' sweep '" .. T.src .. "/protocols/calibr
                      "fraction=0.2,0.5,0.9 n=600 sweeps=600 sample_every=10 seeds=1 " ..
                      "engine=serial quiet=1 out=" .. dir)
 T.eq(rc, 0, "calibration sweep\n" .. out)
+T.eq(out, "", "quiet=1: no progress, no merge summary")
 local means = {}
 for f = 0, 2 do
   local name = string.format("%d_fraction-%s_seed-1", f, ({"0.2", "0.5", "0.9"})[f + 1])

@@ -162,6 +162,13 @@ for i, t in ipairs(m.tasks) do
   T.eq(rec.resumed, nil, "not resumed either")
 end
 
+-- tentacle sweep DIR run: the manifest's spec again (nothing to do here)
+rc, out = sweep(S .. " run")
+T.eq(rc, 0, "sweep DIR run\n" .. out)
+T.ok(out:find("4 done, 0 to run (engine=serial", 1, true), "the same sweep, its engine\n" .. out)
+rc, out = sweep(S .. " run kappa=3")
+T.ok(rc == 1 and out:find("only options may be given", 1, true), "no spec with run\n" .. out)
+
 -- 5. a changed spec is refused, naming the difference
 rc, out = sweep(ves .. " kappa=5,20 nu=4 seeds=1-2 sweeps=1500 sample_every=100 " ..
                 "checkpoint_every=150 frame_every=100000 picture_size=16 out=" .. S)
