@@ -289,13 +289,13 @@ local function summary_of(dir, t)
   return (tentacle.read_json(task_dir(dir, t) .. "/summary.json"))
 end
 
---[[ plan(dir, m, t) -> "skip" | "resume" | "fresh", run arguments. The
+--[[ plan(dir, t) -> "skip" | "resume" | "fresh", run arguments. The
 one place that decides how a task (re)starts: complete (its summary.json
 says so) -> skip; an unfinished run with a checkpoint that did not end in
 a script error -> resume=DIR/<task>; anything else (never run, killed
 before its first checkpoint, failed) -> its directory is emptied and the
 run starts afresh. ]]
-local function plan(dir, m, t)
+local function plan(dir, t)
   local d = task_dir(dir, t)
   local s = summary_of(dir, t)
   if s and s.complete == true then return "skip" end
@@ -330,7 +330,7 @@ local function run_task(dir, idtext)
   host.orphan_signal()
   ensure_dir(dir .. "/state")
   ensure_dir(dir .. "/logs")
-  local how, args = plan(dir, m, t)
+  local how, args = plan(dir, t)
   if how == "skip" then return 0 end
   local d = task_dir(dir, t)
   if how == "fresh" then

@@ -253,7 +253,7 @@ os.execute("kill -STOP " .. all .. "; kill -KILL " .. all .. "; kill -KILL -" ..
 local mk = assert(tentacle.read_json(K .. "/sweep.json"))
 os.execute("sleep 0.2")
 rc, out = sweep(K .. " status")
-T.ok(out:find(" 0 running,", 1, true), "nothing left running\n" .. out)
+T.ok(rc == 0 and out:find(" 0 running,", 1, true), "nothing left running\n" .. out)
 T.ok(out:find("interrupted", 1, true), "an interrupted task\n" .. out)
 rc, out = sweep(spec .. " engine=parallel jobs=2 out=" .. K)
 T.eq(rc, 0, "rerun after the kill\n" .. out)
