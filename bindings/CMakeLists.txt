@@ -62,5 +62,5 @@ if(TT_LUA_INTERPRETER)
   add_test(NAME slurm_sweep COMMAND ${TT_LUA_INTERPRETER} ${PROJECT_SOURCE_DIR}/tests/lua/slurm_sweep.lua
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(slurm_sweep PROPERTIES LABELS "lua;slurm" ENVIRONMENT "${tt_lua_env}"
-                       SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL ON)
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
