@@ -98,7 +98,8 @@ local spec = ves .. " kappa=5,10 nu=4 seeds=1-2 sweeps=1500 sample_every=100 " .
 local S = tmp .. "/serial"
 rc, out = sweep(spec .. " engine=serial out=" .. S)
 T.eq(rc, 0, "serial sweep\n" .. out)
-T.ok(out:find("4/4 done, 0 running, 0 failed", 1, true), "progress line\n" .. out)
+T.ok(out:find("4/4 done, 0 running, 0 failed, ETA ", 1, true), "progress line\n" .. out)
+T.ok(out:find("1/4 done, %d running, 0 failed, ETA %d[%dhms]*\n"), "an ETA once a task is done\n" .. out)
 local m = assert(tentacle.read_json(S .. "/sweep.json"))
 T.eq(#m.tasks, 4, "manifest: 4 tasks")
 T.eq(m.spec.axes[1].name, "kappa", "manifest: first axis")
