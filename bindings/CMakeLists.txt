@@ -30,8 +30,16 @@ target_link_libraries(tentacle_module PRIVATE tt_kernel)
 set_target_properties(tentacle_module PROPERTIES OUTPUT_NAME tentacle PREFIX "")
 target_link_options(tentacle_module PRIVATE -Wl,--exclude-libs,ALL)
 
-# the host program
-add_executable(tentacle tentacle.c $<TARGET_OBJECTS:tt_lua>)
+# the host program; `tentacle sweep`'s Lua part (sweep.lua) is compiled in
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sweep_lua.c
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/sweep.lua
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sweep_lua.c -DNAME=tt_sweep_lua
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS sweep.lua embed.cmake
+  COMMENT "Embedding sweep.lua")
+add_executable(tentacle tentacle.c sweep.c ${CMAKE_CURRENT_BINARY_DIR}/sweep_lua.c
+               $<TARGET_OBJECTS:tt_lua>)
+target_include_directories(tentacle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(tentacle PRIVATE ${TT_LUA_INCLUDE})
 target_link_libraries(tentacle PRIVATE tt_kernel ${TT_LUA_LIBS} m)
 target_compile_definitions(tentacle PRIVATE TT_VERSION="${PROJECT_VERSION}")
@@ -41,11 +49,18 @@ set_target_properties(tentacle PROPERTIES ENABLE_EXPORTS ON)
 find_program(TT_LUA_INTERPRETER NAMES lua5.4 lua)
 if(TT_LUA_INTERPRETER)
   file(GLOB tt_lua_tests ${PROJECT_SOURCE_DIR}/tests/lua/test_*.lua)
+  set(tt_lua_env "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so;LUA_PATH=${PROJECT_SOURCE_DIR}/tests/lua/?.lua\\;${PROJECT_SOURCE_DIR}/protocols/?.lua;TENTACLE_HOST=$<TARGET_FILE:tentacle>;TENTACLE_SRC=${PROJECT_SOURCE_DIR};TENTACLE_TMP=${CMAKE_CURRENT_BINARY_DIR}/lua-tmp")
   foreach(t ${tt_lua_tests})
     get_filename_component(name ${t} NAME_WE)
     add_test(NAME lua_${name} COMMAND ${TT_LUA_INTERPRETER} ${t}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(lua_${name} PROPERTIES LABELS lua
-      ENVIRONMENT "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so;LUA_PATH=${PROJECT_SOURCE_DIR}/tests/lua/?.lua\\;${PROJECT_SOURCE_DIR}/protocols/?.lua;TENTACLE_HOST=$<TARGET_FILE:tentacle>;TENTACLE_SRC=${PROJECT_SOURCE_DIR};TENTACLE_TMP=${CMAKE_CURRENT_BINARY_DIR}/lua-tmp")
+      ENVIRONMENT "${tt_lua_env}")
   endforeach()
+  # tentacle sweep engine=slurm on a real local Slurm (scripts/slurm-local);
+  # skipped (77) outside CI when Slurm cannot start, failed in CI
+  add_test(NAME slurm_sweep COMMAND ${TT_LUA_INTERPRETER} ${PROJECT_SOURCE_DIR}/tests/lua/slurm_sweep.lua
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(slurm_sweep PROPERTIES LABELS "lua;slurm" ENVIRONMENT "${tt_lua_env}"
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
