@@ -217,61 +217,85 @@ T.eq(jobs, 4, "the joblog lists the four tasks")
 -- 8. kill everything mid-way (SIGSTOP then SIGKILL: the sweep's process
 -- group, GNU parallel, and the tasks, which parallel runs in their own
 -- groups), then rerun: identical to the uninterrupted sweep
-local K = tmp .. "/killed"
-local p = io.popen("setsid " .. H .. " sweep " .. spec .. " engine=parallel jobs=2 out=" .. K ..
-                   " >" .. tmp .. "/killed.out 2>&1 & echo $!")
-local pgid = tonumber(p:read("l"))
-p:close()
-local clock = tentacle.clock
-local t0 = clock()
-local mid = false
-while clock() - t0 < 20 and not mid do
-  local mk = tentacle.read_json(K .. "/sweep.json")
-  for _, t in ipairs(mk and mk.tasks or {}) do
-    local d = K .. "/" .. t.name
-    if T.read(d .. "/checkpoint.tt") and not T.read(d .. "/summary.json") then mid = true end
+-- The tasks are short: on a loaded machine the watch can miss every one
+-- of them mid-way; then the experiment (still checked for identical
+-- results) is repeated in a fresh directory, up to four times.
+local function kill_and_rerun(K)
+  local p = io.popen("setsid " .. H .. " sweep " .. spec .. " engine=parallel jobs=2 out=" .. K ..
+                     " >" .. tmp .. "/killed.out 2>&1 & echo $!")
+  local pgid = tonumber(p:read("l"))
+  p:close()
+  -- a task is mid-way when it has a checkpoint and no complete summary;
+  -- everything whose command line names K (the task runners, which run
+  -- the protocols in-process) is stopped, and the check repeated while
+  -- nothing can move: a task that finished meanwhile lets everything go on
+  -- and the watch continue (the bracket keeps the pattern from matching
+  -- pkill's own shell)
+  local pattern = "[" .. K:sub(1, 1) .. "]" .. K:sub(2)
+  local function mid_now()
+    local mk = tentacle.read_json(K .. "/sweep.json")
+    for _, t in ipairs(mk and mk.tasks or {}) do
+      local d = K .. "/" .. t.name
+      local sm = tentacle.read_json(d .. "/summary.json")
+      if T.read(d .. "/checkpoint.tt") and not (sm and sm.complete) then return true end
+    end
+    return false
   end
-  os.execute("sleep 0.02")
+  local clock = tentacle.clock
+  local t0 = clock()
+  local mid = false
+  while clock() - t0 < 20 and not mid do
+    if mid_now() then
+      os.execute("kill -STOP -" .. pgid .. "; pkill -STOP -f '" .. pattern .. "'")
+      mid = mid_now()
+      if not mid then os.execute("pkill -CONT -f '" .. pattern .. "'; kill -CONT -" .. pgid) end
+    end
+    if not mid then os.execute("sleep 0.005") end
+  end
+  local function children(pid)
+    local q = io.popen("ps -o pid= --ppid " .. pid)
+    local list = {}
+    for line in q:lines() do list[#list + 1] = line:match("%d+") end
+    q:close()
+    return list
+  end
+  local pids = {}
+  for _, par in ipairs(children(pgid)) do
+    for _, c in ipairs(children(par)) do pids[#pids + 1] = c end
+  end
+  if mid then T.ok(#pids >= 1, "running tasks found") end
+  local all = table.concat(pids, " ")
+  os.execute((#pids > 0 and ("kill -STOP " .. all .. "; ") or "") .. "pkill -KILL -f '" ..
+             pattern .. "'; " .. (#pids > 0 and ("kill -KILL " .. all .. "; ") or "") ..
+             "kill -KILL -" .. pgid)
+  local mk = assert(tentacle.read_json(K .. "/sweep.json"))
+  os.execute("sleep 0.2")
+  rc, out = sweep(K .. " status")
+  T.ok(rc == 0 and out:find(" 0 running,", 1, true), "nothing left running\n" .. out)
+  if mid then T.ok(out:find("interrupted", 1, true), "an interrupted task\n" .. out) end
+  rc, out = sweep(spec .. " engine=parallel jobs=2 out=" .. K)
+  T.eq(rc, 0, "rerun after the kill\n" .. out)
+  for _, t in ipairs(mk.tasks) do
+    local a, b = S .. "/" .. t.name, K .. "/" .. t.name
+    T.ok(state(a .. "/checkpoint.tt") == state(b .. "/checkpoint.tt"), t.name .. ": final state")
+    T.eq(T.read(b .. "/series.csv"), T.read(a .. "/series.csv"), t.name .. ": series.csv")
+    T.eq(T.read(b .. "/frames/frame_00001500.vtu"), T.read(a .. "/frames/frame_00001500.vtu"),
+         t.name .. ": final frame")
+  end
+  T.eq(T.read(K .. "/results.csv"), res2, "results.csv after kill and rerun")
+  -- the interrupted tasks continued from their checkpoints (params.json
+  -- lists the resume), the others ran once
+  local resumed = 0
+  for _, t in ipairs(mk.tasks) do
+    local rec = tentacle.read_json(K .. "/" .. t.name .. "/params.json")
+    if rec.resumed then resumed = resumed + 1 end
+  end
+  return resumed
 end
-T.ok(mid, "a task was caught between checkpoints")
--- stop the group first (parallel starts nothing more), then its children
--- (the running tasks), then kill them all by pid
-os.execute("kill -STOP -" .. pgid)
-local function children(pid)
-  local q = io.popen("ps -o pid= --ppid " .. pid)
-  local list = {}
-  for line in q:lines() do list[#list + 1] = line:match("%d+") end
-  q:close()
-  return list
-end
-local pids = {}
-for _, par in ipairs(children(pgid)) do
-  for _, c in ipairs(children(par)) do pids[#pids + 1] = c end
-end
-T.ok(#pids >= 1, "running tasks found")
-local all = table.concat(pids, " ")
-os.execute("kill -STOP " .. all .. "; kill -KILL " .. all .. "; kill -KILL -" .. pgid)
-local mk = assert(tentacle.read_json(K .. "/sweep.json"))
-os.execute("sleep 0.2")
-rc, out = sweep(K .. " status")
-T.ok(rc == 0 and out:find(" 0 running,", 1, true), "nothing left running\n" .. out)
-T.ok(out:find("interrupted", 1, true), "an interrupted task\n" .. out)
-rc, out = sweep(spec .. " engine=parallel jobs=2 out=" .. K)
-T.eq(rc, 0, "rerun after the kill\n" .. out)
-for _, t in ipairs(mk.tasks) do
-  local a, b = S .. "/" .. t.name, K .. "/" .. t.name
-  T.ok(state(a .. "/checkpoint.tt") == state(b .. "/checkpoint.tt"), t.name .. ": final state")
-  T.eq(T.read(b .. "/series.csv"), T.read(a .. "/series.csv"), t.name .. ": series.csv")
-  T.eq(T.read(b .. "/frames/frame_00001500.vtu"), T.read(a .. "/frames/frame_00001500.vtu"),
-       t.name .. ": final frame")
-end
-T.eq(T.read(K .. "/results.csv"), res2, "results.csv after kill and rerun")
--- the interrupted tasks continued from their checkpoints (params.json
--- lists the resume), the others ran once
 local resumed = 0
-for _, t in ipairs(mk.tasks) do
-  local rec = tentacle.read_json(K .. "/" .. t.name .. "/params.json")
-  if rec.resumed then resumed = resumed + 1 end
+for attempt = 1, 4 do
+  resumed = kill_and_rerun(tmp .. "/killed" .. attempt)
+  if resumed >= 1 then break end
 end
 T.ok(resumed >= 1, "an interrupted task resumed from its checkpoint")
 T.done("sweep")
