@@ -13,8 +13,9 @@ validate.lua: validation of the kernel's statistics against known physics
      5, 10, 20) and the full nematic model on a sphere (the paper's
      coefficients, c_perp = 0.5 and 1.0 on every vertex), every quantity
      with its block-averaged error and integrated autocorrelation time.
-  3. The nematic shell on a rigid sphere (issue 15 part 4): a marked step
-     (nematic_shell below) for the check the `charges` branch provides.
+  3. The nematic shell on a rigid sphere (issue 15 part 4):
+     protocols/nematic_shell.lua, four +1/2 defects at the corners of a
+     tetrahedron expected.
 
 Writes <docs>/validation.md and <docs>/spectrum.png (gnuplot, pngcairo),
 and the raw series summaries to <out>/ (spectrum.dat, results.json).
@@ -33,6 +34,7 @@ local P = tentacle.params{
   {"quick", "boolean", false, "", "short runs (minutes; indicative numbers only)"},
   {"docs", "string", "docs", "path", "where validation.md and spectrum.png go"},
   {"command", "string", "", "", "the command line to print in the report (scripts/validate sets it)"},
+  {"host", "string", "", "path", "the tentacle host program (default: build/bindings/tentacle beside this script)"},
 }
 
 local PI = math.pi
@@ -260,20 +262,49 @@ end
 ------------------------------------------------------------------------
 -- 3. the nematic shell on a rigid sphere (issue 15 part 4)
 
---[[ >>> PART 4 GOES HERE <<<
-The `charges` branch provides the check of issue 15 part 4 (directors on a
-fixed sphere, Lebwohl-Lasher only, annealed from random: four +1/2 defects
-near the vertices of a tetrahedron, total charge 2, mean angle between the
-defects within 10 degrees of 109.5) as a unit test plus something callable.
-After merging, the lead replaces the body of this function with a call to
-it; it must return a table {ran = true, lines = {Markdown lines}, pass =
-bool}. Until then it reports that the step was not run. ]]
+--[[ protocols/nematic_shell.lua run by the host program into out/shell
+(nu = 8: N = 642, 5000 annealing sweeps, the seed of this run); its
+summary.json says what was found, its picture goes next to this page as
+nematic-shell.png. Returns {ran, pass, lines = {Markdown lines}}. ]]
 local function nematic_shell()
-  return {ran = false, lines = {
-    "Not run by this script yet: the check of issue 15 part 4 comes from the",
-    "`charges` branch and is wired in here (`nematic_shell` in",
-    "`scripts/validate.lua`) after it is merged.",
-  }}
+  local dir = P.out .. "/shell"
+  local host = P.host ~= "" and P.host or (here .. "/../build/bindings/tentacle")
+  local proto = here .. "/../protocols/nematic_shell.lua"
+  os.execute("rm -rf '" .. dir .. "'")
+  local ok = os.execute(string.format("'%s' run '%s' nu=8 sweeps=5000 seed=%d out='%s' quiet=true >'%s/shell.log' 2>&1",
+                                      host, proto, P.seed, dir, P.out))
+  local s = ok and tentacle.read_json(dir .. "/summary.json")
+  if not s then
+    return {ran = false, pass = false, lines = {
+      string.format("The run failed: `tentacle run protocols/nematic_shell.lua nu=8 sweeps=5000 " ..
+                    "seed=%d` (its output: shell.log in the out= directory).", P.seed)}}
+  end
+  local lines = {
+    string.format("`tentacle run protocols/nematic_shell.lua nu=8 sweeps=5000 seed=%d`: directors on a", P.seed),
+    string.format("fixed icosphere of N = %d (R = %.2f a0), Lebwohl-Lasher only, annealed from", s.N, s.radius),
+    "random directors (beta 0.5 to 20). Expected (Lubensky & Prost 1992; Nelson 2002):",
+    "four +1/2 defects at the corners of a regular tetrahedron, 109.47 degrees apart",
+    "seen from the centre; the check passes with exactly four +1/2 clusters and a",
+    "mean pairwise angle within 10 degrees of 109.47.",
+    "",
+    "| quantity | measured | expected |",
+    "| --- | --- | --- |",
+  }
+  local charges = {}
+  for _, d in ipairs(s.defects or {}) do charges[#charges + 1] = string.format("%+.1f", d.charge) end
+  lines[#lines + 1] = string.format("| charged defects | %d (%s) | 4 (+0.5 each) |", #(s.defects or {}),
+                                    table.concat(charges, ", "))
+  lines[#lines + 1] = string.format("| total charge | %g | 2 |", s.total_charge)
+  lines[#lines + 1] = string.format("| mean angle between defects | %s | 109.47 +- 10 deg |",
+                                    s.mean_angle and string.format("%.1f deg", s.mean_angle) or "(not four)")
+  lines[#lines + 1] = string.format("| LL energy per bond | %.4f kT | above -1 (frustrated) |", s.ll_per_bond)
+  lines[#lines + 1] = string.format("| verdict | **%s** | |", s.pass and "pass" or "FAIL")
+  local png = P.docs .. "/nematic-shell.png"
+  if os.execute(string.format("cp '%s/shell.png' '%s' 2>/dev/null", dir, png)) then
+    lines[#lines + 1] = ""
+    lines[#lines + 1] = "![the annealed nematic shell, coloured by face charge](nematic-shell.png)"
+  end
+  return {ran = true, pass = s.pass, lines = lines}
 end
 
 ------------------------------------------------------------------------
