@@ -10,6 +10,7 @@ add_executable(tt_tests
   test_build.c
   test_activity.c
   test_extremes.c
+  test_physics.c
 )
 target_link_libraries(tt_tests PRIVATE tt_kernel)
 
