@@ -1014,3 +1014,174 @@ int test_phys_volume_pressure(void) {
   tt_sim_free(s);
   return 0;
 }
+
+/* ---------------------------------------------------------------- */
+/* proposal symmetry                                                 */
+
+/*
+** A free vesicle (icosphere of 42 vertices, kappa 10, shifts and flips)
+** feels no force on its centre of mass: over 3000 sweeps the
+** displacement of the centre is a zero-mean random walk. Each component
+** of the total displacement is within 5 standard errors of zero, the
+** error from the spread of 30 batch displacements of 100 sweeps (the
+** increments decorrelate within a sweep or two). A proposal 10% wider
+** on one side drifts the centre by about 20 standard errors.
+*/
+int test_phys_com_drift(void) {
+  tt_sim *s;
+  ASSERT_OK(fx_sphere(2, 21, 0, (fx_coef){10, 0, 0, 0, 0}, &s));
+  int nv = s->m->nv;
+  const int nb = 30, per = 100;
+  double c0[3] = {0, 0, 0}, d[30][3];
+  for (int v = 0; v < nv; v++)
+    for (int k = 0; k < 3; k++) c0[k] += s->m->x[3 * v + k] / nv;
+  for (int b = 0; b < nb; b++) {
+    for (int i = 0; i < per; i++) tt_sweep(s);
+    double c[3] = {0, 0, 0};
+    for (int v = 0; v < nv; v++)
+      for (int k = 0; k < 3; k++) c[k] += s->m->x[3 * v + k] / nv;
+    for (int k = 0; k < 3; k++) { d[b][k] = c[k] - c0[k]; c0[k] = c[k]; }
+  }
+  for (int k = 0; k < 3; k++) {
+    double tot = 0, q = 0;
+    for (int b = 0; b < nb; b++) tot += d[b][k];
+    for (int b = 0; b < nb; b++) q += (d[b][k] - tot / nb) * (d[b][k] - tot / nb);
+    double se = sqrt(q / (nb - 1) * nb);
+    printf("centre of mass, axis %d: displacement %.4f, standard error %.4f\n", k, tot, se);
+    ASSERT_NEAR(tot, 0.0, NSE * se);
+  }
+  ASSERT(s->acc[TT_MOVE_SHIFT] > s->att[TT_MOVE_SHIFT] / 5);
+  tt_sim_free(s);
+  return 0;
+}
+
+/* ---------------------------------------------------------------- */
+/* the activity rule as an exact Markov chain                        */
+
+#define AC_N 12
+#define AC_S (1 << AC_N)
+
+/* the switching probability of vertex v in state S (bit v: active), from
+** MODEL.md section 5: P(-+) = (N+/N) L(mu (A - A0)) n+/n, P(+-) = (N-/N)
+** L(-mu (A - A0)) n-/n, L(x) = 1 / (1 + e^x) */
+static double ac_rate(unsigned S, int v, const unsigned *nbm, const int *deg, double mu,
+                      double n0) {
+  int np = __builtin_popcount(S), nn = __builtin_popcount(S & nbm[v]);
+  double x = mu * ((2.0 * np - AC_N) - (2.0 * n0 - AC_N));
+  if (S >> v & 1) return (double)(AC_N - np) / AC_N / (1 + exp(-x)) * (deg[v] - nn) / deg[v];
+  return (double)np / AC_N / (1 + exp(x)) * nn / deg[v];
+}
+
+/*
+** The icosahedron (12 vertices, positions frozen: no sweeps), every
+** vertex in the zone, N0+ = 7, mu = 10/12, f_switch = 0.25 (3 tries a
+** step), 6 vertices active at the start. The test propagates the exact
+** distribution over the 4096 states through each try (a vertex drawn
+** uniformly, switched with its probability) and compares, over 20000
+** independent runs from the same start, the mean and variance of N+
+** after 1, 5 and 40 steps and the numbers of on and off switches in the
+** first step and in all 40, within 5 standard errors (of the mean: the
+** exact sd / sqrt(runs); of the variance: sqrt((mu4 - var^2) / runs)
+** from the exact moments; of the counts: their sample sd / sqrt(runs)).
+** (The chain has absorbing states, all active and all inactive, so its
+** stationary distribution is trivial: the finite-time distributions are
+** the exact test.)
+*/
+int test_phys_activity_exact(void) {
+  tt_sim *s;
+  ASSERT_OK(fx_sphere(1, 9, TT_TERM_ANISO, (fx_coef){10, 20, 30, 0, 0}, &s));
+  ASSERT(s->m->nv == AC_N);
+  int zone[AC_N], deg[AC_N] = {0}, f[60];
+  unsigned nbm[AC_N] = {0};
+  tt_mesh_faces(s->m, f);
+  for (int i = 0; i < 20; i++)
+    for (int c = 0; c < 3; c++) nbm[f[3 * i + c]] |= 1u << f[3 * i + (c + 1) % 3];
+  for (int v = 0; v < AC_N; v++) { zone[v] = v; deg[v] = __builtin_popcount(nbm[v]); }
+  tt_activity *a;
+  ASSERT_OK(tt_activity_new(s, zone, AC_N, &a));
+  a->n0plus = 7;
+  a->f_switch = 0.25;
+  double mu = a->mu, n0 = a->n0plus;
+  ASSERT_NEAR(mu, 10.0 / 12, 1e-15);
+  const unsigned S0 = 0x2b5;  /* 6 active: vertices 0, 2, 4, 5, 7, 9 */
+  enum { T = 40, TRIES = 3, NCHK = 3 };
+  const int chk[NCHK] = {1, 5, 40};
+  double *P = calloc(AC_S, sizeof(double)), *Q = calloc(AC_S, sizeof(double));
+  double *rate = malloc(sizeof(double) * AC_S * AC_N);
+  ASSERT(P && Q && rate);
+  for (unsigned S = 0; S < AC_S; S++)
+    for (int v = 0; v < AC_N; v++) rate[S * AC_N + v] = ac_rate(S, v, nbm, deg, mu, n0);
+  /* exact: moments of N+ at the checks, expected switch counts */
+  double m1[NCHK], m2[NCHK], m4[NCHK], on1 = 0, off1 = 0, onT = 0, offT = 0;
+  P[S0] = 1;
+  for (int t = 1, c = 0; t <= T; t++) {
+    for (int r = 0; r < TRIES; r++) {
+      memset(Q, 0, sizeof(double) * AC_S);
+      for (unsigned S = 0; S < AC_S; S++) {
+        if (P[S] == 0) continue;
+        double stay = 1;
+        for (int v = 0; v < AC_N; v++) {
+          double q = rate[S * AC_N + v] / AC_N;
+          Q[S ^ (1u << v)] += P[S] * q;
+          stay -= q;
+          if (S >> v & 1) { offT += P[S] * q; if (t == 1) off1 += P[S] * q; }
+          else { onT += P[S] * q; if (t == 1) on1 += P[S] * q; }
+        }
+        Q[S] += P[S] * stay;
+      }
+      double *tmp = P; P = Q; Q = tmp;
+    }
+    if (c < NCHK && t == chk[c]) {
+      double s1 = 0, s2 = 0;
+      for (unsigned S = 0; S < AC_S; S++) {
+        int n = __builtin_popcount(S);
+        s1 += P[S] * n; s2 += P[S] * n * n;
+      }
+      double var = s2 - s1 * s1, q4 = 0;
+      for (unsigned S = 0; S < AC_S; S++) {
+        double d = __builtin_popcount(S) - s1;
+        q4 += P[S] * d * d * d * d;
+      }
+      m1[c] = s1; m2[c] = var; m4[c] = q4;
+      c++;
+    }
+  }
+  /* sampled: runs from S0 */
+  const long R = 20000;
+  double sn[NCHK] = {0}, sn2[NCHK] = {0}, c_on1 = 0, c_off1 = 0, c_onT = 0, c_offT = 0;
+  double q_on1 = 0, q_off1 = 0, q_onT = 0, q_offT = 0;
+  for (long run = 0; run < R; run++) {
+    for (int v = 0; v < AC_N; v++) ASSERT_OK(tt_activity_set(a, s, v, S0 >> v & 1));
+    long long on0 = a->on, off0 = a->off;
+    double x1 = 0, y1 = 0;
+    for (int t = 1, c = 0; t <= T; t++) {
+      tt_activity_step(a, s);
+      if (t == 1) { x1 = (double)(a->on - on0); y1 = (double)(a->off - off0); }
+      if (c < NCHK && t == chk[c]) { sn[c] += a->nplus; sn2[c] += (double)a->nplus * a->nplus; c++; }
+    }
+    double xT = (double)(a->on - on0), yT = (double)(a->off - off0);
+    c_on1 += x1; c_off1 += y1; c_onT += xT; c_offT += yT;
+    q_on1 += x1 * x1; q_off1 += y1 * y1; q_onT += xT * xT; q_offT += yT * yT;
+  }
+  ASSERT(a->tries == R * T * TRIES);
+  for (int c = 0; c < NCHK; c++) {
+    double mean = sn[c] / R, var = sn2[c] / R - mean * mean;
+    double se_m = sqrt(m2[c] / R), se_v = sqrt((m4[c] - m2[c] * m2[c]) / R);
+    printf("activity after %d steps: <N+> %.4f (exact %.4f +- %.4f), var %.4f (exact %.4f +- %.4f)\n",
+           chk[c], mean, m1[c], se_m, var, m2[c], se_v);
+    ASSERT_NEAR(mean, m1[c], NSE * se_m);
+    ASSERT_NEAR(var, m2[c], NSE * se_v);
+  }
+  double got[4] = {c_on1, c_off1, c_onT, c_offT}, sq[4] = {q_on1, q_off1, q_onT, q_offT};
+  double want[4] = {on1, off1, onT, offT};
+  static const char *what[4] = {"on, step 1", "off, step 1", "on, 40 steps", "off, 40 steps"};
+  for (int k = 0; k < 4; k++) {
+    double mean = got[k] / R, se = sqrt((sq[k] / R - mean * mean) / R);
+    printf("activity switches %s: %.4f per run (exact %.4f +- %.4f)\n", what[k], mean, want[k], se);
+    ASSERT_NEAR(mean, want[k], NSE * se);
+  }
+  free(P); free(Q); free(rate);
+  tt_activity_free(a);
+  tt_sim_free(s);
+  return 0;
+}
