@@ -1015,6 +1015,59 @@ int test_phys_volume_pressure(void) {
   return 0;
 }
 
+/*
+** Directors follow the surface by the minimal rotation taking the old
+** vertex normal to the new one (MODEL.md section 4): after a forced shift
+** of a vertex of a 42-vertex icosphere, the directors of its ring equal
+** the old ones rotated about N_old x N_new by the angle
+** between the normals (Rodrigues' formula, normals from the independent
+** geometry), to 1e-9; re-projecting onto the new tangent plane instead
+** is off by the square of that angle, about 1e-3 here.
+*/
+int test_phys_transport(void) {
+  tt_sim *s;
+  ASSERT_OK(fx_sphere(2, 17, TT_TERM_ANISO, (fx_coef){10, 20, 30, 0.2, 0}, &s));
+  int nv = s->m->nv, v = 20;
+  ph_model p;
+  ASSERT_OK(ph_new(s, &p));
+  double *N0 = malloc(sizeof(double) * 3 * (size_t)nv), *d0 = malloc(sizeof(double) * 3 * (size_t)nv);
+  ASSERT(N0 && d0);
+  ph_geometry(&p, s->m->x);
+  memcpy(N0, p.N, sizeof(double) * 3 * (size_t)nv);
+  memcpy(d0, s->dir, sizeof(double) * 3 * (size_t)nv);
+  double y[3], t1[3], t2[3], u[3];
+  memcpy(u, s->m->x + 3 * v, sizeof u);
+  unit(u);
+  frame(u, t1, t2);
+  for (int k = 0; k < 3; k++) y[k] = s->m->x[3 * v + k] + 0.08 * u[k] + 0.06 * t1[k];
+  ASSERT(tt_move_shift(s, v, y, 1, NULL) == TT_ACCEPT);
+  ph_geometry(&p, s->m->x);
+  int moved = 0;
+  for (int w = 0; w < nv; w++) {
+    const double *a = N0 + 3 * w, *b = p.N + 3 * w, *n = d0 + 3 * w;
+    double k[3], kn[3], want[3];
+    cross(a, b, k);
+    double sn = sqrt(dot(k, k)), c = dot(a, b);
+    if (sn < 1e-12) {  /* normal unchanged: the director stays */
+      for (int q = 0; q < 3; q++) ASSERT_NEAR(s->dir[3 * w + q], n[q], 1e-12);
+      continue;
+    }
+    moved++;
+    for (int q = 0; q < 3; q++) k[q] /= sn;
+    cross(k, n, kn);
+    for (int q = 0; q < 3; q++) want[q] = n[q] * c + kn[q] * sn + k[q] * dot(k, n) * (1 - c);
+    for (int q = 0; q < 3; q++) ASSERT_NEAR(s->dir[3 * w + q], want[q], 1e-9);
+  }
+  /* the ring's normals turn; the vertex's own does not (sum A_f N_f is
+  ** half the sum of x_i x x_i+1 over its ring, free of its position) */
+  printf("transport: %d directors carried (degree %d)\n", moved, s->m->deg[v]);
+  ASSERT(moved == s->m->deg[v]);
+  free(N0); free(d0);
+  ph_free(&p);
+  tt_sim_free(s);
+  return 0;
+}
+
 /* ---------------------------------------------------------------- */
 /* proposal symmetry                                                 */
 
