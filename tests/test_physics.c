@@ -624,36 +624,28 @@ static void frame(const double *u, double *t1, double *t2) {
 }
 
 /*
-** One-vertex Boltzmann, shifts: on an icosahedron of edge 1.3 with
-** bending (kappa 2), a volume term (K_V 20, V0 1.05 V) and a pressure
-** (dP 0.3), every vertex pinned but vertex 0, shifts only. Its sampled
-** <u> and <u^2> (u the displacement along the starting radius),
-** <t^2> (tangential, squared) and <E> against a 3D midpoint-rule
-** quadrature of exp(-beta E(x)) times the hard constraints over a box
-** holding all the weight, within 5 batch-mean standard errors (40
-** batches of 500 sweeps of 12 attempts; the position decorrelates
-** within a few sweeps). The quadrature is checked against the same one
-** on a grid twice as coarse (the integrand is smooth on the scale of
-** the grid, so the two agree far inside the statistical error).
+** One-vertex Boltzmann, shifts: on the icosphere of 92 vertices scaled
+** to edges from 1.25 (room to move) with bending (kappa 10), a volume
+** term (K_V 20, V0 1.05 V) and a pressure (dP 0.1), every vertex pinned
+** but one of degree 6, shifts only (12 attempts a sweep). Its sampled
+** <u> and <u^2> (u the displacement along the starting radius), <t^2>
+** (the tangential displacement squared) and <E> against Monte Carlo
+** integration of exp(-beta E(x)) times the hard constraints over a box
+** that holds the weight (60000 uniform points of a separate generator),
+** within 5 standard errors of the difference (the batch-mean error of
+** the sampling, 40 batches of 500 sweeps, the position decorrelating
+** within a few sweeps, and the error of the integral). A grid
+** quadrature does not do here: along the surface the energy is nearly
+** flat and the tethers are hard walls.
 */
-#ifndef SH_KAPPA
-#define SH_KAPPA 10.0
-#endif
-#ifndef SH_DP
-#define SH_DP 0.1
-#endif
-#ifndef SH_EDGE
 #define SH_EDGE 1.25
-#endif
-#ifndef SH_VERTEX
 #define SH_VERTEX 40
-#endif
-#ifndef SH_ULO
-#define SH_ULO (-0.5)
+#define SH_KAPPA 10.0
+#define SH_DP 0.1
+#define SH_ULO (-0.5)  /* the box: u in [ULO, UHI], t1, t2 in [-TH, TH] */
 #define SH_UHI 0.8
 #define SH_TH 0.4
 #define SH_NQ 60000
-#endif
 typedef struct shift_q { double m[4], se[4], edge; } shift_q;  /* u, u^2, t^2, E */
 
 /* Monte Carlo integration of the Boltzmann weight of vertex v over the
@@ -710,6 +702,7 @@ int test_phys_shift_boltzmann(void) {
   tt_sim *s;
   ASSERT_OK(ico_sim(3, SH_EDGE, TT_TERM_VOLUME | TT_TERM_PRESSURE, &s));
   int nv = s->m->nv, v = SH_VERTEX;
+  ASSERT(s->m->deg[v] == 6);
   for (int w = 0; w < nv; w++) s->kappa[w] = SH_KAPPA;
   s->kv = 20;
   s->v0 = 1.05 * tt_geom_volume(s->m);
