@@ -9,8 +9,8 @@
 ** chain of the switching rule. Statistical checks allow 5 standard
 ** errors (batch means over batches much longer than the correlation
 ** time, or binomial), so a correct kernel fails one of them about once
-** in 10^6 runs of a check, while the mutations of scripts/mutants.list
-** move the sampled values by 10 or more standard errors.
+** in 10^6 runs of a check, while every mutation on scripts/mutants.list
+** makes at least one of these tests fail (docs/mutants.md).
 */
 #include "test.h"
 #include "activity.h"
