@@ -11,6 +11,8 @@ add_executable(tt_tests
   test_activity.c
   test_extremes.c
   test_shape.c
+
+  test_physics.c
 )
 target_link_libraries(tt_tests PRIVATE tt_kernel)
 
