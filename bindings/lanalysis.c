@@ -176,8 +176,11 @@ static int sim_tubes(lua_State *L) {
 static int sim_curvatures(lua_State *L) {
   tt_sim *s = ltt_sim_check(L, 1)->s;
   static const char *const names[4] = {"H", "K", "c1", "c2"};
+  if (!lua_isnone(L, 2))
+    return luaL_argerror(L, 2, lua_pushfstring(L, "no argument expected, got %s",
+                                               luaL_typename(L, 2)));
   int nv = s->m->nv;
-  lua_createtable(L, 0, 4);
+  lua_createtable(L, 0, 4);  /* 2 */
   for (int k = 0; k < 4; k++) {
     lua_createtable(L, nv, 0);
     lua_setfield(L, -2, names[k]);

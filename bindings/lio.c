@@ -143,6 +143,7 @@ static int sim_restore(lua_State *L) {
   ltt_sim *u = ltt_sim_check(L, 1);
   const char *path = luaL_checkstring(L, 2);
   if (u->running) return luaL_error(L, "restore: cannot restore a sim while it runs a stage");
+  ltt_sim_unlocked(L, u, "restore");
   tt_sim *s;
   tt_activity *a;
   void *extra;

@@ -22,6 +22,7 @@
 #define REC "tentacle.record"  /* registry: the run record table */
 
 static int stop_token;  /* its address is the "listing done" error value */
+static int absent_token;  /* tentacle.record's undo: the key was absent */
 
 /* ====================================================================== */
 /* JSON                                                                    */
@@ -44,11 +45,33 @@ static int key_less(lua_State *L, int a, int b) {
 }
 
 static void json_value(lua_State *L, FILE *f, int idx, int depth);
+static void json_table_body(lua_State *L, FILE *f, int idx, int depth);
+
+/* tables nest at most this deep (the outermost is level 1); the encoder
+** runs protected with the table of those being encoded at this index */
+#define JSON_MAX_DEPTH 64
+#define JSON_SEEN 3
 
 /* the table at idx: an array if its keys are exactly 1..n (n > 0), else
 ** an object with its string keys sorted */
 static void json_table(lua_State *L, FILE *f, int idx, int depth) {
-  if (depth > 32) luaL_error(L, "json: tables nested too deeply");
+  if (depth >= JSON_MAX_DEPTH)
+    luaL_error(L, "json: tables nested too deeply (at most %d levels)", JSON_MAX_DEPTH);
+  if (!lua_checkstack(L, 8)) luaL_error(L, "json: out of stack space");
+  lua_pushvalue(L, idx);
+  if (lua_rawget(L, JSON_SEEN) != LUA_TNIL)
+    luaL_error(L, "json: a table contains itself (a cycle cannot be encoded)");
+  lua_pop(L, 1);
+  lua_pushvalue(L, idx);
+  lua_pushboolean(L, 1);
+  lua_rawset(L, JSON_SEEN);
+  json_table_body(L, f, idx, depth);
+  lua_pushvalue(L, idx);  /* shared (not cyclic) tables may appear again */
+  lua_pushnil(L);
+  lua_rawset(L, JSON_SEEN);
+}
+
+static void json_table_body(lua_State *L, FILE *f, int idx, int depth) {
   lua_Integer n = (lua_Integer)lua_rawlen(L, idx), keys = 0;
   lua_pushnil(L);
   while (lua_next(L, idx)) { keys++; lua_pop(L, 1); }
@@ -129,14 +152,34 @@ static void json_value(lua_State *L, FILE *f, int idx, int depth) {
   }
 }
 
+/* json_encode(f, value): value into the FILE f (protected; slot 3 the
+** tables being encoded, for the cycle check) */
+static int json_encode(lua_State *L) {
+  FILE *f = lua_touserdata(L, 1);
+  lua_settop(L, 2);
+  lua_newtable(L);  /* JSON_SEEN */
+  json_value(L, f, 2, 0);
+  return 0;
+}
+
 /* write the value at idx to path through path.tmp and a rename; on
-** failure returns 0 with errno set */
+** failure returns 0 with errno set; a value JSON cannot hold (a
+** function, a cycle, more than JSON_MAX_DEPTH levels) raises, leaving
+** neither path.tmp nor a changed path */
 static int json_write(lua_State *L, const char *path, int idx) {
   idx = lua_absindex(L, idx);
   const char *tmp = lua_pushfstring(L, "%s.tmp", path);
   FILE *f = fopen(tmp, "w");
   if (!f) { lua_pop(L, 1); return 0; }
-  json_value(L, f, idx, 0);
+  lua_pushcfunction(L, json_encode);
+  lua_pushlightuserdata(L, f);
+  lua_pushvalue(L, idx);
+  if (lua_pcall(L, 2, 0, 0) != LUA_OK) {  /* a value JSON cannot hold */
+    fclose(f);
+    remove(tmp);
+    lua_remove(L, -2);  /* tmp */
+    lua_error(L);
+  }
   fputc('\n', f);
   int ok = !ferror(f);
   ok &= fclose(f) == 0;
@@ -150,6 +193,8 @@ static int json_write(lua_State *L, const char *path, int idx) {
 ** with keys 1..n become arrays, others objects with sorted keys;
 ** floats are written with 17 digits (an integral one as 10.0, so
 ** read_json gives back the same Lua type), non-finite numbers null. Written to path.tmp, then renamed.
+** Raises for a value JSON cannot hold: a function or userdata, a table
+** containing itself, or tables nested more than 64 levels deep.
 */
 static int l_write_json(lua_State *L) {
   const char *path = luaL_checkstring(L, 1);
@@ -980,26 +1025,56 @@ static int l_params(lua_State *L) {
   return 1;
 }
 
+static int write_record_protected(lua_State *L) {
+  write_record(L);
+  return 0;
+}
+
+/* put back the derived values saved in the table at 4 into the one at 3
+** (absent_token: the key was absent); leaves the top value on top */
+static void undo_record(lua_State *L) {
+  lua_pushnil(L);
+  while (lua_next(L, 4)) {
+    lua_pushvalue(L, -2);
+    if (lua_touserdata(L, -2) == &absent_token) lua_pushnil(L);
+    else lua_pushvalue(L, -2);
+    lua_rawset(L, 3);
+    lua_pop(L, 1);
+  }
+}
+
 /*
 ** tentacle.record{name = value, ...}: add derived values (numbers,
 ** strings, booleans or plain tables) to the "derived" section of
-** params.json and rewrite it
+** params.json and rewrite it. A value JSON cannot hold (see write_json)
+** raises and leaves the record as it was.
 */
 static int l_record(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   if (lua_getfield(L, LUA_REGISTRYINDEX, REC) != LUA_TTABLE)
     return luaL_error(L, "record: call tentacle.params first");
-  lua_getfield(L, -1, "derived");
+  lua_getfield(L, -1, "derived");  /* 3 */
+  lua_newtable(L);                   /* 4: the values replaced, to undo */
   lua_pushnil(L);
   while (lua_next(L, 1)) {
-    if (lua_type(L, -2) != LUA_TSTRING)
+    if (lua_type(L, -2) != LUA_TSTRING) {
+      undo_record(L);
       return luaL_argerror(L, 1, "keys must be strings");
+    }
+    lua_pushvalue(L, -2);
+    lua_pushvalue(L, -1);
+    lua_gettable(L, 3);
+    if (lua_isnil(L, -1)) { lua_pop(L, 1); lua_pushlightuserdata(L, &absent_token); }
+    lua_rawset(L, 4);
     lua_pushvalue(L, -2);
     lua_insert(L, -2);
-    lua_settable(L, -4);
+    lua_settable(L, 3);
   }
-  lua_pop(L, 2);
-  write_record(L);
+  lua_pushcfunction(L, write_record_protected);
+  if (lua_pcall(L, 0, 0, 0) != LUA_OK) {  /* a value JSON cannot hold: undo, raise */
+    undo_record(L);
+    return lua_error(L);
+  }
   return 0;
 }
 

@@ -169,6 +169,19 @@ ltt_sim *ltt_sim_check(lua_State *L, int arg) {
 
 #define check_sim ltt_sim_check
 
+void ltt_sim_callback(lua_State *L, ltt_sim *u, int nargs, int nresults) {
+  u->busy++;
+  int st = lua_pcall(L, nargs, nresults, 0);
+  u->busy--;
+  if (st != LUA_OK) lua_error(L);
+}
+
+void ltt_sim_unlocked(lua_State *L, const ltt_sim *u, const char *what) {
+  if (u->running) luaL_error(L, "%s: not allowed while the sim runs a stage", what);
+  if (u->busy) luaL_error(L, "%s: not allowed inside a callback of this sim's where or "
+                             "set_directors", what);
+}
+
 /* argument arg: a vertex index in [1, nv]; returns it 0-based */
 static int check_vertex(lua_State *L, int arg, const tt_sim *s) {
   lua_Integer i = luaL_checkinteger(L, arg);
@@ -188,6 +201,7 @@ static ltt_sim *push_sim(lua_State *L) {
   u->s = NULL;
   u->act = NULL;
   u->running = 0;
+  u->busy = 0;
   luaL_setmetatable(L, LTT_SIM);
   lua_newtable(L);
   lua_setiuservalue(L, -2, 1);
@@ -280,6 +294,8 @@ static int l_hydra(lua_State *L) {
 static int sim_close(lua_State *L) {
   ltt_sim *u = luaL_checkudata(L, 1, LTT_SIM);
   if (u->running) return luaL_error(L, "cannot close a sim while it runs a stage");
+  if (u->busy) return luaL_error(L, "cannot close a sim inside a callback of its where or "
+                                    "set_directors");
   tt_activity_free(u->act);
   u->act = NULL;
   tt_sim_free(u->s);
@@ -343,6 +359,7 @@ static int sim_set_terms(lua_State *L) {
   for (int i = 0; i < nt && i < 15; i++) keys[i] = t[i].name;
   keys[nt < 15 ? nt : 15] = NULL;
   ltt_opt_keys(L, 2, keys);
+  if (u->busy) ltt_sim_unlocked(L, u, "set_terms");  /* set_directors holds the directors */
   unsigned terms = 0;
   for (int i = 0; i < nt; i++)
     if (ltt_opt_boolean(L, 2, t[i].name, 0)) terms |= t[i].bit;
@@ -813,7 +830,8 @@ static int sim_select(lua_State *L) {
 ** true; fn is called once per vertex, in index order
 */
 static int sim_where(lua_State *L) {
-  tt_sim *s = check_sim(L, 1)->s;
+  ltt_sim *u = check_sim(L, 1);
+  tt_sim *s = u->s;
   luaL_checktype(L, 2, LUA_TFUNCTION);
   int nv = s->m->nv;
   ltt_sel *sel = ltt_sel_push(L, nv);
@@ -826,7 +844,7 @@ static int sim_where(lua_State *L) {
     lua_pushnumber(L, x[2]);
     lua_pushstring(L, tag_names[s->m->tag[v] < TT_NTAG ? s->m->tag[v] : 0]);
     lua_pushinteger(L, s->label[v]);
-    lua_call(L, 6, 1);
+    ltt_sim_callback(L, u, 6, 1);
     sel->in[v] = lua_toboolean(L, -1);
     lua_pop(L, 1);
   }
@@ -903,7 +921,8 @@ static const char *const dir_modes[] = {"random", NULL};
 ** pinned vertex the direction becomes its frozen direction too.
 */
 static int sim_set_directors(lua_State *L) {
-  tt_sim *s = check_sim(L, 1)->s;
+  ltt_sim *u = check_sim(L, 1);
+  tt_sim *s = u->s;
   int nv = s->m->nv;
   ltt_sel *sel = ltt_sel_check(L, 2, nv);
   if (!s->dir) return luaL_error(L, "set_directors needs directors (a nematic term on)");
@@ -926,7 +945,7 @@ static int sim_set_directors(lua_State *L) {
       lua_pushinteger(L, v + 1);
       for (int k = 0; k < 3; k++) lua_pushnumber(L, x[k]);
       for (int k = 0; k < 3; k++) lua_pushnumber(L, n[k]);
-      lua_call(L, 7, 3);
+      ltt_sim_callback(L, u, 7, 3);
       for (int k = 0; k < 3; k++) {
         if (lua_type(L, k - 3) != LUA_TNUMBER)
           return luaL_error(L, "set_directors: the function must return 3 numbers "
@@ -1538,6 +1557,7 @@ static int sim_run(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
   if (u->running) return luaL_error(L, "run: this sim is already running a stage");
+  ltt_sim_unlocked(L, u, "run");
   ltt_opt_keys(L, 2, keys);
   lua_settop(L, 2);
   stage st;

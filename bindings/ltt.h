@@ -31,8 +31,16 @@ typedef struct ltt_sim {
   tt_sim *s;                /* NULL once closed */
   tt_activity *act;         /* NULL without activity */
   int running;              /* a stage is in progress */
+  int busy;                 /* callbacks of where / set_directors in progress */
   double wout[TT_NMOVE];    /* during a stage: the move weights outside it */
 } ltt_sim;
+
+/* call the function below its nargs arguments (lua_call-like) with the
+** sim marked busy: close, restore and run refuse while it is; an error
+** in the callback clears the mark and is raised again */
+void ltt_sim_callback(lua_State *L, ltt_sim *u, int nargs, int nresults);
+/* raise "what: cannot ... inside a callback" when u is running or busy */
+void ltt_sim_unlocked(lua_State *L, const ltt_sim *u, const char *what);
 
 /* argument arg must be an open Sim */
 ltt_sim *ltt_sim_check(lua_State *L, int arg);

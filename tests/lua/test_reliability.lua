@@ -1,0 +1,118 @@
+-- test_reliability.lua: regression cases of issue 16 (defects that once
+-- crashed the process or lost output); each case is the smallest input
+-- that showed the defect
+local T = require "check"
+local tentacle = require "tentacle"
+
+-- 1. sim:curvatures() takes no argument (any argument once crashed it or
+-- was written into)
+local s = tentacle.icosphere{nu = 3}
+for _, a in ipairs{"x", {}, 1, {H = {}, K = {}, c1 = {}, c2 = {}}, false} do
+  T.raises(function() s:curvatures(a) end,
+           "bad argument #1 to 'curvatures' (no argument expected, got " .. type(a) .. ")")
+end
+local c = s:curvatures()
+for _, k in ipairs{"H", "K", "c1", "c2"} do T.eq(#c[k], 92, "curvatures " .. k) end
+-- a sphere of radius r: H = c1 = c2 = 1/r up to the mesh (nu = 3, 92
+-- vertices: the vertex shape operator is off by up to 13 % at the twelve
+-- 5-valent vertices, so 20 % bounds every vertex)
+local r = s:info().radius
+for v = 1, 92 do
+  T.near(c.H[v] * r, 1, 0.2, "H of vertex " .. v)
+  T.near(c.c1[v] * r, 1, 0.2, "c1 of vertex " .. v)
+end
+
+-- 2. a callback of where / set_directors cannot close, restore or run the
+-- sim it iterates (a use after free once), and the guard clears again
+-- after the call, also when the callback raises
+s:set_terms{aniso = true}
+local all = s:where(function() return true end)
+local ck = T.tmp .. "/rel_ck.tt"
+T.ok(s:checkpoint(ck), "checkpoint")
+local function inside(what, f)
+  T.raises(function() s:where(function(i) if i == 2 then f() end return true end) end, what)
+  T.raises(function()
+    s:set_directors(all, function(i) if i == 2 then f() end return 1, 0, 0 end)
+  end, what)
+end
+inside("cannot close a sim inside a callback of its where or set_directors", function() s:close() end)
+inside("restore: not allowed inside a callback", function() s:restore(ck) end)
+inside("run: not allowed inside a callback", function() s:run{sweeps = 1} end)
+inside("set_terms: not allowed inside a callback", function() s:set_terms{} end)
+T.raises(function() s:where(function() error("boom") end) end, "boom")
+T.eq(s:size(), 92, "the sim survives its callbacks")
+T.eq(s:where(function(i) return i <= 3 end):count(), 3, "where after the guarded calls")
+T.eq(s:run{sweeps = 2}, 2, "run after the guarded calls")
+T.ok(s:restore(ck) ~= nil, "restore after the guarded calls")
+-- a stage callback may use where, whose callback still cannot close
+T.raises(function()
+  s:run{sweeps = 2, every = 1, sample = function(sim)
+    sim:where(function() sim:close() return true end)
+  end}
+end, "cannot close a sim")
+s:close()
+T.eq(tostring(s), "tentacle.Sim (closed)", "closed after all")
+
+-- 3. JSON: any depth up to the documented 64 levels round-trips, deeper
+-- ones and cycles raise a clear error and leave the old file untouched
+local path = T.tmp .. "/rel.json"
+local function nest(d, array)
+  local o = {}
+  local t = o
+  for _ = 2, d do
+    local n = {}
+    if array then t[1] = n else t.x = n end
+    t = n
+  end
+  t.leaf = d
+  return o
+end
+local function depth(v, array)
+  local d = 0
+  while type(v) == "table" do d = d + 1 v = array and v[1] or v.x or v.leaf end
+  return d
+end
+for _, d in ipairs{12, 15, 20, 25, 64} do
+  for _, array in ipairs{false, true} do
+    T.ok(tentacle.write_json(path, nest(d, array)), "write_json depth " .. d)
+    T.eq(depth(tentacle.read_json(path), array), d, "read back depth " .. d)
+  end
+end
+for _, d in ipairs{65, 200, 100000} do
+  T.raises(function() tentacle.write_json(path, nest(d)) end,
+           "json: tables nested too deeply (at most 64 levels)")
+end
+local cyc = {a = {1, 2}}
+cyc.a[3] = cyc
+T.raises(function() tentacle.write_json(path, cyc) end, "json: a table contains itself")
+T.raises(function() tentacle.write_json(path, {f = print}) end, "cannot encode a function value")
+T.eq(depth(tentacle.read_json(path), true), 64, "the old file is untouched")
+T.eq(T.read(path .. ".tmp"), nil, "no temporary file left")
+local shared = {1, 2}
+T.ok(tentacle.write_json(path, {a = shared, b = shared}), "a shared table is no cycle")
+
+-- tentacle.record of a bad value raises and leaves the record as it was
+local script = T.tmp .. "/rel_record.lua"
+local f = io.open(script, "w")
+f:write([[
+local tentacle = require "tentacle"
+local P = tentacle.params{{"k", "integer", 1, "1", "a parameter"}}
+tentacle.record{good = 1}
+local cyc = {} cyc[1] = cyc
+local ok, err = pcall(tentacle.record, {good = 2, bad = cyc})
+assert(not ok and err:find("contains itself"), err)
+local deep = {} local t = deep for _ = 1, 100 do t.x = {} t = t.x end
+ok, err = pcall(tentacle.record, {deep = deep})
+assert(not ok and err:find("nested too deeply"), err)
+tentacle.record{later = 3}
+]])
+f:close()
+local rc, out = T.sh(T.host .. " run " .. script .. " out=" .. T.tmp .. "/rel_record")
+T.eq(rc, 0, "record script\n" .. out)
+local rec = tentacle.read_json(T.tmp .. "/rel_record/params.json")
+T.ok(rec and rec.derived, "params.json readable")
+T.eq(rec.derived.good, 1, "the failed record left 'good' as it was")
+T.eq(rec.derived.bad, nil, "nor added 'bad'")
+T.eq(rec.derived.later, 3, "a later record works")
+
+T.done("reliability")
