@@ -49,3 +49,15 @@ if(TT_LUA_INTERPRETER)
       ENVIRONMENT "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so;LUA_PATH=${PROJECT_SOURCE_DIR}/tests/lua/?.lua\\;${PROJECT_SOURCE_DIR}/protocols/?.lua;TENTACLE_HOST=$<TARGET_FILE:tentacle>;TENTACLE_SRC=${PROJECT_SOURCE_DIR};TENTACLE_TMP=${CMAKE_CURRENT_BINARY_DIR}/lua-tmp")
   endforeach()
 endif()
+
+# The Lua API fuzzer (tests/fuzz/api.lua), short fixed-seed runs through
+# the host program; label "fuzz" (scripts/test runs it under ASan+UBSan
+# too). Seed 2 once found the directory-as-checkpoint abort. Longer
+# runs: scripts/fuzz-api.
+foreach(seed 1 2)
+  add_test(NAME fuzz_api_${seed}
+           COMMAND $<TARGET_FILE:tentacle> run ${PROJECT_SOURCE_DIR}/tests/fuzz/api.lua
+                   seed=${seed} calls=1500 limit=10)
+  set_tests_properties(fuzz_api_${seed} PROPERTIES LABELS fuzz TIMEOUT 300
+    ENVIRONMENT "TENTACLE_SRC=${PROJECT_SOURCE_DIR}")
+endforeach()

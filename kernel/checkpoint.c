@@ -274,28 +274,6 @@ static int64_t word_i(const unsigned char *p, int k) { int64_t v; memcpy(&v, p +
 static double word_d(const unsigned char *p, int k) { double v; memcpy(&v, p + 8 * k, 8); return v; }
 static int elem_i(const unsigned char *p, size_t k) { int v; memcpy(&v, p + sizeof(int) * k, sizeof v); return v; }
 
-static int read_all(const char *path, unsigned char **data, size_t *size, char *msg, size_t len) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return tt_msg(msg, len, TT_EIO, "%s: cannot open: %s", path, strerror(errno));
-  long n = -1;
-  if (fseek(f, 0, SEEK_END) == 0) n = ftell(f);
-  if (n < 0 || fseek(f, 0, SEEK_SET) != 0) {
-    fclose(f);
-    return tt_msg(msg, len, TT_EIO, "%s: cannot determine the file size", path);
-  }
-  unsigned char *d = malloc(n ? (size_t)n : 1);
-  if (!d) { fclose(f); return tt_msg(msg, len, TT_ENOMEM, "%s: out of memory (%ld bytes)", path, n); }
-  if (fread(d, 1, (size_t)n, f) != (size_t)n) {
-    fclose(f);
-    free(d);
-    return tt_msg(msg, len, TT_EIO, "%s: read failed", path);
-  }
-  fclose(f);
-  *data = d;
-  *size = (size_t)n;
-  return TT_OK;
-}
-
 /* header, checksums and the section table */
 static int parse_file(loader *l, const unsigned char *d, size_t size) {
   if (size < TT_CKPT_HEADER) return corrupt(l, "%zu bytes, shorter than the header", size);
@@ -633,7 +611,7 @@ int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a,
     return tt_msg(msg, msglen, TT_EINVAL, "checkpoint: bad arguments");
   unsigned char *d = NULL;
   size_t size = 0;
-  int st = read_all(path, &d, &size, msg, msglen);
+  int st = tt_file_read(path, 0, &d, &size, msg, msglen);
   if (st != TT_OK) return st;
   loader *l = calloc(1, sizeof *l);
   if (!l) { free(d); return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path); }

@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int tt_vmsg(char *msg, size_t len, int st, const char *prefix, const char *fmt, va_list ap) {
@@ -69,4 +70,44 @@ int tt_file_commit(const char *path, const void *data, size_t n, char *msg, size
   }
   free(tmp);
   return st;
+}
+
+int tt_file_read(const char *path, size_t pad, unsigned char **data, size_t *size, char *msg,
+                 size_t len) {
+  *data = NULL;
+  *size = 0;
+  FILE *f = fopen(path, "rb");
+  if (!f) return tt_msg(msg, len, TT_EIO, "%s: cannot open: %s", path, strerror(errno));
+  struct stat sb;
+  if (fstat(fileno(f), &sb) != 0) {
+    int e = errno;
+    fclose(f);
+    return tt_msg(msg, len, TT_EIO, "%s: cannot stat: %s", path, strerror(e));
+  }
+  if (!S_ISREG(sb.st_mode)) {
+    fclose(f);
+    return tt_msg(msg, len, TT_EIO, "%s: not a regular file%s", path,
+                  S_ISDIR(sb.st_mode) ? " (a directory)" : "");
+  }
+  if (sb.st_size < 0 || (unsigned long long)sb.st_size > (size_t)-1 - pad - 1) {
+    fclose(f);
+    return tt_msg(msg, len, TT_ENOMEM, "%s: too large", path);
+  }
+  size_t n = (size_t)sb.st_size;
+  unsigned char *d = malloc(n + pad + 1);
+  if (!d) {
+    fclose(f);
+    return tt_msg(msg, len, TT_ENOMEM, "%s: out of memory (%zu bytes)", path, n);
+  }
+  size_t got = fread(d, 1, n, f);
+  int bad = ferror(f) || fgetc(f) != EOF;  /* changed size while read */
+  fclose(f);
+  if (got != n || bad) {
+    free(d);
+    return tt_msg(msg, len, TT_EIO, "%s: read failed (the file changed or an I/O error)", path);
+  }
+  memset(d + n, 0, pad + 1);
+  *data = d;
+  *size = n;
+  return TT_OK;
 }

@@ -24,4 +24,11 @@ int tt_vmsg(char *msg, size_t len, int st, const char *prefix, const char *fmt, 
 ** message naming the file on failure */
 int tt_file_commit(const char *path, const void *data, size_t n, char *msg, size_t len);
 
+/* read the whole regular file at path into a new buffer of *size + pad
+** bytes (the pad bytes zero; free() it); TT_EIO with a message naming
+** the file when it cannot be opened, is not a regular file (a directory,
+** a device) or cannot be read, TT_ENOMEM when it does not fit */
+int tt_file_read(const char *path, size_t pad, unsigned char **data, size_t *size, char *msg,
+                 size_t len);
+
 #endif

@@ -591,29 +591,6 @@ const tt_vtu_array *tt_vtu_find(const tt_vtu *f, const char *name, int cell) {
   return NULL;
 }
 
-static int read_file(const char *path, unsigned char **data, size_t *size, char *msg, size_t len) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return tt_msg(msg, len, TT_EIO, "%s: cannot open: %s", path, strerror(errno));
-  long n = -1;
-  if (fseek(f, 0, SEEK_END) == 0) n = ftell(f);
-  if (n < 0 || fseek(f, 0, SEEK_SET) != 0) {
-    fclose(f);
-    return tt_msg(msg, len, TT_EIO, "%s: cannot determine the file size", path);
-  }
-  unsigned char *d = malloc((size_t)n + 1);
-  if (!d) { fclose(f); return tt_msg(msg, len, TT_ENOMEM, "%s: out of memory (%ld bytes)", path, n); }
-  if (fread(d, 1, (size_t)n, f) != (size_t)n) {
-    fclose(f);
-    free(d);
-    return tt_msg(msg, len, TT_EIO, "%s: read failed", path);
-  }
-  fclose(f);
-  d[n] = 0;
-  *data = d;
-  *size = (size_t)n;
-  return TT_OK;
-}
-
 static int parse(reader *r, tt_vtu *out, rarr **arrs, int *narr) {
   const char *text = (const char *)r->data;
   const char *hend = find(text, text + r->size, "<AppendedData");
@@ -751,7 +728,7 @@ int tt_vtu_read(const char *path, tt_vtu **out, char *msg, size_t msglen) {
   if (!path) return tt_msg(msg, msglen, TT_EINVAL, "vtu: no path");
   unsigned char *data = NULL;
   size_t size = 0;
-  int st = read_file(path, &data, &size, msg, msglen);
+  int st = tt_file_read(path, 1, &data, &size, msg, msglen);
   if (st != TT_OK) return st;
   reader r = {path, data, size, 0, 4, 0, msg, msglen};
   rarr *arrs = calloc(TT_VTU_MAX_ARRAYS + 4, sizeof *arrs);

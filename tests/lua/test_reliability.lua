@@ -115,4 +115,16 @@ T.eq(rec.derived.good, 1, "the failed record left 'good' as it was")
 T.eq(rec.derived.bad, nil, "nor added 'bad'")
 T.eq(rec.derived.later, 3, "a later record works")
 
+-- found by the API fuzzer (tests/fuzz/api.lua seed=2 calls=1500 under
+-- ASan): a directory as a checkpoint or frame path was read as a file of
+-- 2^63 bytes (an abort under ASan, "out of memory" otherwise)
+local sd = tentacle.icosphere{nu = 2}
+local rv, msg = sd:restore(T.tmp)
+T.ok(rv == nil and msg:find("not a regular file (a directory)", 1, true), tostring(msg))
+rv, msg = tentacle.render_vtu(T.tmp, T.tmp .. "/x.png")
+T.ok(rv == nil and msg:find("not a regular file (a directory)", 1, true), tostring(msg))
+rv, msg = sd:restore("/dev/null")
+T.ok(rv == nil and msg:find("not a regular file", 1, true), tostring(msg))
+sd:close()
+
 T.done("reliability")
