@@ -54,10 +54,12 @@ endif()
 # the host program; label "fuzz" (scripts/test runs it under ASan+UBSan
 # too). Seed 2 once found the directory-as-checkpoint abort. Longer
 # runs: scripts/fuzz-api.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp)
 foreach(seed 1 2)
   add_test(NAME fuzz_api_${seed}
            COMMAND $<TARGET_FILE:tentacle> run ${PROJECT_SOURCE_DIR}/tests/fuzz/api.lua
                    seed=${seed} calls=1500 limit=10)
   set_tests_properties(fuzz_api_${seed} PROPERTIES LABELS fuzz TIMEOUT 300
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp
     ENVIRONMENT "TENTACLE_SRC=${PROJECT_SOURCE_DIR}")
 endforeach()

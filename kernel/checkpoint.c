@@ -430,6 +430,14 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
     tt_activity_free(a);
     return corrupt(l, "activity counts %lld active vertices, the states say %d", (long long)nplus, count);
   }
+  double n0 = word_d(w, A_N0PLUS), mu = word_d(w, A_MU), fsw = word_d(w, A_FSWITCH);
+  int bad = !(n0 >= 0 && n0 <= (double)n) || !(mu >= 0 && isfinite(mu)) || !(fsw >= 0 && fsw <= 1);
+  for (size_t v = 0; v < nv && !bad; v++) bad = !isfinite(word_d(con, (int)v));
+  if (bad) {
+    tt_activity_free(a);
+    return corrupt(l, "activity values out of range (N0+ %g of %lld, mu %g, f_switch %g, or a "
+                      "non-finite c_on)", n0, (long long)n, mu, fsw);
+  }
   memcpy(a->state, state, nv);
   memcpy(a->c_on, con, sizeof(double) * nv);
   a->nplus = (int)nplus;
@@ -441,6 +449,54 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
   a->on = word_i(w, A_ON);
   a->off = word_i(w, A_OFF);
   *out = a;
+  return TT_OK;
+}
+
+/* the stored values a fresh sim could not have: non-finite or out of the
+** ranges the setters allow (kappa, kpar, kperp >= 0; beta > 0; sigma in
+** (0, 1]; sigma_phi in (0, pi]; kv >= 0; directors of unit length) */
+static int check_values(loader *l, const unsigned char *w, size_t n, const unsigned char *x,
+                        const unsigned char *kap, const unsigned char *kpar,
+                        const unsigned char *kperp, const unsigned char *cpar,
+                        const unsigned char *cperp, const unsigned char *dir,
+                        const unsigned char *pdir) {
+  double sig = word_d(w, W_SIGMA), sigphi = word_d(w, W_SIGPHI), beta = word_d(w, W_BETA);
+  double eps = word_d(w, W_EPS), kv = word_d(w, W_KV), v0 = word_d(w, W_V0), dp = word_d(w, W_DP);
+  if (!(sig > 0 && sig <= 1)) return corrupt(l, "sigma %g outside (0, 1]", sig);
+  if (!(sigphi > 0 && sigphi <= 3.14159265358979323846 * (1 + 1e-15)))
+    return corrupt(l, "sigma_phi %g outside (0, pi]", sigphi);
+  if (!(beta > 0 && isfinite(beta))) return corrupt(l, "beta %g is not a finite positive number", beta);
+  if (!isfinite(eps)) return corrupt(l, "eps_ll %g is not finite", eps);
+  if (!(kv >= 0 && isfinite(kv))) return corrupt(l, "kv %g is not a finite number >= 0", kv);
+  if (!isfinite(v0) || v0 < 0) return corrupt(l, "v0 %g is not a finite number >= 0", v0);
+  if (!isfinite(dp)) return corrupt(l, "dp %g is not finite", dp);
+  for (int k = 0; k < TT_NENERGY; k++)
+    if (!isfinite(word_d(w, W_E + k))) return corrupt(l, "energy term %d is not finite", k);
+  if (!isfinite(word_d(w, W_AREA)) || !isfinite(word_d(w, W_VOLUME)))
+    return corrupt(l, "area or volume is not finite");
+  for (size_t v = 0; v < n; v++) {
+    for (int k = 0; k < 3; k++)
+      if (!isfinite(word_d(x, (int)(3 * v + (size_t)k))))
+        return corrupt(l, "vertex %zu: position is not finite", v);
+    double k0 = word_d(kap, (int)v);
+    if (!(k0 >= 0 && isfinite(k0))) return corrupt(l, "vertex %zu: kappa %g is not a finite number >= 0", v, k0);
+    if (!kpar) continue;
+    double a = word_d(kpar, (int)v), b = word_d(kperp, (int)v);
+    if (!(a >= 0 && isfinite(a) && b >= 0 && isfinite(b)))
+      return corrupt(l, "vertex %zu: kpar %g, kperp %g (finite numbers >= 0 expected)", v, a, b);
+    if (!isfinite(word_d(cpar, (int)v)) || !isfinite(word_d(cperp, (int)v)))
+      return corrupt(l, "vertex %zu: cpar or cperp is not finite", v);
+    for (int j = 0; j < 2; j++) {
+      const unsigned char *d = j ? pdir : dir;
+      double q = 0;
+      for (int k = 0; k < 3; k++) {
+        double c = word_d(d, (int)(3 * v + (size_t)k));
+        q += c * c;
+      }
+      if (!(fabs(q - 1) < 1e-6))
+        return corrupt(l, "vertex %zu: %s director is not a unit vector", v, j ? "frozen" : "current");
+    }
+  }
   return TT_OK;
 }
 
@@ -506,6 +562,7 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   if (!xs || xs->esize != 1) return corrupt(l, "section 'XTRA' is missing or malformed");
   if ((st = check_indices(l, (int)nv, (int)nf, (int)ne, to, nx, fc, vhe, fhe, deg, ring, tag)) != TT_OK)
     return st;
+  if ((st = check_values(l, w, n, x, kap, kpar, kperp, cpar, cperp, dir, pdir)) != TT_OK) return st;
 
   /* a mesh of the right sizes, then the stored arrays over it */
   int *faces = malloc(sizeof(int) * 3 * f);

@@ -871,3 +871,71 @@ int test_io_render(void) {
 #endif
   return 0;
 }
+
+/* values behind a valid checksum that no setter accepts (issue 16): each
+** is refused with a message naming it. Words of SIMS: 6 eps_ll, 7 kv,
+** 10 beta, 11 sigma, 12 sigma_phi (kernel/checkpoint.c) */
+static int expect_value(const unsigned char *d, size_t n, const char *tag, size_t at,
+                        double x, const char *name) {
+  unsigned char *e = malloc(n);
+  ASSERT(e);
+  memcpy(e, d, n);
+  size_t b, o = section_at(e, n, tag, &b);
+  ASSERT(o && at + 8 <= b);
+  memcpy(e + o + at, &x, 8);
+  reseal(e, n);
+  const char *path = OUT("io_value.ckpt");
+  ASSERT(write_bytes(path, e, n) == 0);
+  free(e);
+  tt_sim *s;
+  tt_activity *a;
+  void *xb;
+  size_t nx;
+  char msg[256] = "";
+  int st = tt_checkpoint_load(path, &s, &a, &xb, &nx, msg, sizeof msg);
+  if (st != TT_ECORRUPT || !strstr(msg, name))
+    fprintf(stderr, "%s = %g: status %d (%s)\n", name, x, st, msg);
+  ASSERT(st == TT_ECORRUPT && strstr(msg, name));
+  return 0;
+}
+
+int test_io_ckpt_values(void) {
+  tt_sim *s;
+  tt_activity *a;
+  ASSERT(hydra_sim(3, 300, &s, &a) == 0);
+  run(s, a, 5);
+  const char *path = OUT("io_values.ckpt");
+  char msg[256];
+  ASSERT_OK(tt_checkpoint_save(s, a, "", 0, path, msg, sizeof msg));
+  unsigned char *d;
+  size_t n;
+  ASSERT(read_bytes(path, &d, &n) == 0);
+  double nan = NAN, inf = INFINITY;
+  ASSERT(expect_value(d, n, "KAPP", 8 * 7, nan, "kappa") == 0);
+  ASSERT(expect_value(d, n, "KAPP", 8 * 7, -1.0, "kappa") == 0);
+  ASSERT(expect_value(d, n, "KAPP", 0, inf, "kappa") == 0);
+  ASSERT(expect_value(d, n, "KPAR", 8 * 3, -2.0, "kpar") == 0);
+  ASSERT(expect_value(d, n, "CPRP", 8 * 3, nan, "cperp") == 0);
+  ASSERT(expect_value(d, n, "POS ", 8 * 10, nan, "position") == 0);
+  ASSERT(expect_value(d, n, "DIR ", 8 * 4, 2.0, "director") == 0);
+  ASSERT(expect_value(d, n, "SIMS", 8 * 6, nan, "eps_ll") == 0);
+  ASSERT(expect_value(d, n, "SIMS", 8 * 7, -1.0, "kv") == 0);
+  ASSERT(expect_value(d, n, "SIMS", 8 * 10, 0.0, "beta") == 0);
+  ASSERT(expect_value(d, n, "SIMS", 8 * 11, 1.5, "sigma") == 0);
+  ASSERT(expect_value(d, n, "SIMS", 8 * 12, 4.0, "sigma_phi") == 0);
+  ASSERT(expect_value(d, n, "ACTS", 8 * 4, -1.0, "activity values") == 0);
+  ASSERT(expect_value(d, n, "ACTC", 8 * 2, nan, "activity values") == 0);
+  /* and the file itself loads */
+  tt_sim *t;
+  tt_activity *c;
+  void *x;
+  size_t nx;
+  ASSERT_OK(tt_checkpoint_load(path, &t, &c, &x, &nx, msg, sizeof msg));
+  tt_activity_free(c);
+  tt_sim_free(t);
+  free(x);
+  free(d);
+  tt_activity_free(a);
+  tt_sim_free(s);
+  return 0;
+}

@@ -74,7 +74,7 @@ local words = {"", "x", "random", "aster", "ring", "none", "current", "frozen", 
   "cylinder", "foot", "shift", "rotate", "flip", "nan", "inf", "1", "-1", "0x10",
   string.rep("a", 5000), "\0bin\0", "%s%n%d"}
 local paths = {dir .. "/a.vtu", dir .. "/b.tt", dir .. "/c.png", dir .. "/d.json", dir .. "/e.pvd",
-  dir .. "/sub/x/y", dir, dir .. "/missing.tt", dir .. "/garbage.tt", "/nonexistent/dir/f",
+  dir .. "/sub/x/y", dir, dir .. "/missing.tt", dir .. "/garbage.tt", dir .. "/garbage.tt/f",
   "", dir .. "/a.vtu.tmp"}
 do
   local g = io.open(dir .. "/garbage.tt", "wb")
@@ -144,7 +144,7 @@ end
 
 local function any_sim() return #sims > 0 and pick(sims) or nil end
 
-local call_random  -- forward
+local call_random, path_args, safe_path  -- forward
 -- callbacks: each returns a function with some behaviour
 callbacks = {
   function() return function() return R() < 0.5 end end,
@@ -222,6 +222,18 @@ local function describe(name, args, n)
   return name .. "(" .. table.concat(parts, ", ") .. ")"
 end
 
+-- the arguments that name files: any string or number there becomes a
+-- path inside dir (nothing is written anywhere else)
+path_args = {mkdir = {1}, write_json = {1}, read_json = {1}, write_pvd = {1},
+  render_vtu = {1, 2}, write_vtu = {1}, checkpoint = {1}, restore = {1}, render = {1}}
+function safe_path(p)
+  local t = type(p)
+  if (t == "string" or t == "number") and not (t == "string" and p:sub(1, #dir) == dir) then
+    return pick(paths)
+  end
+  return p
+end
+
 -- one random call: pick a target, make arguments, call protected
 function call_random()
   local r = R(100)
@@ -237,9 +249,8 @@ function call_random()
           if type(v) == "number" and v == v and v > c and v < 2 ^ 62 then rawset(args[1], k, c) end
         end
       end
-    elseif name == "mkdir" or name == "write_json" or name == "read_json" then
-      if type(args[1]) == "string" and args[1]:sub(1, 1) ~= "/" then args[1] = pick(paths) end
     end
+    for _, i in ipairs(path_args[name] or {}) do args[i] = safe_path(args[i]) end
     name = "tentacle." .. name
   elseif r <= 90 then
     local s = pick(sims)
@@ -248,6 +259,7 @@ function call_random()
     args[1] = R() < 0.97 and s or value()
     n = n + 1
     for i = 2, n do args[i] = value() end
+    for _, i in ipairs(path_args[name] or {}) do args[i + 1] = safe_path(args[i + 1]) end
     if name == "activity_step" and type(args[2]) == "number" and args[2] > 20 and args[2] < 2 ^ 62 then
       args[2] = 20
     end
