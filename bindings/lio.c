@@ -221,6 +221,9 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
   o->edges = ltt_opt_boolean(L, arg, "edges", 0);
   o->vmin = ltt_opt_number(L, arg, "min", NAN, -HUGE_VAL, HUGE_VAL);
   o->vmax = ltt_opt_number(L, arg, "max", NAN, -HUGE_VAL, HUGE_VAL);
+  if (o->vmin >= o->vmax)
+    luaL_argerror(L, arg, lua_pushfstring(L, "option 'min' (%s) must be below 'max' (%s)",
+                                          ltt_push_num(L, o->vmin), ltt_push_num(L, o->vmax)));
 }
 
 /*

@@ -11,15 +11,19 @@
 
 #include "ltt.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #define REC "tentacle.record"  /* registry: the run record table */
+#define IDENT "tentacle.identity"  /* registry: the run's identity (run_info) */
 
 static int stop_token;  /* its address is the "listing done" error value */
 static int absent_token;  /* tentacle.record's undo: the key was absent */
@@ -75,6 +79,11 @@ static void json_table_body(lua_State *L, FILE *f, int idx, int depth) {
   lua_Integer n = (lua_Integer)lua_rawlen(L, idx), keys = 0;
   lua_pushnil(L);
   while (lua_next(L, idx)) { keys++; lua_pop(L, 1); }
+  if (keys == 0 && luaL_getmetafield(L, idx, "__json") != LUA_TNIL) {  /* a marked list */
+    int list = lua_type(L, -1) == LUA_TSTRING && strcmp(lua_tostring(L, -1), "array") == 0;
+    lua_pop(L, 1);
+    if (list) { fputs("[]", f); return; }
+  }
   if (n > 0 && keys == n) {
     fputc('[', f);
     for (lua_Integer i = 1; i <= n; i++) {
@@ -193,6 +202,7 @@ static int json_write(lua_State *L, const char *path, int idx) {
 ** with keys 1..n become arrays, others objects with sorted keys;
 ** floats are written with 17 digits (an integral one as 10.0, so
 ** read_json gives back the same Lua type), non-finite numbers null. Written to path.tmp, then renamed.
+** An empty table is {} unless its metatable has __json = "array" ([]).
 ** Raises for a value JSON cannot hold: a function or userdata, a table
 ** containing itself, or tables nested more than 64 levels deep.
 */
@@ -500,10 +510,22 @@ static const char *value_text(lua_State *L, int idx) {
 
 /* check value at vi against declaration table d (at di); raise naming
 ** the parameter; what is "default" or "value" */
-static void check_range(lua_State *L, int di, int vi, const char *name, int type) {
+/* 1 if x and y print the same (ltt_push_num: 14 digits) */
+static int same_text(lua_State *L, double x, double y) {
+  const char *a = ltt_push_num(L, x), *b = ltt_push_num(L, y);
+  int same = strcmp(a, b) == 0;
+  lua_pop(L, 2);
+  return same;
+}
+
+/* the value at vi against the declaration at di; the error starts with
+** ctx. A number outside an inclusive bound by less than the 14 digits
+** the bounds are printed with (pi as 3.1415926535898) is the bound. */
+static void check_range(lua_State *L, int di, int vi, const char *name, int type,
+                        const char *ctx) {
   if (type == P_NUMBER || type == P_INTEGER) {
     double x = lua_tonumber(L, vi);
-    if (!isfinite(x)) luaL_error(L, "parameter '%s' must be finite", name);
+    if (!isfinite(x)) luaL_error(L, "%sparameter '%s' must be finite", ctx, name);
     lua_getfield(L, di, "min");
     lua_getfield(L, di, "max");
     lua_getfield(L, di, "above");
@@ -511,12 +533,18 @@ static void check_range(lua_State *L, int di, int vi, const char *name, int type
     double lo = hmin ? lua_tonumber(L, -3) : habove ? lua_tonumber(L, -1) : -HUGE_VAL;
     double hi = hmax ? lua_tonumber(L, -2) : HUGE_VAL;
     lua_pop(L, 3);
+    if (type == P_NUMBER && ((hmax && x > hi && same_text(L, x, hi)) ||
+                             (hmin && x < lo && same_text(L, x, lo)))) {
+      x = x > hi ? hi : lo;
+      lua_pushnumber(L, x);
+      lua_replace(L, vi);
+    }
     int bad = (hmin && x < lo) || (hmax && x > hi) || (habove && !(x > lo));
     if (bad) {
       const char *a = isinf(lo) ? "-inf" : ltt_push_num(L, lo);
       const char *b = isinf(hi) ? "inf" : ltt_push_num(L, hi);
-      luaL_error(L, "parameter '%s' must be in %s%s, %s], got %s", name, habove ? "(" : "[",
-                 a, b, ltt_push_num(L, x));
+      luaL_error(L, "%sparameter '%s' must be in %s%s, %s], got %s", ctx, name,
+                 habove ? "(" : "[", a, b, ltt_push_num(L, x));
     }
   } else if (type == P_STRING) {
     if (lua_getfield(L, di, "choices") == LUA_TTABLE) {
@@ -537,8 +565,8 @@ static void check_range(lua_State *L, int di, int vi, const char *name, int type
           luaL_addvalue(&b);
         }
         luaL_pushresult(&b);
-        luaL_error(L, "parameter '%s' must be one of %s, got '%s'", name, lua_tostring(L, -1),
-                   lua_tostring(L, vi));
+        luaL_error(L, "%sparameter '%s' must be one of %s, got '%s'", ctx, name,
+                   lua_tostring(L, -1), lua_tostring(L, vi));
       }
     }
     lua_pop(L, 1);
@@ -622,7 +650,7 @@ static void parse_decl(lua_State *L, int ei, lua_Integer i) {
     luaL_error(L, "params: '%s': 'runtime' must be a boolean", name);
   lua_setfield(L, d, "runtime");
   lua_getfield(L, d, "default");
-  check_range(L, d, lua_gettop(L), name, type);
+  check_range(L, d, lua_gettop(L), name, type, "params: default of ");
   lua_pop(L, 1);
 }
 
@@ -735,6 +763,118 @@ static void write_record(lua_State *L) {
   lua_pop(L, 3);
 }
 
+/* ---- the run directory: lock, and the outputs of a run in it ---- */
+
+static int lock_fd = -1;  /* the lock on the run directory, held until exit */
+
+/* an exclusive fcntl lock on out/.lock (released by the system when the
+** process ends, however it ends); raises naming the holder's pid */
+static void lock_run_dir(lua_State *L, const char *out) {
+  const char *path = lua_pushfstring(L, "%s/.lock", out);
+  int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) luaL_error(L, "cannot create the lock file %s: %s", path, strerror(errno));
+  struct flock fl;
+  memset(&fl, 0, sizeof fl);
+  fl.l_type = F_WRLCK;
+  fl.l_whence = SEEK_SET;
+  if (fcntl(fd, F_SETLK, &fl) != 0) {
+    int e = errno;
+    struct flock who = fl;
+    long pid = fcntl(fd, F_GETLK, &who) == 0 && who.l_type != F_UNLCK ? (long)who.l_pid : -1;
+    close(fd);
+    if (e == EACCES || e == EAGAIN) {
+      if (pid > 0)
+        luaL_error(L, "output directory '%s' is in use by another run (pid %d); wait for it "
+                   "to end, or give another out=", out, (int)pid);
+      luaL_error(L, "output directory '%s' is in use by another run; wait for it to end, or "
+                 "give another out=", out);
+    }
+    luaL_error(L, "cannot lock %s: %s", path, strerror(e));
+  }
+  char b[32];
+  int n = snprintf(b, sizeof b, "%ld\n", (long)getpid());
+  if (ftruncate(fd, 0) != 0 || write(fd, b, (size_t)n) != n) {
+    int e = errno;
+    close(fd);
+    luaL_error(L, "cannot write the lock file %s: %s", path, strerror(e));
+  }
+  lock_fd = fd;
+  lua_pop(L, 1);
+}
+
+/* the files a run writes into its directory (and *.tmp of each) */
+static const char *const run_files[] = {"params.json", "series.csv", "checkpoint.tt",
+  "summary.json", "final.png", "run.pvd", "calibrate.csv", "calibrate.png", NULL};
+
+/* path = a/b (and suffix); 0 when it does not fit */
+static int join(char *path, size_t n, const char *a, const char *b, const char *suffix) {
+  int k = snprintf(path, n, "%s/%s%s", a, b, suffix);
+  return k >= 0 && (size_t)k < n;
+}
+
+static int exists(const char *path) {
+  struct stat sb;
+  return stat(path, &sb) == 0;
+}
+
+/* NULL, or which file shows that dir holds a run */
+static const char *holds_run(const char *dir) {
+  static const char *const marks[] = {"params.json", "checkpoint.tt", "series.csv",
+                                      "summary.json", NULL};
+  char path[4096];
+  for (int i = 0; marks[i]; i++) {
+    if (!join(path, sizeof path, dir, marks[i], "")) continue;
+    if (exists(path)) return marks[i];
+  }
+  return NULL;
+}
+
+static void remove_or_raise(lua_State *L, const char *path) {
+  if (remove(path) != 0 && errno != ENOENT)
+    luaL_error(L, "overwrite: cannot remove %s: %s", path, strerror(errno));
+}
+
+/* remove the outputs of a run in dir: run_files, frames/frame_*.vtu (and
+** frames/ when that empties it), and with sub the same in each
+** sub-directory that holds a run (calibrate's run-*); nothing else */
+static void clear_run_dir(lua_State *L, const char *dir, int sub) {
+  char path[4096];
+  for (int i = 0; run_files[i]; i++) {
+    if (!join(path, sizeof path, dir, run_files[i], "")) continue;
+    remove_or_raise(L, path);
+    if (!join(path, sizeof path, dir, run_files[i], ".tmp")) continue;
+    remove_or_raise(L, path);
+  }
+  DIR *d = join(path, sizeof path, dir, "frames", "") ? opendir(path) : NULL;
+  if (d) {
+    struct dirent *e;
+    while ((e = readdir(d))) {
+      size_t n = strlen(e->d_name);
+      if (strncmp(e->d_name, "frame_", 6) == 0 &&
+          ((n > 4 && strcmp(e->d_name + n - 4, ".vtu") == 0) ||
+           (n > 8 && strcmp(e->d_name + n - 8, ".vtu.tmp") == 0))) {
+        if (!join(path, sizeof path, dir, "frames/", e->d_name)) continue;
+        remove_or_raise(L, path);
+      }
+    }
+    closedir(d);
+    if (join(path, sizeof path, dir, "frames", "")) rmdir(path);  /* only when empty */
+  }
+  if (!sub) return;
+  d = opendir(dir);
+  if (!d) return;
+  struct dirent *e;
+  while ((e = readdir(d))) {
+    if (e->d_name[0] == '.' || strcmp(e->d_name, "frames") == 0) continue;
+    if (!join(path, sizeof path, dir, e->d_name, "")) continue;
+    struct stat sb;
+    if (stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode) || !holds_run(path)) continue;
+    clear_run_dir(L, path, 0);
+    rmdir(path);  /* only when empty */
+  }
+  closedir(d);
+}
+
 /*
 ** tentacle.params{protocol = name, about = text,
 **   {name, type, default, unit, description, min =, max =, above =,
@@ -751,11 +891,19 @@ static void write_record(lua_State *L) {
 ** or the values given with it; any other name=value raises). Creates the
 ** out directory and writes out/params.json (protocol, file, version,
 ** seed, start time, arguments, every parameter with value, type, unit,
-** default; after a resume also `resumed`, a list of {at, args}). With
+** default; after a resume also `resumed`, a list of {at, args}). The
+** out directory is locked for the rest of the process (out/.lock; a
+** second run or resume there is refused naming the holder's pid); a
+** fresh run (no resume) into a directory that holds another run
+** (params.json, checkpoint.tt, series.csv or summary.json) is refused
+** unless overwrite=1 is given, which first removes that run's outputs
+** (run_files, frames/frame_*.vtu, the same in sub-directories holding a
+** run) and nothing else. A value of a resumed run's params.json is
+** range-checked like a given one. With
 ** `tentacle params FILE` it prints the declarations and ends the script
 ** instead.
 */
-static int l_params(lua_State *L) {
+static int params_body(lua_State *L) {
   luaL_checktype(L, 1, LUA_TTABLE);
   lua_settop(L, 1);
   if (lua_getfield(L, LUA_REGISTRYINDEX, REC) != LUA_TNIL)
@@ -843,6 +991,7 @@ static int l_params(lua_State *L) {
   lua_Integer na = (lua_Integer)lua_rawlen(L, 7);
   /* resume=DIR: the values recorded in DIR/params.json (at 9) */
   const char *resume = NULL;
+  int overwrite = -1;
   for (lua_Integer i = 1; i <= na; i++) {
     lua_rawgeti(L, 7, i);
     const char *a = lua_tostring(L, -1);
@@ -851,8 +1000,18 @@ static int l_params(lua_State *L) {
       resume = a + 7;  /* anchored by the args table */
       if (!*resume) return luaL_error(L, "argument 'resume=DIR': no directory given");
     }
+    if (a && strncmp(a, "overwrite=", 10) == 0) {
+      if (overwrite >= 0) return luaL_error(L, "argument 'overwrite' given twice");
+      if (!parse_value(L, a + 10, P_BOOLEAN))
+        return luaL_error(L, "argument 'overwrite': boolean expected (0 or 1), got '%s'", a + 10);
+      overwrite = lua_toboolean(L, -1);
+      lua_pop(L, 1);
+    }
     lua_pop(L, 1);
   }
+  if (resume && overwrite == 1)
+    return luaL_error(L, "overwrite=1 cannot be combined with resume=DIR (a resume continues "
+                         "the run in DIR)");
   if (resume) {
     const char *path = lua_pushfstring(L, "%s/params.json", resume);
     if (!json_read(L, path))
@@ -893,6 +1052,10 @@ static int l_params(lua_State *L) {
         if (!type_ok(L, lua_gettop(L), type))
           return luaL_error(L, "cannot resume from '%s': parameter '%s' recorded as %s, not a %s",
                             resume, name, luaL_typename(L, -1), type_names[type]);
+        int vi = lua_gettop(L);
+        const char *ctx = lua_pushfstring(L, "cannot resume from '%s': its params.json: ", resume);
+        check_range(L, d, vi, name, type, ctx);
+        lua_pop(L, 1);  /* the context */
         lua_setfield(L, 6, name);
       }
       lua_settop(L, d - 1);
@@ -907,7 +1070,10 @@ static int l_params(lua_State *L) {
     const char *eq = a ? strchr(a, '=') : NULL;
     if (!eq || eq == a)
       return luaL_error(L, "argument '%s': expected name=value", a ? a : "?");
-    if (strncmp(a, "resume=", 7) == 0) { lua_pop(L, 1); continue; }
+    if (strncmp(a, "resume=", 7) == 0 || strncmp(a, "overwrite=", 10) == 0) {
+      lua_pop(L, 1);
+      continue;
+    }
     lua_pushlstring(L, a, (size_t)(eq - a));
     const char *name = lua_tostring(L, -1);
     int top = lua_gettop(L);
@@ -922,7 +1088,8 @@ static int l_params(lua_State *L) {
         luaL_addvalue(&b);
       }
       luaL_pushresult(&b);
-      return luaL_error(L, "unknown parameter '%s' (known: %s)", name, lua_tostring(L, -1));
+      return luaL_error(L, "unknown parameter '%s' (known: %s; and resume=DIR, overwrite=1)",
+                        name, lua_tostring(L, -1));
     }
     int d = lua_gettop(L);
     if (resume) {
@@ -959,7 +1126,7 @@ static int l_params(lua_State *L) {
     if (!parse_value(L, eq + 1, type))
       return luaL_error(L, "parameter '%s': %s expected, got '%s'", name, type_names[type],
                         eq + 1);
-    check_range(L, d, lua_gettop(L), name, type);
+    check_range(L, d, lua_gettop(L), name, type, "");
     lua_setfield(L, 6, name);
     lua_pushboolean(L, 1);
     lua_setfield(L, 8, name);
@@ -972,6 +1139,41 @@ static int l_params(lua_State *L) {
   const char *out = lua_tostring(L, -1);
   if (!mkdir_p(out))
     return luaL_error(L, "cannot create output directory '%s': %s", out, strerror(errno));
+  lock_run_dir(L, out);
+  if (!resume && holds_run(out)) {
+    if (overwrite != 1)
+      return luaL_error(L, "output directory '%s' holds another run (%s); give overwrite=1 to "
+                        "remove its outputs and start afresh, resume=%s to continue it, or "
+                        "another out=", out, holds_run(out), out);
+    clear_run_dir(L, out, 1);
+  }
+  /* the identity of the run: its protocol and every parameter that
+  ** changes the results, as text (run_info().identity; checkpoints carry it) */
+  lua_createtable(L, 0, (int)nd);
+  for (lua_Integer i = 1; i <= nd; i++) {
+    lua_rawgeti(L, 4, i);
+    lua_getfield(L, -1, "runtime");
+    int rt = lua_toboolean(L, -1);
+    lua_getfield(L, -2, "name");
+    const char *nm = lua_tostring(L, -1);
+    if (!rt && strcmp(nm, "out") != 0) {
+      lua_getfield(L, 6, nm);
+      if (lua_type(L, -1) == LUA_TNUMBER && !lua_isinteger(L, -1)) {
+        char b[40];
+        snprintf(b, sizeof b, "%.17g", lua_tonumber(L, -1));
+        lua_pop(L, 1);
+        lua_pushstring(L, b);
+      } else {
+        luaL_tolstring(L, -1, NULL);
+        lua_remove(L, -2);
+      }
+      lua_setfield(L, -5, nm);
+    }
+    lua_pop(L, 3);
+  }
+  lua_pushvalue(L, 2);
+  lua_setfield(L, -2, "protocol");
+  lua_setfield(L, LUA_REGISTRYINDEX, IDENT);
   lua_createtable(L, 0, 10);  /* the record */
   int r = lua_gettop(L);
   lua_pushvalue(L, 2); lua_setfield(L, r, "protocol");
@@ -1022,6 +1224,21 @@ static int l_params(lua_State *L) {
   lua_setfield(L, LUA_REGISTRYINDEX, REC);
   write_record(L);
   lua_pushvalue(L, 6);
+  return 1;
+}
+
+/* tentacle.params itself: params_body protected, so that the host prints
+** its errors (a user's parameter mistakes) as one line, no traceback */
+static int l_params(lua_State *L) {
+  lua_pushcfunction(L, params_body);
+  lua_insert(L, 1);
+  if (lua_pcall(L, lua_gettop(L) - 1, 1, 0) != LUA_OK) {
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      lua_pushvalue(L, -1);
+      lua_setfield(L, LUA_REGISTRYINDEX, LTT_PLAIN);
+    }
+    return lua_error(L);
+  }
   return 1;
 }
 
@@ -1080,20 +1297,36 @@ static int l_record(lua_State *L) {
 
 /*
 ** tentacle.run_info() -> {protocol, file, version, seed, out, started,
-** resume} of the run declared by tentacle.params (resume: the directory
-** of resume=DIR, else nil), or nil before it
+** resume, identity} of the run declared by tentacle.params (resume: the
+** directory of resume=DIR, else nil; identity: {name = text} of the
+** protocol and every parameter that is not runtime, out excepted, floats
+** in %.17g; host: whether the host program runs the script), or nil
+** before it
 */
 static int l_run_info(lua_State *L) {
   if (lua_getfield(L, LUA_REGISTRYINDEX, REC) != LUA_TTABLE) {
     lua_pushnil(L);
     return 1;
   }
-  lua_createtable(L, 0, 7);
+  lua_createtable(L, 0, 8);
   const char *f[7] = {"protocol", "file", "version", "seed", "out", "started", "resume"};
   for (int i = 0; i < 7; i++) {
     lua_getfield(L, -2, f[i]);
     lua_setfield(L, -2, f[i]);
   }
+  lua_newtable(L);  /* a copy of the identity */
+  if (lua_getfield(L, LUA_REGISTRYINDEX, IDENT) == LUA_TTABLE) {
+    lua_pushnil(L);
+    while (lua_next(L, -2)) {
+      lua_pushvalue(L, -2);
+      lua_insert(L, -2);
+      lua_rawset(L, -5);
+    }
+  }
+  lua_pop(L, 1);
+  lua_setfield(L, -2, "identity");
+  lua_pushboolean(L, host_field(L, "mode") != NULL);
+  lua_setfield(L, -2, "host");
   return 1;
 }
 

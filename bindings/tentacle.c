@@ -33,7 +33,7 @@ static void usage(FILE *f) {
           "directory is searched first by require (for protocols/hydra.lua).\n"
           "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
           "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
-          "  min= max= (colour range; default the data's)\n",
+          "  min= max= (colour range; each end not given is the data's)\n",
           progname, progname, progname, progname, progname);
 }
 
@@ -44,6 +44,10 @@ static int msghandler(lua_State *L) {
   int stop = lua_rawequal(L, 1, -1);
   lua_pop(L, 1);
   if (stop) return 1;
+  lua_getfield(L, LUA_REGISTRYINDEX, LTT_PLAIN);  /* tentacle.params: the user's mistake */
+  int plain = lua_rawequal(L, 1, -1);
+  lua_pop(L, 1);
+  if (plain) return 1;
   const char *msg = lua_tostring(L, 1);
   if (!msg) {
     if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;

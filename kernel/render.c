@@ -179,11 +179,21 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
 
   /* scalar range */
   double lo = o->vmin, hi = o->vmax;
-  if (scalar && !(lo < hi)) {
-    lo = INFINITY; hi = -INFINITY;
+  if (scalar && !(lo < hi)) {  /* the data's range for the end(s) not given */
+    double dlo = INFINITY, dhi = -INFINITY;
     for (int v = 0; v < nv; v++)
-      if (isfinite(scalar[v])) { if (scalar[v] < lo) lo = scalar[v]; if (scalar[v] > hi) hi = scalar[v]; }
-    if (!(lo <= hi)) { lo = 0; hi = 1; }
+      if (isfinite(scalar[v])) { if (scalar[v] < dlo) dlo = scalar[v]; if (scalar[v] > dhi) dhi = scalar[v]; }
+    if (!(dlo <= dhi)) { dlo = 0; dhi = 1; }
+    int has_lo = isfinite(lo), has_hi = isfinite(hi);
+    if (!has_lo) lo = dlo;
+    if (!has_hi) hi = dhi;
+    if (!(lo < hi)) {  /* one end given beyond the data's other end, or no spread */
+      double w = dhi > dlo ? dhi - dlo : 1;
+      if (has_lo && !has_hi) hi = lo + w;
+      else if (has_hi && !has_lo) lo = hi - w;
+      else if (!has_lo && !has_hi) { lo = dlo - 0.5; hi = dlo + 0.5; }
+      else { lo = dlo; hi = dhi > dlo ? dhi : dlo + 1; }
+    }
   }
 
   /* screen placement: the object fills o->fill of the room it has */

@@ -21,8 +21,9 @@ typedef struct tt_render_opts {
   int view;            /* TT_VIEW_* (default TT_VIEW_ISO) */
   double fill;         /* fraction of the frame the object spans along its
                           tighter direction (default 0.8; in [0.1, 1]) */
-  double vmin, vmax;   /* scalar range; when not vmin < vmax (e.g. both
-                          NaN, the default) the data's min and max */
+  double vmin, vmax;   /* scalar range; an end that is NaN (the default)
+                          is the data's; one end given beyond the data's
+                          other keeps the data's spread */
   const char *label;   /* colour bar title (may be NULL) */
   int edges;           /* nonzero: draw the triangle edges thinly */
 } tt_render_opts;

@@ -181,6 +181,11 @@ function hydra.build(P, opts)
   elseif active ~= "none" then
     local zone = active == "everywhere" and sim:all() or Z.cap
     if Z.pinned_head then zone = zone - Z.head end
+    if #zone == 0 then
+      error(string.format("hydra: n = %d with length_ratio = %g leaves no vertex for the activity " ..
+                          "zone (cap %d vertices, head %d): give a larger n or a smaller " ..
+                          "length_ratio", P.n, P.length_ratio, #Z.cap, #Z.head), 0)
+    end
     Z.zone = zone
     -- the initial N0+ active vertices avoid the head; with an unpinned head
     -- (defect=none) the head is in the zone and N0+ may exceed what is left
@@ -211,12 +216,20 @@ local function rezone(sim, Z)
 end
 
 --[[ hydra.series(path, columns [, keep]) -> writer: a CSV file with a
-header row; writer:row(t) writes t[column] for each column (flushing),
-writer.rows counts the rows, writer:close(). keep = k continues an
-existing file: its header and first k rows are kept, the rest dropped. ]]
+header row; writer:row(t) writes t[column] for each column and flushes,
+raising when the write or the flush fails (a full disk); writer:try_row(t)
+-> true, or nil and the message, instead; writer.rows counts the rows
+written whole; writer:close() (raises) or writer:try_close(). keep = k
+continues an existing file: its header and first k rows are kept (written
+to path.tmp and renamed over path, so a failure leaves the old file), the
+rest dropped. ]]
 function hydra.series(path, columns, keep)
   local header = table.concat(columns, ",")
   local f
+  local function check(ok, err, what)
+    if not ok then error(path .. ": " .. what .. " failed: " .. tostring(err), 3) end
+    return ok
+  end
   if keep then
     local old = io.open(path, "r")
     if not old then error(path .. ": missing (cannot continue the series)", 2) end
@@ -232,26 +245,48 @@ function hydra.series(path, columns, keep)
     if #lines < keep + 1 then
       error(string.format("%s: has %d rows, the checkpoint counts %d", path, #lines - 1, keep), 2)
     end
-    f = assert(io.open(path, "w"))
-    f:write(table.concat(lines, "\n", 1, keep + 1), "\n")
+    local tmp = path .. ".tmp"
+    local t = check(io.open(tmp, "w"))
+    check(t:write(table.concat(lines, "\n", 1, keep + 1), "\n"))
+    check(t:flush())
+    check(t:close())
+    check(os.rename(tmp, path))
+    f = check(io.open(path, "a"))
   else
-    f = assert(io.open(path, "w"))
-    f:write(header, "\n")
+    f = check(io.open(path, "w"))
+    check(f:write(header, "\n"))
   end
-  f:flush()
+  check(f:flush())
   local w = {rows = keep or 0}
-  function w:row(t)
+  function w:try_row(t)
     local out = {}
     for i, c in ipairs(columns) do
       local v = t[c]
       if math.type(v) == "float" then out[i] = string.format("%.17g", v)
       else out[i] = tostring(v == nil and "" or v) end
     end
-    f:write(table.concat(out, ","), "\n")
-    f:flush()
+    if not f then return nil, path .. ": write after close" end
+    local ok, err = f:write(table.concat(out, ","), "\n")
+    if ok then ok, err = f:flush() end
+    if not ok then return nil, path .. ": write failed: " .. tostring(err) end
     self.rows = self.rows + 1
+    return true
   end
-  function w:close() if f then f:close() f = nil end end
+  function w:row(t)
+    local ok, err = self:try_row(t)
+    if not ok then error(err, 2) end
+  end
+  function w:try_close()
+    if not f then return true end
+    local ok, err = f:close()
+    f = nil
+    if not ok then return nil, path .. ": close failed: " .. tostring(err) end
+    return true
+  end
+  function w:close()
+    local ok, err = self:try_close()
+    if not ok then error(err, 2) end
+  end
   return w
 end
 
@@ -359,7 +394,9 @@ end
 local function decode_position(blob, path)
   local pos = {}
   for k, v in blob:gmatch("([%w_]+) ([^\n]*)\n") do
-    if v:sub(1, 1) == "[" then
+    if k:sub(1, 3) == "id_" then
+      pos[k] = v  -- the run's identity: compared as text
+    elseif v:sub(1, 1) == "[" then
       local t = {}
       for x in v:gmatch("%-?%d+") do t[#t + 1] = math.tointeger(tonumber(x)) end
       pos[k] = t
@@ -371,6 +408,41 @@ local function decode_position(blob, path)
     error(path .. ": the checkpoint does not hold a position of this run helper", 0)
   end
   return pos
+end
+
+-- the identity of the run (tentacle.run_info().identity: the protocol and
+-- every parameter that changes the results) with P's values, as the
+-- blob's id_<name> entries; a resume compares them with the checkpoint's
+local function identity(P, info)
+  local id = {}
+  for k, text in pairs(info and info.identity or {}) do
+    local v = P[k]
+    if v == nil then v = text
+    elseif math.type(v) == "float" then v = string.format("%.17g", v)
+    else v = tostring(v) end
+    id["id_" .. k] = (v:gsub("\n", "\\n"))
+  end
+  return id
+end
+
+local function check_identity(pos, id, path)
+  local diff, have = {}, false
+  for k in pairs(pos) do if k:sub(1, 3) == "id_" then have = true end end
+  if not have then return end  -- a checkpoint from before identities were kept
+  local keys, seen = {}, {}
+  for k in pairs(id) do keys[#keys + 1] = k seen[k] = true end
+  for k in pairs(pos) do if k:sub(1, 3) == "id_" and not seen[k] then keys[#keys + 1] = k end end
+  table.sort(keys)
+  for _, k in ipairs(keys) do
+    if pos[k] ~= id[k] then
+      diff[#diff + 1] = string.format("%s %s there, %s here", k:sub(4), pos[k] or "(none)",
+                                      id[k] or "(none)")
+    end
+  end
+  if #diff > 0 then
+    error(path .. ": the checkpoint belongs to another run (" .. table.concat(diff, "; ") ..
+          "); it cannot continue this one", 0)
+  end
 end
 
 local function fmt_time(t)
@@ -422,6 +494,8 @@ function hydra.run(sim, P, Z, opts)
   local pos = {blob = BLOB_VERSION, stage = 1, k = 0, rows = 0, frames = {}, wall = 0.0,
                cpu = 0.0, sweeps = sweeps_list}
   local info = tentacle.run_info()
+  local id = identity(P, info)
+  for k, v in pairs(id) do pos[k] = v end
   local resumed = false
   if info and info.resume then
     local f = io.open(ckpt, "rb")
@@ -430,6 +504,8 @@ function hydra.run(sim, P, Z, opts)
       local blob, err = sim:restore(ckpt)
       if not blob then error("cannot resume: " .. err, 0) end
       pos = decode_position(blob, ckpt)
+      check_identity(pos, id, ckpt)
+      for k, v in pairs(id) do pos[k] = v end
       if #pos.sweeps ~= #stages then
         error(ckpt .. ": the checkpoint's run has " .. #pos.sweeps .. " stages, this one " ..
               #stages, 0)
@@ -442,9 +518,26 @@ function hydra.run(sim, P, Z, opts)
       end
       resumed = true
     elseif out == info.resume then
-      error("cannot resume: " .. ckpt .. " does not exist", 0)
+      error("cannot resume: " .. ckpt .. " does not exist (the run ended before its first " ..
+            "checkpoint): start it again with the same parameters and overwrite=1", 0)
     end
   end
+  -- a non-finite energy (a coefficient such as kappa = 1e308) is refused
+  -- before anything runs
+  local function energy_problem(s)
+    local e = s:energy()
+    if e.total == e.total and e.total > -math.huge and e.total < math.huge then return nil end
+    local bad = {}
+    for _, k in ipairs{"bend", "par", "perp", "ll", "volume", "pressure"} do
+      if not (e[k] == e[k] and e[k] > -math.huge and e[k] < math.huge) then
+        bad[#bad + 1] = k .. " " .. tostring(e[k])
+      end
+    end
+    return string.format("the energy is not finite at sweep %d (%s): a coefficient is too " ..
+                         "large for double precision", s:sweeps(), table.concat(bad, ", "))
+  end
+  local bad_energy = energy_problem(sim)
+  if bad_energy then error("hydra.run: " .. bad_energy, 0) end
 
   local function result(extra)
     local r = {sweeps = 0, total = sim:sweeps(), complete = pos.stage > #stages,
@@ -458,14 +551,29 @@ function hydra.run(sim, P, Z, opts)
   end
   local sweeps0 = sim:sweeps()
 
-  if P.frame_every > 0 then assert(tentacle.mkdir(out .. "/frames")) end
+  -- the first failed output (a full disk, an unwritable file) or bad
+  -- energy ends the stage (a callback returning false) and the run: no
+  -- checkpoint after it, a summary saying so, an error at the end
+  local failure
+  local function fail(msg)
+    failure = failure or msg
+    return false
+  end
+  local last_ckpt  -- sweep of the last checkpoint written (this invocation or the one resumed)
+  if resumed then last_ckpt = sim:sweeps() end
+
+  if P.frame_every > 0 then
+    local ok, err = tentacle.mkdir(out .. "/frames")
+    if not ok then error(out .. "/frames: " .. tostring(err), 0) end
+  end
   local series = hydra.series(out .. "/series.csv", hydra.COLUMNS, resumed and pos.rows or nil)
 
   -- frames and the collection
   local frame_names, frame_times = {}, {}
   local function write_pvd()
     local ok, err = tentacle.write_pvd(out .. "/run.pvd", frame_names, frame_times)
-    if not ok then error(err, 0) end
+    if not ok then return fail(err) end
+    return true
   end
   local function list_frame(sweep)
     frame_names[#frame_names + 1] = string.format("frames/frame_%08d.vtu", sweep)
@@ -473,26 +581,29 @@ function hydra.run(sim, P, Z, opts)
   end
   for _, sw in ipairs(pos.frames) do list_frame(sw) end
   local function frame(s)
-    if P.frame_every == 0 then return end
+    if P.frame_every == 0 or failure then return not failure end
     local sw = s:sweeps()
-    if pos.frames[#pos.frames] == sw then return end
+    if pos.frames[#pos.frames] == sw then return true end
     local name = string.format("frames/frame_%08d.vtu", sw)
     local ok, err = s:write_vtu(out .. "/" .. name, {ascii = P.frame_format == "ascii"})
-    if not ok then error(err, 0) end
+    if not ok then return fail(err) end
     pos.frames[#pos.frames + 1] = sw
     list_frame(sw)
-    write_pvd()
+    return write_pvd()
   end
   if resumed and (P.frame_every > 0 or #frame_names > 0) then write_pvd() end
 
   -- checkpoints
   local function checkpoint(s)
+    if failure then return false end
     pos.rows = series.rows
     pos.wall = pos.wall + (tentacle.clock() - wall0)
     pos.cpu = pos.cpu + (os.clock() - cpu0)
     wall0, cpu0 = tentacle.clock(), os.clock()
     local ok, err = s:checkpoint(ckpt, encode_position(pos))
-    if not ok then error(err, 0) end
+    if not ok then return fail(err) end
+    last_ckpt = s:sweeps()
+    return true
   end
 
   -- progress
@@ -505,7 +616,10 @@ function hydra.run(sim, P, Z, opts)
   local total_run, before = 0, {}
   for i, st in ipairs(stages) do before[i] = total_run; total_run = total_run + st.sweeps end
   local interrupted, stopped = false, false
-  if not resumed then frame(sim) end
+  if not resumed then
+    frame(sim)
+    checkpoint(sim)  -- a kill from the first sweep on can be resumed
+  end
 
   for i = pos.stage, #stages do
     local st = stages[i]
@@ -524,13 +638,13 @@ function hydra.run(sim, P, Z, opts)
     if P.checkpoint_every > 0 then
       hooks[#hooks + 1] = {every = P.checkpoint_every, fn = function(s, k)
         pos.k = k
-        checkpoint(s)
+        return checkpoint(s)
       end}
     end
     if P.checkpoint_seconds > 0 then
       hooks[#hooks + 1] = {seconds = P.checkpoint_seconds, fn = function(s, k)
         pos.k = k
-        checkpoint(s)
+        return checkpoint(s)
       end}
     end
     local t_stage, k_stage = tentacle.clock(), start
@@ -558,27 +672,35 @@ function hydra.run(sim, P, Z, opts)
       end
     end
     local k, intr = start, false
+    if failure then break end
     if upto > start then
       k, intr = sim:run{
         sweeps = upto, start = start, activity = st.activity, hooks = hooks,
         every = P.sample_every,
         sample = function(s)
+          if failure then return false end
+          local e_bad = energy_problem(s)
+          if e_bad then return fail(e_bad) end
           local row = hydra.sample(s, st.name, c_ref)
           if opts.on_sample then opts.on_sample(row) end
-          series:row(row)
+          local ok, err = series:try_row(row)
+          if not ok then return fail(err) end
           last_row = row
         end}
     end
     if not quiet and upto > start then progress(sim, k, true) end
     pos.k = k
+    if failure then break end
     if intr then interrupted = true break end
     if k < st.sweeps then stopped = true break end
     frame(sim)  -- the end of the stage
     pos.stage, pos.k = i + 1, 0
+    if i < #stages then checkpoint(sim) end  -- (the last one comes below)
   end
-  if not interrupted and not stopped then pos.stage, pos.k = #stages + 1, 0 end
+  if not interrupted and not stopped and not failure then pos.stage, pos.k = #stages + 1, 0 end
   checkpoint(sim)
-  series:close()
+  local closed, close_err = series:try_close()
+  if not closed then fail(close_err) end
 
   -- the summary and the picture
   local wall = pos.wall  -- every invocation's, this one included (checkpoint added it)
@@ -587,7 +709,8 @@ function hydra.run(sim, P, Z, opts)
   local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
   local summary = {
     protocol = info and info.protocol or "?", version = tentacle.version,
-    complete = pos.stage > #stages, interrupted = interrupted, stopped = stopped,
+    complete = pos.stage > #stages and not failure, interrupted = interrupted, stopped = stopped,
+    failed = failure, last_checkpoint = last_ckpt,
     sweeps = sim:sweeps(), stage = pos.stage <= #stages and stages[pos.stage].name or nil,
     stage_sweep = pos.stage <= #stages and pos.k or nil,
     energy = e, acceptance = {shift = a.shift, rotate = a.rotate, flip = a.flip},
@@ -601,7 +724,10 @@ function hydra.run(sim, P, Z, opts)
   }
   local defects, tubes, charge = hydra.analyse(sim, c_ref)
   if defects then
-    summary.defects, summary.tubes, summary.total_charge = {}, {}, charge
+    -- lists even when empty (written [] rather than {})
+    summary.defects = setmetatable({}, {__json = "array"})
+    summary.tubes = setmetatable({}, {__json = "array"})
+    summary.total_charge = charge
     for i, d in ipairs(defects) do
       summary.defects[i] = {charge = d.charge, faces = d.nfaces, position = d.x}
     end
@@ -614,6 +740,20 @@ function hydra.run(sim, P, Z, opts)
   end
   if opts.summary then opts.summary(summary, sim) end
   local ok, err = tentacle.write_json(out .. "/summary.json", summary)
+  if failure then
+    -- the run stops here with the reason, what is valid and what to do
+    local advice
+    if last_ckpt then
+      advice = string.format("the last checkpoint (sweep %d) in %s is valid: fix the cause " ..
+                             "(free disk space) and continue with resume=%s", last_ckpt, out, out)
+    else
+      advice = "no checkpoint was written: fix the cause and start again with overwrite=1"
+    end
+    pcall(tentacle.record, {sweeps_done = sim:sweeps(), interrupted = interrupted,
+                            failed = failure})
+    error("hydra.run: the run stopped: " .. failure .. "; " .. advice ..
+          (ok and "" or "; summary.json not written either: " .. tostring(err)), 0)
+  end
   if not ok then error(err, 0) end
   if tentacle.render_available then
     ok, err = sim:render(out .. "/final.png", {color = "activity", width = P.picture_size or 800,
@@ -623,6 +763,11 @@ function hydra.run(sim, P, Z, opts)
   end
   tentacle.record{sweeps_done = sim:sweeps(), interrupted = interrupted,
                   wall_seconds = wall, cpu_seconds = pos.cpu}
+  if interrupted and info and not info.host then
+    -- stock lua5.4 has no host to exit 130 after an interrupted run
+    io.stderr:write(out .. ": interrupted; outputs finished\n")
+    os.exit(130, true)
+  end
   return result{sweeps = done, interrupted = interrupted, stopped = stopped,
                 complete = pos.stage > #stages, seconds = seconds, summary = summary}
 end

@@ -9,6 +9,7 @@ function M.run(name, args)
   arg = {[0] = path}
   for i, a in ipairs(args) do arg[i] = a end
   arg[#arg + 1] = "out=" .. T.tmp .. "/proto-" .. name
+  arg[#arg + 1] = "overwrite=1"  -- the directory of the previous ctest run
   return dofile(path)
 end
 

@@ -39,7 +39,12 @@ local function bad(args, ...)
   T.eq(code, 1, "exit status for " .. args)
   for _, want in ipairs{...} do T.ok(text:find(want, 1, true), args .. ": message has " .. want .. "\n" .. text) end
 end
-bad("foo=1", "vesicle.lua:", "unknown parameter 'foo' (known: nu, kappa, sweeps, sample_every, temperature, frame_every,", "seed, out, quiet)")
+bad("foo=1", "unknown parameter 'foo' (known: nu, kappa, sweeps, sample_every, temperature, frame_every,", "seed, out, quiet; and resume=DIR, overwrite=1)")
+-- a parameter mistake is one line (issue 16: no traceback)
+rc, out = T.sh(H .. " run " .. proto .. "vesicle.lua out=" .. tmp .. "/bad kapa=3")
+T.eq(rc, 1, "typo status")
+T.ok(not out:find("traceback", 1, true) and select(2, out:gsub("\n", "")) == 1,
+     "a typo gives one line\n" .. out)
 bad("nu=abc", "parameter 'nu': integer expected, got 'abc'")
 bad("nu=2.5", "parameter 'nu': integer expected, got '2.5'")
 bad("nu=0", "parameter 'nu' must be in [1, 100], got 0")

@@ -107,7 +107,7 @@ assert(not ok and err:find("nested too deeply"), err)
 tentacle.record{later = 3}
 ]])
 f:close()
-local rc, out = T.sh(T.host .. " run " .. script .. " out=" .. T.tmp .. "/rel_record")
+local rc, out = T.sh(T.host .. " run " .. script .. " overwrite=1 out=" .. T.tmp .. "/rel_record")
 T.eq(rc, 0, "record script\n" .. out)
 local rec = tentacle.read_json(T.tmp .. "/rel_record/params.json")
 T.ok(rec and rec.derived, "params.json readable")
