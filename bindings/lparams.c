@@ -1242,6 +1242,19 @@ static int l_params(lua_State *L) {
   return 1;
 }
 
+/*
+** tentacle.fatal(msg): raise msg (a string) as an error the host prints as
+** one line, without a traceback: a condition of the run the user has to
+** act on (a full disk, a refused resume), not a bug of the script
+*/
+static int l_fatal(lua_State *L) {
+  luaL_checkstring(L, 1);
+  lua_settop(L, 1);
+  lua_pushvalue(L, 1);
+  lua_setfield(L, LUA_REGISTRYINDEX, LTT_PLAIN);
+  return lua_error(L);
+}
+
 static int write_record_protected(lua_State *L) {
   write_record(L);
   return 0;
@@ -1333,6 +1346,7 @@ static int l_run_info(lua_State *L) {
 static const luaL_Reg funcs[] = {
   {"params", l_params},
   {"record", l_record},
+  {"fatal", l_fatal},
   {"run_info", l_run_info},
   {"mkdir", l_mkdir},
   {"write_json", l_write_json},

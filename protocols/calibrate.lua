@@ -60,6 +60,14 @@ else
   runs[1] = {P.fraction, P.replica, 0}
 end
 
+-- the measured part must hold a sample of every run (else its mean is 0/0)
+local measured = math.floor(P.measure * P.sweeps) // P.sample_every
+if measured < 1 then
+  error(string.format("parameter 'measure': %g of %d sweeps holds no sample (sample_every = %d); " ..
+                      "give measure >= %g or more sweeps", P.measure, P.sweeps, P.sample_every,
+                      P.sample_every / math.max(P.sweeps, 1)), 0)
+end
+
 local results = {}
 local out = hydra.series(P.out .. "/calibrate.csv",
                          {"fraction", "replica", "seed", "mean", "sd", "samples", "sweeps"})
@@ -105,6 +113,9 @@ if P.plot and not interrupted and #results > 0 then
     local ok = os.execute(string.format("'%s' '%s' >/dev/null 2>&1", script, P.out))
     print(ok and ("calibrate: " .. P.out .. "/calibrate.png")
              or "calibrate: no plot (scripts/plot-calibration failed: is gnuplot installed?)")
+  else
+    print("calibrate: no plot (" .. script .. " not found: the protocol runs outside the " ..
+          "tentacle checkout; draw it with scripts/plot-calibration " .. P.out .. ")")
   end
 end
 

@@ -158,6 +158,14 @@ function hydra.build(P, opts)
   opts = opts or {}
   local active = opts.active or "cap"
   local C = hydra.coefficients(P)
+  for _, k in ipairs{"kappa_cap", "kappa_body", "kpar", "kperp", "eps_ll"} do
+    if not (C[k] > -math.huge and C[k] < math.huge) then
+      tentacle.fatal(string.format("hydra: the coefficient %s = %s is not finite (kappa %s, " ..
+                                   "body_ratio %s, reading %s): give smaller values", k,
+                                   tostring(C[k]), tostring(P.kappa), tostring(P.body_ratio),
+                                   P.reading))
+    end
+  end
   local sim = tentacle.hydra{n = P.n, length_ratio = P.length_ratio, seed = P.seed}
   local Z = sim:info()
   sim:set_terms{aniso = true, ll = true}
@@ -182,9 +190,9 @@ function hydra.build(P, opts)
     local zone = active == "everywhere" and sim:all() or Z.cap
     if Z.pinned_head then zone = zone - Z.head end
     if #zone == 0 then
-      error(string.format("hydra: n = %d with length_ratio = %g leaves no vertex for the activity " ..
+      tentacle.fatal(string.format("hydra: n = %d with length_ratio = %g leaves no vertex for the activity " ..
                           "zone (cap %d vertices, head %d): give a larger n or a smaller " ..
-                          "length_ratio", P.n, P.length_ratio, #Z.cap, #Z.head), 0)
+                          "length_ratio", P.n, P.length_ratio, #Z.cap, #Z.head))
     end
     Z.zone = zone
     -- the initial N0+ active vertices avoid the head; with an unpinned head
@@ -226,7 +234,7 @@ rest dropped. ]]
 function hydra.series(path, columns, keep)
   local header = table.concat(columns, ",")
   local f
-  local function check(ok, err, what)
+  local function check(what, ok, err)
     if not ok then error(path .. ": " .. what .. " failed: " .. tostring(err), 3) end
     return ok
   end
@@ -246,17 +254,17 @@ function hydra.series(path, columns, keep)
       error(string.format("%s: has %d rows, the checkpoint counts %d", path, #lines - 1, keep), 2)
     end
     local tmp = path .. ".tmp"
-    local t = check(io.open(tmp, "w"))
-    check(t:write(table.concat(lines, "\n", 1, keep + 1), "\n"))
-    check(t:flush())
-    check(t:close())
-    check(os.rename(tmp, path))
-    f = check(io.open(path, "a"))
+    local t = check("open", io.open(tmp, "w"))
+    check("write", t:write(table.concat(lines, "\n", 1, keep + 1), "\n"))
+    check("flush", t:flush())
+    check("close", t:close())
+    check("rename", os.rename(tmp, path))
+    f = check("open", io.open(path, "a"))
   else
-    f = check(io.open(path, "w"))
-    check(f:write(header, "\n"))
+    f = check("open", io.open(path, "w"))
+    check("write", f:write(header, "\n"))
   end
-  check(f:flush())
+  check("flush", f:flush())
   local w = {rows = keep or 0}
   function w:try_row(t)
     local out = {}
@@ -440,8 +448,8 @@ local function check_identity(pos, id, path)
     end
   end
   if #diff > 0 then
-    error(path .. ": the checkpoint belongs to another run (" .. table.concat(diff, "; ") ..
-          "); it cannot continue this one", 0)
+    tentacle.fatal(path .. ": the checkpoint belongs to another run (" .. table.concat(diff, "; ") ..
+          "); it cannot continue this one")
   end
 end
 
@@ -502,7 +510,7 @@ function hydra.run(sim, P, Z, opts)
     if f then
       f:close()
       local blob, err = sim:restore(ckpt)
-      if not blob then error("cannot resume: " .. err, 0) end
+      if not blob then tentacle.fatal("cannot resume: " .. err) end
       pos = decode_position(blob, ckpt)
       check_identity(pos, id, ckpt)
       for k, v in pairs(id) do pos[k] = v end
@@ -518,8 +526,8 @@ function hydra.run(sim, P, Z, opts)
       end
       resumed = true
     elseif out == info.resume then
-      error("cannot resume: " .. ckpt .. " does not exist (the run ended before its first " ..
-            "checkpoint): start it again with the same parameters and overwrite=1", 0)
+      tentacle.fatal("cannot resume: " .. ckpt .. " does not exist (the run ended before its first " ..
+            "checkpoint): start it again with the same parameters and overwrite=1")
     end
   end
   -- a non-finite energy (a coefficient such as kappa = 1e308) is refused
@@ -537,7 +545,7 @@ function hydra.run(sim, P, Z, opts)
                          "large for double precision", s:sweeps(), table.concat(bad, ", "))
   end
   local bad_energy = energy_problem(sim)
-  if bad_energy then error("hydra.run: " .. bad_energy, 0) end
+  if bad_energy then tentacle.fatal("hydra.run: " .. bad_energy) end
 
   local function result(extra)
     local r = {sweeps = 0, total = sim:sweeps(), complete = pos.stage > #stages,
@@ -751,8 +759,8 @@ function hydra.run(sim, P, Z, opts)
     end
     pcall(tentacle.record, {sweeps_done = sim:sweeps(), interrupted = interrupted,
                             failed = failure})
-    error("hydra.run: the run stopped: " .. failure .. "; " .. advice ..
-          (ok and "" or "; summary.json not written either: " .. tostring(err)), 0)
+    tentacle.fatal("hydra.run: the run stopped: " .. failure .. "; " .. advice ..
+          (ok and "" or "; summary.json not written either: " .. tostring(err)))
   end
   if not ok then error(err, 0) end
   if tentacle.render_available then

@@ -127,4 +127,24 @@ rv, msg = sd:restore("/dev/null")
 T.ok(rv == nil and msg:find("not a regular file", 1, true), tostring(msg))
 sd:close()
 
+-- issue 16, 7: render's min= or max= alone applies (once ignored unless
+-- both were given): min alone is min with max = the data's maximum
+local sr = tentacle.icosphere{nu = 3}
+local Hmax = -math.huge
+for _, h in ipairs(sr:curvatures().H) do Hmax = math.max(Hmax, h) end
+local function png(o)
+  local pth = T.tmp .. "/rel_render.png"
+  T.ok(sr:render(pth, o), "render")
+  return T.read(pth)
+end
+local base = png{color = "H", width = 64, height = 64}
+local lo_only = png{color = "H", width = 64, height = 64, min = -1}
+T.ok(lo_only ~= base, "min alone changes the picture")
+T.ok(lo_only == png{color = "H", width = 64, height = 64, min = -1, max = Hmax},
+     "min alone = min with the data's max")
+T.ok(png{color = "H", width = 64, height = 64, max = 5} ~= base, "max alone changes the picture")
+T.raises(function() sr:render(T.tmp .. "/x.png", {color = "H", min = 2, max = 1}) end,
+         "option 'min' (2) must be below 'max' (1)")
+sr:close()
+
 T.done("reliability")
