@@ -51,3 +51,42 @@ target_link_libraries(tt_pay PRIVATE tt_kernel)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
+
+# libFuzzer harnesses of the checkpoint and VTU readers (tests/fuzz/,
+# built by scripts/fuzz-files with clang, outside this compiler's build)
+# and a short run of each from a seed corpus of real outputs, when clang
+# with libFuzzer is there (not in the sanitizer builds: the harnesses
+# carry ASan+UBSan themselves). Longer runs: scripts/fuzz-files SECONDS.
+find_program(TT_CLANG NAMES clang clang-14)
+set(tt_fuzzer_ok OFF)
+if(TT_CLANG AND NOT TT_SANITIZE AND NOT TT_TSAN)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz-probe.c
+       "int LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n);\n"
+       "int LLVMFuzzerTestOneInput(const unsigned char *d, unsigned long n) { (void)d; (void)n; return 0; }\n")
+  execute_process(COMMAND ${TT_CLANG} -fsanitize=fuzzer,address,undefined
+                          ${CMAKE_CURRENT_BINARY_DIR}/fuzz-probe.c
+                          -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz-probe
+                  RESULT_VARIABLE tt_fuzz_probe OUTPUT_QUIET ERROR_QUIET)
+  if(tt_fuzz_probe EQUAL 0)
+    set(tt_fuzzer_ok ON)
+  endif()
+endif()
+if(tt_fuzzer_ok)
+  set(tt_fuzz_dir ${CMAKE_CURRENT_BINARY_DIR}/file-fuzz)
+  file(GLOB tt_kernel_sources ${PROJECT_SOURCE_DIR}/kernel/*.[ch])
+  add_custom_command(
+    OUTPUT ${tt_fuzz_dir}/fuzz_checkpoint ${tt_fuzz_dir}/fuzz_vtu
+    COMMAND ${CMAKE_COMMAND} -E env CLANG=${TT_CLANG}
+            ${PROJECT_SOURCE_DIR}/scripts/fuzz-files build ${tt_fuzz_dir}
+    DEPENDS ${tt_kernel_sources} ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_checkpoint.c
+            ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_vtu.c ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_io.h
+            ${PROJECT_SOURCE_DIR}/scripts/fuzz-files
+    COMMENT "libFuzzer harnesses of the checkpoint and VTU readers (clang)")
+  add_custom_target(tt_file_fuzzers ALL DEPENDS ${tt_fuzz_dir}/fuzz_checkpoint ${tt_fuzz_dir}/fuzz_vtu)
+  add_test(NAME fuzz_files
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/fuzz-files short 8 ${tt_fuzz_dir}
+                   $<TARGET_FILE:tentacle>)
+  set_tests_properties(fuzz_files PROPERTIES LABELS fuzz TIMEOUT 240)
+else()
+  message(STATUS "no clang with libFuzzer: the file fuzzing test is not registered")
+endif()
