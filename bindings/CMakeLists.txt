@@ -63,3 +63,10 @@ foreach(seed 1 2)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp
     ENVIRONMENT "TENTACLE_SRC=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The kill and disk-full campaign, short (scripts/campaign-faults short:
+# 4 kill trials, 4 disk-full trials on a tmpfs when root may mount one,
+# skipped with a message otherwise). Longer: scripts/campaign-faults.
+add_test(NAME faults_short
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign-faults short $<TARGET_FILE:tentacle>)
+set_tests_properties(faults_short PROPERTIES LABELS faults TIMEOUT 600)

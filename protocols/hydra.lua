@@ -554,8 +554,12 @@ function hydra.run(sim, P, Z, opts)
     return r
   end
   if resumed and pos.stage > #stages then
-    if not P.quiet then io.stderr:write(out .. ": the run is already complete\n") end
-    return result()
+    local sm = tentacle.read_json(out .. "/summary.json")
+    if sm and sm.complete then
+      if not P.quiet then io.stderr:write(out .. ": the run is already complete\n") end
+      return result()
+    end
+    -- the sweeps are done but an output after them failed: finish those
   end
   local sweeps0 = sim:sweeps()
 
@@ -747,6 +751,22 @@ function hydra.run(sim, P, Z, opts)
     summary.tube_c_ref = c_ref
   end
   if opts.summary then opts.summary(summary, sim) end
+  -- the picture and the record first: a summary saying complete is the
+  -- last thing a run writes
+  if not failure and tentacle.render_available then
+    local ok, err = sim:render(out .. "/final.png", {color = "activity",
+                                                     width = P.picture_size or 800,
+                                                     height = P.picture_size or 800,
+                                                     view = P.picture_view or "front"})
+    if not ok then fail(err) end
+  end
+  if not failure then
+    local ok, err = pcall(tentacle.record, {sweeps_done = sim:sweeps(), interrupted = interrupted,
+                                            wall_seconds = wall, cpu_seconds = pos.cpu})
+    if not ok then fail(tostring(err)) end
+  end
+  summary.complete = pos.stage > #stages and not failure
+  summary.failed = failure
   local ok, err = tentacle.write_json(out .. "/summary.json", summary)
   if failure then
     -- the run stops here with the reason, what is valid and what to do
@@ -762,15 +782,7 @@ function hydra.run(sim, P, Z, opts)
     tentacle.fatal("hydra.run: the run stopped: " .. failure .. "; " .. advice ..
           (ok and "" or "; summary.json not written either: " .. tostring(err)))
   end
-  if not ok then error(err, 0) end
-  if tentacle.render_available then
-    ok, err = sim:render(out .. "/final.png", {color = "activity", width = P.picture_size or 800,
-                                                height = P.picture_size or 800,
-                                                view = P.picture_view or "front"})
-    if not ok then error(err, 0) end
-  end
-  tentacle.record{sweeps_done = sim:sweeps(), interrupted = interrupted,
-                  wall_seconds = wall, cpu_seconds = pos.cpu}
+  if not ok then tentacle.fatal(err) end
   if interrupted and info and not info.host then
     -- stock lua5.4 has no host to exit 130 after an interrupted run
     io.stderr:write(out .. ": interrupted; outputs finished\n")
