@@ -63,9 +63,9 @@ end
 -- the measured part must hold a sample of every run (else its mean is 0/0)
 local measured = math.floor(P.measure * P.sweeps) // P.sample_every
 if measured < 1 then
-  error(string.format("parameter 'measure': %g of %d sweeps holds no sample (sample_every = %d); " ..
+  tentacle.fatal(string.format("parameter 'measure': %g of %d sweeps holds no sample (sample_every = %d); " ..
                       "give measure >= %g or more sweeps", P.measure, P.sweeps, P.sample_every,
-                      P.sample_every / math.max(P.sweeps, 1)), 0)
+                      P.sample_every / math.max(P.sweeps, 1)))
 end
 
 local results = {}

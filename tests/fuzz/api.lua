@@ -237,7 +237,8 @@ end
 -- one random call: pick a target, make arguments, call protected
 function call_random()
   local r = R(100)
-  local f, name, args, n = nil, nil, {}, R(0, 4)
+  local f, name
+  local args, n = {}, R(0, 4)
   if r <= 22 or #sims == 0 then
     name = pick(mod_names)
     f = tentacle[name]

@@ -25,7 +25,7 @@ local function wait_for(path)
   end
   return false
 end
-local main = function() end  -- the checks below, run protected
+local main  -- the checks below, run protected
 
 local function run(p, args, prefix)
   return T.sh((prefix or "") .. H .. " run '" .. proto .. p .. ".lua' " .. args)
@@ -135,9 +135,12 @@ rc, out = run("aster", "n=200 length_ratio=10 sweeps=10 equilibrate=0 out=" .. t
 T.eq(rc, 1, "n=200 length_ratio=10")
 T.ok(out:find("leaves no vertex for the activity zone", 1, true) and
      out:find("give a larger n", 1, true), "a clear message\n" .. out)
-sm = tentacle.read_json(tmp .. "/sphi/summary.json")
+T.ok(tentacle.read_json(tmp .. "/sphi/summary.json").complete, "sigma_phi run complete")
 T.ok(T.read(tmp .. "/sphi/summary.json"):find('"tubes": [', 1, true), "tubes is a list")
 T.ok(T.read(tmp .. "/sphi/summary.json"):find('"defects": [', 1, true), "defects is a list")
+rc, out = run("calibrate", "sweeps=100 sample_every=20 measure=0.01 out=" .. tmp .. "/cal")
+T.ok(rc == 1 and out:find("parameter 'measure': 0.01 of 100 sweeps holds no sample", 1, true),
+     "calibrate: a measured part without samples is refused (its mean was -nan)\n" .. out)
 -- a run killed before any periodic checkpoint can be resumed, and a
 -- directory without a checkpoint says to start over
 local kdir = tmp .. "/early"
