@@ -61,7 +61,8 @@ else
 end
 
 -- the measured part must hold a sample of every run (else its mean is 0/0)
-local measured = math.floor(P.measure * P.sweeps) // P.sample_every
+local m = math.floor(P.measure * P.sweeps)  -- the measured sweeps, the last of the stage
+local measured = P.sweeps // P.sample_every - (P.sweeps - m) // P.sample_every
 if measured < 1 then
   tentacle.fatal(string.format("parameter 'measure': %g of %d sweeps holds no sample (sample_every = %d); " ..
                       "give measure >= %g or more sweeps", P.measure, P.sweeps, P.sample_every,

@@ -138,7 +138,7 @@ T.ok(out:find("leaves no vertex for the activity zone", 1, true) and
 T.ok(tentacle.read_json(tmp .. "/sphi/summary.json").complete, "sigma_phi run complete")
 T.ok(T.read(tmp .. "/sphi/summary.json"):find('"tubes": [', 1, true), "tubes is a list")
 T.ok(T.read(tmp .. "/sphi/summary.json"):find('"defects": [', 1, true), "defects is a list")
-rc, out = run("calibrate", "sweeps=100 sample_every=20 measure=0.01 out=" .. tmp .. "/cal")
+rc, out = run("calibrate", "sweeps=100 sample_every=30 measure=0.01 out=" .. tmp .. "/cal")
 T.ok(rc == 1 and out:find("parameter 'measure': 0.01 of 100 sweeps holds no sample", 1, true),
      "calibrate: a measured part without samples is refused (its mean was -nan)\n" .. out)
 -- a run killed before any periodic checkpoint can be resumed, and a
