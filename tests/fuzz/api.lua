@@ -74,8 +74,9 @@ local words = {"", "x", "random", "aster", "ring", "none", "current", "frozen", 
   "cylinder", "foot", "shift", "rotate", "flip", "nan", "inf", "1", "-1", "0x10",
   string.rep("a", 5000), "\0bin\0", "%s%n%d"}
 local paths = {dir .. "/a.vtu", dir .. "/b.tt", dir .. "/c.png", dir .. "/d.json", dir .. "/e.pvd",
-  dir .. "/sub/x/y", dir, dir .. "/missing.tt", dir .. "/garbage.tt", dir .. "/garbage.tt/f",
+  dir .. "/sub/x/y", dir .. "/d", dir .. "/missing.tt", dir .. "/garbage.tt", dir .. "/garbage.tt/f",
   "", dir .. "/a.vtu.tmp"}
+os.execute("mkdir -p '" .. dir .. "/d'")  -- a directory where a file is expected
 do
   local g = io.open(dir .. "/garbage.tt", "wb")
   g:write("TTCK" .. string.rep("\255", 100))
