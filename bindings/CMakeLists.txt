@@ -64,3 +64,24 @@ if(TT_LUA_INTERPRETER)
   set_tests_properties(slurm_sweep PROPERTIES LABELS "lua;slurm" ENVIRONMENT "${tt_lua_env}"
                        SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# The Lua API fuzzer (tests/fuzz/api.lua), short fixed-seed runs through
+# the host program; label "fuzz" (scripts/test runs it under ASan+UBSan
+# too). Seed 2 once found the directory-as-checkpoint abort. Longer
+# runs: scripts/fuzz-api.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp)
+foreach(seed 1 2)
+  add_test(NAME fuzz_api_${seed}
+           COMMAND $<TARGET_FILE:tentacle> run ${PROJECT_SOURCE_DIR}/tests/fuzz/api.lua
+                   seed=${seed} calls=1500 limit=10)
+  set_tests_properties(fuzz_api_${seed} PROPERTIES LABELS fuzz TIMEOUT 300
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp
+    ENVIRONMENT "TENTACLE_SRC=${PROJECT_SOURCE_DIR}")
+endforeach()
+
+# The kill and disk-full campaign, short (scripts/campaign-faults short:
+# 4 kill trials, 4 disk-full trials on a tmpfs when root may mount one,
+# skipped with a message otherwise). Longer: scripts/campaign-faults.
+add_test(NAME faults_short
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/campaign-faults short $<TARGET_FILE:tentacle>)
+set_tests_properties(faults_short PROPERTIES LABELS faults TIMEOUT 600)

@@ -142,6 +142,7 @@ static int sim_restore(lua_State *L) {
   ltt_sim *u = ltt_sim_check(L, 1);
   const char *path = luaL_checkstring(L, 2);
   if (u->running) return luaL_error(L, "restore: cannot restore a sim while it runs a stage");
+  ltt_sim_unlocked(L, u, "restore");
   tt_sim *s;
   tt_activity *a;
   void *extra;
@@ -220,6 +221,9 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
   o->edges = ltt_opt_boolean(L, arg, "edges", 0);
   o->vmin = ltt_opt_number(L, arg, "min", NAN, -HUGE_VAL, HUGE_VAL);
   o->vmax = ltt_opt_number(L, arg, "max", NAN, -HUGE_VAL, HUGE_VAL);
+  if (o->vmin >= o->vmax)
+    luaL_argerror(L, arg, lua_pushfstring(L, "option 'min' (%s) must be below 'max' (%s)",
+                                          ltt_push_num(L, o->vmin), ltt_push_num(L, o->vmax)));
 }
 
 /*

@@ -18,6 +18,7 @@ The curve is a sweep of these runs (docs/sweep.md), then the plot:
 
   tentacle run protocols/calibrate.lua fraction=0.7 seed=3    (one point)
 ]]
+local tentacle = require "tentacle"
 local hydra = require "hydra"
 
 local P = hydra.declare{
@@ -29,6 +30,15 @@ local P = hydra.declare{
     {"measure", "number", 0.5, "1", "final part of the sweeps averaged", above = 0, max = 1},
   },
 }
+
+-- the measured part must hold a sample (else its mean is 0/0)
+local m = math.floor(P.measure * P.sweeps)  -- the measured sweeps, the last of the stage
+local measured = P.sweeps // P.sample_every - (P.sweeps - m) // P.sample_every
+if measured < 1 then
+  tentacle.fatal(string.format("parameter 'measure': %g of %d sweeps holds no sample (sample_every = %d); " ..
+                      "give measure >= %g or more sweeps", P.measure, P.sweeps, P.sample_every,
+                      P.sample_every / math.max(P.sweeps, 1)))
+end
 
 -- the measured part: samples after this sweep of the run
 local start = P.equilibrate + P.sweeps - math.floor(P.measure * P.sweeps)
