@@ -61,10 +61,10 @@ hydra.LABEL = {cap = 2, body = 3, head = 5}
 -- the shared declarations; a protocol's defaults replace the defaults here
 local function shared()
   return {
-    {"n", "integer", 2000, "vertices", "approximate vertex count of the body plan",
+    {"n", "integer", 4000, "vertices", "approximate vertex count of the body plan",
      min = 200, max = 1000000},
     {"length_ratio", "number", 1.5, "1", "cylinder length over radius", min = 0.25, max = 10},
-    {"sweeps", "integer", 60000, "sweeps", "production sweeps (activity on)", min = 0},
+    {"sweeps", "integer", 20000, "sweeps", "production sweeps (activity on)", min = 0},
     {"equilibrate", "integer", 1000, "sweeps", "sweeps before the activity starts", min = 0},
     {"sample_every", "integer", 100, "sweeps", "sampling interval of series.csv", min = 1},
     {"reading", "string", "literal", "",
@@ -78,7 +78,7 @@ local function shared()
     {"c_perp", "number", 1.0, "1/a0", "spontaneous curvature across the director when active"},
     {"fraction", "number", 0.9, "1", "N0+/N, target fraction of active zone vertices",
      min = 0, max = 1},
-    {"mu_n", "number", 10, "1", "mu x N (mu = mu_n / N, N = zone size)", min = 0},
+    {"mu_n", "number", 50, "1", "mu x N (mu = mu_n / N, N = zone size)", min = 0},
     {"f_switch", "number", 0.1, "1", "fraction of the zone tried after each sweep",
      min = 0, max = 1},
     {"local", "boolean", true, "", "include the neighbour factor n+/n (false: mean field)"},
@@ -190,7 +190,12 @@ function hydra.build(P, opts)
   Z.frame = observe.frame_reference(sim, Z)
   -- activity
   if active == "all" then
-    sim:set_vertex(sim:all(), {cperp = P.c_perp})
+    -- every vertex active for the whole run (no switching): an activity
+    -- zone of all vertices, all of them on, so frames colour them active
+    Z.zone = sim:all()
+    Z.initial = #Z.zone
+    sim:activity{zone = Z.zone, fraction = 1, c_on = P.c_perp, f_switch = 0,
+                 initial = Z.initial}
   elseif active ~= "none" then
     local zone = active == "everywhere" and sim:all() or Z.cap
     if Z.pinned_head then zone = zone - Z.head end

@@ -542,7 +542,9 @@ do
                   "eps_ll", "c_perp", "fraction", "mu_n", "f_switch", "zones"}
     local parts = {}
     for _, k in ipairs(keys) do
-      if v[k] ~= nil then parts[#parts + 1] = k .. " = " .. tostring(v[k]) end
+      local x = v[k]
+      if type(x) == "table" then x = x.value end
+      if x ~= nil then parts[#parts + 1] = k .. " = " .. tostring(x) end
     end
     w("| scenario parameters | " .. esc(table.concat(parts, ", ")) .. " |")
   end
