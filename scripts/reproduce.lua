@@ -499,10 +499,10 @@ do  -- calibration: monotone, sigmoid, threshold near 0.5
   for i, x in ipairs(cal_f) do
     txt[#txt + 1] = string.format("%.1f: %.3f / %.1f", x, means[i], stats(cal_by[x].tubes).mean or 0)
   end
-  claim("<N+>/N rises monotonically with N0+/N along a sigmoid",
+  claim("<N+>/N rises monotonically with N0+/N (the paper: along a sigmoid; the shape is in the figure)",
     #txt > 0 and ("N0+/N: <N+>/N / tubes = " .. table.concat(txt, ", ")) or "(not run)",
     #txt > 0 and verdict(mono, false) or "(untested)",
-    "agrees: the mean never falls by more than 0.02 from one N0+/N to the next (the shape is in the figure)")
+    "agrees: the mean never falls by more than 0.02 from one N0+/N to the next")
   local b, a = stats(below), stats(above)
   claim("No tubes form below a threshold N0+/N of about 0.5",
     #txt > 0 and string.format("mean tubes below 0.45: %s; above 0.55: %s", pm(b, "%.1f"), pm(a, "%.1f")) or "(not run)",
