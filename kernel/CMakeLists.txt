@@ -58,6 +58,6 @@ if(CAIRO_FOUND)
 endif()
 
 # Defect charges and tubes (analysis.c).
-target_sources(tt_kernel PRIVATE analysis.c)
+target_sources(tt_kernel PRIVATE analysis.c ringdist.c)
 # Tentacle observables on top of them (observe.c).
 target_sources(tt_kernel PRIVATE observe.c)

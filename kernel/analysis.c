@@ -7,6 +7,7 @@
 ** freed on every path.
 */
 #include "analysis.h"
+#include "ringdist.h"
 #include "status.h"
 
 #include <math.h>
@@ -357,53 +358,6 @@ static void smoothed_principal(const tt_sim *s, int passes, double *c,
   }
 }
 
-/* indexed binary min-heap on dist for Dijkstra */
-typedef struct { int *h, *pos, n; const double *d; } an_heap;
-
-static void heap_swap(an_heap *q, int i, int j) {
-  int a = q->h[i], b = q->h[j];
-  q->h[i] = b; q->h[j] = a;
-  q->pos[b] = i; q->pos[a] = j;
-}
-
-static void heap_up(an_heap *q, int i) {
-  while (i > 0) {
-    int p = (i - 1) / 2;
-    if (q->d[q->h[p]] <= q->d[q->h[i]]) break;
-    heap_swap(q, i, p);
-    i = p;
-  }
-}
-
-static void heap_down(an_heap *q, int i) {
-  for (;;) {
-    int l = 2 * i + 1, r = l + 1, b = i;
-    if (l < q->n && q->d[q->h[l]] < q->d[q->h[b]]) b = l;
-    if (r < q->n && q->d[q->h[r]] < q->d[q->h[b]]) b = r;
-    if (b == i) return;
-    heap_swap(q, i, b);
-    i = b;
-  }
-}
-
-static void heap_push(an_heap *q, int v) {
-  if (q->pos[v] >= 0) { heap_up(q, q->pos[v]); return; }
-  q->h[q->n] = v;
-  q->pos[v] = q->n++;
-  heap_up(q, q->n - 1);
-}
-
-static int heap_pop(an_heap *q) {
-  int v = q->h[0];
-  q->pos[v] = -2;  /* done */
-  if (--q->n > 0) {
-    q->h[0] = q->h[q->n];
-    q->pos[q->h[0]] = 0;
-    heap_down(q, 0);
-  }
-  return v;
-}
-
 /* fraction of a triangle where a linear field with corner values d is
 ** at most t */
 static double tri_cdf(const double d[3], double t) {
@@ -450,28 +404,6 @@ static double band_c1(int nv, const int *lab, const double *dist,
       cnt++;
     }
   return cnt ? sum / cnt : 0;
-}
-
-/* Dijkstra over one- and two-ring neighbours within each label, from the
-** sources already in q (dist 0, the rest INFINITY, pos -1 off the heap) */
-static void an_dijkstra(const tt_mesh *m, const int *lab, double *dist,
-                        an_heap *q) {
-  int *pos = q->pos;
-  while (q->n > 0) {
-    int v = heap_pop(q);
-    const int *r = TT_RING(m, v);
-    for (int k = 0; k < m->deg[v]; k++) {
-      int w = m->he_to[r[k]];
-      if (lab[w] != lab[v]) continue;
-      /* w itself, then the two-ring through w */
-      for (int k2 = -1; k2 < m->deg[w]; k2++) {
-        int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
-        if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
-        double nd2 = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
-        if (nd2 < dist[u]) { dist[u] = nd2; heap_push(q, u); }
-      }
-    }
-  }
 }
 
 int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
@@ -559,7 +491,7 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   /* Dijkstra from every base ring at once, each component on its own; a
   ** component that touches no rest (the whole surface tubular) starts
   ** from its flattest vertex */
-  an_heap q = {heap, pos, 0, dist};
+  tt_heap q = {heap, pos, 0, dist};
   for (int c = 0; c < nt; c++) seed[c] = -1;
   for (int v = 0; v < nv; v++) {
     dist[v] = INFINITY;
@@ -568,7 +500,7 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++)
       if (lab[m->he_to[r[k]]] == -1) { dist[v] = 0; break; }
-    if (dist[v] == 0) { heap_push(&q, v); seed[lab[v]] = -2; }
+    if (dist[v] == 0) { tt_heap_push(&q, v); seed[lab[v]] = -2; }
   }
   for (int v = 0; v < nv; v++) {
     int c = lab[v];
@@ -576,8 +508,8 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
       seed[c] = v;
   }
   for (int c = 0; c < nt; c++)
-    if (seed[c] >= 0) { dist[seed[c]] = 0; heap_push(&q, seed[c]); }
-  an_dijkstra(m, lab, dist, &q);
+    if (seed[c] >= 0) { dist[seed[c]] = 0; tt_heap_push(&q, seed[c]); }
+  tt_ring_dijkstra(m, lab, dist, &q);
   /* branches: the superlevel sets of the distance grow from the tips
   ** down; where two meet, the one with the lower tip ends there if it
   ** stands at least o->branch / c_ref above the junction (a side tube,
@@ -644,11 +576,11 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
       int u = m->he_to[r[k]];
       base = lab[u] == -1 || (bpar[b] >= 0 && nlab[u] == bpar[b]);
     }
-    if (base) { dist[v] = 0; heap_push(&q, v); }
+    if (base) { dist[v] = 0; tt_heap_push(&q, v); }
   }
   for (int v = 0; v < nv; v++) lab[v] = nlab[v];
   nt = nbr;
-  an_dijkstra(m, lab, dist, &q);
+  tt_ring_dijkstra(m, lab, dist, &q);
   /* per tube: base, length, tip, radius */
   tb = calloc((size_t)(nt > 0 ? nt : 1), sizeof *tb);
   if (!tb) goto done;

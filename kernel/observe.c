@@ -6,6 +6,7 @@
 ** per call and freed on every path.
 */
 #include "observe.h"
+#include "ringdist.h"
 #include "status.h"
 
 #include <math.h>
@@ -111,53 +112,6 @@ void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar,
 /* ---------------------------------------------------------------- */
 /* per-tube observables                                              */
 
-/* indexed binary min-heap on dist */
-typedef struct { int *h, *pos, n; const double *d; } ob_heap;
-
-static void heap_swap(ob_heap *q, int i, int j) {
-  int a = q->h[i], b = q->h[j];
-  q->h[i] = b; q->h[j] = a;
-  q->pos[b] = i; q->pos[a] = j;
-}
-
-static void heap_up(ob_heap *q, int i) {
-  while (i > 0) {
-    int p = (i - 1) / 2;
-    if (q->d[q->h[p]] <= q->d[q->h[i]]) break;
-    heap_swap(q, i, p);
-    i = p;
-  }
-}
-
-static void heap_down(ob_heap *q, int i) {
-  for (;;) {
-    int l = 2 * i + 1, r = l + 1, b = i;
-    if (l < q->n && q->d[q->h[l]] < q->d[q->h[b]]) b = l;
-    if (r < q->n && q->d[q->h[r]] < q->d[q->h[b]]) b = r;
-    if (b == i) return;
-    heap_swap(q, i, b);
-    i = b;
-  }
-}
-
-static void heap_push(ob_heap *q, int v) {
-  if (q->pos[v] >= 0) { heap_up(q, q->pos[v]); return; }
-  q->h[q->n] = v;
-  q->pos[v] = q->n++;
-  heap_up(q, q->n - 1);
-}
-
-static int heap_pop(ob_heap *q) {
-  int v = q->h[0];
-  q->pos[v] = -2;
-  if (--q->n > 0) {
-    q->h[0] = q->h[q->n];
-    q->pos[q->h[0]] = 0;
-    heap_down(q, 0);
-  }
-  return v;
-}
-
 static int dbl_cmp(const void *pa, const void *pb) {
   double a = *(const double *)pa, b = *(const double *)pb;
   return (a > b) - (a < b);
@@ -167,7 +121,7 @@ static int dbl_cmp(const void *pa, const void *pb) {
 ** index in [0, n) or -1), over one- and two-ring neighbours */
 static void base_distance(const tt_mesh *m, const int *lab, double *dist,
                           int *heap, int *pos) {
-  ob_heap q = {heap, pos, 0, dist};
+  tt_heap q = {heap, pos, 0, dist};
   for (int v = 0; v < m->nv; v++) {
     dist[v] = INFINITY;
     pos[v] = -1;
@@ -175,22 +129,9 @@ static void base_distance(const tt_mesh *m, const int *lab, double *dist,
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++)
       if (lab[m->he_to[r[k]]] != lab[v]) { dist[v] = 0; break; }
-    if (dist[v] == 0) heap_push(&q, v);
+    if (dist[v] == 0) tt_heap_push(&q, v);
   }
-  while (q.n > 0) {
-    int v = heap_pop(&q);
-    const int *r = TT_RING(m, v);
-    for (int k = 0; k < m->deg[v]; k++) {
-      int w = m->he_to[r[k]];
-      if (lab[w] != lab[v]) continue;
-      for (int k2 = -1; k2 < m->deg[w]; k2++) {
-        int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
-        if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
-        double d = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
-        if (d < dist[u]) { dist[u] = d; heap_push(&q, u); }
-      }
-    }
-  }
+  tt_ring_dijkstra(m, lab, dist, &q);
 }
 
 int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
