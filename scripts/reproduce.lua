@@ -501,7 +501,7 @@ do  -- calibration: monotone, sigmoid, threshold near 0.5
   end
   claim("<N+>/N rises monotonically with N0+/N (the paper: along a sigmoid; the shape is in the figure)",
     #txt > 0 and ("N0+/N: <N+>/N / tubes = " .. table.concat(txt, ", ")) or "(not run)",
-    #txt > 0 and verdict(mono, false) or "(untested)",
+    #means >= 3 and verdict(mono, false) or "(untested)",
     "agrees: the mean never falls by more than 0.02 from one N0+/N to the next")
   local b, a = stats(below), stats(above)
   claim("No tubes form below a threshold N0+/N of about 0.5",
