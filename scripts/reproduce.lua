@@ -172,9 +172,11 @@ for _, d in ipairs(DEFECTS) do
       end
     end
   end
+  local lists = {}  -- (no new keys while pairs walks r)
   for k, v in pairs(r) do
-    if type(v) == "table" then r[k .. "_st"] = stats(v) end
+    if type(v) == "table" then lists[k] = v end
   end
+  for k, v in pairs(lists) do r[k .. "_st"] = stats(v) end
   S[d] = r
 end
 
