@@ -116,6 +116,22 @@ static int sim_defects(lua_State *L) {
   return 3;
 }
 
+/* the tube detector's options (tt_tube_opts) and the defects' linking
+** distance from the options table at arg (its keys already checked),
+** over the defaults in *o and *link */
+void ltt_tube_opts(lua_State *L, int arg, tt_tube_opts *o, double *link) {
+  o->c_ref = ltt_opt_number(L, arg, "c_ref", o->c_ref, 1e-12, HUGE_VAL);
+  o->seed = ltt_opt_number(L, arg, "seed", o->seed, 0, HUGE_VAL);
+  o->aniso = ltt_opt_number(L, arg, "aniso", o->aniso, 0, HUGE_VAL);
+  o->grow = ltt_opt_number(L, arg, "grow", o->grow, 0, HUGE_VAL);
+  o->smooth = (int)ltt_opt_integer(L, arg, "smooth", o->smooth, 0, 100);
+  o->min_nv = (int)ltt_opt_integer(L, arg, "min_nv", o->min_nv, 1, 1 << 30);
+  o->min_aspect = ltt_opt_number(L, arg, "min_aspect", o->min_aspect, 0, HUGE_VAL);
+  o->reach = ltt_opt_number(L, arg, "reach", o->reach, 0, HUGE_VAL);
+  o->branch = ltt_opt_number(L, arg, "branch", o->branch, 0, HUGE_VAL);
+  *link = ltt_opt_number(L, arg, "link", *link, 1e-9, HUGE_VAL);
+}
+
 /*
 ** sim:tubes{c_ref = 1, seed = 0.6, aniso = 0.5, grow = 0.4, smooth = 1,
 ** min_nv = 20, min_aspect = 1, reach = 2, branch = 2, link = 2.5} -> list
@@ -135,16 +151,7 @@ static int sim_tubes(lua_State *L) {
   double link = TT_DEFECT_LINK;
   if (!lua_isnoneornil(L, 2)) {
     ltt_opt_keys(L, 2, keys);
-    o.c_ref = ltt_opt_number(L, 2, "c_ref", o.c_ref, 1e-12, HUGE_VAL);
-    o.seed = ltt_opt_number(L, 2, "seed", o.seed, 0, HUGE_VAL);
-    o.aniso = ltt_opt_number(L, 2, "aniso", o.aniso, 0, HUGE_VAL);
-    o.grow = ltt_opt_number(L, 2, "grow", o.grow, 0, HUGE_VAL);
-    o.smooth = (int)ltt_opt_integer(L, 2, "smooth", o.smooth, 0, 100);
-    o.min_nv = (int)ltt_opt_integer(L, 2, "min_nv", o.min_nv, 1, 1 << 30);
-    o.min_aspect = ltt_opt_number(L, 2, "min_aspect", o.min_aspect, 0, HUGE_VAL);
-    o.reach = ltt_opt_number(L, 2, "reach", o.reach, 0, HUGE_VAL);
-    o.branch = ltt_opt_number(L, 2, "branch", o.branch, 0, HUGE_VAL);
-    link = ltt_opt_number(L, 2, "link", link, 1e-9, HUGE_VAL);
+    ltt_tube_opts(L, 2, &o, &link);
   }
   lua_settop(L, 1);
   signed char *q;

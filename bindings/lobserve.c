@@ -126,7 +126,8 @@ static void set_int(lua_State *L, const char *k, lua_Integer x) {
 */
 static int sim_observe(lua_State *L) {
   static const char *const keys[] = {"c_ref", "seed", "aniso", "grow", "smooth", "min_nv",
-                                     "min_aspect", "reach", "link", "centre", "axis", "apex",
+                                     "min_aspect", "reach", "branch", "link", "centre", "axis",
+                                     "apex",
                                      "apex_reach", NULL};
   ltt_sim *ls = ltt_sim_check(L, 1);
   tt_sim *s = ls->s;
@@ -138,15 +139,7 @@ static int sim_observe(lua_State *L) {
   int have_axis = 0, apex = -1;
   if (!lua_isnoneornil(L, 2)) {
     ltt_opt_keys(L, 2, keys);
-    o.c_ref = ltt_opt_number(L, 2, "c_ref", o.c_ref, 1e-12, HUGE_VAL);
-    o.seed = ltt_opt_number(L, 2, "seed", o.seed, 0, HUGE_VAL);
-    o.aniso = ltt_opt_number(L, 2, "aniso", o.aniso, 0, HUGE_VAL);
-    o.grow = ltt_opt_number(L, 2, "grow", o.grow, 0, HUGE_VAL);
-    o.smooth = (int)ltt_opt_integer(L, 2, "smooth", o.smooth, 0, 100);
-    o.min_nv = (int)ltt_opt_integer(L, 2, "min_nv", o.min_nv, 1, 1 << 30);
-    o.min_aspect = ltt_opt_number(L, 2, "min_aspect", o.min_aspect, 0, HUGE_VAL);
-    o.reach = ltt_opt_number(L, 2, "reach", o.reach, 0, HUGE_VAL);
-    link = ltt_opt_number(L, 2, "link", link, 1e-9, HUGE_VAL);
+    ltt_tube_opts(L, 2, &o, &link);
     opt_vec3(L, 2, "centre", centre);
     have_axis = opt_vec3(L, 2, "axis", axis);
     if (have_axis && !(axis[0] != 0 || axis[1] != 0 || axis[2] != 0))

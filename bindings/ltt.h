@@ -13,6 +13,7 @@
 #include <lauxlib.h>
 
 #include "activity.h"
+#include "analysis.h"
 #include "sim.h"
 
 #define LTT_EXPORT __attribute__((visibility("default")))
@@ -59,6 +60,9 @@ extern const luaL_Reg ltt_io_methods[];
 /* ---- defects and tubes (lanalysis.c) ---- */
 
 extern const luaL_Reg ltt_analysis_methods[];
+/* the tube detector's options and the defects' linking distance from the
+** options table at arg (keys already checked), over *o and *link */
+void ltt_tube_opts(lua_State *L, int arg, tt_tube_opts *o, double *link);
 
 /* ---- tentacle observables (lobserve.c) ---- */
 
