@@ -13,6 +13,7 @@ add_executable(tt_tests
   test_shape.c
 
   test_physics.c
+  test_bendmodes.c
 )
 target_link_libraries(tt_tests PRIVATE tt_kernel)
 
