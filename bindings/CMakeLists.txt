@@ -45,6 +45,15 @@ target_link_libraries(tentacle PRIVATE tt_kernel ${TT_LUA_LIBS} m)
 target_compile_definitions(tentacle PRIVATE TT_VERSION="${PROJECT_VERSION}")
 set_target_properties(tentacle PROPERTIES ENABLE_EXPORTS ON)
 
+# The Lua modules (bindings/lua/tentacle/*.lua, require "tentacle.spec")
+# mirrored into <build>/share/lua/5.4, where `tentacle test` looks beside
+# the program (<dir of tentacle>/../share/lua/5.4), as in an installed prefix
+file(GLOB tt_lua_modules ${CMAKE_CURRENT_SOURCE_DIR}/lua/tentacle/*.lua)
+foreach(m ${tt_lua_modules})
+  get_filename_component(name ${m} NAME)
+  configure_file(${m} ${PROJECT_BINARY_DIR}/share/lua/5.4/tentacle/${name} COPYONLY)
+endforeach()
+
 # Lua tests (tests/lua/*.lua) under the stock interpreter, label "lua"
 find_program(TT_LUA_INTERPRETER NAMES lua5.4 lua)
 if(TT_LUA_INTERPRETER)

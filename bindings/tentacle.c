@@ -6,6 +6,7 @@
 **   tentacle check PROTOCOL.lua [name=value ...]
 **   tentacle sweep PROTOCOL.lua SPEC... | tentacle sweep DIR status|merge|task I
 **   tentacle render FRAME.vtu OUT.png [color=.. view=.. width=.. height=..]
+**   tentacle test DIR|FILE.lua [busted options]
 **   tentacle --help | --version
 ** GSL's abort-on-error handler is switched off; the script runs under
 ** lua_pcall with a traceback message handler, so an error prints
@@ -13,6 +14,7 @@
 ** was written intact. After SIGINT / SIGTERM during a stage the script
 ** finishes its outputs and the program exits 130.
 */
+#define _POSIX_C_SOURCE 200809L /* readlink, setenv (tentacle test) */
 #include "host.h"
 #include "ltt.h"
 
@@ -21,6 +23,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static const char *progname = "tentacle";
 
@@ -35,6 +38,7 @@ static void usage(FILE *f) {
           "                                             a grid x replicas of runs\n"
           "       %s sweep DIR status | merge | run    a sweep's tasks; its results; again\n"
           "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
+          "       %s test DIR|FILE.lua [busted options]  run busted specs (docs/testing.md)\n"
           "       %s --help | --version\n"
           "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
           "DIR/params.json with its parameters, seed and version. DIR is locked\n"
@@ -45,7 +49,8 @@ static void usage(FILE *f) {
           "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
           "  min= max= (colour range; each end not given is the data's)\n"
           "sweep: see docs/sweep.md\n",
-          progname, progname, progname, progname, progname, progname, progname, progname);
+          progname, progname, progname, progname, progname, progname, progname, progname,
+          progname);
 }
 
 /* message handler: the error with a traceback (once), objects with
@@ -211,6 +216,56 @@ static lua_State *new_state(void) {
   return L;
 }
 
+/* tentacle test DIR|FILE.lua [busted options]: busted (Debian lua-busted)
+** in a state of this program, so specs require "tentacle" built in, with
+** <dir of this program>/../share/lua/5.4 first on package.path (where
+** tentacle.spec is installed, and mirrored in the build tree) and
+** TENTACLE_HOST set to this program (unless set) for tentacle.spec.run.
+** busted exits with its status: 0 when every spec passed. */
+static int test_cmd(int argc, char **argv) {
+  char exe[4096];
+  ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n <= 0) {
+    fprintf(stderr, "%s: test: cannot find this program (/proc/self/exe)\n", progname);
+    return 1;
+  }
+  exe[n] = '\0';
+  if (setenv("TENTACLE_HOST", exe, 0) != 0) {
+    fprintf(stderr, "%s: test: cannot set TENTACLE_HOST\n", progname);
+    return 1;
+  }
+  lua_State *L = new_state();
+  if (!L) return 1;
+  luaL_openlibs(L);
+  luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
+  lua_pop(L, 1);
+  const char *slash = strrchr(exe, '/');
+  lua_getglobal(L, "package");
+  lua_pushlstring(L, exe, (size_t)(slash - exe));
+  lua_getfield(L, -2, "path");
+  lua_pushfstring(L, "%s/../share/lua/5.4/?.lua;%s/../share/lua/5.4/?/init.lua;%s",
+                  lua_tostring(L, -2), lua_tostring(L, -2), lua_tostring(L, -1));
+  lua_setfield(L, -4, "path");
+  lua_pop(L, 3);
+  lua_createtable(L, argc, 1);
+  lua_pushfstring(L, "%s test", progname);
+  lua_rawseti(L, -2, 0);
+  for (int i = 0; i < argc; i++) {
+    lua_pushstring(L, argv[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  lua_setglobal(L, "arg");
+  lua_pushcfunction(L, msghandler);
+  int status = luaL_loadstring(L, "local ok, runner = pcall(require, 'busted.runner')\n"
+                                  "if not ok then error('busted not found (Debian package "
+                                  "lua-busted): ' .. runner, 0) end\n"
+                                  "runner({standalone = false})\n");
+  if (status == LUA_OK) status = lua_pcall(L, 0, 0, 1);
+  if (status != LUA_OK) fprintf(stderr, "%s: test: %s\n", progname, lua_tostring(L, -1));
+  lua_close(L);
+  return status == LUA_OK ? 0 : 1;
+}
+
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
   if (argc < 2) { usage(stderr); return 2; }
@@ -242,6 +297,14 @@ int main(int argc, char **argv) {
       return 2;
     }
     return host_sweep(argc - 2, argv + 2);
+  }
+  if (!strcmp(cmd, "test")) {
+    if (argc < 3) {
+      fprintf(stderr, "%s: test: wrong number of arguments\n", progname);
+      usage(stderr);
+      return 2;
+    }
+    return test_cmd(argc - 2, argv + 2);
   }
   int run = !strcmp(cmd, "run"), params = !strcmp(cmd, "params"), check = !strcmp(cmd, "check");
   if ((!run && !params && !check) || argc < 3 || (params && argc > 3)) {
