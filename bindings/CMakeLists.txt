@@ -54,26 +54,6 @@ foreach(m ${tt_lua_modules})
   configure_file(${m} ${PROJECT_BINARY_DIR}/share/lua/5.4/tentacle/${name} COPYONLY)
 endforeach()
 
-# Lua tests (tests/lua/*.lua) under the stock interpreter, label "lua"
-find_program(TT_LUA_INTERPRETER NAMES lua5.4 lua)
-if(TT_LUA_INTERPRETER)
-  file(GLOB tt_lua_tests ${PROJECT_SOURCE_DIR}/tests/lua/test_*.lua)
-  set(tt_lua_env "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so;LUA_PATH=${PROJECT_SOURCE_DIR}/tests/lua/?.lua\\;${PROJECT_SOURCE_DIR}/protocols/?.lua;TENTACLE_HOST=$<TARGET_FILE:tentacle>;TENTACLE_SRC=${PROJECT_SOURCE_DIR};TENTACLE_TMP=${CMAKE_CURRENT_BINARY_DIR}/lua-tmp")
-  foreach(t ${tt_lua_tests})
-    get_filename_component(name ${t} NAME_WE)
-    add_test(NAME lua_${name} COMMAND ${TT_LUA_INTERPRETER} ${t}
-             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-    set_tests_properties(lua_${name} PROPERTIES LABELS lua
-      ENVIRONMENT "${tt_lua_env}")
-  endforeach()
-  # tentacle sweep engine=slurm on a real local Slurm (scripts/slurm-local);
-  # skipped (77) outside CI when Slurm cannot start, failed in CI
-  add_test(NAME slurm_sweep COMMAND ${TT_LUA_INTERPRETER} ${PROJECT_SOURCE_DIR}/tests/lua/slurm_sweep.lua
-           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(slurm_sweep PROPERTIES LABELS "lua;slurm" ENVIRONMENT "${tt_lua_env}"
-                       SKIP_RETURN_CODE 77 TIMEOUT 300)
-endif()
-
 # The Lua API fuzzer (tests/fuzz/api.lua), short fixed-seed runs through
 # the host program; label "fuzz" (scripts/test runs it under ASan+UBSan
 # too). Seed 2 once found the directory-as-checkpoint abort. Longer

@@ -60,6 +60,38 @@ target_sources(tt_tests PRIVATE test_analysis.c)
 # Tentacle observables (test_observe.c).
 target_sources(tt_tests PRIVATE test_observe.c)
 
+# Lua specs (tests/lua/test_*.lua, busted under stock lua5.4 with
+# LUA_CPATH at the built module; label "lua"), one ctest lua_test_NAME per
+# file
+find_program(TT_LUA_INTERPRETER NAMES lua5.4)
+find_program(TT_BUSTED NAMES busted)
+set(tt_lua_tmp ${CMAKE_CURRENT_BINARY_DIR}/lua-tmp)
+set(tt_lua_env
+  "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so\;\;"
+  "LUA_PATH=${PROJECT_SOURCE_DIR}/bindings/lua/?.lua\;${CMAKE_CURRENT_SOURCE_DIR}/lua/?.lua\;${PROJECT_SOURCE_DIR}/protocols/?.lua\;\;"
+  "TENTACLE_HOST=$<TARGET_FILE:tentacle>"
+  "TENTACLE_SRC=${PROJECT_SOURCE_DIR}"
+  "TENTACLE_TMP=${tt_lua_tmp}")
+if(TT_LUA_INTERPRETER AND TT_BUSTED)
+  file(GLOB tt_lua_tests ${CMAKE_CURRENT_SOURCE_DIR}/lua/test_*.lua)
+  foreach(t ${tt_lua_tests})
+    get_filename_component(name ${t} NAME_WE)
+    add_test(NAME lua_${name}
+             COMMAND ${TT_LUA_INTERPRETER} ${TT_BUSTED} --output=plainTerminal ${t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(lua_${name} PROPERTIES LABELS lua ENVIRONMENT "${tt_lua_env}")
+  endforeach()
+  # tentacle sweep engine=slurm on a real local Slurm (scripts/slurm-local);
+  # pending, reported skipped, outside CI when Slurm cannot start; failed in CI
+  add_test(NAME slurm_sweep
+           COMMAND ${TT_LUA_INTERPRETER} ${TT_BUSTED} --output=plainTerminal
+                   ${CMAKE_CURRENT_SOURCE_DIR}/lua/slurm_sweep.lua
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(slurm_sweep PROPERTIES LABELS "lua;slurm" ENVIRONMENT "${tt_lua_env}"
+                       SKIP_REGULAR_EXPRESSION "slurm_sweep: SKIPPED" TIMEOUT 300)
+else()
+  message(STATUS "no lua5.4 or no busted (Debian lua-busted): the Lua specs are not registered")
+endif()
 # The repository itself (label repo): no tracked file refers to a path
 # outside it, and README.md stays short (check_repo.sh).
 add_test(NAME repo_paths

@@ -1,14 +1,17 @@
 --[[ protocheck.lua: run a protocol in this process (as stock lua would:
 global arg holds the script and its name=value arguments) and return what
 the script returns (protocols end with `return sim, Z, P`) ]]
-local T = require "check"
+local tspec = require "tentacle.spec"
+local E = require "testenv"
+local assert = require "luassert"
 local M = {}
 
+-- luacheck: globals arg (a protocol run in this process reads its arguments there)
 function M.run(name, args)
-  local path = T.src .. "/protocols/" .. name .. ".lua"
+  local path = E.src .. "/protocols/" .. name .. ".lua"
   arg = {[0] = path}
   for i, a in ipairs(args) do arg[i] = a end
-  arg[#arg + 1] = "out=" .. T.tmp .. "/proto-" .. name
+  arg[#arg + 1] = "out=" .. E.tmp .. "/proto-" .. name
   arg[#arg + 1] = "overwrite=1"  -- the directory of the previous ctest run
   return dofile(path)
 end
@@ -34,16 +37,16 @@ function M.check_head(sim, Z, P)
   fresh:set_terms{aniso = true, ll = true}
   local head = fresh:head{pattern = P.defect}
   local idx = Z.head:indices()
-  T.eq(#idx, #head, "head size")
-  T.ok(Z.head == sim:pinned(), "the head is what is pinned")
+  assert.are.equal(#head, #idx, "head size")
+  assert.is_truthy(Z.head == sim:pinned(), "the head is what is pinned")
   M.same_rows(sim:positions(), fresh:positions(), idx, "position")
   M.same_rows(sim:directors("frozen"), fresh:directors("frozen"), idx, "frozen direction")
   fresh:close()
 end
 
 function M.series_rows(P)
-  local s = T.read(P.out .. "/series.csv")
-  T.ok(s, "series.csv written")
+  local s = tspec.read(P.out .. "/series.csv")
+  assert.is_truthy(s, "series.csv written")
   local rows = 0
   for _ in s:gmatch("\n") do rows = rows + 1 end
   return rows - 1, s
