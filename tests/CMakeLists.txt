@@ -62,7 +62,7 @@ target_sources(tt_tests PRIVATE test_observe.c)
 
 # Lua specs (tests/lua/test_*.lua, busted under stock lua5.4 with
 # LUA_CPATH at the built module; label "lua"), one ctest lua_test_NAME per
-# file
+# file; the example specs (tests/examples/, through `tentacle test`)
 find_program(TT_LUA_INTERPRETER NAMES lua5.4)
 find_program(TT_BUSTED NAMES busted)
 set(tt_lua_tmp ${CMAKE_CURRENT_BINARY_DIR}/lua-tmp)
@@ -89,6 +89,12 @@ if(TT_LUA_INTERPRETER AND TT_BUSTED)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(slurm_sweep PROPERTIES LABELS "lua;slurm" ENVIRONMENT "${tt_lua_env}"
                        SKIP_REGULAR_EXPRESSION "slurm_sweep: SKIPPED" TIMEOUT 300)
+  # the examples of docs/testing.md, as a user runs them
+  add_test(NAME spec_examples
+           COMMAND $<TARGET_FILE:tentacle> test ${CMAKE_CURRENT_SOURCE_DIR}/examples
+                   --output=plainTerminal
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(spec_examples PROPERTIES LABELS lua)
 else()
   message(STATUS "no lua5.4 or no busted (Debian lua-busted): the Lua specs are not registered")
 endif()
