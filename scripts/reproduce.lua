@@ -29,12 +29,6 @@ local quick = opt.quick == "1"
 -- ----------------------------------------------------------------------
 -- small helpers
 
-local function exists(path)
-  local f = io.open(path, "r")
-  if f then f:close() return true end
-  return false
-end
-
 local function stats(xs)
   local n, s = #xs, 0
   for _, x in ipairs(xs) do s = s + x end
@@ -442,7 +436,8 @@ claim("Tube radius is set by c_perp (preferred 1/c_perp = 1 a0)",
   end),
   verdict(all3(function(r) local m = r.radius_c1_st.mean return m and m >= 0.8 and m <= 1.5 end),
           any3(function(r) local m = r.radius_c1_st.mean return m and m >= 0.6 and m <= 2 end)),
-  "agrees: mean 1/c1 radius in [0.8, 1.5] a0 in every scenario (the mesh cannot resolve much below 1); partly: in [0.6, 2] in some")
+  "agrees: mean 1/c1 radius in [0.8, 1.5] a0 in every scenario (the mesh cannot resolve much " ..
+  "below 1); partly: in [0.6, 2] in some")
 
 claim("Actin is axial on the tubes (directors along the tube axis)",
   per_scenario(function(r) return pm(r.dir_angle_st, "%.0f") .. " deg median angle to the axis" end),
@@ -456,7 +451,8 @@ claim("Active vertices self-organise into clusters: active and inactive vertices
   end),
   verdict(all3(function(r) local m = r.nplus_st.mean return m and m < 0.97 and (r.clusters_st.mean or 0) >= 2 end),
           any3(function(r) local m = r.nplus_st.mean return m and m < 0.99 end)),
-  "agrees: final N+/N below 0.97 and >= 2 active clusters on average in every scenario; partly: N+/N below 0.99 in some")
+  "agrees: final N+/N below 0.97 and >= 2 active clusters on average in every scenario; " ..
+  "partly: N+/N below 0.99 in some")
 
 claim("A new tube nucleates as a -1/2, +1, -1/2 triplet",
   per_scenario(function(r) return frac(r.triplets, r.new_tubes) .. " new tubes with a triplet born near the base" end),
@@ -466,7 +462,8 @@ claim("A new tube nucleates as a -1/2, +1, -1/2 triplet",
     if n == 0 then return "(untested)" end
     return verdict(k >= 0.5 * n, k > 0)
   end)(),
-  "agrees: >= half of the new tubes have births of net charge 0 with a +1 and -1/2s near their base within the preceding window (docs/observables.md); partly: some")
+  "agrees: >= half of the new tubes have births of net charge 0 with a +1 and -1/2s near " ..
+  "their base within the preceding window (docs/observables.md); partly: some")
 
 claim("No tubes grow without link flips",
   #nf_count > 0 and (pm(stats(nf_count), "%.1f") .. " tubes") or "(not run)",
@@ -507,8 +504,10 @@ do  -- calibration: monotone, sigmoid, threshold near 0.5
     "agrees: the mean never falls by more than 0.02 from one N0+/N to the next")
   local b, a = stats(below), stats(above)
   claim("No tubes form below a threshold N0+/N of about 0.5",
-    #txt > 0 and string.format("mean tubes below 0.45: %s; above 0.55: %s", pm(b, "%.1f"), pm(a, "%.1f")) or "(not run)",
-    (#below > 0 and #above > 0) and verdict(b.max == 0 and (a.mean or 0) >= 1, (b.mean or 0) < (a.mean or 0)) or "(untested)",
+    #txt > 0 and string.format("mean tubes below 0.45: %s; above 0.55: %s", pm(b, "%.1f"),
+                               pm(a, "%.1f")) or "(not run)",
+    (#below > 0 and #above > 0) and
+      verdict(b.max == 0 and (a.mean or 0) >= 1, (b.mean or 0) < (a.mean or 0)) or "(untested)",
     "agrees: no tube at any N0+/N below 0.45 and >= 1 on average above 0.55; partly: fewer below than above")
 end
 
@@ -562,7 +561,8 @@ end
 w()
 w("## Per scenario")
 w()
-w("| scenario | runs | tubes | first tube (sweep) | base polar angle (deg) | evenness of the ring | N+/N at the end | active clusters |")
+w("| scenario | runs | tubes | first tube (sweep) | base polar angle (deg) | " ..
+  "evenness of the ring | N+/N at the end | active clusters |")
 w("| --- | ---: | --- | --- | --- | --- | --- | --- |")
 for _, d in ipairs(DEFECTS) do
   local r = S[d]

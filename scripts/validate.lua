@@ -195,7 +195,8 @@ local function spectrum_plot(runs, dat, png)
       [["%s" index %d using 1:4 title "fit: {/Symbol k} = %.2f, {/Symbol s}R^2 = %.1f" with lines linecolor rgb "%s"]],
       dat, i - 1, r.kfit, r.sfit, c)
     plots[#plots + 1] = string.format(
-      [["%s" index %d using 1:5 title "input {/Symbol k} = %g, {/Symbol s} = 0" with lines dashtype 2 linecolor rgb "%s"]],
+      [["%s" index %d using 1:5 title "input {/Symbol k} = %g, {/Symbol s} = 0" ]] ..
+      [[with lines dashtype 2 linecolor rgb "%s"]],
       dat, i - 1, r.kappa, c)
   end
   local gp = assert(io.popen("gnuplot", "w"))
@@ -391,7 +392,8 @@ w("each l is the mean over m and over the samples. 1/<|u_lm|^2> is linear in")
 w("kappa and sigma R^2; both are fitted by weighted least squares over l =")
 w("2..%d, the error of each point the larger of the block error and the one", LMAX)
 w("from its tau. \"folds\" is the mean number of faces seen from inside from")
-w("the centre (counted with negative solid angle). Vesicle: icosphere N = %d, volume term K_V = %g", results.spectrum[1].N, KV)
+w("the centre (counted with negative solid angle). Vesicle: icosphere N = %d, volume term K_V = %g",
+  results.spectrum[1].N, KV)
 w("(V0 = the starting volume, <dV^2>^(1/2) / V0 ~ 2e-4), link flips on,")
 w("%d equilibration + %d production sweeps per kappa.", L.spec_equil, L.spec_sweeps)
 w("")
@@ -503,7 +505,8 @@ w("unit area; E_b / (8 pi kappa); v. %d + %d sweeps per run. At c_perp = 1", L.n
 w("the whole sphere prefers tubes of radius 1 (the overexpression scene), so")
 w("the shape may not reach a steady state in the run: read the tau column.")
 w("")
-w("| c_perp | E_LL / bond | <cos 2 theta> | <H_par> | <H_perp> | E_par / A | E_perp / A | E_b / 8 pi kappa | v | acc shift | acc rot | acc flip |")
+w("| c_perp | E_LL / bond | <cos 2 theta> | <H_par> | <H_perp> | E_par / A | E_perp / A | " ..
+  "E_b / 8 pi kappa | v | acc shift | acc rot | acc flip |")
 w("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
 for _, r in ipairs(results.nematic) do
   local S = r.S
