@@ -62,9 +62,11 @@ target_sources(tt_tests PRIVATE test_observe.c)
 
 # Lua specs (tests/lua/test_*.lua, busted under stock lua5.4 with
 # LUA_CPATH at the built module; label "lua"), one ctest lua_test_NAME per
-# file; the example specs (tests/examples/, through `tentacle test`)
+# file; the example specs (tests/examples/, through `tentacle test`); and
+# luacheck over every Lua file of the repository (.luacheckrc)
 find_program(TT_LUA_INTERPRETER NAMES lua5.4)
 find_program(TT_BUSTED NAMES busted)
+find_program(TT_LUACHECK NAMES luacheck)
 set(tt_lua_tmp ${CMAKE_CURRENT_BINARY_DIR}/lua-tmp)
 set(tt_lua_env
   "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so\;\;"
@@ -98,6 +100,16 @@ if(TT_LUA_INTERPRETER AND TT_BUSTED)
 else()
   message(STATUS "no lua5.4 or no busted (Debian lua-busted): the Lua specs are not registered")
 endif()
+if(TT_LUACHECK)
+  add_test(NAME luacheck
+           COMMAND ${TT_LUACHECK} --no-color --config ${PROJECT_SOURCE_DIR}/.luacheckrc
+                   protocols bindings scripts tests
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(luacheck PROPERTIES LABELS lua)
+else()
+  message(STATUS "no luacheck (Debian lua-check): the luacheck test is not registered")
+endif()
+
 # The repository itself (label repo): no tracked file refers to a path
 # outside it, and README.md stays short (check_repo.sh).
 add_test(NAME repo_paths

@@ -1,6 +1,7 @@
 -- test_tentacle_test.lua: `tentacle test` on a spec that fails on purpose
 -- exits non-zero and names the spec file and the line of the failed
--- assertion; on passing specs it exits 0
+-- assertion; on passing specs it exits 0; luacheck with the project's
+-- .luacheckrc rejects a protocol that reads an undefined global
 local tspec = require "tentacle.spec"
 local E = require "testenv"
 
@@ -33,5 +34,17 @@ describe("tentacle test", function()
     local rc, out = tspec.sh(H .. " test " .. tspec.quote(fixtures .. "missing_spec.lua"))
     assert.are.equal(1, rc, out)
     assert.is_truthy(out:find("missing_spec.lua", 1, true), out)
+  end)
+end)
+
+describe("luacheck with .luacheckrc", function()
+  it("rejects a protocol with an undefined global", function()
+    local src = tspec.quote(E.src)
+    local rc, out = tspec.sh("cd " .. src .. " && luacheck --no-color --codes --config .luacheckrc " ..
+                             "--filename protocols/undefined_global.lua - < " ..
+                             "tests/lua/fixtures/undefined_global.lua")
+    assert.are.equal(1, rc, out)
+    assert.is_truthy(out:find("protocols/undefined_global.lua:6:18: (W113) accessing undefined " ..
+                              "variable 'sweep'", 1, true), out)
   end)
 end)
