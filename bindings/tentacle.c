@@ -257,11 +257,16 @@ static int test_cmd(int argc, char **argv) {
   lua_setglobal(L, "arg");
   lua_pushcfunction(L, msghandler);
   int status = luaL_loadstring(L, "local ok, runner = pcall(require, 'busted.runner')\n"
-                                  "if not ok then error('busted not found (Debian package "
-                                  "lua-busted): ' .. runner, 0) end\n"
+                                  "if not ok then return runner:match('^[^\\n]*') end\n"
                                   "runner({standalone = false})\n");
-  if (status == LUA_OK) status = lua_pcall(L, 0, 0, 1);
-  if (status != LUA_OK) fprintf(stderr, "%s: test: %s\n", progname, lua_tostring(L, -1));
+  if (status == LUA_OK) status = lua_pcall(L, 0, 1, 1);
+  if (status != LUA_OK) {
+    fprintf(stderr, "%s: test: %s\n", progname, lua_tostring(L, -1));
+  } else if (lua_isstring(L, -1)) {
+    fprintf(stderr, "%s: test: busted not found (Debian package lua-busted): %s\n", progname,
+            lua_tostring(L, -1));
+    status = LUA_ERRRUN;
+  }
   lua_close(L);
   return status == LUA_OK ? 0 : 1;
 }
