@@ -1,7 +1,8 @@
 -- test_tentacle_test.lua: `tentacle test` on a spec that fails on purpose
 -- exits non-zero and names the spec file and the line of the failed
--- assertion; on passing specs it exits 0; luacheck with the project's
--- .luacheckrc rejects a protocol that reads an undefined global
+-- assertion; on passing specs it exits 0, also from an installed layout;
+-- luacheck with the project's .luacheckrc rejects a protocol that reads
+-- an undefined global
 local tspec = require "tentacle.spec"
 local E = require "testenv"
 
@@ -28,6 +29,37 @@ describe("tentacle test", function()
                              " --filter=nothing-matches")
     assert.are.equal(0, rc, out)
     assert.is_truthy(out:find("0 successes / 0 failures", 1, true), out)
+  end)
+
+  it("finds tentacle.spec beside the program, as in an installed prefix", function()
+    -- PREFIX/bin/tentacle and PREFIX/share/lua/5.4/tentacle/spec.lua, run
+    -- from outside the source and build trees, TENTACLE_HOST unset
+    finally(tspec.cleanup)
+    local prefix = tspec.tmpdir()
+    local user = tspec.tmpdir()
+    local lua = prefix .. "/share/lua/5.4/tentacle"
+    local rc, out = tspec.sh("mkdir -p " .. tspec.quote(prefix .. "/bin") .. " " .. tspec.quote(lua) ..
+                             " && cp " .. H .. " " .. tspec.quote(prefix .. "/bin/") ..
+                             " && cp " .. tspec.quote(E.src .. "/bindings/lua/tentacle") .. "/*.lua " ..
+                             tspec.quote(lua) .. " && cp " .. tspec.quote(E.src .. "/protocols") ..
+                             "/*.lua " .. tspec.quote(user))
+    assert.are.equal(0, rc, out)
+    local f = assert(io.open(user .. "/vesicle_spec.lua", "w"))
+    f:write([[
+local spec = require "tentacle.spec"
+describe("vesicle", function()
+  teardown(spec.cleanup)
+  it("runs", function()
+    local r = spec.run(spec.here() .. "/vesicle.lua", {nu = 3, sweeps = 100, sample_every = 10})
+    assert.are.equal(10, #r.series)
+  end)
+end)
+]])
+    f:close()
+    rc, out = tspec.sh("cd " .. tspec.quote(user) .. " && env -u TENTACLE_HOST -u LUA_PATH -u LUA_CPATH " ..
+                       tspec.quote(prefix .. "/bin/tentacle") .. " test .")
+    assert.are.equal(0, rc, out)
+    assert.is_truthy(out:find("1 success / 0 failures / 0 errors", 1, true), out)
   end)
 
   it("says so when a spec path does not exist", function()
