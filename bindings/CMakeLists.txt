@@ -13,7 +13,8 @@ else()
   set(TT_LUA_LIBS ${TT_LUA_LINK_LIBRARIES})
 endif()
 
-set(tt_lua_sources ltentacle.c lsel.c lparams.c lio.c lanalysis.c lobserve.c lshape.c)
+set(tt_lua_sources ltentacle.c lopt.c lsim.c lsel.c lselect.c lhead.c lactivity.c lstage.c
+                   lparams.c lio.c lanalysis.c lobserve.c lshape.c)
 
 # the binding code, compiled once (position independent) for both targets
 add_library(tt_lua OBJECT ${tt_lua_sources})

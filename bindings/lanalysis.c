@@ -6,11 +6,10 @@
 ** given in units (the kernel's half-units / 2). Scratch arrays live in
 ** GC-owned userdata. Also the per-vertex curvatures the frames hold.
 */
-#include "ltt.h"
+#include "lanalysis.h"
 
-#include "analysis.h"
-#include "geometry.h"
-#include "status.h"
+#include "lopt.h"
+#include "lsim.h"
 
 #include <math.h>
 #include <string.h>
@@ -26,16 +25,16 @@ static void *scratch(lua_State *L, size_t n) {
 ** directors; *total the sum (half-units), *warn the kernel's complaint */
 static int charges(lua_State *L, const tt_sim *s, signed char **q, int *total,
                    const char **warn) {
-  *q = scratch(L, (size_t)s->m->nf);
+  *q = scratch(L, (size_t)tt_sim_nf(s));
   *total = 0;
   *warn = NULL;
-  if (!s->dir) return 0;
+  if (!tt_sim_directors(s)) return 0;
   int st = tt_face_charges(s, *q, total);
   if (st == TT_ENOMEM) luaL_error(L, "charges: out of memory");
   if (st == TT_EGEOM)
     luaL_error(L, "charges: a degenerate corner or an edge along its vertex normal");
   else if (st != TT_OK) luaL_error(L, "charges: %s", tt_strerror(st));
-  for (int f = 0; f < s->m->nf; f++)
+  for (int f = 0, nf = tt_sim_nf(s); f < nf; f++)
     if ((*q)[f] < -1 || (*q)[f] > 1) {
       *warn = lua_pushfstring(L, "face %d carries charge %f: its share of the curvature "
                                  "exceeds pi/2 (the mesh is too coarse there)", f + 1,
@@ -67,7 +66,7 @@ static int sim_charges(lua_State *L) {
   int total;
   const char *warn;
   if (!charges(L, s, &q, &total, &warn)) { lua_pushnil(L); return 1; }
-  int nf = s->m->nf;
+  int nf = tt_sim_nf(s);
   lua_createtable(L, nf, 0);
   for (int f = 0; f < nf; f++) {
     lua_pushnumber(L, 0.5 * q[f]);
@@ -200,7 +199,7 @@ static int sim_curvatures(lua_State *L) {
   if (!lua_isnone(L, 2))
     return luaL_argerror(L, 2, lua_pushfstring(L, "no argument expected, got %s",
                                                luaL_typename(L, 2)));
-  int nv = s->m->nv;
+  int nv = tt_sim_nv(s);
   lua_createtable(L, 0, 4);  /* 2 */
   for (int k = 0; k < 4; k++) {
     lua_createtable(L, nv, 0);
@@ -209,7 +208,7 @@ static int sim_curvatures(lua_State *L) {
   for (int k = 0; k < 4; k++) lua_getfield(L, 2, names[k]);  /* 3..6 */
   for (int v = 0; v < nv; v++) {
     double x[4];
-    tt_geom_principal(&s->g, s->m, v, x + 2, x + 3, NULL, NULL, x, x + 1);
+    tt_sim_curvatures(s, v, x + 2, x + 3, x, x + 1);
     for (int k = 0; k < 4; k++) {
       lua_pushnumber(L, x[k]);
       lua_rawseti(L, 3 + k, v + 1);

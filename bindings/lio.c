@@ -9,15 +9,10 @@
 */
 #define _POSIX_C_SOURCE 200809L
 
-#include "ltt.h"
+#include "lio.h"
 
-#include "analysis.h"
-#include "checkpoint.h"
-#include "geometry.h"
-#include "mesh.h"
-#include "render.h"
-#include "status.h"
-#include "vtu.h"
+#include "lopt.h"
+#include "lsim.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -62,12 +57,12 @@ static int sim_write_vtu(lua_State *L) {
     ascii = ltt_opt_boolean(L, 3, "ascii", 0);
   }
   signed char *q = NULL;
-  if (u->s->dir) {
-    q = scratch(L, (size_t)u->s->m->nf);
+  if (tt_sim_directors(u->s)) {
+    q = scratch(L, (size_t)tt_sim_nf(u->s));
     if (tt_face_charges(u->s, q, NULL) != TT_OK) q = NULL;  /* degenerate: zeros written */
   }
   char msg[MSG];
-  int st = tt_vtu_write(u->s, u->act ? u->act->state : NULL, q, path, ascii, msg, sizeof msg);
+  int st = tt_vtu_write(u->s, u->act ? tt_activity_states(u->act) : NULL, q, path, ascii, msg, sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;
@@ -119,12 +114,12 @@ static int sim_checkpoint(lua_State *L) {
   const char *blob = luaL_optlstring(L, 3, "", &n);
   double w[TT_NMOVE];
   if (u->running) {
-    memcpy(w, u->s->weight, sizeof w);
-    memcpy(u->s->weight, u->wout, sizeof w);
+    tt_sim_get_weights(u->s, w);
+    tt_sim_set_weights(u->s, u->wout);
   }
   char msg[MSG];
   int st = tt_checkpoint_save(u->s, u->act, blob, n, path, msg, sizeof msg);
-  if (u->running) memcpy(u->s->weight, w, sizeof w);
+  if (u->running) tt_sim_set_weights(u->s, w);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;
@@ -150,10 +145,10 @@ static int sim_restore(lua_State *L) {
   char msg[MSG];
   if (tt_checkpoint_load(path, &s, &a, &extra, &nextra, msg, sizeof msg) != TT_OK)
     return fail(L, msg);
-  if (s->m->nv != u->s->m->nv) {
+  if (tt_sim_nv(s) != tt_sim_nv(u->s)) {
     lua_pushnil(L);
-    lua_pushfstring(L, "%s: the checkpoint holds %d vertices, this sim %d", path, s->m->nv,
-                    u->s->m->nv);
+    lua_pushfstring(L, "%s: the checkpoint holds %d vertices, this sim %d", path, tt_sim_nv(s),
+                    tt_sim_nv(u->s));
     tt_activity_free(a);
     tt_sim_free(s);
     free(extra);
@@ -243,13 +238,13 @@ static int sim_render(lua_State *L) {
   int color;
   render_opts(L, 3, &o, &color);
   tt_sim *s = u->s;
-  const tt_mesh *m = s->m;
-  int nv = m->nv, nf = m->nf;
+  int nv = tt_sim_nv(s), nf = tt_sim_nf(s);
   int *faces = scratch(L, sizeof(int) * 3 * (size_t)nf);
-  tt_mesh_faces(m, faces);
+  tt_sim_faces(s, faces);
   double *scalar = NULL;
   if (color == C_CHARGE) {
-    if (!s->dir) return luaL_argerror(L, 3, "option 'color': 'charge' needs directors");
+    if (!tt_sim_directors(s))
+      return luaL_argerror(L, 3, "option 'color': 'charge' needs directors");
     signed char *q = scratch(L, (size_t)nf);
     int st = tt_face_charges(s, q, NULL);
     if (st != TT_OK) return luaL_error(L, "render: charges: %s", tt_strerror(st));
@@ -262,17 +257,21 @@ static int sim_render(lua_State *L) {
     scalar = scratch(L, sizeof(double) * (size_t)nv);
     for (int v = 0; v < nv; v++) {
       double c1, c2, h, k;
-      if (color == C_KAPPA) { scalar[v] = s->kappa[v]; continue; }
-      if (color == C_CPERP) { scalar[v] = s->cperp ? s->cperp[v] : 0.0; continue; }
-      tt_geom_principal(&s->g, m, v, &c1, &c2, NULL, NULL, &h, &k);
+      if (color == C_KAPPA) { scalar[v] = tt_sim_param(s, TT_PARAM_KAPPA, v); continue; }
+      if (color == C_CPERP) {
+        scalar[v] = tt_sim_has_param(s, TT_PARAM_CPERP) ? tt_sim_param(s, TT_PARAM_CPERP, v)
+                                                        : 0.0;
+        continue;
+      }
+      tt_sim_curvatures(s, v, &c1, &c2, &h, &k);
       scalar[v] = color == C_H ? h : color == C_K ? k : color == C_C1 ? c1 : c2;
     }
     o.label = color_names[color];
   }
   char msg[MSG];
-  int st = tt_render_png(nv, m->x, nf, faces, scalar,
-                         color == C_ACTIVITY && u->act ? u->act->state : NULL, &o, path, msg,
-                         sizeof msg);
+  int st = tt_render_png(nv, tt_sim_positions(s), nf, faces, scalar,
+                         color == C_ACTIVITY && u->act ? tt_activity_states(u->act) : NULL,
+                         &o, path, msg, sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;

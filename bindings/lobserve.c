@@ -8,11 +8,12 @@
 ** units, angles in radians, lengths in a0. Scratch lives in GC-owned
 ** userdata.
 */
-#include "ltt.h"
+#include "lobserve.h"
 
-#include "analysis.h"
-#include "observe.h"
-#include "status.h"
+#include "lanalysis.h"
+#include "lopt.h"
+#include "lsel.h"
+#include "lsim.h"
 
 #include <math.h>
 #include <string.h>
@@ -43,10 +44,12 @@ static int opt_vec3(lua_State *L, int arg, const char *k, double v[3]) {
 }
 
 /* the clusters of on[] as a list of sizes, largest first (pushed) */
-static void push_clusters(lua_State *L, const tt_mesh *m, const unsigned char *on) {
-  int *size = scratch(L, sizeof(int) * (size_t)m->nv);
+static void push_clusters(lua_State *L, const tt_sim *s, const unsigned char *on) {
+  const tt_mesh *m = tt_sim_mesh(s);
+  int nv = tt_sim_nv(s);
+  int *size = scratch(L, sizeof(int) * (size_t)nv);
   int n = 0;
-  int st = tt_obs_clusters(m, on, size, m->nv, &n, NULL);
+  int st = tt_obs_clusters(m, on, size, nv, &n, NULL);
   if (st != TT_OK) luaL_error(L, "clusters: %s", tt_strerror(st));
   lua_createtable(L, n, 0);
   for (int i = 0; i < n; i++) {
@@ -66,7 +69,7 @@ static void push_clusters(lua_State *L, const tt_mesh *m, const unsigned char *o
 */
 static int sim_body_axis(lua_State *L) {
   tt_sim *s = ltt_sim_check(L, 1)->s;
-  ltt_sel *sel = ltt_sel_check(L, 2, s->m->nv);
+  ltt_sel *sel = ltt_sel_check(L, 2, tt_sim_nv(s));
   double o[3], a[3];
   if (tt_obs_axis(s, sel->in, o, a) != TT_OK) {
     lua_pushnil(L);
@@ -90,12 +93,12 @@ static int sim_clusters(lua_State *L) {
   ltt_sim *ls = ltt_sim_check(L, 1);
   tt_sim *s = ls->s;
   if (!lua_isnoneornil(L, 2)) {
-    ltt_sel *sel = ltt_sel_check(L, 2, s->m->nv);
-    push_clusters(L, s->m, sel->in);
+    ltt_sel *sel = ltt_sel_check(L, 2, tt_sim_nv(s));
+    push_clusters(L, s, sel->in);
     return 1;
   }
   if (!ls->act) { lua_pushnil(L); return 1; }
-  push_clusters(L, s->m, ls->act->state);
+  push_clusters(L, s, tt_activity_states(ls->act));
   return 1;
 }
 
@@ -131,7 +134,7 @@ static int sim_observe(lua_State *L) {
                                      "apex_reach", NULL};
   ltt_sim *ls = ltt_sim_check(L, 1);
   tt_sim *s = ls->s;
-  const int nv = s->m->nv;
+  const int nv = tt_sim_nv(s);
   tt_tube_opts o;
   tt_tube_defaults(&o);
   double link = TT_DEFECT_LINK, centre[3] = {0, 0, 0}, axis[3] = {0, 0, 1};
@@ -153,16 +156,16 @@ static int sim_observe(lua_State *L) {
   if (tt_obs_frame_set(&f, centre, axis) != TT_OK) luaL_argerror(L, 2, "bad frame");
   /* charges and defects */
   signed char *q = NULL;
-  int total = 0, have = s->dir != NULL, nd = 0;
+  int total = 0, have = tt_sim_directors(s) != NULL, nd = 0;
   tt_defect *d = NULL;
   int w = 0;  /* stack slot of the charges' warning */
   if (have) {
-    q = scratch(L, (size_t)s->m->nf);
+    q = scratch(L, (size_t)tt_sim_nf(s));
     int st = tt_face_charges(s, q, &total);
     if (st == TT_EGEOM)
       return luaL_error(L, "observe: a degenerate corner or an edge along its vertex normal");
     if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
-    for (int k = 0; k < s->m->nf; k++)
+    for (int k = 0, nf = tt_sim_nf(s); k < nf; k++)
       if (q[k] < -1 || q[k] > 1) {
         lua_pushfstring(L, "face %d carries charge %f: its share of the curvature exceeds "
                            "pi/2 (the mesh is too coarse there)", k + 1, 0.5 * q[k]);
@@ -186,7 +189,8 @@ static int sim_observe(lua_State *L) {
   if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
   int apex_c = 0, apex_nf = 0;
   if (have && apex >= 0) {
-    st = tt_obs_charge_near(s->m, q, s->m->x + 3 * apex, apex_reach, &apex_c, &apex_nf);
+    st = tt_obs_charge_near(tt_sim_mesh(s), q, tt_sim_positions(s) + 3 * apex, apex_reach,
+                            &apex_c, &apex_nf);
     if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
   }
   /* the result */
@@ -241,7 +245,7 @@ static int sim_observe(lua_State *L) {
     }
   }
   if (ls->act) {
-    push_clusters(L, s->m, ls->act->state);
+    push_clusters(L, s, tt_activity_states(ls->act));
     lua_setfield(L, res, "clusters");
   }
   return 1;

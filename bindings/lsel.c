@@ -4,7 +4,7 @@
 ** Selections are values: the set operations return new selections and
 ** never change their operands. Vertex indices are 1-based in Lua.
 */
-#include "ltt.h"
+#include "lsel.h"
 
 #include <string.h>
 
@@ -14,6 +14,28 @@ ltt_sel *ltt_sel_push(lua_State *L, int nv) {
   sel->count = 0;
   memset(sel->in, 0, (size_t)nv);
   luaL_setmetatable(L, LTT_SEL);
+  return sel;
+}
+
+/* field k of the table at arg must be a selection of nv vertices (or nil
+** when optional); returns NULL when absent */
+ltt_sel *ltt_opt_sel(lua_State *L, int arg, const char *k, int nv, int required) {
+  int t = lua_getfield(L, arg, k);
+  if (t == LUA_TNIL) {
+    lua_pop(L, 1);
+    if (required)
+      luaL_argerror(L, arg, lua_pushfstring(L, "option '%s' (a selection) is required", k));
+    return NULL;
+  }
+  ltt_sel *sel = luaL_testudata(L, -1, LTT_SEL);
+  if (!sel)
+    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s': selection expected, got %s",
+                                          k, luaL_typename(L, -1)));
+  if (sel->nv != nv)
+    luaL_argerror(L, arg, lua_pushfstring(L,
+        "option '%s': selection of a %d-vertex mesh used with a %d-vertex mesh",
+        k, sel->nv, nv));
+  lua_pop(L, 1);  /* the options table keeps it alive */
   return sel;
 }
 

@@ -4,11 +4,10 @@
 ** curvatures (with directors also along and across its director: H_par,
 ** H_perp). Every call computes afresh and returns copies (tables).
 */
-#include "ltt.h"
+#include "lshape.h"
 
-#include "geometry.h"
-#include "shape.h"
-#include "status.h"
+#include "lopt.h"
+#include "lsim.h"
 
 #include <stdlib.h>
 
@@ -34,7 +33,7 @@ static int sim_shape_modes(lua_State *L) {
   double *a = lua_newuserdatauv(L, sizeof(double) * (size_t)(nc + lmax + 1), 0);
   double *p = a + nc;
   tt_shape_info in;
-  int st = tt_shape_modes(s->m, lmax, a, &in);
+  int st = tt_shape_modes(tt_sim_mesh(s), lmax, a, &in);
   if (st == TT_EGEOM) {
     lua_pushnil(L);
     lua_pushfstring(L, "shape_modes: the surface does not wind once around its centre "
@@ -81,7 +80,8 @@ static int sim_shape_modes(lua_State *L) {
 static int sim_vertex_curvatures(lua_State *L) {
   tt_sim *s = ltt_sim_check(L, 1)->s;
   static const char *const names[6] = {"area", "H", "c1", "c2", "H_par", "H_perp"};
-  int nv = s->m->nv, nk = s->dir ? 6 : 4;
+  const double *dir = tt_sim_directors(s);
+  int nv = tt_sim_nv(s), nk = dir ? 6 : 4;
   lua_settop(L, 1);
   lua_createtable(L, 0, nk);
   for (int k = 0; k < nk; k++) {
@@ -91,12 +91,12 @@ static int sim_vertex_curvatures(lua_State *L) {
   }
   for (int v = 0; v < nv; v++) {
     double x[6];
-    x[0] = s->g.vn[TT_VN * TT_IX(v) + 3];
-    double k;
-    tt_geom_principal(&s->g, s->m, v, x + 2, x + 3, NULL, NULL, x + 1, &k);
-    if (s->dir) {
+    double n[3];
+    x[0] = tt_sim_normal(s, v, n);
+    tt_sim_curvatures(s, v, x + 2, x + 3, x + 1, NULL);
+    if (dir) {
       double h2, hpar;
-      tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * TT_IX(v), &h2, &hpar);
+      tt_sim_curvature_along(s, v, dir + 3 * (size_t)v, &h2, &hpar);
       x[4] = hpar;
       x[5] = h2 - hpar;
     }

@@ -12,8 +12,18 @@ add_library(tt_kernel STATIC
   team.c
   activity.c
   shape.c
+  api.c
+  head.c
 )
-target_include_directories(tt_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The public API is one header, include/tentacle/tentacle.h (#include
+# "tentacle/tentacle.h"); every other kernel header is private to the
+# kernel. The white-box tests (tests/) see them through tt_kernel_internal;
+# nothing else may (tests/check_repo.sh includes).
+target_include_directories(tt_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(tt_kernel_internal INTERFACE)
+target_include_directories(tt_kernel_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tt_kernel_internal INTERFACE tt_kernel)
 # Threads: the second half of a split sweep (team.c, POSIX threads).
 set(THREADS_PREFER_PTHREAD_FLAG ON)
 find_package(Threads REQUIRED)

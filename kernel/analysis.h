@@ -61,13 +61,7 @@
 int tt_face_charges(const tt_sim *s, signed char *q, int *total);
 
 /* a defect: a cluster of charged faces */
-typedef struct tt_defect {
-  int charge2;    /* sum of the faces' charges, in half-units */
-  int nfaces;     /* charged faces in the cluster */
-  double x[3];    /* mean of the faces' centroids */
-} tt_defect;
-
-#define TT_DEFECT_LINK 2.5  /* default linking distance, a0 */
+/* tt_defect and TT_DEFECT_LINK: the public header */
 
 /*
 ** Cluster the charged faces (q from tt_face_charges): two faces with
@@ -82,42 +76,12 @@ int tt_defects(const tt_sim *s, const signed char *q, double link,
                tt_defect *out, int max, int *n);
 
 /* options of the tube detector; tt_tube_defaults fills them */
-typedef struct tt_tube_opts {
-  double c_ref;       /* reference curvature, 1 / a0: the curvature of the
-                         tubes looked for (e.g. 1 / preferred radius, or
-                         c_perp); must be > 0 (default 1) */
-  double seed;        /* a seed has smoothed c1 > seed c_ref ... (0.6) */
-  double aniso;       /* ... and |smoothed c2| < aniso smoothed c1 (0.5) */
-  double grow;        /* a tube grows over smoothed c1 > grow c_ref (0.4) */
-  int smooth;         /* one-ring smoothing passes of the shape operator
-                         (1) */
-  int min_nv;         /* least vertices of a tube (20) */
-  double min_aspect;  /* least length / radius of a tube (1) */
-  double reach;       /* defects within reach x radius of the tip (or of
-                         the base ring's centre) count as the tip's (the
-                         base's) charge (2) */
-  double branch;      /* least height of a side branch above its junction,
-                         in units of 1 / c_ref (2) */
-} tt_tube_opts;
+/* tt_tube_opts: the public header */
 
 void tt_tube_defaults(tt_tube_opts *o);
 
 /* a tube */
-typedef struct tt_tube {
-  int nv;             /* vertices */
-  int nbase;          /* vertices of its base ring */
-  double length;      /* largest geodesic distance from the base ring */
-  double radius;      /* circumference / 2 pi along the cylinder */
-  double radius_c1;   /* 1 / mean smoothed c1 along the cylinder */
-  double tip[3];      /* position of the vertex farthest from the base */
-  double base[3];     /* centroid of the base ring */
-  int tip_vertex;     /* its index */
-  int tip_charge2;    /* charge near the tip, half-units */
-  int base_charge2;   /* charge near the base, half-units */
-  int parent;         /* the tube this one branches off (its index in the
-                         output), or -1: it stands on the body (or its
-                         parent was dropped) */
-} tt_tube;
+/* tt_tube: the public header */
 
 /*
 ** Find the tubes (docs/model.md section 7): elongated protrusions, each with a

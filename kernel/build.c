@@ -579,16 +579,7 @@ static int gr_rim(const tt_mesh *m, int corner, double r, int *dist,
   for (int k = 0; k < 3; k++) t->a[k] = xc[k] / l;
   gr_frame(t->a, t->u, t->w);
   t->r = r;
-  for (int v = 0; v < m->nv; v++) dist[v] = -1;
-  int head = 0, tail = 0;
-  dist[corner] = 0;
-  queue[tail++] = corner;
-  while (head < tail) {
-    int v = queue[head++];
-    int nb[TT_DEG_MAX], n = tt_mesh_ring(m, v, nb);
-    for (int k = 0; k < n; k++)
-      if (dist[nb[k]] < 0) { dist[nb[k]] = dist[v] + 1; queue[tail++] = nb[k]; }
-  }
+  int tail = tt_mesh_rings(m, corner, m->nv, dist, queue);
   /* the queue holds the vertices by distance */
   for (int i = 0; i < tail;) {
     int d = dist[queue[i]], j = i;

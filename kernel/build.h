@@ -17,28 +17,12 @@
 ** Subdivision level L is frequency 2^L. The radius is written to *radius
 ** when radius is not NULL. Tags are TT_TAG_NONE. Vertices 0..11 are the
 ** icosahedron's corners (degree 5). TT_EINVAL unless 1 <= nu <=
-** TT_ICO_NU_MAX (which keeps every count within int).
+** TT_ICO_NU_MAX (the public header; it keeps every count within int).
 */
-#define TT_ICO_NU_MAX 4096
 int tt_build_icosphere(int nu, tt_mesh **out, double *radius);
 
 /* Options of the body plan; tt_hydra_defaults fills them. */
-#define TT_HYDRA_N_MIN 200
-#define TT_HYDRA_N_MAX 1000000
-#define TT_HYDRA_RATIO_MIN 0.25
-#define TT_HYDRA_RATIO_MAX 10.0
-typedef struct tt_hydra_opts {
-  int n;               /* approximate vertex count (>= 200) */
-  double length_ratio; /* cylinder length over radius, L / R (default 1.5) */
-  /* outputs, written by tt_build_hydra */
-  double radius;       /* R, in a0 */
-  double length;       /* L, in a0 */
-  double z_cap;        /* z of the cap's base (top of the cylinder) */
-  double z_foot;       /* z of the foot's rim (bottom of the cylinder) */
-  double corner;       /* radius of the rounded rim joining disc and cylinder */
-  int apex;            /* index of the head apex vertex (top of the cap) */
-} tt_hydra_opts;
-
+/* (tt_hydra_opts and its limits TT_HYDRA_*: the public header) */
 void tt_hydra_defaults(tt_hydra_opts *o);
 
 /*

@@ -12,13 +12,7 @@
 
 #include "sim.h"
 
-/* a switchable term, by name (the names Lua uses) */
-typedef struct tt_term {
-  const char *name;
-  unsigned bit;
-  int nematic;       /* needs directors */
-  const char *what;
-} tt_term;
+/* a switchable term (tt_term): the public header */
 
 /* the table of switchable terms; *n gets its length */
 const tt_term *tt_energy_terms(int *n);

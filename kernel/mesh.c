@@ -349,3 +349,23 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
   free(ord);
   return st;
 }
+
+/* ---------------------------------------------------------------- */
+/* graph rings                                                       */
+
+int tt_mesh_rings(const tt_mesh *m, int v, int k, int *dist, int *queue) {
+  for (int w = 0; w < m->nv; w++) dist[w] = -1;
+  int head = 0, tail = 0;
+  dist[v] = 0;
+  queue[tail++] = v;
+  while (head < tail) {
+    int w = queue[head++];
+    if (dist[w] >= k) continue;
+    const int *r = TT_RING(m, w);
+    for (int j = 0; j < m->deg[w]; j++) {
+      int x = m->he_to[r[j]];
+      if (dist[x] < 0) { dist[x] = dist[w] + 1; queue[tail++] = x; }
+    }
+  }
+  return tail;
+}

@@ -11,16 +11,16 @@
 
 #include <stddef.h>
 
+#include "tentacle/tentacle.h"
+
 #define TT_DEG_MIN 3
-#define TT_DEG_MAX 9
+/* TT_DEG_MAX (9): the public header */
 #define TT_TETHER_MIN2 1.0   /* squared tether bounds: 1 <= l < sqrt(3) */
 #define TT_TETHER_MAX2 3.0
 #define TT_BEAD2 1.0         /* squared self-avoidance distance */
 #define TT_HINGE_MIN (-0.5)  /* least dot product of adjacent face normals */
 
-/* Build tags: the part of the body plan a vertex was built in. */
-enum { TT_TAG_NONE = 0, TT_TAG_APEX, TT_TAG_CAP, TT_TAG_CYLINDER,
-       TT_TAG_FOOT, TT_NTAG };
+/* build tags (TT_TAG_*): the public header */
 
 typedef struct tt_mesh {
   int nv, nf, ne;      /* vertices, faces, edges (half-edges: 2 ne) */
@@ -78,6 +78,9 @@ int tt_mesh_find_he(const tt_mesh *m, int a, int b);
 /* neighbours of v in counter-clockwise order into nb (room for
 ** TT_DEG_MAX); returns the degree */
 int tt_mesh_ring(const tt_mesh *m, int v, int *nb);
+/* graph distances from v up to k links, breadth first (tt_mesh_rings:
+** the public header) */
+int tt_mesh_rings(const tt_mesh *m, int v, int k, int *dist, int *queue);
 
 /*
 ** Flip edge e: faces (a,b,c), (b,a,d) become (c,a,d), (d,b,c). Purely

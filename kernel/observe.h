@@ -29,12 +29,7 @@ int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3],
                 double axis[3]);
 
 /* the frame angles are measured in */
-typedef struct tt_obs_frame {
-  double centre[3];  /* where polar angles are measured from */
-  double axis[3];    /* unit: polar angle 0 */
-  double ref[3];     /* unit, normal to axis: azimuth 0 */
-  double ref2[3];    /* axis x ref: azimuth pi / 2 */
-} tt_obs_frame;
+/* tt_obs_frame: the public header */
 
 /*
 ** Fill f from a centre and an axis (need not be unit): ref is the x axis
@@ -50,16 +45,7 @@ void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar,
                    double *azimuth);
 
 /* what tt_obs_tubes adds to a tube */
-typedef struct tt_obs_tube {
-  double polar;        /* of the base centroid, rad */
-  double azimuth;      /* of the base centroid, rad */
-  int region_charge2;  /* charge of the tube's region, half-units */
-  int region_faces;    /* faces in the region */
-  double dir_angle;    /* median angle between director and local axis,
-                          rad in [0, pi/2]; NaN without directors or
-                          without a vertex in the band */
-  int nband;           /* vertices the median is taken over */
-} tt_obs_tube;
+/* tt_obs_tube: the public header */
 
 /*
 ** The observables of tubes t[0..n-1] found by tt_tubes (with vtube, the

@@ -14,19 +14,9 @@
 
 #include <stddef.h>
 
-enum { TT_VIEW_FRONT, TT_VIEW_SIDE, TT_VIEW_TOP, TT_VIEW_ISO, TT_NVIEW };
+#include "tentacle/tentacle.h"
 
-typedef struct tt_render_opts {
-  int width, height;   /* pixels (default 800 x 800; each in [16, 8192]) */
-  int view;            /* TT_VIEW_* (default TT_VIEW_ISO) */
-  double fill;         /* fraction of the frame the object spans along its
-                          tighter direction (default 0.8; in [0.1, 1]) */
-  double vmin, vmax;   /* scalar range; an end that is NaN (the default)
-                          is the data's; one end given beyond the data's
-                          other keeps the data's spread */
-  const char *label;   /* colour bar title (may be NULL) */
-  int edges;           /* nonzero: draw the triangle edges thinly */
-} tt_render_opts;
+/* TT_VIEW_* and tt_render_opts: the public header */
 
 void tt_render_defaults(tt_render_opts *o);
 /* the view called name ("front", "side", "top", "iso"), or -1 */

@@ -21,18 +21,7 @@
 
 #include "mesh.h"
 
-#define TT_SHAPE_LMAX 64  /* largest lmax accepted */
-
-/* what tt_shape_modes measured besides the coefficients */
-typedef struct tt_shape_info {
-  double centre[3];  /* centroid of the enclosed solid (a0) */
-  double radius;     /* R = (3 V / 4 pi)^(1/3), V the enclosed volume */
-  double volume;     /* V (a0^3) */
-  double solid;      /* sum of the faces' signed solid angles seen from
-                        the centre (4 pi when the surface winds once
-                        around it) */
-  int nback;         /* faces seen from inside (negative solid angle) */
-} tt_shape_info;
+/* TT_SHAPE_LMAX and tt_shape_info: the public header */
 
 /*
 ** Spherical-harmonic coefficients of u = r / R - 1, r the distance of a

@@ -15,22 +15,10 @@
 #include "cells.h"
 #include "geometry.h"
 #include "mesh.h"
+#include "tentacle/tentacle.h"
 
-/* energy terms beyond isotropic bending (always on; kappa may be 0) */
-enum {
-  TT_TERM_ANISO = 1u << 0,    /* kpar/2 (H_par - cpar)^2 + kperp/2 (H_perp - cperp)^2 */
-  TT_TERM_LL = 1u << 1,       /* -eps_LL sum cos^2 phi_ij */
-  TT_TERM_VOLUME = 1u << 2,   /* K_V / (2 V0) (V - V0)^2 */
-  TT_TERM_PRESSURE = 1u << 3, /* -dP V */
-  TT_TERM_ALL = 15u
-};
-#define TT_TERM_NEMATIC (TT_TERM_ANISO | TT_TERM_LL)
-
-/* components of the energy, in k_B T */
-enum { TT_E_BEND, TT_E_PAR, TT_E_PERP, TT_E_LL, TT_E_VOLUME, TT_E_PRESSURE,
-       TT_NENERGY };
-
-enum { TT_MOVE_SHIFT, TT_MOVE_ROTATE, TT_MOVE_FLIP, TT_NMOVE };
+/* the terms (TT_TERM_*), energy components (TT_E_*) and moves
+** (TT_MOVE_*) are in the public header */
 
 typedef struct tt_sim tt_sim;
 typedef struct tt_split tt_split;

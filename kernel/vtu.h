@@ -21,7 +21,7 @@
 /* limits the reader accepts (a larger count is refused as corrupt) */
 #define TT_VTU_MAX_POINTS (1 << 26)
 #define TT_VTU_MAX_ARRAYS 64
-#define TT_VTU_NAME_MAX 64
+/* TT_VTU_NAME_MAX (64): the public header */
 
 /* 1 when binary output is zlib-compressed (the kernel has zlib), else 0 */
 int tt_vtu_compressed(void);
@@ -51,20 +51,7 @@ int tt_vtu_write_pvd(const char *path, const char *const *files,
 
 /* One data array of a frame read back, every value converted to double
 ** (exact for every type the writer uses). */
-typedef struct tt_vtu_array {
-  char name[TT_VTU_NAME_MAX];
-  int ncomp;    /* components per tuple */
-  int cell;     /* 0: point data (nv tuples), 1: cell data (nf tuples) */
-  double *v;    /* ncomp * (nv or nf) values */
-} tt_vtu_array;
-
-typedef struct tt_vtu {
-  int nv, nf;
-  double *x;           /* 3 nv positions */
-  int *faces;          /* 3 nf vertex indices */
-  int narray;
-  tt_vtu_array *array; /* point data first, then cell data, file order */
-} tt_vtu;
+/* tt_vtu_array and tt_vtu: the public header */
 
 /*
 ** Read a .vtu of triangles as tt_vtu_write writes it (ASCII, raw or

@@ -14,7 +14,7 @@ add_executable(tt_tests
 
   test_physics.c
 )
-target_link_libraries(tt_tests PRIVATE tt_kernel)
+target_link_libraries(tt_tests PRIVATE tt_kernel_internal)
 
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/test_list.h tt_test_lines
      REGEX "^TT_TEST\\(")
@@ -26,7 +26,7 @@ endforeach()
 
 # Benchmark program (prints figures; run by scripts/bench, not by ctest).
 add_executable(tt_bench bench/bench.c)
-target_link_libraries(tt_bench PRIVATE tt_kernel)
+target_link_libraries(tt_bench PRIVATE tt_kernel_internal)
 
 # Frames, checkpoints and pictures (test_io.c) write into the build tree;
 # the VTK read-back of the frames runs when /usr/bin/python3 has vtk
@@ -50,9 +50,9 @@ endif()
 # Speed against accuracy (run by scripts/tradeoff, not by ctest).
 add_executable(tt_tradeoff bench/tradeoff.c fixtures.c)
 target_include_directories(tt_tradeoff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tt_tradeoff PRIVATE tt_kernel)
+target_link_libraries(tt_tradeoff PRIVATE tt_kernel_internal)
 add_executable(tt_pay bench/pay.c)
-target_link_libraries(tt_pay PRIVATE tt_kernel)
+target_link_libraries(tt_pay PRIVATE tt_kernel_internal)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
@@ -90,7 +90,8 @@ if(TT_CLANG AND NOT TT_SANITIZE AND NOT TT_TSAN)
 endif()
 if(tt_fuzzer_ok)
   set(tt_fuzz_dir ${CMAKE_CURRENT_BINARY_DIR}/file-fuzz)
-  file(GLOB tt_kernel_sources ${PROJECT_SOURCE_DIR}/kernel/*.[ch])
+  file(GLOB tt_kernel_sources ${PROJECT_SOURCE_DIR}/kernel/*.[ch]
+       ${PROJECT_SOURCE_DIR}/kernel/include/tentacle/*.h)
   add_custom_command(
     OUTPUT ${tt_fuzz_dir}/fuzz_checkpoint ${tt_fuzz_dir}/fuzz_vtu
     COMMAND ${CMAKE_COMMAND} -E env CLANG=${TT_CLANG}

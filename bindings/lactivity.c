@@ -1,0 +1,244 @@
+/*
+** lactivity.c: the activity of docs/model.md section 5 bound for Lua:
+** sim:activity (set up on a zone), activity_set, activity_zone,
+** activity_info, activity_rates, set_active, activity_step. The kernel
+** keeps the activity's invariants (tentacle/tentacle.h); this file checks
+** the options and turns them into kernel calls.
+*/
+#include "lactivity.h"
+
+#include "lopt.h"
+#include "lsel.h"
+#include "lsim.h"
+
+#include <math.h>
+
+#define check_sim ltt_sim_check
+
+/* N0+ from 'fraction' or 'n0plus' in the options at arg (def if neither) */
+static double opt_n0plus(lua_State *L, int arg, int n, double def) {
+  int hf = ltt_opt_has(L, arg, "fraction"), hn = ltt_opt_has(L, arg, "n0plus");
+  if (hf && hn) luaL_argerror(L, arg, "give 'fraction' or 'n0plus', not both");
+  if (hf) return n * ltt_opt_number(L, arg, "fraction", 0, 0, 1);
+  if (hn) return ltt_opt_number(L, arg, "n0plus", 0, 0, n);
+  return def;
+}
+
+/* the activity's c_perp from option 'c_perp' or its deprecated alias
+** 'c_on' (def if neither); *has whether one was given */
+static double opt_c_perp(lua_State *L, int arg, double def, int *has) {
+  int hp = ltt_opt_has(L, arg, "c_perp"), ho = ltt_opt_has(L, arg, "c_on");
+  if (hp && ho) luaL_argerror(L, arg, "give 'c_perp' or 'c_on' (its old name), not both");
+  if (has) *has = hp || ho;
+  return ltt_opt_number(L, arg, ho ? "c_on" : "c_perp", def, -HUGE_VAL, HUGE_VAL);
+}
+
+/*
+** sim:activity{zone = sel, fraction = f | n0plus = k, c_perp = 1, mu =
+** 10/N, f_switch = 0.1, local = true, initial = round(N0+) |
+** initial_fraction, exclude = sel}: set up the activity of docs/model.md
+** section 5 on the zone (N = its size), replacing any previous one.
+** N0+/N in [0, 1]; c_perp (1/a0; c_on is its deprecated alias) is the
+** c_perp of an active vertex; mu >= 0; f_switch in [0, 1] of the zone
+** tried after each sweep; local = false drops n+/n (mean field). The
+** initial active vertices are drawn uniformly from zone minus exclude.
+*/
+static int sim_activity(lua_State *L) {
+  static const char *const keys[] = {"zone", "fraction", "n0plus", "c_perp", "c_on", "mu",
+                                     "f_switch", "local", "initial", "initial_fraction",
+                                     "exclude", NULL};
+  ltt_sim *u = check_sim(L, 1);
+  tt_sim *s = u->s;
+  int nv = tt_sim_nv(s);
+  ltt_opt_keys(L, 2, keys);
+  if (!(tt_sim_terms(s) & TT_TERM_ANISO))
+    return luaL_argerror(L, 2, "the activity needs the 'aniso' term (sim:set_terms)");
+  ltt_sel *zone = ltt_opt_sel(L, 2, "zone", nv, 1);
+  if (zone->count == 0)
+    return luaL_argerror(L, 2, "option 'zone' selects no vertex (at least 1 needed)");
+  int n = zone->count;
+  tt_activity_params p;
+  p.n0plus = opt_n0plus(L, 2, n, -1);
+  if (p.n0plus < 0) return luaL_argerror(L, 2, "option 'fraction' or 'n0plus' is required");
+  double c_perp = opt_c_perp(L, 2, 1.0, NULL);
+  p.mu = ltt_opt_number(L, 2, "mu", 10.0 / n, 0, HUGE_VAL);
+  p.f_switch = ltt_opt_number(L, 2, "f_switch", 0.1, 0, 1);
+  p.local = ltt_opt_boolean(L, 2, "local", 1);
+  ltt_sel *ex = ltt_opt_sel(L, 2, "exclude", nv, 0);
+  int eligible = 0;
+  for (int v = 0; v < nv; v++) eligible += zone->in[v] && !(ex && ex->in[v]);
+  if (ltt_opt_has(L, 2, "initial") && ltt_opt_has(L, 2, "initial_fraction"))
+    return luaL_argerror(L, 2, "give 'initial' or 'initial_fraction', not both");
+  lua_Integer k0 = (lua_Integer)floor(p.n0plus + 0.5);
+  if (ltt_opt_has(L, 2, "initial_fraction"))
+    k0 = (lua_Integer)floor(n * ltt_opt_number(L, 2, "initial_fraction", 0, 0, 1) + 0.5);
+  k0 = ltt_opt_integer(L, 2, "initial", k0, 0, n);
+  if (k0 > eligible)
+    return luaL_argerror(L, 2, lua_pushfstring(L,
+        "%I initial active vertices but only %d zone vertices outside 'exclude' "
+        "(initial must be in [0, %d])", k0, eligible, eligible));
+  int *z = ltt_scratch_ints(L, n), *pick = ltt_scratch_ints(L, eligible);
+  for (int v = 0, i = 0, j = 0; v < nv; v++) {
+    if (!zone->in[v]) continue;
+    z[i++] = v;
+    if (!(ex && ex->in[v])) pick[j++] = v;
+  }
+  tt_activity *a;
+  int st = tt_activity_new(s, z, n, &a);
+  if (st != TT_OK) return ltt_kernel_error(L, "activity", st);
+  if (u->act) {  /* the old zone's vertices go back to c_perp 0 */
+    tt_activity_handover(u->act, s, a);
+    tt_activity_free(u->act);
+  }
+  u->act = a;
+  for (int v = 0; v < nv; v++) tt_activity_set_c_perp(a, s, v, c_perp);
+  st = tt_activity_set_params(a, &p);
+  if (st == TT_OK) st = tt_activity_activate(a, s, pick, eligible, (int)k0);
+  if (st != TT_OK) return ltt_kernel_error(L, "activity", st);
+  return 0;
+}
+
+static tt_activity *check_act(lua_State *L, ltt_sim *u) {
+  if (!u->act) luaL_error(L, "no activity (set one up with sim:activity)");
+  return u->act;
+}
+
+/*
+** sim:activity_set{fraction | n0plus, c_perp (c_on: deprecated), mu,
+** f_switch, local}: change the activity's parameters (c_perp on every
+** vertex; active vertices take it at once)
+*/
+static int sim_activity_set(lua_State *L) {
+  static const char *const keys[] = {"fraction", "n0plus", "c_perp", "c_on", "mu", "f_switch",
+                                     "local", NULL};
+  ltt_sim *u = check_sim(L, 1);
+  tt_activity *a = check_act(L, u);
+  ltt_opt_keys(L, 2, keys);
+  tt_activity_params p;
+  tt_activity_get_params(a, &p);
+  int n = tt_activity_size(a);
+  p.n0plus = opt_n0plus(L, 2, n, p.n0plus);
+  int has_c;
+  double c_perp = opt_c_perp(L, 2, 0, &has_c);
+  p.mu = ltt_opt_number(L, 2, "mu", p.mu, 0, HUGE_VAL);
+  p.f_switch = ltt_opt_number(L, 2, "f_switch", p.f_switch, 0, 1);
+  p.local = ltt_opt_boolean(L, 2, "local", p.local);
+  int st = tt_activity_set_params(a, &p);
+  if (st != TT_OK) return ltt_kernel_error(L, "activity_set", st);
+  if (has_c)
+    for (int v = 0, nv = tt_sim_nv(u->s); v < nv; v++)
+      tt_activity_set_c_perp(a, u->s, v, c_perp);
+  return 0;
+}
+
+/*
+** sim:activity_zone(sel): replace the zone (a geometric rule re-applied):
+** vertices that leave become inactive, those that join start inactive.
+** N0+ is kept as a count; sel must select at least one vertex.
+*/
+static int sim_activity_zone(lua_State *L) {
+  ltt_sim *u = check_sim(L, 1);
+  tt_activity *a = check_act(L, u);
+  int nv = tt_sim_nv(u->s);
+  ltt_sel *sel = ltt_sel_check(L, 2, nv);
+  if (sel->count == 0) return luaL_argerror(L, 2, "selects no vertex (at least 1 needed)");
+  int *z = ltt_scratch_ints(L, sel->count);
+  for (int v = 0, i = 0; v < nv; v++)
+    if (sel->in[v]) z[i++] = v;
+  int st = tt_activity_set_zone(a, u->s, z, sel->count);
+  if (st != TT_OK) return ltt_kernel_error(L, "activity_zone", st);
+  tt_activity_params p;
+  tt_activity_get_params(a, &p);
+  if (p.n0plus > tt_activity_size(a)) {
+    p.n0plus = tt_activity_size(a);
+    tt_activity_set_params(a, &p);
+  }
+  return 0;
+}
+
+/*
+** sim:activity_info() -> {n, nplus, nminus, A, A0, n0plus, fraction
+** (N+/N), target (N0+/N), mu, f_switch, local, tries, on, off}, or nil
+** without activity
+*/
+static int sim_activity_info(lua_State *L) {
+  ltt_sim *u = check_sim(L, 1);
+  tt_activity *a = u->act;
+  if (!a) { lua_pushnil(L); return 1; }
+  tt_activity_params p;
+  tt_activity_get_params(a, &p);
+  int n = tt_activity_size(a), nplus = tt_activity_nplus(a);
+  long long tries, on, off;
+  tt_activity_counters(a, &tries, &on, &off);
+  lua_createtable(L, 0, 14);
+  lua_pushinteger(L, n); lua_setfield(L, -2, "n");
+  lua_pushinteger(L, nplus); lua_setfield(L, -2, "nplus");
+  lua_pushinteger(L, n - nplus); lua_setfield(L, -2, "nminus");
+  lua_pushinteger(L, 2 * nplus - n); lua_setfield(L, -2, "A");
+  lua_pushnumber(L, 2 * p.n0plus - n); lua_setfield(L, -2, "A0");
+  lua_pushnumber(L, p.n0plus); lua_setfield(L, -2, "n0plus");
+  lua_pushnumber(L, (double)nplus / n); lua_setfield(L, -2, "fraction");
+  lua_pushnumber(L, p.n0plus / n); lua_setfield(L, -2, "target");
+  lua_pushnumber(L, p.mu); lua_setfield(L, -2, "mu");
+  lua_pushnumber(L, p.f_switch); lua_setfield(L, -2, "f_switch");
+  lua_pushboolean(L, p.local); lua_setfield(L, -2, "local");
+  lua_pushinteger(L, (lua_Integer)tries); lua_setfield(L, -2, "tries");
+  lua_pushinteger(L, (lua_Integer)on); lua_setfield(L, -2, "on");
+  lua_pushinteger(L, (lua_Integer)off); lua_setfield(L, -2, "off");
+  return 1;
+}
+
+/*
+** sim:activity_rates(i) -> P(-+), P(+-) of vertex i now (0, 0 outside
+** the zone)
+*/
+static int sim_activity_rates(lua_State *L) {
+  ltt_sim *u = check_sim(L, 1);
+  tt_activity *a = check_act(L, u);
+  int v = ltt_check_vertex(L, 2, tt_sim_nv(u->s));
+  lua_pushnumber(L, tt_activity_p_on(a, u->s, v));
+  lua_pushnumber(L, tt_activity_p_off(a, u->s, v));
+  return 2;
+}
+
+/*
+** sim:set_active(sel, on): set the state of the selected vertices (every
+** one must be in the zone)
+*/
+static int sim_set_active(lua_State *L) {
+  ltt_sim *u = check_sim(L, 1);
+  tt_activity *a = check_act(L, u);
+  ltt_sel *sel = ltt_sel_check(L, 2, tt_sim_nv(u->s));
+  luaL_checktype(L, 3, LUA_TBOOLEAN);
+  int on = lua_toboolean(L, 3);
+  for (int v = 0; v < sel->nv; v++)
+    if (sel->in[v] && !tt_activity_member(a, v))
+      return luaL_argerror(L, 2, lua_pushfstring(L, "vertex %d is not in the activity zone",
+                                                 v + 1));
+  for (int v = 0; v < sel->nv; v++)
+    if (sel->in[v]) tt_activity_set(a, u->s, v, on);
+  return 0;
+}
+
+/*
+** sim:activity_step([n = 1]): n rounds of switching without sweeps
+*/
+static int sim_activity_step(lua_State *L) {
+  ltt_sim *u = check_sim(L, 1);
+  tt_activity *a = check_act(L, u);
+  lua_Integer n = luaL_optinteger(L, 2, 1);
+  luaL_argcheck(L, n >= 0, 2, "round count must be in [0, inf)");
+  for (lua_Integer i = 0; i < n; i++) tt_activity_step(a, u->s);
+  return 0;
+}
+
+const luaL_Reg ltt_activity_methods[] = {
+  {"activity", sim_activity},
+  {"activity_set", sim_activity_set},
+  {"activity_zone", sim_activity_zone},
+  {"activity_info", sim_activity_info},
+  {"activity_rates", sim_activity_rates},
+  {"activity_step", sim_activity_step},
+  {"set_active", sim_set_active},
+  {NULL, NULL}
+};
