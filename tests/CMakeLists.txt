@@ -61,12 +61,15 @@ target_sources(tt_tests PRIVATE test_analysis.c)
 target_sources(tt_tests PRIVATE test_observe.c)
 
 # The repository itself (label repo): no tracked file refers to a path
-# outside it, and README.md stays short (check_repo.sh).
+# outside it, README.md stays short, and the bindings see only the public
+# kernel header, without include cycles (check_repo.sh).
 add_test(NAME repo_paths
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} paths)
 add_test(NAME readme_length
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} readme)
-set_tests_properties(repo_paths readme_length PROPERTIES LABELS repo)
+add_test(NAME repo_includes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} includes)
+set_tests_properties(repo_paths readme_length repo_includes PROPERTIES LABELS repo)
 set_tests_properties(repo_paths PROPERTIES SKIP_RETURN_CODE 77)
 
 # libFuzzer harnesses of the checkpoint and VTU readers (tests/fuzz/,

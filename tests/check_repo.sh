@@ -12,11 +12,19 @@
 #                              and, from the root, ${PROJECT_SOURCE_DIR}/).
 #                              System paths (/usr, /tmp, /dev, ...) are fine.
 #   check_repo.sh SRC readme   README.md has at most 160 lines.
+#   check_repo.sh SRC includes the API boundary: outside kernel/ and tests/
+#                              no file includes a private kernel header
+#                              (only "tentacle/tentacle.h"), every quoted
+#                              include under bindings/ names the public
+#                              header or a bindings/ header, and the
+#                              bindings' parts do not depend on each other
+#                              in a cycle (part x is x.c with x.h; x
+#                              depends on y when x.c or x.h includes y.h).
 # Binary files (git's own test: a NUL byte) are the only ones skipped.
 # Exit status 0: pass, 1: fail, 77: no git or not a git checkout (skipped).
 set -euo pipefail
-src=${1:?usage: check_repo.sh SRC paths|readme}
-what=${2:?usage: check_repo.sh SRC paths|readme}
+src=${1:?usage: check_repo.sh SRC paths|readme|includes}
+what=${2:?usage: check_repo.sh SRC paths|readme|includes}
 cd "$src"
 
 if [[ $what == readme ]]; then
@@ -27,6 +35,43 @@ if [[ $what == readme ]]; then
     exit 1
   fi
   echo "README.md: $n lines (at most $max)"
+  exit 0
+fi
+if [[ $what == includes ]]; then
+  bad=0
+  # quoted includes of every C file outside kernel/ and tests/, checked
+  # against the private kernel headers (by name) and the bindings' own
+  private=$(cd kernel && ls -- *.h | tr '\n' ' ')
+  own=$(cd bindings && ls -- *.h | tr '\n' ' ')
+  while IFS= read -r msg; do
+    echo "$msg"; bad=1
+  done < <(find . -path ./kernel -prune -o -path ./tests -prune -o -path './build*' -prune \
+                -o -path ./.git -prune -o -type f \( -name '*.c' -o -name '*.h' \) -print |
+           sed 's|^\./||' | sort | xargs -r grep -HE '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' |
+           awk -v private="$private" -v own="$own" '
+             BEGIN { n = split(private, p, " "); for (i = 1; i <= n; i++) priv[p[i]] = 1
+                     n = split(own, o, " "); for (i = 1; i <= n; i++) mine[o[i]] = 1 }
+             { file = $0; sub(/:.*/, "", file); hit = substr($0, length(file) + 2)
+               name = hit; sub(/^[^"]*"/, "", name); sub(/".*/, "", name)
+               base = name; sub(/.*\//, "", base)
+               if (name == "tentacle/tentacle.h") next
+               if (base in priv) print "includes the private kernel header " base ": " file ": " hit
+               else if (file ~ /^bindings\// && !(name in mine))
+                 print "includes a header that is neither the public one nor a bindings/ one: " file ": " hit }')
+  # the dependency graph of the bindings' parts, checked for a cycle by tsort
+  edges=$(for f in bindings/*.c bindings/*.h; do
+    part=$(basename "${f%.*}")
+    grep -E '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' "$f" |
+      sed -E 's/.*"([^"]*)".*/\1/' | while read -r h; do
+        [[ -f bindings/$h ]] && echo "$part ${h%.h}"
+      done
+  done)
+  if ! out=$(printf '%s\n' "$edges" | tsort 2>&1 >/dev/null) || [[ -n $out ]]; then
+    echo "the parts of bindings/ include each other in a cycle:"; echo "$out"; bad=1
+  fi
+  if ((bad)); then exit 1; fi
+  echo "bindings/ includes only the public kernel header; no include cycle among its" \
+       "$(ls bindings/*.c | wc -l) sources"
   exit 0
 fi
 [[ $what == paths ]] || { echo "check_repo.sh: unknown check '$what'" >&2; exit 2; }
