@@ -60,6 +60,9 @@ target_sources(tt_tests PRIVATE test_analysis.c)
 # Tentacle observables (test_observe.c).
 target_sources(tt_tests PRIVATE test_observe.c)
 
+# The public header's setters and head patterns (test_api.c).
+target_sources(tt_tests PRIVATE test_api.c)
+
 # The repository itself (label repo): no tracked file refers to a path
 # outside it, README.md stays short, and the bindings see only the public
 # kernel header, without include cycles (check_repo.sh).
