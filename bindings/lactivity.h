@@ -1,5 +1,6 @@
 /*
-** lactivity.h: the activity methods (sim:activity, activity_set, activity_info ...), for the method table (lactivity.c).
+** lactivity.h: the activity methods (sim:activity, activity_set,
+** activity_info ...), for the method table (lactivity.c).
 */
 #ifndef LACTIVITY_H
 #define LACTIVITY_H

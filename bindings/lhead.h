@@ -1,5 +1,6 @@
 /*
-** lhead.h: pins, directors and the head patterns (sim:pin, set_directors, head), for the method table (lhead.c).
+** lhead.h: pins, directors and the head patterns (sim:pin, set_directors,
+** head), for the method table (lhead.c).
 */
 #ifndef LHEAD_H
 #define LHEAD_H

@@ -62,7 +62,8 @@ static int sim_write_vtu(lua_State *L) {
     if (tt_face_charges(u->s, q, NULL) != TT_OK) q = NULL;  /* degenerate: zeros written */
   }
   char msg[MSG];
-  int st = tt_vtu_write(u->s, u->act ? tt_activity_states(u->act) : NULL, q, path, ascii, msg, sizeof msg);
+  int st = tt_vtu_write(u->s, u->act ? tt_activity_states(u->act) : NULL, q, path, ascii, msg,
+                        sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;

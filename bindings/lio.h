@@ -1,5 +1,6 @@
 /*
-** lio.h: frames, checkpoints, pictures (sim:write_vtu, checkpoint, restore, render), for the method table (lio.c).
+** lio.h: frames, checkpoints, pictures (sim:write_vtu, checkpoint,
+** restore, render), for the method table (lio.c).
 */
 #ifndef LIO_H
 #define LIO_H

@@ -1,5 +1,6 @@
 /*
-** lobserve.h: the tentacle observables (sim:observe, clusters, axis), for the method table (lobserve.c).
+** lobserve.h: the tentacle observables (sim:observe, clusters, axis), for
+** the method table (lobserve.c).
 */
 #ifndef LOBSERVE_H
 #define LOBSERVE_H

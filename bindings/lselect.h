@@ -1,5 +1,6 @@
 /*
-** lselect.h: selection-making methods of the Sim (sim:all, tag, ball, rings, where ...), for the method table (lselect.c).
+** lselect.h: selection-making methods of the Sim (sim:all, tag, ball,
+** rings, where ...), for the method table (lselect.c).
 */
 #ifndef LSELECT_H
 #define LSELECT_H

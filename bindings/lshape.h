@@ -1,5 +1,6 @@
 /*
-** lshape.h: shape modes and vertex curvatures (sim:shape_modes, vertex_curvatures), for the method table (lshape.c).
+** lshape.h: shape modes and vertex curvatures (sim:shape_modes,
+** vertex_curvatures), for the method table (lshape.c).
 */
 #ifndef LSHAPE_H
 #define LSHAPE_H
