@@ -43,7 +43,7 @@ local function pick(t) return t[R(#t)] end
 -- (read from the sources when TENTACLE_SRC is set), else a fixed list
 local keys = {"nu", "seed", "n", "length_ratio", "aniso", "ll", "volume", "pressure", "eps_ll",
   "beta", "temperature", "kv", "v0", "dp", "sigma", "sigma_phi", "moves", "threads", "shift",
-  "rotate", "flip", "kappa", "kpar", "kperp", "cpar", "cperp", "c_on", "label", "apex",
+  "rotate", "flip", "kappa", "kpar", "kperp", "cpar", "cperp", "c_on", "c_perp", "label", "apex",
   "pattern", "rings", "pin", "zone", "fraction", "n0plus", "mu", "f_switch", "local", "initial",
   "initial_fraction", "exclude", "sweeps", "start", "activity", "every", "sample", "hooks",
   "link", "c_ref", "aniso", "grow", "smooth", "min_nv", "min_aspect", "reach", "ascii", "color",
@@ -52,7 +52,8 @@ local src = os.getenv("TENTACLE_SRC")
 if src then
   local seen = {}
   for _, k in ipairs(keys) do seen[k] = true end
-  for _, f in ipairs{"ltentacle.c", "lio.c", "lanalysis.c", "lsel.c"} do
+  for _, f in ipairs{"lsim.c", "lselect.c", "lhead.c", "lactivity.c", "lstage.c", "lio.c",
+                     "lanalysis.c", "lobserve.c", "lshape.c", "lsel.c"} do
     local h = io.open(src .. "/bindings/" .. f)
     if h then
       local text = h:read("a")
