@@ -15,7 +15,7 @@ add_executable(tt_tests
   test_physics.c
   test_bendmodes.c
 )
-target_link_libraries(tt_tests PRIVATE tt_kernel)
+target_link_libraries(tt_tests PRIVATE tt_kernel_internal)
 
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/test_list.h tt_test_lines
      REGEX "^TT_TEST\\(")
@@ -27,7 +27,7 @@ endforeach()
 
 # Benchmark program (prints figures; run by scripts/bench, not by ctest).
 add_executable(tt_bench bench/bench.c)
-target_link_libraries(tt_bench PRIVATE tt_kernel)
+target_link_libraries(tt_bench PRIVATE tt_kernel_internal)
 
 # Frames, checkpoints and pictures (test_io.c) write into the build tree;
 # the VTK read-back of the frames runs when /usr/bin/python3 has vtk
@@ -51,15 +51,18 @@ endif()
 # Speed against accuracy (run by scripts/tradeoff, not by ctest).
 add_executable(tt_tradeoff bench/tradeoff.c fixtures.c)
 target_include_directories(tt_tradeoff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tt_tradeoff PRIVATE tt_kernel)
+target_link_libraries(tt_tradeoff PRIVATE tt_kernel_internal)
 add_executable(tt_pay bench/pay.c)
-target_link_libraries(tt_pay PRIVATE tt_kernel)
+target_link_libraries(tt_pay PRIVATE tt_kernel_internal)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
 
 # Tentacle observables (test_observe.c).
 target_sources(tt_tests PRIVATE test_observe.c)
+
+# The public header's setters and head patterns (test_api.c).
+target_sources(tt_tests PRIVATE test_api.c)
 
 # Lua specs (tests/lua/test_*.lua, busted under stock lua5.4 with
 # LUA_CPATH at the built module; label "lua"), one ctest lua_test_NAME per
@@ -112,12 +115,15 @@ else()
 endif()
 
 # The repository itself (label repo): no tracked file refers to a path
-# outside it, and README.md stays short (check_repo.sh).
+# outside it, README.md stays short, and the bindings see only the public
+# kernel header, without include cycles (check_repo.sh).
 add_test(NAME repo_paths
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} paths)
 add_test(NAME readme_length
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} readme)
-set_tests_properties(repo_paths readme_length PROPERTIES LABELS repo)
+add_test(NAME repo_includes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} includes)
+set_tests_properties(repo_paths readme_length repo_includes PROPERTIES LABELS repo)
 set_tests_properties(repo_paths PROPERTIES SKIP_RETURN_CODE 77)
 
 # libFuzzer harnesses of the checkpoint and VTU readers (tests/fuzz/,
@@ -141,7 +147,8 @@ if(TT_CLANG AND NOT TT_SANITIZE AND NOT TT_TSAN)
 endif()
 if(tt_fuzzer_ok)
   set(tt_fuzz_dir ${CMAKE_CURRENT_BINARY_DIR}/file-fuzz)
-  file(GLOB tt_kernel_sources ${PROJECT_SOURCE_DIR}/kernel/*.[ch])
+  file(GLOB tt_kernel_sources ${PROJECT_SOURCE_DIR}/kernel/*.[ch]
+       ${PROJECT_SOURCE_DIR}/kernel/include/tentacle/*.h)
   add_custom_command(
     OUTPUT ${tt_fuzz_dir}/fuzz_checkpoint ${tt_fuzz_dir}/fuzz_vtu
     COMMAND ${CMAKE_COMMAND} -E env CLANG=${TT_CLANG}
