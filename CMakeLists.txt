@@ -50,3 +50,57 @@ enable_testing()
 add_subdirectory(kernel)
 add_subdirectory(bindings)
 add_subdirectory(tests)
+
+# ---- installation: cmake --install build --prefix P ----
+# P/bin/tentacle                    the host program
+# P/lib/libtentacle.a               the kernel (static: see docs/install.md)
+# P/include/tentacle/*.h            its headers (TT_INSTALL_HEADERS)
+# P/lib/pkgconfig/tentacle.pc       for pkg-config (relocatable: ${pcfiledir})
+# P/lib/lua/5.4/tentacle.so         the Lua C module (require "tentacle")
+# P/share/lua/5.4/tentacle/*.lua    the Lua modules (require "tentacle.run", ...)
+# P/share/tentacle/protocols/*.lua  the protocols (tentacle run aster)
+# P/share/doc/tentacle/             docs/
+# The host finds the Lua modules and protocols relative to its own place
+# (P/bin/..), so the prefix can move after installing.
+set(TT_INSTALL_LUA_CMOD lib/lua/5.4)
+set(TT_INSTALL_LUA_LMOD share/lua/5.4/tentacle)
+# The kernel headers a program compiles against. Today every kernel header
+# (they include each other); once the public header exists this becomes
+# that one file, e.g. kernel/include/tentacle/tentacle.h.
+file(GLOB TT_INSTALL_HEADERS ${PROJECT_SOURCE_DIR}/kernel/*.h)
+
+set_target_properties(tt_kernel PROPERTIES OUTPUT_NAME tentacle)
+install(TARGETS tentacle RUNTIME DESTINATION bin)
+install(TARGETS tt_kernel ARCHIVE DESTINATION lib)
+install(FILES ${TT_INSTALL_HEADERS} DESTINATION include/tentacle)
+install(TARGETS tentacle_module LIBRARY DESTINATION ${TT_INSTALL_LUA_CMOD})
+install(FILES ${TT_LUA_MODULES} DESTINATION ${TT_INSTALL_LUA_LMOD})
+install(FILES ${TT_PROTOCOLS} DESTINATION share/tentacle/protocols)
+install(DIRECTORY docs/ DESTINATION share/doc/tentacle FILES_MATCHING PATTERN "*.md"
+        PATTERN "*.png")
+
+# tentacle.pc: the static kernel needs its dependencies on the link line,
+# so they are Requires (not .private): pkg-config --cflags --libs tentacle
+# (zlib and cairo when the kernel was built with them)
+set(TT_PC_REQUIRES gsl)
+get_target_property(tt_kernel_libs tt_kernel INTERFACE_LINK_LIBRARIES)
+if("ZLIB::ZLIB" IN_LIST tt_kernel_libs)
+  string(APPEND TT_PC_REQUIRES " zlib")
+endif()
+if("PkgConfig::CAIRO" IN_LIST tt_kernel_libs)
+  string(APPEND TT_PC_REQUIRES " cairo")
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/kernel/tentacle.pc.in ${PROJECT_BINARY_DIR}/tentacle.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/tentacle.pc DESTINATION lib/pkgconfig)
+
+# The installed package from outside the source tree (tests/install/run.sh):
+# the host runs a protocol, stock lua5.4 requires the modules, a C program
+# links through pkg-config. Each installs into its own prefix under
+# build/install-test.
+find_program(TT_PKG_CONFIG NAMES pkg-config)
+foreach(what host lua pkgconfig)
+  add_test(NAME install_${what}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/install-test ${what})
+  set_tests_properties(install_${what} PROPERTIES LABELS install TIMEOUT 120)
+endforeach()

@@ -15,6 +15,26 @@ endif()
 
 set(tt_lua_sources ltentacle.c lsel.c lparams.c lio.c lanalysis.c lobserve.c lshape.c)
 
+# The package's Lua modules (bindings/lua/tentacle/*.lua: require
+# "tentacle.run", "tentacle.hydra", ...) and the protocols, staged in the
+# build tree where they are installed relative to the program: the host
+# looks in PREFIX/share (PREFIX the directory above its own), which for
+# build/bindings/tentacle is build/share, as for an installed P/bin/tentacle.
+get_filename_component(TT_STAGE ${CMAKE_CURRENT_BINARY_DIR} DIRECTORY)
+set(TT_STAGE ${TT_STAGE} PARENT_SCOPE)
+file(GLOB TT_LUA_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/tentacle/*.lua)
+file(GLOB TT_PROTOCOLS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/protocols/*.lua)
+set(TT_LUA_MODULES ${TT_LUA_MODULES} PARENT_SCOPE)
+set(TT_PROTOCOLS ${TT_PROTOCOLS} PARENT_SCOPE)
+foreach(f ${TT_LUA_MODULES})
+  get_filename_component(n ${f} NAME)
+  configure_file(${f} ${TT_STAGE}/share/lua/5.4/tentacle/${n} COPYONLY)
+endforeach()
+foreach(f ${TT_PROTOCOLS})
+  get_filename_component(n ${f} NAME)
+  configure_file(${f} ${TT_STAGE}/share/tentacle/protocols/${n} COPYONLY)
+endforeach()
+
 # the binding code, compiled once (position independent) for both targets
 add_library(tt_lua OBJECT ${tt_lua_sources})
 target_include_directories(tt_lua PUBLIC ${TT_LUA_INCLUDE})
@@ -49,7 +69,7 @@ set_target_properties(tentacle PROPERTIES ENABLE_EXPORTS ON)
 find_program(TT_LUA_INTERPRETER NAMES lua5.4 lua)
 if(TT_LUA_INTERPRETER)
   file(GLOB tt_lua_tests ${PROJECT_SOURCE_DIR}/tests/lua/test_*.lua)
-  set(tt_lua_env "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so;LUA_PATH=${PROJECT_SOURCE_DIR}/tests/lua/?.lua\\;${PROJECT_SOURCE_DIR}/protocols/?.lua;TENTACLE_HOST=$<TARGET_FILE:tentacle>;TENTACLE_SRC=${PROJECT_SOURCE_DIR};TENTACLE_TMP=${CMAKE_CURRENT_BINARY_DIR}/lua-tmp")
+  set(tt_lua_env "LUA_CPATH=$<TARGET_FILE_DIR:tentacle_module>/?.so\\;\\;;LUA_PATH=${PROJECT_SOURCE_DIR}/tests/lua/?.lua\\;${TT_STAGE}/share/lua/5.4/?.lua\\;${TT_STAGE}/share/lua/5.4/?/init.lua\\;\\;;TENTACLE_HOST=$<TARGET_FILE:tentacle>;TENTACLE_SRC=${PROJECT_SOURCE_DIR};TENTACLE_TMP=${CMAKE_CURRENT_BINARY_DIR}/lua-tmp")
   foreach(t ${tt_lua_tests})
     get_filename_component(name ${t} NAME_WE)
     add_test(NAME lua_${name} COMMAND ${TT_LUA_INTERPRETER} ${t}

@@ -15,6 +15,16 @@
 int host_run_script(lua_State *L, const char *mode, const char *script, int argc, char **argv,
                     char *err, size_t n);
 
+/* the installation prefix (the directory above the program's), or NULL
+** when the program cannot find itself */
+const char *host_prefix(void);
+/* package.path and cpath = PREFIX's share/lua/5.4 and lib/lua/5.4
+** first, then what they were (LUA_PATH, LUA_CPATH or Lua's defaults) */
+void host_set_paths(lua_State *L);
+/* name, or PREFIX/share/tentacle/protocols/name[.lua] (into buf, n
+** bytes) when no file name exists and name has no '/' */
+const char *host_protocol(const char *name, char *buf, size_t n);
+
 /* tentacle sweep ARGS...: the exit status */
 int host_sweep(int argc, char **argv);
 

@@ -397,6 +397,7 @@ int host_sweep(int argc, char **argv) {
     return 1;
   }
   luaL_openlibs(L);
+  host_set_paths(L);
   luaL_requiref(L, "tentacle", luaopen_tentacle, 1);
   lua_pop(L, 1);
   lua_pushcfunction(L, traceback);

@@ -18,6 +18,7 @@ status.
 local host = ...
 local argv = table.pack(select(2, ...))
 local tentacle = require "tentacle"
+local fmt_time = require("tentacle.run").fmt_time  -- the progress lines' ETA
 
 local FORMAT = 1  -- of sweep.json
 
@@ -44,14 +45,6 @@ local function in_path(cmd)
 end
 
 local function iso(t) return os.date("!%Y-%m-%dT%H:%M:%SZ", math.floor(t)) end
-
-local function fmt_time(t)
-  if not (t >= 0 and t < 1e9) then return "?" end
-  t = math.floor(t + 0.5)
-  if t >= 3600 then return string.format("%dh%02dm", t // 3600, t % 3600 // 60) end
-  if t >= 60 then return string.format("%dm%02ds", t // 60, t % 60) end
-  return string.format("%ds", t)
-end
 
 local function boolean_arg(name, v)
   if v == "1" or v == "true" then return true end

@@ -12,7 +12,13 @@
 ** file:line, the message and a traceback and exits 1, leaving whatever
 ** was written intact. After SIGINT / SIGTERM during a stage the script
 ** finishes its outputs and the program exits 130.
+** The program finds the package's Lua modules and protocols relative to
+** its own location: PREFIX is the directory above the one holding it
+** (P for an installed P/bin/tentacle, the build tree for
+** build/bindings/tentacle, where the build stages them the same way).
 */
+#define _POSIX_C_SOURCE 200809L
+
 #include "host.h"
 #include "ltt.h"
 
@@ -21,6 +27,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 static const char *progname = "tentacle";
 
@@ -39,13 +47,17 @@ static void usage(FILE *f) {
           "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
           "DIR/params.json with its parameters, seed and version. DIR is locked\n"
           "while the run lasts; a new run into a DIR holding a run needs overwrite=1\n"
-          "(which removes that run's outputs first). The script's\n"
-          "directory is searched first by require (for protocols/hydra.lua).\n"
+          "(which removes that run's outputs first). require finds the package's\n"
+          "modules (tentacle.run, tentacle.hydra, ...) in PREFIX/share/lua/5.4;\n"
+          "PROTOCOL may also name an installed one (aster, ring, vesicle, ...:\n"
+          "PREFIX/share/tentacle/protocols), PREFIX being the directory above\n"
+          "the program's (%s).\n"
           "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
           "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
           "  min= max= (colour range; each end not given is the data's)\n"
           "sweep: see docs/sweep.md\n",
-          progname, progname, progname, progname, progname, progname, progname, progname);
+          progname, progname, progname, progname, progname, progname, progname, progname,
+          host_prefix() ? host_prefix() : "unknown");
 }
 
 /* message handler: the error with a traceback (once), objects with
@@ -94,16 +106,53 @@ static void set_host(lua_State *L, const char *mode, const char *script, int arg
   lua_setglobal(L, "arg");
 }
 
-/* package.path = "<script dir>/?.lua;" .. package.path */
-static void add_script_dir(lua_State *L, const char *script) {
-  const char *slash = strrchr(script, '/');
+const char *host_prefix(void) {
+  static char prefix[4096];
+  static int done;
+  if (!done) {
+    done = 1;
+    ssize_t n = readlink("/proc/self/exe", prefix, sizeof prefix - 1);
+    if (n <= 0 || (size_t)n >= sizeof prefix - 1) {
+      prefix[0] = '\0';
+    } else {
+      prefix[n] = '\0';
+      for (int up = 0; up < 2; up++) {  /* PREFIX/bin/tentacle -> PREFIX */
+        char *slash = strrchr(prefix, '/');
+        if (!slash) { prefix[0] = '\0'; break; }
+        *slash = '\0';
+      }
+      if (!prefix[0] && n > 0) strcpy(prefix, "/");
+    }
+  }
+  return prefix[0] ? prefix : NULL;
+}
+
+void host_set_paths(lua_State *L) {
+  const char *p = host_prefix();
+  if (!p) return;
   lua_getglobal(L, "package");
-  if (slash) lua_pushlstring(L, script, (size_t)(slash - script));
-  else lua_pushliteral(L, ".");
-  lua_getfield(L, -2, "path");
-  lua_pushfstring(L, "%s/?.lua;%s", lua_tostring(L, -2), lua_tostring(L, -1));
-  lua_setfield(L, -4, "path");
+  lua_getfield(L, -1, "path");
+  lua_pushfstring(L, "%s/share/lua/5.4/?.lua;%s/share/lua/5.4/?/init.lua;%s", p, p,
+                  lua_tostring(L, -1));
+  lua_setfield(L, -3, "path");
+  lua_getfield(L, -2, "cpath");
+  lua_pushfstring(L, "%s/lib/lua/5.4/?.so;%s", p, lua_tostring(L, -1));
+  lua_setfield(L, -4, "cpath");
   lua_pop(L, 3);
+}
+
+/* an installed protocol named by NAME or NAME.lua (no '/') when no file
+** NAME exists: PREFIX/share/tentacle/protocols/NAME[.lua] into buf (n
+** bytes); else name itself */
+const char *host_protocol(const char *name, char *buf, size_t n) {
+  struct stat st;
+  const char *p = host_prefix();
+  if (!p || strchr(name, '/') || stat(name, &st) == 0) return name;
+  for (int ext = 0; ext < 2; ext++) {
+    int k = snprintf(buf, n, "%s/share/tentacle/protocols/%s%s", p, name, ext ? ".lua" : "");
+    if (k > 0 && (size_t)k < n && stat(buf, &st) == 0 && S_ISREG(st.st_mode)) return buf;
+  }
+  return name;
 }
 
 /* 0 ok, 1 script error, 130 interrupted. The error message goes to
@@ -113,8 +162,8 @@ int host_run_script(lua_State *L, const char *mode, const char *script, int argc
   luaL_openlibs(L);
   luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
   lua_pop(L, 1);
+  host_set_paths(L);
   set_host(L, mode, script, argc, argv);
-  add_script_dir(L, script);
   lua_pushcfunction(L, msghandler);
   int h = lua_gettop(L);
   if (luaL_loadfile(L, script) != LUA_OK) {
@@ -241,6 +290,8 @@ int main(int argc, char **argv) {
       usage(stderr);
       return 2;
     }
+    char path[4096];
+    argv[2] = (char *)host_protocol(argv[2], path, sizeof path);
     return host_sweep(argc - 2, argv + 2);
   }
   int run = !strcmp(cmd, "run"), params = !strcmp(cmd, "params"), check = !strcmp(cmd, "check");
@@ -252,7 +303,9 @@ int main(int argc, char **argv) {
   }
   lua_State *L = new_state();
   if (!L) return 1;
-  int status = host_run_script(L, run ? "run" : params ? "params" : "check", argv[2], argc - 3,
+  char path[4096];
+  const char *script = host_protocol(argv[2], path, sizeof path);
+  int status = host_run_script(L, run ? "run" : params ? "params" : "check", script, argc - 3,
                                argv + 3, NULL, 0);
   lua_close(L);
   return status;

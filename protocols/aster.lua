@@ -14,7 +14,7 @@ the alternative reading of the coefficients).
   tentacle run protocols/aster.lua [name=value ...]
   tentacle params protocols/aster.lua
 ]]
-local hydra = require "hydra"
+local hydra = require "tentacle.hydra"
 
 local P = hydra.declare{
   protocol = "aster",

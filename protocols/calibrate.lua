@@ -19,7 +19,8 @@ The curve is a sweep of these runs (docs/sweep.md), then the plot:
   tentacle run protocols/calibrate.lua fraction=0.7 seed=3    (one point)
 ]]
 local tentacle = require "tentacle"
-local hydra = require "hydra"
+local hydra = require "tentacle.hydra"
+local run = require "tentacle.run"
 
 local P = hydra.declare{
   protocol = "calibrate",
@@ -46,7 +47,7 @@ local start = P.equilibrate + P.sweeps - math.floor(P.measure * P.sweeps)
 -- <N+>/N over the measured part, from the whole series (every invocation)
 local function measure(summary)
   local sum, sum2, count = 0.0, 0.0, 0
-  for _, row in ipairs(hydra.read_series(P.out .. "/series.csv")) do
+  for _, row in ipairs(run.read_series(P.out .. "/series.csv")) do
     if row.sweep > start then
       sum, sum2, count = sum + row.fraction, sum2 + row.fraction ^ 2, count + 1
     end

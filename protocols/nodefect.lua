@@ -8,7 +8,7 @@ paper still finds tubes: the activity, not the defect, drives them.
 
   tentacle run protocols/nodefect.lua [name=value ...]
 ]]
-local hydra = require "hydra"
+local hydra = require "tentacle.hydra"
 
 local P = hydra.declare{
   protocol = "nodefect",

@@ -6,7 +6,7 @@ growth: fluidity is an essential ingredient.
 
   tentacle run protocols/noflip.lua [name=value ...]
 ]]
-local hydra = require "hydra"
+local hydra = require "tentacle.hydra"
 
 local P = hydra.declare{
   protocol = "noflip",

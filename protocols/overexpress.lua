@@ -11,7 +11,7 @@ the stiff trunk of the other scenarios.
 
   tentacle run protocols/overexpress.lua [name=value ...]
 ]]
-local hydra = require "hydra"
+local hydra = require "tentacle.hydra"
 
 local P = hydra.declare{
   protocol = "overexpress",

@@ -8,7 +8,7 @@ defect is not what nucleates them.
 
   tentacle run protocols/ring.lua [name=value ...]
 ]]
-local hydra = require "hydra"
+local hydra = require "tentacle.hydra"
 
 local P = hydra.declare{
   protocol = "ring",

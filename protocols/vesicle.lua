@@ -1,7 +1,7 @@
 --[[
 vesicle.lua: the smallest complete protocol: a plain Helfrich vesicle, a
 fluid icosphere with isotropic bending only (no directors, no activity),
-run through the shared run helper (hydra.run: series.csv every
+run through the shared run driver (tentacle.run: series.csv every
 sample_every sweeps, frames, checkpoints, summary.json, final.png). Not
 a scenario of the paper; a check that the membrane alone is a stable,
 fluctuating sphere.
@@ -9,7 +9,7 @@ fluctuating sphere.
   tentacle run protocols/vesicle.lua [nu=8] [kappa=10] [sweeps=2000]
 ]]
 local tentacle = require "tentacle"
-local hydra = require "hydra"
+local run = require "tentacle.run"
 
 local decl = {
   protocol = "vesicle",
@@ -20,14 +20,14 @@ local decl = {
   {"sample_every", "integer", 50, "sweeps", "sampling interval", min = 1},
   {"temperature", "number", 1, "kT", "temperature", above = 0},
 }
-for _, d in ipairs(hydra.run_params()) do decl[#decl + 1] = d end
+for _, d in ipairs(run.params()) do decl[#decl + 1] = d end
 local P = tentacle.params(decl)
 
 local sim = tentacle.icosphere{nu = P.nu, seed = P.seed}
 sim:set{temperature = P.temperature}
 sim:set_vertex(sim:all(), {kappa = P.kappa})
 
-local r = hydra.run(sim, P, nil, {stages = {{name = "run", sweeps = P.sweeps, activity = false}}})
+local r = run.run(sim, P, nil, {stages = {{name = "run", sweeps = P.sweeps, activity = false}}})
 print(string.format("vesicle: N = %d, %d sweeps%s, E = %.2f kT (8 pi kappa = %.2f), A = %.1f, V = %.1f",
   sim:size(), r.sweeps, r.interrupted and " (interrupted)" or "", sim:energy().total,
   8 * math.pi * P.kappa, sim:area(), sim:volume()))

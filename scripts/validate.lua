@@ -25,8 +25,7 @@ and the raw series summaries to <out>/ (spectrum.dat, results.json).
 local tentacle = require "tentacle"
 
 local here = (arg and arg[0] or ""):match("^(.*)/[^/]*$") or "."
-package.path = here .. "/../protocols/?.lua;" .. package.path
-local stats = require "stats"
+local stats = require "tentacle.stats"
 
 local P = tentacle.params{
   protocol = "validate",

@@ -6,8 +6,8 @@
 -- a short aster run writes the logs and the summary's observables.
 local T = require "check"
 local tentacle = require "tentacle"
-local observe = require "observe"
-local hydra = require "hydra"
+local observe = require "tentacle.observe"
+local hydra = require "tentacle.run"
 
 local PI = math.pi
 local function deg(x) return x * PI / 180 end

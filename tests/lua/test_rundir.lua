@@ -8,7 +8,7 @@
 -- run through the host writes ASCII frames, which VTK must read too.
 local T = require "check"
 local tentacle = require "tentacle"
-local hydra = require "hydra"
+local hydra = require "tentacle.run"
 
 local dir = T.tmp .. "/rundir"
 os.execute("rm -rf '" .. dir .. "' '" .. dir .. "-ascii'")

@@ -56,8 +56,7 @@ T.eq(rc, 0, "resumed after the limit is gone\n" .. out)
 T.ok(T.read(tmp .. "/limited/series.csv") == full, "series.csv identical to the uninterrupted run")
 T.ok(tentacle.read_json(tmp .. "/limited/summary.json").complete, "complete after the resume")
 -- the writer itself, on a device that is always full
-package.path = proto .. "?.lua;" .. package.path
-local hydra = require "hydra"
+local hydra = require "tentacle.run"
 T.raises(function() hydra.series("/dev/full", {"a", "b"}) end, "/dev/full: flush failed")
 
 -- 5. the lock and overwrite=1
@@ -155,7 +154,7 @@ os.remove(kdir .. "/checkpoint.tt")
 rc, out = run("aster", "resume=" .. kdir)
 T.ok(rc == 1 and out:find("start it again with the same parameters and overwrite=1", 1, true), out)
 -- stock lua5.4: an interrupted run exits 130 like the host
-local lua = "LUA_PATH='" .. proto .. "?.lua;;' lua5.4 '" .. proto .. "vesicle.lua' "
+local lua = "lua5.4 '" .. proto .. "vesicle.lua' "
 rc = T.sh("cd '" .. tmp .. "' && (" .. lua .. long .. " overwrite=1 out=" .. tmp .. "/stock2 & " ..
           "c=$!; i=0; while [ ! -f '" .. tmp .. "/stock2/checkpoint.tt' ] && [ $i -lt 200 ]; " ..
           "do sleep 0.05; i=$((i+1)); done; " ..

@@ -1,7 +1,7 @@
 -- test_stats.lua: the time-series statistics of protocols/stats.lua against
 -- processes whose answers are known in closed form
 local T = require "check"
-local stats = require "stats"
+local stats = require "tentacle.stats"
 
 -- an AR(1) series x_t = phi x_t-1 + e_t (unit normal e) has variance
 -- 1 / (1 - phi^2) and integrated autocorrelation time (1 + phi) / (2 (1 -

@@ -9,9 +9,8 @@ count against the active selection. One line per check goes to
 soak.csv in out; the last line to stdout gives the totals. Exit 1 at
 the first failed check. ]]
 local tentacle = require "tentacle"
-local root = (arg and arg[0] or ""):match("^(.*)/tests/soak/[^/]*$") or "."
-package.path = root .. "/protocols/?.lua;" .. package.path
-local hydra = require "hydra"
+local hydra = require "tentacle.hydra"
+local run = require "tentacle.run"
 
 local P = hydra.declare{
   protocol = "soak",
@@ -23,8 +22,8 @@ local P = hydra.declare{
   },
 }
 local sim = hydra.build(P)
-local csv = hydra.series(P.out .. "/soak.csv", {"sweep", "seconds", "e_running", "e_full",
-                                                "drift", "rel_drift", "area", "volume", "nplus"})
+local csv = run.series(P.out .. "/soak.csv", {"sweep", "seconds", "e_running", "e_full",
+                                              "drift", "rel_drift", "area", "volume", "nplus"})
 local t0 = tentacle.clock()
 local checks, worst = 0, 0
 local function check(k)

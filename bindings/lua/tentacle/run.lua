@@ -1,346 +1,51 @@
 --[[
-hydra.lua: the shared pieces of the hydra protocols (Mukherjee & Sain,
-"Actin driven morphogenesis in hydra"; docs/model.md section 6).
+run.lua: the run driver every protocol shares (require "tentacle.run").
 
-  hydra.declare{protocol=, about=, defaults={...}, extra={...}} -> P
-      declares the shared parameters (the paper's values as defaults) plus
-      a protocol's own, and returns their values
-  hydra.coefficients(P) -> the energy coefficients of the chosen reading
-  hydra.build(P [, {active = "cap" | "all" | "none"}]) -> sim, Z
-      the body plan, zones, head defect and activity; Z holds the zone
-      selections (cap, body, head, zone) and the geometry (sim:info())
-  hydra.run_params() -> the declarations every run has (frame_every,
+  run.params() -> the declarations every run has (frame_every,
       frame_format, checkpoint_every, checkpoint_seconds, stop_after,
-      picture_size, picture_view, and observe.params()); hydra.declare
-      adds them
-  hydra.series(path, columns [, keep]) -> a CSV writer (:row(t), :close())
-  hydra.read_series(path) -> the rows of a series.csv
-  hydra.sample(sim, stage, c_ref [, ctx]) -> one row of hydra.COLUMNS
-      (with ctx, an observe.context, the observables' columns too)
-  hydra.analyse(sim, c_ref) -> charged defects, tubes, total charge
-  hydra.run(sim, P, Z [, {stages =, hooks =, quiet =, on_sample =,
-      summary =}]) -> result
+      picture_size, picture_view, and the observables' settings of
+      tentacle.observe); a protocol appends them to its own
+  run.run(sim, P [, Z] [, {stages =, hooks =, quiet =, on_sample =,
+      summary =, c_ref =}]) -> result
       the stages (default: equilibrate with the activity off, then the
       production run with it on) and the whole run directory: series.csv,
       frames/ and run.pvd, checkpoint.tt (and resume=DIR), summary.json,
       final.png, the progress line
+  run.sample(sim, stage, c_ref [, ctx]) -> one row of run.COLUMNS
+      (with ctx, an observe.context, the observables' columns too)
+  run.analyse(sim, c_ref) -> charged defects, tubes, total charge
+  run.series(path, columns [, keep]) -> a CSV writer (tentacle.series)
+  run.read_series(path) -> the rows of a series.csv
+  run.fmt_time(seconds) -> "1h02m", "3m05s", "42s" (progress lines)
 
-Body plan: a short cylinder (tag cylinder) capped by a hemisphere (cap,
-with the apex on top) and a nearly flat foot (foot). The body (cylinder
-and foot) gets kappa = body_ratio x the cap's kappa so only the cap
-deforms. Directors start axial on the cylinder, radial on the foot (a +1
-aster at the foot pole) and random (or meridional, cap_directors=axial)
-on the cap. The head is the apex and its two rings: pinned, stiff, cperp
-0, directors set by the defect pattern (aster, ring; none leaves the head
-an ordinary cap region). The activity zone is the cap without the head;
-N0+ = fraction x N of its vertices start active, at random, excluding the
-head.
-
-Zones are labels (zones=label: decided once, they travel with the
-vertices) or a geometric rule (zones=geometry: every rezone_every sweeps,
-the vertices above the cap's base z_cap are cap, the rest body; kappa and
-the activity zone follow), since the paper notes that vertices are drawn
-from the cylinder into the growing tubes.
-
-Coefficients: reading=literal takes kpar, kperp, eps_ll in the form of
-docs/model.md section 3 (kpar/2 (H_par - cpar)^2, -eps cos^2); reading=r2010
-reads the paper's numbers in the R2010 lineage's form (no 1/2, -eps P2),
-i.e. kpar x 2, kperp x 2, eps_ll x 1.5 here (20, 30, 6 -> 40, 60, 9).
+P is the table tentacle.params returned; the driver reads P.out,
+P.equilibrate and P.sweeps (the default stages), P.sample_every, P.quiet,
+the run.params() settings and, for the tube detector's curvature, P.c_perp
+when it is positive (opts.c_ref instead when given). Z, when given, is the
+body plan of tentacle.hydra (the observables' body frame and apex).
 ]]
 local tentacle = require "tentacle"
-local observe = require "observe"
+local observe = require "tentacle.observe"
+local series = require "tentacle.series"
 
-local hydra = {}
+local run = {}
 
-local PI = math.pi
-
--- zone labels (sim:label); build tags start as labels apex=1, cap=2,
--- cylinder=3, foot=4
-hydra.LABEL = {cap = 2, body = 3, head = 5}
-
--- the shared declarations; a protocol's defaults replace the defaults here
-local function shared()
-  return {
-    {"n", "integer", 4000, "vertices", "approximate vertex count of the body plan",
-     min = 200, max = 1000000},
-    {"length_ratio", "number", 1.5, "1", "cylinder length over radius", min = 0.25, max = 10},
-    {"sweeps", "integer", 20000, "sweeps", "production sweeps (activity on)", min = 0},
-    {"equilibrate", "integer", 1000, "sweeps", "sweeps before the activity starts", min = 0},
-    {"sample_every", "integer", 100, "sweeps", "sampling interval of series.csv", min = 1},
-    {"reading", "string", "literal", "",
-     "how to read kpar, kperp, eps_ll (docs/model.md section 3)",
-     choices = {"literal", "r2010"}},
-    {"kappa", "number", 10, "kT", "bending rigidity of the cap", min = 0},
-    {"body_ratio", "number", 100, "1", "body (and head) kappa over cap kappa", min = 0},
-    {"kpar", "number", 20, "kT", "anisotropic rigidity along the director", min = 0},
-    {"kperp", "number", 30, "kT", "anisotropic rigidity across the director", min = 0},
-    {"eps_ll", "number", 6, "kT", "Lebwohl-Lasher coupling"},
-    {"c_perp", "number", 1.0, "1/a0", "spontaneous curvature across the director when active"},
-    {"fraction", "number", 0.9, "1", "N0+/N, target fraction of active zone vertices",
-     min = 0, max = 1},
-    {"mu_n", "number", 50, "1", "mu x N (mu = mu_n / N, N = zone size)", min = 0},
-    {"f_switch", "number", 0.1, "1", "fraction of the zone tried after each sweep",
-     min = 0, max = 1},
-    {"local", "boolean", true, "", "include the neighbour factor n+/n (false: mean field)"},
-    {"defect", "string", "aster", "", "pattern pinned at the head",
-     choices = {"aster", "ring", "none"}},
-    {"zones", "string", "label", "", "zones travel with vertices (label) or follow z (geometry)",
-     choices = {"label", "geometry"}},
-    {"rezone_every", "integer", 100, "sweeps", "interval of re-applying the geometric zones",
-     min = 1},
-    {"cap_directors", "string", "random", "", "initial cap directors",
-     choices = {"random", "axial"}},
-    {"flips", "boolean", true, "", "link flips on (membrane fluidity)"},
-    {"temperature", "number", 1, "kT", "temperature (beta = 1/T)", above = 0},
-    {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0, max = 1},
-    {"sigma_phi", "number", 0.5, "rad", "half width of a director rotation", above = 0, max = PI},
-    {"threads", "integer", 1, "", "1: serial sweeps; 2: each sweep in two halves on two threads",
-     min = 1, max = 2},
-  }
-end
-
---[[ hydra.declare{protocol = name, about = text, defaults = {name = value},
-extra = {declarations}} -> P: the shared declarations with the protocol's
-defaults, then its own; raises for a default naming no parameter ]]
-function hydra.declare(spec)
-  local decl = shared()
-  for _, d in ipairs(hydra.run_params()) do decl[#decl + 1] = d end
-  for _, d in ipairs(spec.extra or {}) do decl[#decl + 1] = d end
-  local byname = {}
-  for _, d in ipairs(decl) do byname[d[1]] = d end
-  for k, v in pairs(spec.defaults or {}) do
-    local d = byname[k]
-    if not d then error("hydra.declare: default for undeclared parameter '" .. k .. "'", 2) end
-    d[3] = v
-  end
-  decl.protocol = spec.protocol
-  decl.about = spec.about
-  local P = tentacle.params(decl)
-  return P
-end
-
---[[ hydra.coefficients(P) -> {kappa_cap, kappa_body, kpar, kperp, eps_ll},
-in the form of docs/model.md section 3 ]]
-function hydra.coefficients(P)
-  local c = {kappa_cap = P.kappa, kappa_body = P.kappa * P.body_ratio,
-             kpar = P.kpar, kperp = P.kperp, eps_ll = P.eps_ll}
-  if P.reading == "r2010" then
-    c.kpar, c.kperp, c.eps_ll = 2 * P.kpar, 2 * P.kperp, 1.5 * P.eps_ll
-  end
-  return c
-end
-
--- directors of the body plan: axial on the cylinder and rim, radial on
--- the flat foot (a +1 aster at its pole); meridional on the cap (axial)
-local function body_director(_, x, y, _, _, _, nz)
-  if math.abs(nz) > 0.9 then  -- the flat foot
-    if x * x + y * y < 1e-12 then return 1, 0, 0 end
-    return x, y, 0
-  end
-  return 0, 0, 1
-end
-
--- the cap vertices by the geometric rule: z >= z_cap
-local function cap_by_place(sim, Z)
-  return sim:halfspace({0, 0, 1}, Z.z_cap - 1e-9)
-end
-
--- kappa (and labels) on the zones; the head stays stiff
-local function apply_zones(sim, Z, C)
-  sim:set_vertex(Z.cap, {kappa = C.kappa_cap, label = hydra.LABEL.cap})
-  sim:set_vertex(Z.body, {kappa = C.kappa_body, label = hydra.LABEL.body})
-  if Z.pinned_head then
-    sim:set_vertex(Z.head, {kappa = C.kappa_body, label = hydra.LABEL.head})
-  end
-end
-
---[[ hydra.build(P [, opts]) -> sim, Z. opts.active: "cap" (default: the
-activity zone is the cap without the head), "all" (every vertex, the head
-included, carries cperp = c_perp, no switching), "everywhere" (the
-activity zone is every vertex outside the head) or "none" (no activity) ]]
-function hydra.build(P, opts)
-  opts = opts or {}
-  local active = opts.active or "cap"
-  local C = hydra.coefficients(P)
-  for _, k in ipairs{"kappa_cap", "kappa_body", "kpar", "kperp", "eps_ll"} do
-    if not (C[k] > -math.huge and C[k] < math.huge) then
-      tentacle.fatal(string.format("hydra: the coefficient %s = %s is not finite (kappa %s, " ..
-                                   "body_ratio %s, reading %s): give smaller values", k,
-                                   tostring(C[k]), tostring(P.kappa), tostring(P.body_ratio),
-                                   P.reading))
-    end
-  end
-  local sim = tentacle.hydra{n = P.n, length_ratio = P.length_ratio, seed = P.seed}
-  local Z = sim:info()
-  sim:set_terms{aniso = true, ll = true}
-  sim:set{eps_ll = C.eps_ll, temperature = P.temperature, sigma = P.sigma,
-          sigma_phi = P.sigma_phi, moves = {flip = P.flips}, threads = P.threads}
-  sim:set_vertex(sim:all(), {kpar = C.kpar, kperp = C.kperp, cpar = 0})
-  Z.cap = sim:tag("cap", "apex")
-  Z.body = sim:tag("cylinder", "foot")
-  -- initial directors: the body plan, then the cap's choice
-  sim:set_directors(sim:all(), body_director)
-  if P.cap_directors == "random" then sim:set_directors(Z.cap, "random") end
-  -- the head defect (the pattern pins it unless 'none')
-  Z.head = sim:head{apex = Z.apex, pattern = P.defect}
-  Z.pinned_head = P.defect ~= "none"
-  apply_zones(sim, Z, C)
-  Z.C = C
-  Z.active = active
-  Z.frame = observe.frame_reference(sim, Z)
-  -- activity
-  if active == "all" then
-    -- every vertex active for the whole run (no switching): an activity
-    -- zone of all vertices, all of them on, so frames colour them active
-    Z.zone = sim:all()
-    Z.initial = #Z.zone
-    sim:activity{zone = Z.zone, fraction = 1, c_on = P.c_perp, f_switch = 0,
-                 initial = Z.initial}
-  elseif active ~= "none" then
-    local zone = active == "everywhere" and sim:all() or Z.cap
-    if Z.pinned_head then zone = zone - Z.head end
-    if #zone == 0 then
-      tentacle.fatal(string.format("hydra: n = %d with length_ratio = %g leaves no vertex for the activity " ..
-                          "zone (cap %d vertices, head %d): give a larger n or a smaller " ..
-                          "length_ratio", P.n, P.length_ratio, #Z.cap, #Z.head))
-    end
-    Z.zone = zone
-    -- the initial N0+ active vertices avoid the head; with an unpinned head
-    -- (defect=none) the head is in the zone and N0+ may exceed what is left
-    Z.initial = math.min(math.floor(P.fraction * #zone + 0.5), #(zone - Z.head))
-    sim:activity{zone = zone, fraction = P.fraction, c_on = P.c_perp,
-                 mu = P.mu_n / #zone, f_switch = P.f_switch, ["local"] = P["local"],
-                 exclude = Z.head, initial = Z.initial}
-  end
-  local nv = sim:size()
-  tentacle.record{vertices = nv, zone_size = Z.zone and #Z.zone or 0,
-                  mu = Z.zone and P.mu_n / #Z.zone or 0, coefficients = C,
-                  radius = Z.radius, length = Z.length, z_cap = Z.z_cap,
-                  head_size = #Z.head, active = active, initial_active = Z.initial or 0}
-  return sim, Z
-end
-
--- re-apply the geometric zones: cap = z >= z_cap, body = the rest
-local function rezone(sim, Z)
-  local cap = cap_by_place(sim, Z)
-  if Z.pinned_head then cap = cap - Z.head end
-  Z.cap, Z.body = cap, -cap
-  if Z.pinned_head then Z.body = Z.body - Z.head end
-  apply_zones(sim, Z, Z.C)
-  if Z.zone and Z.active == "cap" and #cap > 0 then
-    sim:activity_zone(cap)
-    Z.zone = cap
-  end
-end
-
---[[ hydra.series(path, columns [, keep]) -> writer: a CSV file with a
-header row; writer:row(t) writes t[column] for each column and flushes,
-raising when the write or the flush fails (a full disk); writer:try_row(t)
--> true, or nil and the message, instead; writer.rows counts the rows
-written whole; writer:close() (raises) or writer:try_close(). keep = k
-continues an existing file: its header and first k rows are kept (written
-to path.tmp and renamed over path, so a failure leaves the old file), the
-rest dropped. ]]
-function hydra.series(path, columns, keep)
-  local header = table.concat(columns, ",")
-  local f
-  local function check(what, ok, err)
-    if not ok then error(path .. ": " .. what .. " failed: " .. tostring(err), 3) end
-    return ok
-  end
-  if keep then
-    local old = io.open(path, "r")
-    if not old then error(path .. ": missing (cannot continue the series)", 2) end
-    local lines = {}
-    for line in old:lines() do
-      lines[#lines + 1] = line
-      if #lines > keep then break end
-    end
-    old:close()
-    if lines[1] ~= header then
-      error(path .. ": its header is not this run's (" .. tostring(lines[1]) .. ")", 2)
-    end
-    if #lines < keep + 1 then
-      error(string.format("%s: has %d rows, the checkpoint counts %d", path, #lines - 1, keep), 2)
-    end
-    local tmp = path .. ".tmp"
-    local t = check("open", io.open(tmp, "w"))
-    check("write", t:write(table.concat(lines, "\n", 1, keep + 1), "\n"))
-    check("flush", t:flush())
-    check("close", t:close())
-    check("rename", os.rename(tmp, path))
-    f = check("open", io.open(path, "a"))
-  else
-    f = check("open", io.open(path, "w"))
-    check("write", f:write(header, "\n"))
-  end
-  check("flush", f:flush())
-  local w = {rows = keep or 0}
-  function w:try_row(t)
-    local out = {}
-    for i, c in ipairs(columns) do
-      local v = t[c]
-      if math.type(v) == "float" then out[i] = string.format("%.17g", v)
-      else out[i] = tostring(v == nil and "" or v) end
-    end
-    if not f then return nil, path .. ": write after close" end
-    local ok, err = f:write(table.concat(out, ","), "\n")
-    if ok then ok, err = f:flush() end
-    if not ok then return nil, path .. ": write failed: " .. tostring(err) end
-    self.rows = self.rows + 1
-    return true
-  end
-  function w:row(t)
-    local ok, err = self:try_row(t)
-    if not ok then error(err, 2) end
-  end
-  function w:try_close()
-    if not f then return true end
-    local ok, err = f:close()
-    f = nil
-    if not ok then return nil, path .. ": close failed: " .. tostring(err) end
-    return true
-  end
-  function w:close()
-    local ok, err = self:try_close()
-    if not ok then error(err, 2) end
-  end
-  return w
-end
-
---[[ hydra.read_series(path) -> list of rows (tables by column name;
-numbers where the text is one) ]]
-function hydra.read_series(path)
-  local f = io.open(path, "r")
-  if not f then error(path .. ": cannot open", 2) end
-  local cols, rows = nil, {}
-  for line in f:lines() do
-    local t = {}
-    for v in (line .. ","):gmatch("([^,]*),") do t[#t + 1] = v end
-    if not cols then cols = t
-    else
-      local r = {}
-      for i, c in ipairs(cols) do r[c] = tonumber(t[i]) or t[i] end
-      rows[#rows + 1] = r
-    end
-  end
-  f:close()
-  return rows
-end
+run.series = series.writer
+run.read_series = series.read
 
 -- series.csv: energies in kT, area a0^2, volume a0^3, acceptance ratios
 -- since the start of the run (the counters travel in checkpoints); tubes,
 -- defects (charged ones) and charge (their total, in units) are empty
 -- without directors; then the observables of observe.COLUMNS
 -- (docs/observables.md)
-hydra.COLUMNS = {"sweep", "stage", "e_bend", "e_par", "e_perp", "e_ll", "e_volume",
-                 "e_pressure", "e_total", "nplus", "fraction", "A", "acc_shift", "acc_rotate",
-                 "acc_flip", "area", "volume", "tubes", "defects", "charge"}
-for _, c in ipairs(observe.COLUMNS) do hydra.COLUMNS[#hydra.COLUMNS + 1] = c end
+run.COLUMNS = {"sweep", "stage", "e_bend", "e_par", "e_perp", "e_ll", "e_volume",
+               "e_pressure", "e_total", "nplus", "fraction", "A", "acc_shift", "acc_rotate",
+               "acc_flip", "area", "volume", "tubes", "defects", "charge"}
+for _, c in ipairs(observe.COLUMNS) do run.COLUMNS[#run.COLUMNS + 1] = c end
 
 -- the charged defects and the tubes now (nil, nil without directors);
 -- tubes are looked for at curvature c_ref (1/a0)
-function hydra.analyse(sim, c_ref)
+function run.analyse(sim, c_ref)
   local all, total = sim:defects()
   if not all then return nil, nil end
   local defects = {}
@@ -351,9 +56,9 @@ function hydra.analyse(sim, c_ref)
   return defects, tubes, total
 end
 
--- one row of the standard columns; c_ref as for hydra.analyse; with ctx
+-- one row of the standard columns; c_ref as for run.analyse; with ctx
 -- (observe.context) also the observables' columns, and ctx logs events
-function hydra.sample(sim, stage, c_ref, ctx)
+function run.sample(sim, stage, c_ref, ctx)
   local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
   local defects, tubes, charge, cols
   if ctx then
@@ -362,7 +67,7 @@ function hydra.sample(sim, stage, c_ref, ctx)
     defects, tubes, charge = r.defects, r.tubes, r.total_charge
     if not defects then tubes = nil end
   else
-    defects, tubes, charge = hydra.analyse(sim, c_ref)
+    defects, tubes, charge = run.analyse(sim, c_ref)
   end
   local row = {sweep = sim:sweeps(), stage = stage, e_bend = e.bend, e_par = e.par,
                e_perp = e.perp, e_ll = e.ll, e_volume = e.volume, e_pressure = e.pressure,
@@ -375,9 +80,10 @@ function hydra.sample(sim, stage, c_ref, ctx)
   return row
 end
 
--- the output and checkpoint parameters every run has (hydra.declare adds
--- them; other protocols append hydra.run_params() to their declarations)
-function hydra.run_params()
+-- the output and checkpoint parameters every run has (tentacle.hydra's
+-- declare adds them; other protocols append run.params() to their
+-- declarations)
+function run.params()
   local decl = {
     {"frame_every", "integer", 1000, "sweeps",
      "VTU frame interval within a stage (frames also at the start and at each stage end; 0: none)",
@@ -478,7 +184,7 @@ local function check_identity(pos, id, path)
   end
 end
 
-local function fmt_time(t)
+function run.fmt_time(t)
   if not (t >= 0 and t < 1e9) then return "?" end
   t = math.floor(t + 0.5)
   if t >= 3600 then return string.format("%dh%02dm", t // 3600, t % 3600 // 60) end
@@ -486,7 +192,7 @@ local function fmt_time(t)
   return string.format("%ds", t)
 end
 
---[[ hydra.run(sim, P, Z [, opts]) -> result. The stages (opts.stages, a
+--[[ run.run(sim, P [, Z] [, opts]) -> result. The stages (opts.stages, a
 list of {name, sweeps, activity}; default 'equilibrate' (P.equilibrate
 sweeps, activity off) then 'grow' (P.sweeps, activity on when there is
 one)) with the full run directory in P.out:
@@ -494,7 +200,7 @@ one)) with the full run directory in P.out:
   series.csv       a row every P.sample_every sweeps of a stage
   events.csv       the defect and tube events between those samples,
   defects.csv      each sample's tracked defects, each sample's tubes
-  tubes.csv        (observe.lua; docs/observables.md)
+  tubes.csv        (tentacle.observe; docs/observables.md)
   frames/*.vtu     frames at the start, every P.frame_every sweeps of a
   run.pvd          stage and at each stage end; the collection by sweep
   checkpoint.tt    every P.checkpoint_every sweeps of a stage, every
@@ -508,12 +214,13 @@ script, is replaced by the checkpoint in P.out (required when P.out is
 DIR, optional in a sub-directory of it: a missing one starts afresh), the
 completed stages are skipped and the current one continues where the
 checkpoint left it; series.csv keeps its rows up to the checkpoint. A
-progress line goes to stderr unless P.quiet. zones=geometry re-applies
-the zones every P.rezone_every sweeps; opts.hooks ({every =, fn =
-fn(sim, k)}) run in every stage; opts.on_sample(row) sees every row.
+progress line goes to stderr unless P.quiet. opts.hooks ({every =, fn =
+fn(sim, k)} or {seconds =, fn =}) run in every stage before the run's
+own (frames, checkpoints); opts.on_sample(row) sees every row;
+opts.summary(summary, sim) may add to summary.json.
 result: {sweeps (this invocation), total (sim:sweeps()), complete,
 interrupted, stopped, seconds (wall, this invocation), summary}. ]]
-function hydra.run(sim, P, Z, opts)
+function run.run(sim, P, Z, opts)
   opts = opts or {}
   local inv0 = tentacle.clock()
   local wall0, cpu0 = inv0, os.clock()
@@ -573,7 +280,7 @@ function hydra.run(sim, P, Z, opts)
                          "large for double precision", s:sweeps(), table.concat(bad, ", "))
   end
   local bad_energy = energy_problem(sim)
-  if bad_energy then tentacle.fatal("hydra.run: " .. bad_energy) end
+  if bad_energy then tentacle.fatal("tentacle.run: " .. bad_energy) end
 
   local function result(extra)
     local r = {sweeps = 0, total = sim:sweeps(), complete = pos.stage > #stages,
@@ -606,7 +313,7 @@ function hydra.run(sim, P, Z, opts)
     local ok, err = tentacle.mkdir(out .. "/frames")
     if not ok then error(out .. "/frames: " .. tostring(err), 0) end
   end
-  local series = hydra.series(out .. "/series.csv", hydra.COLUMNS, resumed and pos.rows or nil)
+  local series = run.series(out .. "/series.csv", run.COLUMNS, resumed and pos.rows or nil)
   local ctx = observe.context(P, Z, out, resumed and pos.obs or nil)
 
   -- frames and the collection
@@ -653,8 +360,7 @@ function hydra.run(sim, P, Z, opts)
   local tty = tentacle.isatty()
   local last_row
 
-  local geometric = P.zones == "geometry"
-  local c_ref = (P.c_perp or 0) > 0 and P.c_perp or 1
+  local c_ref = opts.c_ref or (P.c_perp or 0) > 0 and P.c_perp or 1
   local total_run, before = 0, {}
   for i, st in ipairs(stages) do before[i] = total_run; total_run = total_run + st.sweeps end
   local interrupted, stopped = false, false
@@ -672,9 +378,6 @@ function hydra.run(sim, P, Z, opts)
       upto = math.max(start, math.min(st.sweeps, P.stop_after - before[i]))
     end
     local hooks = {}
-    if geometric then
-      hooks[#hooks + 1] = {every = P.rezone_every, fn = function(s) rezone(s, Z) end}
-    end
     for _, h in ipairs(opts.hooks or {}) do hooks[#hooks + 1] = h end
     if P.frame_every > 0 then hooks[#hooks + 1] = {every = P.frame_every, fn = frame} end
     if P.checkpoint_every > 0 then
@@ -695,7 +398,7 @@ function hydra.run(sim, P, Z, opts)
       local rate = dt > 0 and (k - k_stage) / dt or 0
       local act = s:activity_info()
       local line = string.format("%-11s %9d / %d sweeps  %7.1f sweeps/s  ETA %-7s  N+ %d",
-        st.name, k, st.sweeps, rate, rate > 0 and fmt_time((st.sweeps - k) / rate) or "?",
+        st.name, k, st.sweeps, rate, rate > 0 and run.fmt_time((st.sweeps - k) / rate) or "?",
         act and act.nplus or 0)
       if last_row and last_row.tubes then line = line .. string.format("  tubes %d", last_row.tubes) end
       if tty then
@@ -723,7 +426,7 @@ function hydra.run(sim, P, Z, opts)
           if failure then return false end
           local e_bad = energy_problem(s)
           if e_bad then return fail(e_bad) end
-          local row = hydra.sample(s, st.name, c_ref, ctx)
+          local row = run.sample(s, st.name, c_ref, ctx)
           if opts.on_sample then opts.on_sample(row) end
           local ok, err = series:try_row(row)
           if not ok then return fail(err) end
@@ -765,7 +468,7 @@ function hydra.run(sim, P, Z, opts)
     invocation = {sweeps = done, wall_seconds = seconds, resumed = resumed},
     frames = #pos.frames, series_rows = series.rows,
   }
-  local defects, tubes, charge = hydra.analyse(sim, c_ref)
+  local defects, tubes, charge = run.analyse(sim, c_ref)
   if defects then
     -- lists even when empty (written [] rather than {})
     summary.defects = setmetatable({}, {__json = "array"})
@@ -812,7 +515,7 @@ function hydra.run(sim, P, Z, opts)
     end
     pcall(tentacle.record, {sweeps_done = sim:sweeps(), interrupted = interrupted,
                             failed = failure})
-    tentacle.fatal("hydra.run: the run stopped: " .. failure .. "; " .. advice ..
+    tentacle.fatal("tentacle.run: the run stopped: " .. failure .. "; " .. advice ..
           (ok and "" or "; summary.json not written either: " .. tostring(err)))
   end
   if not ok then tentacle.fatal(err) end
@@ -825,4 +528,4 @@ function hydra.run(sim, P, Z, opts)
                 complete = pos.stage > #stages, seconds = seconds, summary = summary}
 end
 
-return hydra
+return run

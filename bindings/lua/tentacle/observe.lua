@@ -4,7 +4,7 @@ on top of sim:observe (bindings/lobserve.c). Policy lives here, the
 measuring in C.
 
   observe.params() -> the declarations of the observables' settings
-      (hydra.run_params adds them to every run)
+      (tentacle.run's run.params adds them to every run)
   observe.spacing(azimuths) -> how evenly angles ring the axis: {n, gaps
       (sorted, rad), mean, sd, cv, evenness, order}
   observe.tracker{match =, group =, next_id =, next_group =} -> a defect
@@ -13,7 +13,8 @@ measuring in C.
       :step(sweep, tubes) -> event rows
   observe.tube_births(rows, window, near) -> per new tube, the defects
       born near its base in the window before it
-  observe.frame_reference(sim, Z) -> the body frame's reference (hydra.build)
+  observe.frame_reference(sim, Z) -> the body frame's reference
+      (tentacle.hydra's build)
   observe.context(P, Z, out, keep) -> ctx: ctx:sample(sim, c_ref) ->
       observation, columns; ctx:rows() (the logs' row counts); ctx:close()
   observe.summary(ctx, sim, c_ref, out) -> the summary's observables
@@ -24,6 +25,8 @@ tube), id (the defect's or tube's tracking id), charge (units; for a
 tube the charge of its region), x, y, z (the defect's position, or the
 tube's base centroid).
 ]]
+local series = require "tentacle.series"
+
 local observe = {}
 
 local TWO_PI = 2 * math.pi
@@ -344,8 +347,7 @@ end
 -- the tracking state after the last sample of series.csv, from the
 -- kept rows of the logs: next ids and group, and both trackers' current
 local function continue_logs(out, ev, dl, tl)
-  local hydra = require "hydra"
-  local series = hydra.read_series(out .. "/series.csv")
+  local series = series.read(out .. "/series.csv")
   local st = {id = 1, tube = 1, group = 1}
   local last = series[#series] and series[#series].sweep
   if not last then return st end
@@ -391,20 +393,19 @@ run, with three logs in out: events.csv (the trackers' event rows),
 defects.csv (every sample's charged defects with their tracking ids)
 and tubes.csv (every sample's tubes with their ids and observables).
 keep = {events, defects, tubes} row counts continues existing logs (as
-hydra.series), the trackers taken up where the last sample of
+series.writer), the trackers taken up where the last sample of
 series.csv left them, so a resumed run logs what an uninterrupted one
-does. The body frame comes from Z.frame (hydra.build), the apex from
+does. The body frame comes from Z.frame (tentacle.hydra.build), the apex from
 Z.apex; P holds the settings of observe.params(). ]]
 function observe.context(P, Z, out, keep)
-  local hydra = require "hydra"
   local paths = {out .. "/events.csv", out .. "/defects.csv", out .. "/tubes.csv"}
-  local logs = {hydra.series(paths[1], observe.EVENT_COLUMNS, keep and keep[1]),
-                hydra.series(paths[2], observe.DEFECT_COLUMNS, keep and keep[2]),
-                hydra.series(paths[3], observe.TUBE_COLUMNS, keep and keep[3])}
+  local logs = {series.writer(paths[1], observe.EVENT_COLUMNS, keep and keep[1]),
+                series.writer(paths[2], observe.DEFECT_COLUMNS, keep and keep[2]),
+                series.writer(paths[3], observe.TUBE_COLUMNS, keep and keep[3])}
   local st = {id = 1, tube = 1, group = 1}
   if keep then
-    st = continue_logs(out, hydra.read_series(paths[1]), hydra.read_series(paths[2]),
-                       hydra.read_series(paths[3]))
+    st = continue_logs(out, series.read(paths[1]), series.read(paths[2]),
+                       series.read(paths[3]))
   end
   local ctx = {P = P, Z = Z, log = logs[1], logs = logs, ref = Z and Z.frame or nil,
                defects = observe.tracker{match = P.track_match, group = P.track_group,
@@ -471,12 +472,11 @@ spacing (of the tubes' azimuths, degrees), apex_charge, clusters
 {count, largest, sizes}, events (rows per event kind), tube_births
 (observe.tube_births over events.csv)} ]]
 function observe.summary(ctx, sim, c_ref, out)
-  local hydra = require "hydra"
   local P = ctx.P
   local r, f = ctx:observe(sim, c_ref)
   local S = {frame = f, apex_charge = r.apex_charge, apex_reach = P.apex_reach}
   local na, plus, sum = 0, 0, 0
-  for _, row_ in ipairs(hydra.read_series(out .. "/series.csv")) do
+  for _, row_ in ipairs(series.read(out .. "/series.csv")) do
     if not S.first_tube_sweep and type(row_.tubes) == "number" and row_.tubes > 0 then
       S.first_tube_sweep = row_.sweep
     end
@@ -506,7 +506,7 @@ function observe.summary(ctx, sim, c_ref, out)
     for i = 1, math.min(#r.clusters, 50) do sizes[i] = r.clusters[i] end
     S.clusters = {count = #r.clusters, largest = r.clusters[1] or 0, sizes = sizes}
   end
-  local rows = hydra.read_series(out .. "/events.csv")
+  local rows = series.read(out .. "/events.csv")
   local kinds = {}
   for _, e in ipairs(rows) do kinds[e.event] = (kinds[e.event] or 0) + 1 end
   S.events = kinds

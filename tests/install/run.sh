@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The installed package, from outside the source tree (ctest install_*):
+#   run.sh BUILD_DIR SOURCE_DIR WORK_DIR host|lua|pkgconfig
+# installs BUILD_DIR into WORK_DIR/prefix (cmake --install), then
+#   host       runs a protocol by name with the installed PREFIX/bin/tentacle
+#              from WORK_DIR (not the source tree), and a copied prefix too
+#              (a prefix can move)
+#   lua        requires tentacle and tentacle.run from stock lua5.4 with only
+#              LUA_PATH / LUA_CPATH set for the prefix, and runs a few sweeps
+#   pkgconfig  compiles example.c with pkg-config --cflags --libs tentacle
+#              (PKG_CONFIG_PATH=PREFIX/lib/pkgconfig) and runs it
+set -euo pipefail
+build=$1 src=$2 work=$3 what=$4
+p=$work/$what/prefix
+rm -rf "$work/$what"
+mkdir -p "$work/$what"
+cmake --install "$build" --prefix "$p" >/dev/null
+cd "$work/$what"
+unset LUA_PATH LUA_CPATH
+case $what in
+  host)
+    for f in bin/tentacle lib/lua/5.4/tentacle.so lib/pkgconfig/tentacle.pc \
+             share/lua/5.4/tentacle/run.lua share/lua/5.4/tentacle/hydra.lua \
+             share/tentacle/protocols/aster.lua; do
+      [ -e "$p/$f" ] || { echo "not installed: $f" >&2; exit 1; }
+    done
+    "$p/bin/tentacle" run aster n=200 sweeps=20 equilibrate=10 sample_every=10 quiet=1 out=run
+    grep -q '"complete": true' run/summary.json || { echo "aster: not complete" >&2; exit 1; }
+    rows=$(($(wc -l < run/series.csv) - 1))
+    [ "$rows" = 3 ] || { echo "aster: $rows rows in series.csv, expected 3" >&2; exit 1; }
+    # the prefix moved: the program still finds its modules and protocols
+    mv "$p" moved
+    moved/bin/tentacle run vesicle.lua nu=3 sweeps=10 sample_every=5 quiet=1 out=ves
+    grep -q '"complete": true' ves/summary.json || { echo "vesicle: not complete" >&2; exit 1; }
+    moved/bin/tentacle params aster | grep -q '^  c_perp ' || { echo "params aster" >&2; exit 1; }
+    ;;
+  lua)
+    export LUA_PATH="$p/share/lua/5.4/?.lua;$p/share/lua/5.4/?/init.lua;;"
+    export LUA_CPATH="$p/lib/lua/5.4/?.so;;"
+    lua5.4 - <<'LUA'
+local tentacle = require "tentacle"
+local run = require "tentacle.run"
+local hydra = require "tentacle.hydra"
+assert(package.searchpath("tentacle", package.cpath):find("/lib/lua/5.4/tentacle.so", 1, true))
+assert(package.searchpath("tentacle.run", package.path):find("/share/lua/5.4/tentacle/run.lua", 1, true))
+local sim = tentacle.icosphere{nu = 4, seed = 2}
+sim:run{sweeps = 5}
+assert(sim:sweeps() == 5, "5 sweeps")
+assert(type(run.run) == "function" and type(hydra.build) == "function")
+print(string.format("stock lua5.4: %d sweeps, E = %.3f kT", sim:sweeps(), sim:energy().total))
+LUA
+    ;;
+  pkgconfig)
+    export PKG_CONFIG_PATH=$p/lib/pkgconfig
+    # shellcheck disable=SC2046
+    cc -std=c11 -o example "$src/tests/install/example.c" $(pkg-config --cflags --libs tentacle)
+    ./example
+    ;;
+  *) echo "run.sh: unknown test '$what'" >&2; exit 2 ;;
+esac
