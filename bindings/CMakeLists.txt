@@ -15,6 +15,18 @@ endif()
 
 set(tt_lua_sources ltentacle.c lsel.c lparams.c lio.c lanalysis.c lobserve.c lshape.c)
 
+# the Lua parts of the module (lparams.lua, ljson.lua), compiled in as
+# byte arrays (embed.cmake): require "tentacle" needs no file of them
+foreach(part lparams ljson)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${part}_lua.c
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/${part}.lua
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${part}_lua.c -DNAME=tt_${part}_lua
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+    DEPENDS ${part}.lua embed.cmake
+    COMMENT "Embedding ${part}.lua")
+  list(APPEND tt_lua_sources ${CMAKE_CURRENT_BINARY_DIR}/${part}_lua.c)
+endforeach()
+
 # The package's Lua modules (bindings/lua/tentacle/*.lua: require
 # "tentacle.run", "tentacle.hydra", ...) and the protocols, staged in the
 # build tree where they are installed relative to the program: the host
