@@ -32,7 +32,8 @@ case $what in
     mv "$p" moved
     moved/bin/tentacle run vesicle.lua nu=3 sweeps=10 sample_every=5 quiet=1 out=ves
     grep -q '"complete": true' ves/summary.json || { echo "vesicle: not complete" >&2; exit 1; }
-    moved/bin/tentacle params aster | grep -q '^  c_perp ' || { echo "params aster" >&2; exit 1; }
+    moved/bin/tentacle params aster > params.txt
+    grep -q '^  c_perp ' params.txt || { echo "params aster: no c_perp" >&2; exit 1; }
     ;;
   lua)
     export LUA_PATH="$p/share/lua/5.4/?.lua;$p/share/lua/5.4/?/init.lua;;"
