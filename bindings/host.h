@@ -15,8 +15,8 @@
 int host_run_script(lua_State *L, const char *mode, const char *script, int argc, char **argv,
                     char *err, size_t n);
 
-/* the installation prefix (the directory above the program's), or NULL
-** when the program cannot find itself */
+/* the installation prefix (the directory above the program's; "" for
+** the root), or NULL when the program cannot find itself */
 const char *host_prefix(void);
 /* package.path and cpath = PREFIX's share/lua/5.4 and lib/lua/5.4
 ** first, then what they were (LUA_PATH, LUA_CPATH or Lua's defaults) */

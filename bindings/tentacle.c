@@ -57,7 +57,7 @@ static void usage(FILE *f) {
           "  min= max= (colour range; each end not given is the data's)\n"
           "sweep: see docs/sweep.md\n",
           progname, progname, progname, progname, progname, progname, progname, progname,
-          host_prefix() ? host_prefix() : "unknown");
+          host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
 }
 
 /* message handler: the error with a traceback (once), objects with
@@ -108,23 +108,21 @@ static void set_host(lua_State *L, const char *mode, const char *script, int arg
 
 const char *host_prefix(void) {
   static char prefix[4096];
+  static const char *found;
   static int done;
   if (!done) {
     done = 1;
     ssize_t n = readlink("/proc/self/exe", prefix, sizeof prefix - 1);
-    if (n <= 0 || (size_t)n >= sizeof prefix - 1) {
-      prefix[0] = '\0';
-    } else {
+    if (n > 0 && (size_t)n < sizeof prefix - 1) {
       prefix[n] = '\0';
-      for (int up = 0; up < 2; up++) {  /* PREFIX/bin/tentacle -> PREFIX */
+      for (int up = 0; up < 2; up++) {  /* PREFIX/bin/tentacle -> PREFIX ("" for /) */
         char *slash = strrchr(prefix, '/');
-        if (!slash) { prefix[0] = '\0'; break; }
-        *slash = '\0';
+        if (slash) *slash = '\0';
       }
-      if (!prefix[0] && n > 0) strcpy(prefix, "/");
+      found = prefix;
     }
   }
-  return prefix[0] ? prefix : NULL;
+  return found;
 }
 
 void host_set_paths(lua_State *L) {

@@ -25,7 +25,7 @@ tube), id (the defect's or tube's tracking id), charge (units; for a
 tube the charge of its region), x, y, z (the defect's position, or the
 tube's base centroid).
 ]]
-local series = require "tentacle.series"
+local csv = require "tentacle.series"
 
 local observe = {}
 
@@ -347,7 +347,7 @@ end
 -- the tracking state after the last sample of series.csv, from the
 -- kept rows of the logs: next ids and group, and both trackers' current
 local function continue_logs(out, ev, dl, tl)
-  local series = series.read(out .. "/series.csv")
+  local series = csv.read(out .. "/series.csv")
   local st = {id = 1, tube = 1, group = 1}
   local last = series[#series] and series[#series].sweep
   if not last then return st end
@@ -399,13 +399,13 @@ does. The body frame comes from Z.frame (tentacle.hydra.build), the apex from
 Z.apex; P holds the settings of observe.params(). ]]
 function observe.context(P, Z, out, keep)
   local paths = {out .. "/events.csv", out .. "/defects.csv", out .. "/tubes.csv"}
-  local logs = {series.writer(paths[1], observe.EVENT_COLUMNS, keep and keep[1]),
-                series.writer(paths[2], observe.DEFECT_COLUMNS, keep and keep[2]),
-                series.writer(paths[3], observe.TUBE_COLUMNS, keep and keep[3])}
+  local logs = {csv.writer(paths[1], observe.EVENT_COLUMNS, keep and keep[1]),
+                csv.writer(paths[2], observe.DEFECT_COLUMNS, keep and keep[2]),
+                csv.writer(paths[3], observe.TUBE_COLUMNS, keep and keep[3])}
   local st = {id = 1, tube = 1, group = 1}
   if keep then
-    st = continue_logs(out, series.read(paths[1]), series.read(paths[2]),
-                       series.read(paths[3]))
+    st = continue_logs(out, csv.read(paths[1]), csv.read(paths[2]),
+                       csv.read(paths[3]))
   end
   local ctx = {P = P, Z = Z, log = logs[1], logs = logs, ref = Z and Z.frame or nil,
                defects = observe.tracker{match = P.track_match, group = P.track_group,
@@ -476,7 +476,7 @@ function observe.summary(ctx, sim, c_ref, out)
   local r, f = ctx:observe(sim, c_ref)
   local S = {frame = f, apex_charge = r.apex_charge, apex_reach = P.apex_reach}
   local na, plus, sum = 0, 0, 0
-  for _, row_ in ipairs(series.read(out .. "/series.csv")) do
+  for _, row_ in ipairs(csv.read(out .. "/series.csv")) do
     if not S.first_tube_sweep and type(row_.tubes) == "number" and row_.tubes > 0 then
       S.first_tube_sweep = row_.sweep
     end
@@ -506,7 +506,7 @@ function observe.summary(ctx, sim, c_ref, out)
     for i = 1, math.min(#r.clusters, 50) do sizes[i] = r.clusters[i] end
     S.clusters = {count = #r.clusters, largest = r.clusters[1] or 0, sizes = sizes}
   end
-  local rows = series.read(out .. "/events.csv")
+  local rows = csv.read(out .. "/events.csv")
   local kinds = {}
   for _, e in ipairs(rows) do kinds[e.event] = (kinds[e.event] or 0) + 1 end
   S.events = kinds

@@ -26,12 +26,12 @@ body plan of tentacle.hydra (the observables' body frame and apex).
 ]]
 local tentacle = require "tentacle"
 local observe = require "tentacle.observe"
-local series = require "tentacle.series"
+local csv = require "tentacle.series"
 
 local run = {}
 
-run.series = series.writer
-run.read_series = series.read
+run.series = csv.writer
+run.read_series = csv.read
 
 -- series.csv: energies in kT, area a0^2, volume a0^3, acceptance ratios
 -- since the start of the run (the counters travel in checkpoints); tubes,
