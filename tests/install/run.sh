@@ -12,7 +12,7 @@
 set -euo pipefail
 build=$1 src=$2 work=$3 what=$4
 p=$work/$what/prefix
-rm -rf "$work/$what"
+rm -rf "${work:?}/${what:?}"
 mkdir -p "$work/$what"
 cmake --install "$build" --prefix "$p" >/dev/null
 cd "$work/$what"
@@ -54,7 +54,8 @@ LUA
   pkgconfig)
     export PKG_CONFIG_PATH=$p/lib/pkgconfig
     # shellcheck disable=SC2046
-    cc -std=c11 -o example "$src/tests/install/example.c" $(pkg-config --cflags --libs tentacle)
+    cc -std=c11 -Wall -Wextra -Werror -o example "$src/tests/install/example.c" \
+       $(pkg-config --cflags --libs tentacle)
     ./example
     ;;
   *) echo "run.sh: unknown test '$what'" >&2; exit 2 ;;
