@@ -28,6 +28,14 @@ case $what in
     grep -q '"complete": true' run/summary.json || { echo "aster: not complete" >&2; exit 1; }
     rows=$(($(wc -l < run/series.csv) - 1))
     [ "$rows" = 3 ] || { echo "aster: $rows rows in series.csv, expected 3" >&2; exit 1; }
+    # require takes the search path only, not the script's directory
+    mkdir -p sub
+    echo 'return 1' > sub/sibling.lua
+    echo 'require "sibling"' > sub/needs.lua
+    if "$p/bin/tentacle" run sub/needs.lua > needs.log 2>&1 ||
+       ! grep -q "module 'sibling' not found" needs.log; then
+      echo "require found a module beside the script" >&2; exit 1
+    fi
     # the prefix moved: the program still finds its modules and protocols
     mv "$p" moved
     moved/bin/tentacle run vesicle.lua nu=3 sweeps=10 sample_every=5 quiet=1 out=ves
