@@ -14,6 +14,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,6 +26,16 @@ extern const unsigned char tt_lparams_lua[], tt_ljson_lua[];
 extern const size_t tt_lparams_lua_size, tt_ljson_lua_size;
 
 static int stop_token;  /* its address is the "listing done" error value */
+
+/* raise the formatted message as it is: no "file:line:" of the Lua
+** caller (lparams.lua), as tentacle.params' other messages */
+static int raise_plain(lua_State *L, const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  lua_pushvfstring(L, fmt, ap);
+  va_end(ap);
+  return lua_error(L);
+}
 
 /* mkdir -p; 0 on failure with errno set */
 static int mkdir_p(const char *path) {
@@ -64,7 +75,7 @@ static int lock_fd = -1;  /* the lock on the run directory, held until exit */
 static void lock_run_dir(lua_State *L, const char *out) {
   const char *path = lua_pushfstring(L, "%s/.lock", out);
   int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0) luaL_error(L, "cannot create the lock file %s: %s", path, strerror(errno));
+  if (fd < 0) raise_plain(L, "cannot create the lock file %s: %s", path, strerror(errno));
   struct flock fl;
   memset(&fl, 0, sizeof fl);
   fl.l_type = F_WRLCK;
@@ -76,19 +87,19 @@ static void lock_run_dir(lua_State *L, const char *out) {
     close(fd);
     if (e == EACCES || e == EAGAIN) {
       if (pid > 0)
-        luaL_error(L, "output directory '%s' is in use by another run (pid %d); wait for it "
-                   "to end, or give another out=", out, (int)pid);
-      luaL_error(L, "output directory '%s' is in use by another run; wait for it to end, or "
-                 "give another out=", out);
+        raise_plain(L, "output directory '%s' is in use by another run (pid %d); wait for it "
+                    "to end, or give another out=", out, (int)pid);
+      raise_plain(L, "output directory '%s' is in use by another run; wait for it to end, or "
+                  "give another out=", out);
     }
-    luaL_error(L, "cannot lock %s: %s", path, strerror(e));
+    raise_plain(L, "cannot lock %s: %s", path, strerror(e));
   }
   char b[32];
   int n = snprintf(b, sizeof b, "%ld\n", (long)getpid());
   if (ftruncate(fd, 0) != 0 || write(fd, b, (size_t)n) != n) {
     int e = errno;
     close(fd);
-    luaL_error(L, "cannot write the lock file %s: %s", path, strerror(e));
+    raise_plain(L, "cannot write the lock file %s: %s", path, strerror(e));
   }
   lock_fd = fd;
   lua_pop(L, 1);
@@ -123,7 +134,7 @@ static const char *holds_run(const char *dir) {
 
 static void remove_or_raise(lua_State *L, const char *path) {
   if (remove(path) != 0 && errno != ENOENT)
-    luaL_error(L, "overwrite: cannot remove %s: %s", path, strerror(errno));
+    raise_plain(L, "overwrite: cannot remove %s: %s", path, strerror(errno));
 }
 
 /* remove the outputs of a run in dir: run_files, frames/frame_*.vtu (and
