@@ -17,8 +17,9 @@ numbers are this file's, because a run's record must come back exactly:
   a userdata raises "json: ..." (a shared, non-cyclic table is fine).
   The text read may nest 65 levels.
 
-Called with nothing; returns {write = write_json, read = read_json,
-encode = encode}.
+Called with nothing; returns {write_json =, read_json = (the module's
+functions), write = (write_json without the argument checks, returning
+the reason alone as a 4th value), encode =}.
 ]]
 local MAX_DEPTH = 64
 
@@ -110,17 +111,10 @@ local function reason(msg, name)
   return msg
 end
 
---[[ write(path, value) -> true, or nil, "path: reason", errno (the
-reason alone as a 4th value). Written to path.tmp, then renamed over
-path; a value JSON cannot hold raises before anything is written. ]]
-local function write_json(...)
-  local n, path, value = select("#", ...), ...
-  if type(path) ~= "string" and type(path) ~= "number" then
-    error(format("bad argument #1 to 'write_json' (string expected, got %s)",
-                 n == 0 and "no value" or type(path)), 2)
-  end
-  if n < 2 then error("bad argument #2 to 'write_json' (value expected)", 2) end
-  path = tostring(path)
+--[[ write(path, value) -> true, or nil, "path: reason", errno, and the
+reason alone. Written to path.tmp, then renamed over path; a value JSON
+cannot hold raises before anything is written. ]]
+local function write(path, value)
   local text = encode(value) .. "\n"
   local tmp = path .. ".tmp"
   local f, err, code = io.open(tmp, "w")
@@ -138,6 +132,18 @@ local function write_json(...)
     return nil, path .. ": " .. reason(err), code, reason(err)
   end
   return true
+end
+
+-- tentacle.write_json(path, value) -> true, or nil, message, errno
+local function write_json(...)
+  local n, path, value = select("#", ...), ...
+  if type(path) ~= "string" and type(path) ~= "number" then
+    error(format("bad argument #1 to 'tentacle.write_json' (string expected, got %s)",
+                 n == 0 and "no value" or type(path)), 2)
+  end
+  if n < 2 then error("bad argument #2 to 'tentacle.write_json' (value expected)", 2) end
+  local ok, msg, code = write(tostring(path), value)
+  return ok, msg, code
 end
 
 -- the deepest nesting of [ and { in text outside strings, stopping past limit
@@ -170,7 +176,7 @@ end
 nil, numbers without a fraction or exponent integers when they fit ]]
 local function read_json(path)
   if type(path) ~= "string" and type(path) ~= "number" then
-    error(format("bad argument #1 to 'read_json' (string expected, got %s)",
+    error(format("bad argument #1 to 'tentacle.read_json' (string expected, got %s)",
                  path == nil and "no value" or type(path)), 2)
   end
   path = tostring(path)
@@ -190,4 +196,4 @@ local function read_json(path)
   return v
 end
 
-return {write = write_json, read = read_json, encode = encode}
+return {write_json = write_json, read_json = read_json, write = write, encode = encode}

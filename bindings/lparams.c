@@ -255,9 +255,9 @@ void ltt_params_open(lua_State *L) {
   /* J = ljson.lua(): write_json, read_json */
   load_chunk(L, tt_ljson_lua, tt_ljson_lua_size, "=ljson.lua", 0);
   int j = lua_gettop(L);
-  lua_getfield(L, j, "write");
+  lua_getfield(L, j, "write_json");
   lua_setfield(L, mod, "write_json");
-  lua_getfield(L, j, "read");
+  lua_getfield(L, j, "read_json");
   lua_setfield(L, mod, "read_json");
   /* lparams.lua(C, J): params, record, run_info */
   lua_createtable(L, 0, 8);

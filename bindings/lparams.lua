@@ -219,20 +219,20 @@ end
 --[[ tentacle.params (docs/lua-api.md): the body, raising plain messages ]]
 local function params_body(spec)
   if type(spec) ~= "table" then
-    raise("bad argument #1 to 'params' (table expected, got %s)",
+    raise("bad argument #1 to 'tentacle.params' (table expected, got %s)",
           spec == nil and "no value" or type(spec))
   end
   if record_t then raise("params: parameters are already declared") end
   for k in next, spec do
     if math.type(k) ~= "integer" and k ~= "protocol" and k ~= "about" then
-      raise("bad argument #1 to 'params' (unknown option '%s')", type(k) == "string" and k or type(k))
+      raise("bad argument #1 to 'tentacle.params' (unknown option '%s')", type(k) == "string" and k or type(k))
     end
   end
   local script = script_path()
   local protocol = rawget(spec, "protocol")
   if protocol == nil then protocol = basename(script) end
   if type(protocol) ~= "string" then
-    raise("bad argument #1 to 'params' ('protocol' must be a string)")
+    raise("bad argument #1 to 'tentacle.params' ('protocol' must be a string)")
   end
   local about = rawget(spec, "about")
   if type(about) == "number" then about = tostring(about) end
@@ -288,7 +288,7 @@ local function params_body(spec)
   local old  -- the resumed run's params.json
   if resume then
     local why
-    old, why = J.read(resume .. "/params.json")
+    old, why = J.read_json(resume .. "/params.json")
     if old == nil then raise("cannot resume from '%s': %s", resume, why) end
     if type(old) ~= "table" or old.protocol ~= protocol then
       local p = type(old) == "table" and old.protocol
@@ -407,12 +407,12 @@ params.json and rewrite it. A value JSON cannot hold raises and leaves
 the record as it was. ]]
 local function record(t)
   if type(t) ~= "table" then
-    error(format("bad argument #1 to 'record' (table expected, got %s)",
+    error(format("bad argument #1 to 'tentacle.record' (table expected, got %s)",
                  t == nil and "no value" or type(t)), 2)
   end
   if not record_t then error("record: call tentacle.params first", 2) end
   for k in next, t do
-    if type(k) ~= "string" then error("bad argument #1 to 'record' (keys must be strings)", 2) end
+    if type(k) ~= "string" then error("bad argument #1 to 'tentacle.record' (keys must be strings)", 2) end
   end
   local derived, saved = record_t.derived, {}
   for k, v in next, t do
