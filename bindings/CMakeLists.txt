@@ -16,6 +16,38 @@ endif()
 set(tt_lua_sources ltentacle.c lopt.c lsim.c lsel.c lselect.c lhead.c lactivity.c lstage.c
                    lparams.c lio.c lanalysis.c lobserve.c lshape.c)
 
+# the Lua parts of the module (lparams.lua, ljson.lua), compiled in as
+# byte arrays (embed.cmake): require "tentacle" needs no file of them
+foreach(part lparams ljson)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${part}_lua.c
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/${part}.lua
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${part}_lua.c -DNAME=tt_${part}_lua
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+    DEPENDS ${part}.lua embed.cmake
+    COMMENT "Embedding ${part}.lua")
+  list(APPEND tt_lua_sources ${CMAKE_CURRENT_BINARY_DIR}/${part}_lua.c)
+endforeach()
+
+# The package's Lua modules (bindings/lua/tentacle/*.lua: require
+# "tentacle.run", "tentacle.hydra", ...) and the protocols, staged in the
+# build tree where they are installed relative to the program: the host
+# looks in PREFIX/share (PREFIX the directory above its own), which for
+# build/bindings/tentacle is build/share, as for an installed P/bin/tentacle.
+get_filename_component(TT_STAGE ${CMAKE_CURRENT_BINARY_DIR} DIRECTORY)
+set(TT_STAGE ${TT_STAGE} PARENT_SCOPE)
+file(GLOB TT_LUA_MODULES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lua/tentacle/*.lua)
+file(GLOB TT_PROTOCOLS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/protocols/*.lua)
+set(TT_LUA_MODULES ${TT_LUA_MODULES} PARENT_SCOPE)
+set(TT_PROTOCOLS ${TT_PROTOCOLS} PARENT_SCOPE)
+foreach(f ${TT_LUA_MODULES})
+  get_filename_component(n ${f} NAME)
+  configure_file(${f} ${TT_STAGE}/share/lua/5.4/tentacle/${n} COPYONLY)
+endforeach()
+foreach(f ${TT_PROTOCOLS})
+  get_filename_component(n ${f} NAME)
+  configure_file(${f} ${TT_STAGE}/share/tentacle/protocols/${n} COPYONLY)
+endforeach()
+
 # the binding code, compiled once (position independent) for both targets
 add_library(tt_lua OBJECT ${tt_lua_sources})
 target_include_directories(tt_lua PUBLIC ${TT_LUA_INCLUDE})
@@ -46,14 +78,6 @@ target_link_libraries(tentacle PRIVATE tt_kernel ${TT_LUA_LIBS} m)
 target_compile_definitions(tentacle PRIVATE TT_VERSION="${PROJECT_VERSION}")
 set_target_properties(tentacle PROPERTIES ENABLE_EXPORTS ON)
 
-# The Lua modules (bindings/lua/tentacle/*.lua, require "tentacle.spec")
-# mirrored into <build>/share/lua/5.4, where `tentacle test` looks beside
-# the program (<dir of tentacle>/../share/lua/5.4), as in an installed prefix
-file(GLOB tt_lua_modules ${CMAKE_CURRENT_SOURCE_DIR}/lua/tentacle/*.lua)
-foreach(m ${tt_lua_modules})
-  get_filename_component(name ${m} NAME)
-  configure_file(${m} ${PROJECT_BINARY_DIR}/share/lua/5.4/tentacle/${name} COPYONLY)
-endforeach()
 
 # The Lua API fuzzer (tests/fuzz/api.lua), short fixed-seed runs through
 # the host program; label "fuzz" (scripts/test runs it under ASan+UBSan

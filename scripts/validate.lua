@@ -25,8 +25,7 @@ and the raw series summaries to <out>/ (spectrum.dat, results.json).
 local tentacle = require "tentacle"
 
 local here = (arg and arg[0] or ""):match("^(.*)/[^/]*$") or "."
-package.path = here .. "/../protocols/?.lua;" .. package.path
-local stats = require "stats"
+local stats = require "tentacle.stats"
 
 local P = tentacle.params{
   protocol = "validate",
@@ -560,7 +559,7 @@ w("  direction). Faces seen from inside (folds at the mesh scale) count with")
 w("  negative solid angle (`nback` counts them). lmax in [0, 64].")
 w("- `sim:vertex_curvatures()`: per-vertex lists `area`, `H`, `c1`, `c2` and,")
 w("  with directors, `H_par` = n^T S n and `H_perp` = 2H - H_par.")
-w("- `protocols/stats.lua`: `mean`, `tau` (Sokal's window), `blocks`,")
+w("- `tentacle.stats` (`bindings/lua/tentacle/stats.lua`): `mean`, `tau` (Sokal's window), `blocks`,")
 w("  `summary` (mean, block error, tau in sweeps, the error from tau) and")
 w("  `wls2` (weighted least squares of y = p a + q b with covariance and chi^2).")
 w("")

@@ -7,8 +7,8 @@
 local tspec = require "tentacle.spec"
 local E = require "testenv"
 local tentacle = require "tentacle"
-local observe = require "observe"
-local hydra = require "hydra"
+local observe = require "tentacle.observe"
+local hydra = require "tentacle.run"
 
 describe("observe", function()
   it("measures the tentacle observables as computed by hand", function()

@@ -9,7 +9,7 @@
 local tspec = require "tentacle.spec"
 local E = require "testenv"
 local tentacle = require "tentacle"
-local hydra = require "hydra"
+local hydra = require "tentacle.run"
 
 describe("rundir", function()
   it("writes the run directory of a hydra protocol", function()

@@ -66,8 +66,7 @@ describe("rundir_safety", function()
     assert.is_truthy(tentacle.read_json(tmp .. "/limited/summary.json").complete,
       "complete after the resume")
     -- the writer itself, on a device that is always full
-    package.path = proto .. "?.lua;" .. package.path
-    local hydra = require "hydra"
+    local hydra = require "tentacle.run"
     assert.error_contains(function() hydra.series("/dev/full", {"a", "b"}) end,
       "/dev/full: flush failed")
 
@@ -177,7 +176,7 @@ describe("rundir_safety", function()
     rc, out = run("aster", "resume=" .. kdir)
     assert.is_truthy(rc == 1 and out:find("start it again with the same parameters and overwrite=1", 1, true), out)
     -- stock lua5.4: an interrupted run exits 130 like the host
-    local lua = "LUA_PATH='" .. proto .. "?.lua;;' lua5.4 '" .. proto .. "vesicle.lua' "
+    local lua = "lua5.4 '" .. proto .. "vesicle.lua' "
     rc = tspec.sh("cd '" .. tmp .. "' && (" .. lua .. long .. " overwrite=1 out=" .. tmp .. "/stock2 & " ..
               "c=$!; i=0; while [ ! -f '" .. tmp .. "/stock2/checkpoint.tt' ] && [ $i -lt 200 ]; " ..
               "do sleep 0.05; i=$((i+1)); done; " ..

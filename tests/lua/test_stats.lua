@@ -1,7 +1,7 @@
 -- test_stats.lua: the time-series statistics of protocols/stats.lua against
 -- processes whose answers are known in closed form
 require "tentacle.spec"  -- assert.error_contains
-local stats = require "stats"
+local stats = require "tentacle.stats"
 
 describe("stats", function()
   it("gives the time-series statistics of protocols/stats.lua", function()
