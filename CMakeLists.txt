@@ -54,7 +54,7 @@ add_subdirectory(tests)
 # ---- installation: cmake --install build --prefix P ----
 # P/bin/tentacle                    the host program
 # P/lib/libtentacle.a               the kernel (static: see docs/install.md)
-# P/include/tentacle/*.h            its headers (TT_INSTALL_HEADERS)
+# P/include/tentacle/tentacle.h     its one public header
 # P/lib/pkgconfig/tentacle.pc       for pkg-config (relocatable: ${pcfiledir})
 # P/lib/lua/5.4/tentacle.so         the Lua C module (require "tentacle")
 # P/share/lua/5.4/tentacle/*.lua    the Lua modules (require "tentacle.run", ...)
@@ -64,10 +64,9 @@ add_subdirectory(tests)
 # (P/bin/..), so the prefix can move after installing.
 set(TT_INSTALL_LUA_CMOD lib/lua/5.4)
 set(TT_INSTALL_LUA_LMOD share/lua/5.4/tentacle)
-# The kernel headers a program compiles against. Today every kernel header
-# (they include each other); once the public header exists this becomes
-# that one file, e.g. kernel/include/tentacle/tentacle.h.
-file(GLOB TT_INSTALL_HEADERS ${PROJECT_SOURCE_DIR}/kernel/*.h)
+# The kernel header a program compiles against: the public one only
+# (docs/c-api.md); the others are the kernel's own.
+set(TT_INSTALL_HEADERS ${PROJECT_SOURCE_DIR}/kernel/include/tentacle/tentacle.h)
 
 set_target_properties(tt_kernel PROPERTIES OUTPUT_NAME tentacle)
 install(TARGETS tentacle RUNTIME DESTINATION bin)

@@ -3,10 +3,7 @@
 ** run.sh). A fluid icosphere with bending only: its energy is 8 pi kappa
 ** for a smooth sphere whatever its radius; the discrete one at nu = 6
 ** (362 vertices) is within 5%. Checks the status codes too. */
-#include <tentacle/build.h>
-#include <tentacle/moves.h>
-#include <tentacle/sim.h>
-#include <tentacle/status.h>
+#include <tentacle/tentacle.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -23,7 +20,7 @@ int main(void) {
   tt_sim *s = NULL;
   if ((st = tt_sim_new(m, 7, &s)) != TT_OK) { fprintf(stderr, "sim: %s\n", tt_strerror(st)); return 1; }
   double e0 = tt_sim_energy(s), smooth = 8 * 3.14159265358979323846 * 10;  /* kappa = 10, the default */
-  for (int i = 0; i < 20; i++) tt_sweep(s);
+  if (tt_sweeps(s, 20, NULL) != 20) { fprintf(stderr, "sweeps: fewer than 20\n"); return 1; }
   double e1 = tt_sim_energy(s);
   printf("energy: %.6f kT at the start (8 pi kappa = %.6f), %.6f after 20 sweeps\n", e0, smooth, e1);
   tt_sim_free(s);
