@@ -3,7 +3,8 @@ add_library(tt_kernel STATIC
   status.c
   fileio.c
   mesh.c
-  build.c
+  build_icosphere.c
+  build_hydra.c
   geometry.c
   cells.c
   energy.c

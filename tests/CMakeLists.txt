@@ -3,6 +3,7 @@ add_executable(tt_tests
   main.c
   test_mesh.c
   fixtures.c
+  build_tubes.c
   test_geometry.c
   test_moves.c
   test_split.c

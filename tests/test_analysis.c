@@ -11,7 +11,7 @@
 #include "test.h"
 #include "analysis.h"
 #include "activity.h"
-#include "build.h"
+#include "build_tubes.h"
 #include "checkpoint.h"
 #include "fixtures.h"
 #include "moves.h"

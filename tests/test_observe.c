@@ -9,7 +9,7 @@
 */
 #include "test.h"
 #include "analysis.h"
-#include "build.h"
+#include "build_tubes.h"
 #include "observe.h"
 #include "sim.h"
 #include "status.h"
