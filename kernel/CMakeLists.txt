@@ -43,7 +43,7 @@ endif()
 # Frames (.vtu/.pvd), checkpoints and PNG pictures. zlib compresses the
 # binary frames and gives the checkpoints' CRC-32 (both work without it);
 # cairo draws the pictures (tt_render_png fails cleanly without it).
-target_sources(tt_kernel PRIVATE vtu.c checkpoint.c render.c)
+target_sources(tt_kernel PRIVATE vtu_write.c vtu_read.c checkpoint.c render.c)
 find_package(ZLIB)
 if(ZLIB_FOUND)
   target_compile_definitions(tt_kernel PRIVATE TT_HAVE_ZLIB)
