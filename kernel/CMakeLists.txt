@@ -8,6 +8,7 @@ add_library(tt_kernel STATIC
   geometry.c
   cells.c
   energy.c
+  state.c
   sim.c
   moves.c
   team.c

@@ -10,7 +10,7 @@
 #ifndef TT_ENERGY_H
 #define TT_ENERGY_H
 
-#include "sim.h"
+#include "state.h"
 
 /* a switchable term, by name (the names Lua uses) */
 typedef struct tt_term {

@@ -15,7 +15,7 @@
 #ifndef TT_MOVES_H
 #define TT_MOVES_H
 
-#include "sim.h"
+#include "state.h"
 
 /* why a move was refused (>= 0 means accepted: TT_ACCEPT) */
 enum { TT_ACCEPT = 0, TT_REJ_ENERGY, TT_REJ_PINNED, TT_REJ_TETHER,

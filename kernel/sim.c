@@ -146,14 +146,6 @@ int tt_sim_pin(tt_sim *s, int v, int pinned) {
   return TT_OK;
 }
 
-void tt_sim_update_movable(tt_sim *s) {
-  if (!s->movable_stale) return;
-  s->nmovable = 0;
-  for (int w = 0; w < s->m->nv; w++)
-    if (!s->pinned[w]) s->movable[s->nmovable++] = w;
-  s->movable_stale = 0;
-}
-
 int tt_sim_set_director(tt_sim *s, int v, const double d[3]) {
   if (!s->dir || v < 0 || v >= s->m->nv) return TT_EINVAL;
   const double *n = s->g.vn + TT_VN * v;
@@ -167,14 +159,3 @@ int tt_sim_set_director(tt_sim *s, int v, const double d[3]) {
 }
 
 void tt_sim_refresh(tt_sim *s) { tt_energy_refresh(s); }
-
-double tt_sim_energy(const tt_sim *s) {
-  double e = 0;
-  for (int k = 0; k < TT_NENERGY; k++) e += s->e[k];
-  return e;
-}
-
-double tt_sim_volume(const tt_sim *s) {
-  if (s->terms & (TT_TERM_VOLUME | TT_TERM_PRESSURE)) return s->volume;
-  return tt_geom_volume(s->m);
-}

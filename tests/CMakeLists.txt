@@ -67,7 +67,11 @@ add_test(NAME repo_paths
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} paths)
 add_test(NAME readme_length
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} readme)
-set_tests_properties(repo_paths readme_length PROPERTIES LABELS repo)
+# No include cycle among the modules of kernel/ and bindings/
+# (check_includes.sh).
+add_test(NAME include_cycles
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo_paths readme_length include_cycles PROPERTIES LABELS repo)
 set_tests_properties(repo_paths PROPERTIES SKIP_RETURN_CODE 77)
 
 # libFuzzer harnesses of the checkpoint and VTU readers (tests/fuzz/,

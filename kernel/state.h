@@ -1,0 +1,103 @@
+/*
+** state.h: the simulation state. A tt_sim owns a mesh, its geometry
+** caches, the hashed cell list, the random generator, the per-vertex
+** parameters, the directors (only when a nematic term is on), the energy
+** caches with their running totals, and the move settings and counters.
+** This header is the bottom layer the energy (energy.h) and the moves
+** (moves.h) build on; the life cycle and the setters, which need both,
+** are one layer up in sim.h. state.c keeps what the state knows of itself
+** without them: the movable list and the totals.
+*/
+#ifndef TT_STATE_H
+#define TT_STATE_H
+
+#include <gsl/gsl_rng.h>
+#include <stddef.h>
+
+#include "cells.h"
+#include "geometry.h"
+#include "mesh.h"
+
+/* energy terms beyond isotropic bending (always on; kappa may be 0) */
+enum {
+  TT_TERM_ANISO = 1u << 0,    /* kpar/2 (H_par - cpar)^2 + kperp/2 (H_perp - cperp)^2 */
+  TT_TERM_LL = 1u << 1,       /* -eps_LL sum cos^2 phi_ij */
+  TT_TERM_VOLUME = 1u << 2,   /* K_V / (2 V0) (V - V0)^2 */
+  TT_TERM_PRESSURE = 1u << 3, /* -dP V */
+  TT_TERM_ALL = 15u
+};
+#define TT_TERM_NEMATIC (TT_TERM_ANISO | TT_TERM_LL)
+
+/* components of the energy, in k_B T */
+enum { TT_E_BEND, TT_E_PAR, TT_E_PERP, TT_E_LL, TT_E_VOLUME, TT_E_PRESSURE,
+       TT_NENERGY };
+
+enum { TT_MOVE_SHIFT, TT_MOVE_ROTATE, TT_MOVE_FLIP, TT_NMOVE };
+
+typedef struct tt_sim tt_sim;
+typedef struct tt_split tt_split;
+/* the vertex energies (bending, H_par, H_perp) of v[0..n-1], n <=
+** TT_BATCH, into e[0][i], e[1][i], e[2][i] */
+typedef void (*tt_vertex_energy_fn)(const tt_sim *s, const int *v, int n,
+                                    double e[3][TT_BATCH]);
+
+struct tt_sim {
+  tt_mesh *m;
+  tt_geom g;
+  tt_cells cells;
+  gsl_rng *rng;
+  unsigned terms;
+  tt_vertex_energy_fn vertex_energy; /* chosen from the terms that are on */
+
+  /* per-vertex parameters; the anisotropic ones only with TT_TERM_ANISO */
+  double *kappa, *kpar, *kperp, *cpar, *cperp;
+  double *dir;              /* 3 nv unit tangent directors, or NULL */
+  double *mdir;             /* 3 nv: N_v x n_v with the directors (the second
+                               tangent axis the LL bonds use), kept with
+                               every change of a normal or director */
+  double *pin_dir;          /* 3 nv: frozen directions of pinned vertices
+                               (with directors); a pinned director is the
+                               tangent projection of its frozen direction */
+  unsigned char *pinned;    /* nv: no shift, no rotation, no flip */
+  int *label;               /* nv: zone label that travels with the vertex
+                               (starts as the build tag; set from Lua) */
+  double eps_ll;            /* Lebwohl-Lasher coupling */
+  double kv, v0, dp;        /* volume modulus, target volume, pressure */
+  double beta;              /* 1 / temperature (k_B T = 1 / beta) */
+
+  /* energy caches and running totals */
+  double *eb;               /* nv: bending energy of each vertex */
+  double *ea;               /* 2 nv: H_par and H_perp energies, or NULL */
+  double *ell;              /* ne: LL energy of each bond, or NULL */
+  double e[TT_NENERGY];     /* running totals */
+  double area;              /* running total of the area */
+  double volume;            /* running total of the volume, kept only while
+                               a volume or pressure term is on: read it with
+                               tt_sim_volume */
+
+  /* moves */
+  double sigma;             /* shift: half width of the cube (a0) */
+  double sigma_phi;         /* rotation: half width of the angle (rad) */
+  double weight[TT_NMOVE];  /* attempts per sweep: shift, rotate per N, flip per N_L */
+  long long att[TT_NMOVE], acc[TT_NMOVE];
+  long long sweeps;
+
+  /* scratch */
+  unsigned *emark;          /* ne: stamps for de-duplicating bonds */
+  unsigned stamp;
+  int *movable;             /* unpinned vertices */
+  int nmovable;
+  int movable_stale;        /* pins changed: rebuild movable before a sweep */
+  unsigned char *plan;      /* the kinds of a sweep's attempts, in order, or NULL */
+  long plan_want[TT_NMOVE]; /* the quotas plan was made for */
+  tt_split *split;          /* the second thread of split sweeps, or NULL */
+};
+
+/* rebuild the list of movable vertices if pins changed (sweeps do it) */
+void tt_sim_update_movable(tt_sim *s);
+/* total energy from the running totals */
+double tt_sim_energy(const tt_sim *s);
+/* enclosed volume: the running total when it is kept, else computed */
+double tt_sim_volume(const tt_sim *s);
+
+#endif
