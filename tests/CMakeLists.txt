@@ -49,7 +49,9 @@ else()
 endif()
 
 # Speed against accuracy (run by scripts/tradeoff, not by ctest).
-add_executable(tt_tradeoff bench/tradeoff.c fixtures.c)
+add_executable(tt_tradeoff bench/tradeoff.c bench/tradeoff_sphere.c
+               bench/tradeoff_cylinder.c bench/tradeoff_cost.c bench/tradeoff_tau.c
+               bench/tradeoff_slow.c bench/tradeoff_out.c fixtures.c)
 target_include_directories(tt_tradeoff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tt_tradeoff PRIVATE tt_kernel)
 add_executable(tt_pay bench/pay.c)
