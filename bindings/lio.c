@@ -263,7 +263,7 @@ static int sim_render(lua_State *L) {
     for (int v = 0; v < nv; v++) {
       double c1, c2, h, k;
       if (color == C_KAPPA) { scalar[v] = s->kappa[v]; continue; }
-      if (color == C_CPERP) { scalar[v] = s->cperp ? s->cperp[v] : 0.0; continue; }
+      if (color == C_CPERP) { scalar[v] = s->c_perp ? s->c_perp[v] : 0.0; continue; }
       tt_geom_principal(&s->g, m, v, &c1, &c2, NULL, NULL, &h, &k);
       scalar[v] = color == C_H ? h : color == C_K ? k : color == C_C1 ? c1 : c2;
     }

@@ -533,14 +533,14 @@ static int sim_set_vertex(lua_State *L) {
       if (sel->in[v] && u->act->member[v])
         return luaL_argerror(L, 3, lua_pushfstring(L,
             "option 'cperp': vertex %d is in the activity zone (set c_on instead)", v + 1));
-  double *arr[5] = {s->kappa, s->kpar, s->kperp, s->cpar, s->cperp};
+  double *arr[5] = {s->kappa, s->kpar, s->kperp, s->c_par, s->c_perp};
   for (int v = 0; v < nv; v++) {
     if (!sel->in[v]) continue;
     for (int i = 0; i < 5; i++)
       if (has[i]) arr[i][v] = val[i];
     if (has_label) s->label[v] = label;
     if (has[5]) {
-      u->act->c_on[v] = val[5];
+      u->act->c_perp[v] = val[5];
       if (u->act->state[v]) tt_activity_set(u->act, s, v, 1);
     }
   }
@@ -567,11 +567,11 @@ static int sim_values(lua_State *L) {
     case 0: arr = s->kappa; break;
     case 1: arr = s->kpar; break;
     case 2: arr = s->kperp; break;
-    case 3: arr = s->cpar; break;
-    case 4: arr = s->cperp; break;
+    case 3: arr = s->c_par; break;
+    case 4: arr = s->c_perp; break;
     case 5:
       if (!u->act) return luaL_argerror(L, 2, "'c_on' needs an activity (sim:activity)");
-      arr = u->act->c_on;
+      arr = u->act->c_perp;
       break;
     default: break;
   }
@@ -632,8 +632,8 @@ static int sim_vertex(lua_State *L) {
   if (s->kpar) {
     lua_pushnumber(L, s->kpar[v]); lua_setfield(L, -2, "kpar");
     lua_pushnumber(L, s->kperp[v]); lua_setfield(L, -2, "kperp");
-    lua_pushnumber(L, s->cpar[v]); lua_setfield(L, -2, "cpar");
-    lua_pushnumber(L, s->cperp[v]); lua_setfield(L, -2, "cperp");
+    lua_pushnumber(L, s->c_par[v]); lua_setfield(L, -2, "cpar");
+    lua_pushnumber(L, s->c_perp[v]); lua_setfield(L, -2, "cperp");
   }
   if (s->dir) {
     ltt_set_vec(L, "director", s->dir + 3 * v);
@@ -642,7 +642,7 @@ static int sim_vertex(lua_State *L) {
   if (u->act) {
     lua_pushboolean(L, u->act->member[v]); lua_setfield(L, -2, "member");
     lua_pushboolean(L, u->act->state[v]); lua_setfield(L, -2, "active");
-    lua_pushnumber(L, u->act->c_on[v]); lua_setfield(L, -2, "c_on");
+    lua_pushnumber(L, u->act->c_perp[v]); lua_setfield(L, -2, "c_on");
   }
   return 1;
 }
@@ -1083,7 +1083,7 @@ static int sim_activity(lua_State *L) {
   int n = zone->count;
   double n0 = opt_n0plus(L, 2, n, -1);
   if (n0 < 0) return luaL_argerror(L, 2, "option 'fraction' or 'n0plus' is required");
-  double c_on = ltt_opt_number(L, 2, "c_on", 1.0, -HUGE_VAL, HUGE_VAL);
+  double c_perp = ltt_opt_number(L, 2, "c_on", 1.0, -HUGE_VAL, HUGE_VAL);
   double mu = ltt_opt_number(L, 2, "mu", 10.0 / n, 0, HUGE_VAL);
   double fsw = ltt_opt_number(L, 2, "f_switch", 0.1, 0, 1);
   int local = ltt_opt_boolean(L, 2, "local", 1);
@@ -1117,7 +1117,7 @@ static int sim_activity(lua_State *L) {
     tt_activity_free(u->act);
   }
   u->act = a;
-  for (int v = 0; v < nv; v++) a->c_on[v] = c_on;
+  for (int v = 0; v < nv; v++) a->c_perp[v] = c_perp;
   a->n0plus = n0;
   a->mu = mu;
   a->f_switch = fsw;
@@ -1148,14 +1148,14 @@ static int sim_activity_set(lua_State *L) {
   ltt_opt_keys(L, 2, keys);
   double n0 = opt_n0plus(L, 2, a->n, a->n0plus);
   int has_c = ltt_opt_has(L, 2, "c_on");
-  double c_on = ltt_opt_number(L, 2, "c_on", 0, -HUGE_VAL, HUGE_VAL);
+  double c_perp = ltt_opt_number(L, 2, "c_on", 0, -HUGE_VAL, HUGE_VAL);
   double mu = ltt_opt_number(L, 2, "mu", a->mu, 0, HUGE_VAL);
   double fsw = ltt_opt_number(L, 2, "f_switch", a->f_switch, 0, 1);
   int local = ltt_opt_boolean(L, 2, "local", a->local);
   a->n0plus = n0; a->mu = mu; a->f_switch = fsw; a->local = local;
   if (has_c)
     for (int v = 0; v < a->nv; v++) {
-      a->c_on[v] = c_on;
+      a->c_perp[v] = c_perp;
       if (a->state[v]) tt_activity_set(a, u->s, v, 1);
     }
   return 0;

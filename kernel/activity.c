@@ -2,7 +2,7 @@
 ** activity.c: the non-equilibrium '+'/'-' switching of docs/model.md section 5
 ** (contract in activity.h). The zone is an index list plus per-vertex
 ** member and state bytes, so N+ is kept exact by counting every switch.
-** A switch rewrites cperp of one vertex and recomputes that vertex's
+** A switch rewrites c_perp of one vertex and recomputes that vertex's
 ** energy with the sim's vertex kernel, so the perp energy cache and its
 ** running total stay equal to a full recomputation. The rates ignore the
 ** energy on purpose.
@@ -28,13 +28,13 @@ void tt_activity_free(tt_activity *a) {
   free(a->zone);
   free(a->member);
   free(a->state);
-  free(a->c_on);
+  free(a->c_perp);
   free(a);
 }
 
-/* cperp of v becomes c and its vertex energies are recomputed */
-static void set_cperp(tt_sim *s, int v, double c) {
-  s->cperp[v] = c;
+/* c_perp of v becomes c and its vertex energies are recomputed */
+static void set_c_perp(tt_sim *s, int v, double c) {
+  s->c_perp[v] = c;
   double e[3];
   tt_energy_vertex(s, v, e);
   s->e[TT_E_PERP] += e[2] - s->ea[2 * v + 1];
@@ -55,16 +55,16 @@ static int check_zone(const int *zone, int n, int nv, unsigned char *mark) {
 
 int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out) {
   *out = NULL;
-  if (!s || !(s->terms & TT_TERM_ANISO) || !s->cperp || !s->ea) return TT_EINVAL;
+  if (!s || !(s->terms & TT_TERM_ANISO) || !s->c_perp || !s->ea) return TT_EINVAL;
   int nv = s->m->nv;
   tt_activity *a = calloc(1, sizeof *a);
   if (!a) return TT_ENOMEM;
   a->nv = nv;
   a->member = calloc((size_t)nv, 1);
   a->state = calloc((size_t)nv, 1);
-  a->c_on = malloc(sizeof(double) * (size_t)nv);
+  a->c_perp = malloc(sizeof(double) * (size_t)nv);
   a->zone = malloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
-  if (!a->member || !a->state || !a->c_on || !a->zone) {
+  if (!a->member || !a->state || !a->c_perp || !a->zone) {
     tt_activity_free(a);
     return TT_ENOMEM;
   }
@@ -74,13 +74,13 @@ int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out) {
   }
   memcpy(a->zone, zone, sizeof(int) * (size_t)n);
   a->n = n;
-  for (int v = 0; v < nv; v++) a->c_on[v] = 1.0;
+  for (int v = 0; v < nv; v++) a->c_perp[v] = 1.0;
   a->nplus = 0;
   a->n0plus = 0;
   a->mu = 10.0 / n;
   a->f_switch = 0.1;
   a->local = 1;
-  for (int i = 0; i < n; i++) set_cperp(s, zone[i], 0.0);
+  for (int i = 0; i < n; i++) set_c_perp(s, zone[i], 0.0);
   *out = a;
   return TT_OK;
 }
@@ -92,7 +92,7 @@ int tt_activity_set(tt_activity *a, tt_sim *s, int v, int active) {
     a->state[v] = want;
     a->nplus += want ? 1 : -1;
   }
-  set_cperp(s, v, want ? a->c_on[v] : 0.0);
+  set_c_perp(s, v, want ? a->c_perp[v] : 0.0);
   return TT_OK;
 }
 
@@ -120,18 +120,18 @@ int tt_activity_set_zone(tt_activity *a, tt_sim *s, const int *zone, int n) {
     return TT_EINVAL;
   }
   memcpy(z, zone, sizeof(int) * (size_t)n);
-  for (int i = 0; i < a->n; i++) {  /* leavers become inactive, cperp 0 */
+  for (int i = 0; i < a->n; i++) {  /* leavers become inactive, c_perp 0 */
     int v = a->zone[i];
     if (mark[v]) continue;
     if (a->state[v]) a->nplus--;
     a->state[v] = 0;
-    set_cperp(s, v, 0.0);
+    set_c_perp(s, v, 0.0);
   }
   for (int i = 0; i < n; i++) {  /* joiners start inactive */
     int v = z[i];
     if (a->member[v]) continue;
     a->state[v] = 0;
-    set_cperp(s, v, 0.0);
+    set_c_perp(s, v, 0.0);
   }
   free(a->member);
   free(a->zone);

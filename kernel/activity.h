@@ -1,16 +1,16 @@
 /*
 ** activity.h: the non-equilibrium switching of docs/model.md section 5. An
-** activity zone is a set of vertices, each '+' (active: cperp = c_on) or
-** '-' (inactive: cperp = 0). After every sweep a fraction f_switch of the
-** zone's vertices is drawn at random (with replacement) and each is
-** switched with probability
+** activity zone is a set of vertices, each '+' (active: the sim's c_perp
+** is the activity's c_perp of the vertex) or '-' (inactive: c_perp = 0).
+** After every sweep a fraction f_switch of the zone's vertices is drawn
+** at random (with replacement) and each is switched with probability
 **   P(-+) = (N+/N) L(mu (A - A0))  * n+/n
 **   P(+-) = (N-/N) L(-mu (A - A0)) * n-/n
 ** where L(x) = 1 / (1 + e^x), N = zone size, A = N+ - N-, A0 = 2 N0+ - N,
 ** n = degree of the vertex, n+ its active neighbours (only zone members
 ** can be active), n- = n - n+. With local = 0 the factor n+/n (n-/n) is
 ** left out: the mean-field limit. The rates ignore energy on purpose.
-** Switching sets cperp and updates the vertex's energy and the running
+** Switching sets c_perp and updates the vertex's energy and the running
 ** totals exactly. Needs the anisotropic term (TT_TERM_ANISO).
 */
 #ifndef TT_ACTIVITY_H
@@ -24,7 +24,7 @@ typedef struct tt_activity {
   int *zone;              /* n vertex indices */
   unsigned char *member;  /* nv: 1 for zone members */
   unsigned char *state;   /* nv: 1 active, 0 inactive (0 outside the zone) */
-  double *c_on;           /* nv: cperp of the vertex when active */
+  double *c_perp;         /* nv: c_perp of the vertex when active */
   int nplus;              /* N+, exact */
   double n0plus;          /* target N0+ (A0 = 2 N0+ - N) */
   double mu;              /* steepness of the global factor (default 10 / N) */
@@ -38,19 +38,19 @@ typedef struct tt_activity {
 double tt_activity_logistic(double x);
 
 /* Create activity on zone (n distinct vertex indices), every vertex
-** inactive, c_on = 1, n0plus = 0, mu = 10 / n, f_switch = 0.1, local = 1.
-** Sets cperp = 0 on the zone. TT_EINVAL for an empty zone, bad index,
+** inactive, c_perp = 1, n0plus = 0, mu = 10 / n, f_switch = 0.1, local = 1.
+** Sets c_perp = 0 on the zone. TT_EINVAL for an empty zone, bad index,
 ** duplicate, or a sim without TT_TERM_ANISO. */
 int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out);
 void tt_activity_free(tt_activity *a);
 
-/* set one zone vertex active (1) or inactive (0); updates cperp, energy */
+/* set one zone vertex active (1) or inactive (0); updates c_perp, energy */
 int tt_activity_set(tt_activity *a, tt_sim *s, int v, int active);
 /* make exactly k zone vertices active, chosen uniformly at random from the
 ** zone with the sim's generator, the rest inactive */
 int tt_activity_randomize(tt_activity *a, tt_sim *s, int k);
 /* replace the zone (re-applying a geometric rule): vertices that leave
-** become inactive (cperp 0), vertices that join start inactive */
+** become inactive (c_perp 0), vertices that join start inactive */
 int tt_activity_set_zone(tt_activity *a, tt_sim *s, const int *zone, int n);
 
 /* switching probabilities of zone vertex v in the current state */

@@ -123,8 +123,8 @@ static void sections(outbuf *o, const tt_sim *s, const tt_activity *a, const voi
   if (s->dir) {
     emit(o, "KPAR", 8, nv, s->kpar);
     emit(o, "KPRP", 8, nv, s->kperp);
-    emit(o, "CPAR", 8, nv, s->cpar);
-    emit(o, "CPRP", 8, nv, s->cperp);
+    emit(o, "CPAR", 8, nv, s->c_par);
+    emit(o, "CPRP", 8, nv, s->c_perp);
     emit(o, "DIR ", 8, 3 * nv, s->dir);
     emit(o, "PDIR", 8, 3 * nv, s->pin_dir);
   }
@@ -136,7 +136,7 @@ static void sections(outbuf *o, const tt_sim *s, const tt_activity *a, const voi
     emit(o, "ACTZ", sizeof(int), (size_t)a->n, a->zone);
     emit(o, "ACTM", 1, nv, a->member);
     emit(o, "ACTT", 1, nv, a->state);
-    emit(o, "ACTC", 8, nv, a->c_on);
+    emit(o, "ACTC", 8, nv, a->c_perp);
   }
   emit(o, "XTRA", 1, nextra, extra);
 }
@@ -439,7 +439,7 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
                       "non-finite c_on)", n0, (long long)n, mu, fsw);
   }
   memcpy(a->state, state, nv);
-  memcpy(a->c_on, con, sizeof(double) * nv);
+  memcpy(a->c_perp, con, sizeof(double) * nv);
   a->nplus = (int)nplus;
   a->n0plus = word_d(w, A_N0PLUS);
   a->mu = word_d(w, A_MU);
@@ -457,8 +457,8 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
 ** (0, 1]; sigma_phi in (0, pi]; kv >= 0; directors of unit length) */
 static int check_values(loader *l, const unsigned char *w, size_t n, const unsigned char *x,
                         const unsigned char *kap, const unsigned char *kpar,
-                        const unsigned char *kperp, const unsigned char *cpar,
-                        const unsigned char *cperp, const unsigned char *dir,
+                        const unsigned char *kperp, const unsigned char *c_par,
+                        const unsigned char *c_perp, const unsigned char *dir,
                         const unsigned char *pdir) {
   double sig = word_d(w, W_SIGMA), sigphi = word_d(w, W_SIGPHI), beta = word_d(w, W_BETA);
   double eps = word_d(w, W_EPS), kv = word_d(w, W_KV), v0 = word_d(w, W_V0), dp = word_d(w, W_DP);
@@ -484,7 +484,7 @@ static int check_values(loader *l, const unsigned char *w, size_t n, const unsig
     double a = word_d(kpar, (int)v), b = word_d(kperp, (int)v);
     if (!(a >= 0 && isfinite(a) && b >= 0 && isfinite(b)))
       return corrupt(l, "vertex %zu: kpar %g, kperp %g (finite numbers >= 0 expected)", v, a, b);
-    if (!isfinite(word_d(cpar, (int)v)) || !isfinite(word_d(cperp, (int)v)))
+    if (!isfinite(word_d(c_par, (int)v)) || !isfinite(word_d(c_perp, (int)v)))
       return corrupt(l, "vertex %zu: cpar or cperp is not finite", v);
     for (int j = 0; j < 2; j++) {
       const unsigned char *d = j ? pdir : dir;
@@ -552,17 +552,17 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
     return st;
   for (size_t v = 0; v < n; v++)
     if (pin[v] > 1) return corrupt(l, "vertex %zu: pinned flag %d", v, pin[v]);
-  const unsigned char *kpar = NULL, *kperp = NULL, *cpar = NULL, *cperp = NULL, *dir = NULL, *pdir = NULL;
+  const unsigned char *kpar = NULL, *kperp = NULL, *c_par = NULL, *c_perp = NULL, *dir = NULL, *pdir = NULL;
   if (hasdir &&
       ((st = need(l, "KPAR", 8, n, &kpar)) || (st = need(l, "KPRP", 8, n, &kperp)) ||
-       (st = need(l, "CPAR", 8, n, &cpar)) || (st = need(l, "CPRP", 8, n, &cperp)) ||
+       (st = need(l, "CPAR", 8, n, &c_par)) || (st = need(l, "CPRP", 8, n, &c_perp)) ||
        (st = need(l, "DIR ", 8, 3 * n, &dir)) || (st = need(l, "PDIR", 8, 3 * n, &pdir))))
     return st;
   const sect *xs = find(l, "XTRA");
   if (!xs || xs->esize != 1) return corrupt(l, "section 'XTRA' is missing or malformed");
   if ((st = check_indices(l, (int)nv, (int)nf, (int)ne, to, nx, fc, vhe, fhe, deg, ring, tag)) != TT_OK)
     return st;
-  if ((st = check_values(l, w, n, x, kap, kpar, kperp, cpar, cperp, dir, pdir)) != TT_OK) return st;
+  if ((st = check_values(l, w, n, x, kap, kpar, kperp, c_par, c_perp, dir, pdir)) != TT_OK) return st;
 
   /* a mesh of the right sizes, then the stored arrays over it */
   int *faces = malloc(sizeof(int) * 3 * f);
@@ -625,8 +625,8 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   if (hasdir) {
     memcpy(s->kpar, kpar, 8 * n);
     memcpy(s->kperp, kperp, 8 * n);
-    memcpy(s->cpar, cpar, 8 * n);
-    memcpy(s->cperp, cperp, 8 * n);
+    memcpy(s->c_par, c_par, 8 * n);
+    memcpy(s->c_perp, c_perp, 8 * n);
     memcpy(s->dir, dir, 8 * 3 * n);
     memcpy(s->pin_dir, pdir, 8 * 3 * n);
   }

@@ -1,7 +1,7 @@
 /*
 ** energy.c: the energy terms. Units: k_B T; lengths in a0.
 **   bending    A_v kappa_v / 2 (2H_v)^2
-**   anisotropy A_v kpar_v / 2 (H_par - cpar_v)^2 + A_v kperp_v / 2 (H_perp - cperp_v)^2
+**   anisotropy A_v kpar_v / 2 (H_par - c_par_v)^2 + A_v kperp_v / 2 (H_perp - c_perp_v)^2
 **   alignment  -eps_LL cos^2 phi_ij per bond, phi_ij after parallel
 **              transport along the chord (docs/model.md section 3)
 **   volume     K_V / (2 V0) (V - V0)^2;  pressure -dP V
@@ -57,7 +57,7 @@ static void vertex_bend_aniso(const tt_sim *s, const int *v, int n, double e[3][
     tt_geom_tr_par(&s->g, s->m, v[i], s->dir + 3 * w, &tr, &par);
     double a = s->g.vn[TT_VN * w + 3];
     double h2 = tr / a, hpar = par / a, ha = 0.5 * a;
-    double dpar = hpar - s->cpar[w], dperp = h2 - hpar - s->cperp[w];
+    double dpar = hpar - s->c_par[w], dperp = h2 - hpar - s->c_perp[w];
     e[0][i] = ha * s->kappa[w] * h2 * h2;
     e[1][i] = ha * s->kpar[w] * dpar * dpar;
     e[2][i] = ha * s->kperp[w] * dperp * dperp;
@@ -69,7 +69,7 @@ void tt_energy_aniso(const tt_sim *s, int v, double e[2]) {
   tt_geom_tr_par(&s->g, s->m, v, s->dir + 3 * v, &tr, &par);
   double a = s->g.vn[TT_VN * v + 3];
   double h2 = tr / a, hpar = par / a, ha = 0.5 * a;
-  double dpar = hpar - s->cpar[v], dperp = h2 - hpar - s->cperp[v];
+  double dpar = hpar - s->c_par[v], dperp = h2 - hpar - s->c_perp[v];
   e[0] = ha * s->kpar[v] * dpar * dpar;
   e[1] = ha * s->kperp[v] * dperp * dperp;
 }

@@ -20,7 +20,7 @@
 
 /* energy terms beyond isotropic bending (always on; kappa may be 0) */
 enum {
-  TT_TERM_ANISO = 1u << 0,    /* kpar/2 (H_par - cpar)^2 + kperp/2 (H_perp - cperp)^2 */
+  TT_TERM_ANISO = 1u << 0,    /* kpar/2 (H_par - c_par)^2 + kperp/2 (H_perp - c_perp)^2 */
   TT_TERM_LL = 1u << 1,       /* -eps_LL sum cos^2 phi_ij */
   TT_TERM_VOLUME = 1u << 2,   /* K_V / (2 V0) (V - V0)^2 */
   TT_TERM_PRESSURE = 1u << 3, /* -dP V */
@@ -50,7 +50,7 @@ struct tt_sim {
   tt_vertex_energy_fn vertex_energy; /* chosen from the terms that are on */
 
   /* per-vertex parameters; the anisotropic ones only with TT_TERM_ANISO */
-  double *kappa, *kpar, *kperp, *cpar, *cperp;
+  double *kappa, *kpar, *kperp, *c_par, *c_perp;
   double *dir;              /* 3 nv unit tangent directors, or NULL */
   double *mdir;             /* 3 nv: N_v x n_v with the directors (the second
                                tangent axis the LL bonds use), kept with

@@ -32,8 +32,9 @@ int tt_vtu_compressed(void);
 ** all 0) is each face's charge in half units (written as charge / 2, so
 ** 0, +-0.5). ascii nonzero writes inline ASCII arrays instead of
 ** appended binary. Point arrays: activity (UInt8), zone (Int32, the
-** label), pinned (UInt8), kappa, cperp (0 without directors), H, K, c1,
-** c2 (Float64), director and normal (Float64, 3 components; director 0
+** label), pinned (UInt8), kappa, cperp (the sim's c_perp, 0 without
+** directors; the array name is part of the file format), H, K, c1, c2
+** (Float64), director and normal (Float64, 3 components; director 0
 ** without directors). Cell array: charge (Float64). Returns TT_OK,
 ** TT_ENOMEM or TT_EIO (msg says which file and why).
 */

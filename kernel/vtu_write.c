@@ -148,7 +148,7 @@ static void xml_array(buf *x, const warr *a, int ascii) {
   bprintf(x, "        </DataArray>\n");
 }
 
-enum { A_ACTIVITY, A_ZONE, A_PINNED, A_KAPPA, A_CPERP, A_H, A_K, A_C1, A_C2,
+enum { A_ACTIVITY, A_ZONE, A_PINNED, A_KAPPA, A_C_PERP, A_H, A_K, A_C1, A_C2,
        A_DIRECTOR, A_NORMAL, NPOINT_ARRAYS };
 
 int tt_vtu_write(const tt_sim *s, const unsigned char *active,
@@ -171,11 +171,11 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active,
     goto out;
   }
   if (active) for (size_t v = 0; v < nv; v++) act[v] = active[v] != 0;
-  double *kap = f64, *cperp = f64 + nv, *hh = f64 + 2 * nv, *kk = f64 + 3 * nv;
+  double *kap = f64, *c_perp = f64 + nv, *hh = f64 + 2 * nv, *kk = f64 + 3 * nv;
   double *c1 = f64 + 4 * nv, *c2 = f64 + 5 * nv, *dir = f64 + 6 * nv, *nor = f64 + 9 * nv;
   for (size_t v = 0; v < nv; v++) {
     kap[v] = s->kappa[v];
-    cperp[v] = s->cperp ? s->cperp[v] : 0.0;
+    c_perp[v] = s->c_perp ? s->c_perp[v] : 0.0;
     tt_geom_principal(&s->g, m, (int)v, c1 + v, c2 + v, NULL, NULL, hh + v, kk + v);
     for (int k = 0; k < 3; k++) {
       dir[3 * v + k] = s->dir ? s->dir[3 * v + k] : 0.0;
@@ -192,7 +192,7 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active,
     {"zone", T_I32, 1, nv, s->label, 0},
     {"pinned", T_U8, 1, nv, s->pinned, 0},
     {"kappa", T_F64, 1, nv, kap, 0},
-    {"cperp", T_F64, 1, nv, cperp, 0},
+    {"cperp", T_F64, 1, nv, c_perp, 0},
     {"H", T_F64, 1, nv, hh, 0},
     {"K", T_F64, 1, nv, kk, 0},
     {"c1", T_F64, 1, nv, c1, 0},

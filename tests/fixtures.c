@@ -178,7 +178,7 @@ int fx_sphere(int nu, unsigned long seed, unsigned terms, fx_coef c, tt_sim **ou
   if (terms && (st = tt_sim_set_terms(s, terms))) return st;
   for (int v = 0; v < s->m->nv; v++) {
     s->kappa[v] = c.kappa;
-    if (s->kpar) { s->kpar[v] = c.kpar; s->kperp[v] = c.kperp; s->cperp[v] = c.cperp; }
+    if (s->kpar) { s->kpar[v] = c.kpar; s->kperp[v] = c.kperp; s->c_perp[v] = c.c_perp; }
   }
   s->eps_ll = c.eps_ll;
   tt_sim_refresh(s);

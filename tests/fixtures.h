@@ -23,7 +23,7 @@ int fx_brute_check(const tt_mesh *m);
 
 /* coefficients set on every vertex by fx_sphere (the nematic ones only
 ** when a nematic term is on) */
-typedef struct fx_coef { double kappa, kpar, kperp, cperp, eps_ll; } fx_coef;
+typedef struct fx_coef { double kappa, kpar, kperp, c_perp, eps_ll; } fx_coef;
 
 /* icosphere of frequency nu with the given terms switched on (random
 ** directors from the sim's generator) and coefficients c on every vertex */

@@ -104,12 +104,12 @@ int test_activity_rates(void) {
   ASSERT(tt_activity_p_off(a, s, 0) == 0.0);
   a->mu = INFINITY;
   ASSERT(tt_activity_p_on(a, s, 0) == 0.0 && !isnan(tt_activity_p_off(a, s, 0)));
-  /* cperp follows the state */
-  a->c_on[nb[0]] = 1.5;
+  /* c_perp follows the state */
+  a->c_perp[nb[0]] = 1.5;
   ASSERT_OK(tt_activity_set(a, s, nb[0], 1));
-  ASSERT(s->cperp[nb[0]] == 1.5 && s->cperp[nb[1]] == 0.0);
+  ASSERT(s->c_perp[nb[0]] == 1.5 && s->c_perp[nb[1]] == 0.0);
   ASSERT_OK(tt_activity_set(a, s, nb[0], 0));
-  ASSERT(s->cperp[nb[0]] == 0.0 && a->nplus == 11);
+  ASSERT(s->c_perp[nb[0]] == 0.0 && a->nplus == 11);
   tt_activity_free(a);
   free(zone);
   tt_sim_free(s);
@@ -149,7 +149,7 @@ int test_activity_mean_field(void) {
 }
 
 /* after many switches interleaved with sweeps the running totals equal a
-** full recomputation, N+ equals the count of active states and cperp
+** full recomputation, N+ equals the count of active states and c_perp
 ** follows the states; re-zoning keeps the same invariants */
 int test_activity_energy(void) {
   tt_sim *s;
@@ -159,7 +159,7 @@ int test_activity_energy(void) {
     if (s->m->x[3 * v + 2] > -1.0) zone[n++] = v;
   tt_activity *a;
   ASSERT_OK(tt_activity_new(s, zone, n, &a));
-  for (int v = 0; v < nv; v++) a->c_on[v] = 1.0 + 0.001 * v;
+  for (int v = 0; v < nv; v++) a->c_perp[v] = 1.0 + 0.001 * v;
   a->n0plus = 0.6 * n;
   a->f_switch = 0.5;
   ASSERT_OK(tt_activity_randomize(a, s, n / 2));
@@ -180,7 +180,7 @@ int test_activity_energy(void) {
   for (int v = 0; v < nv; v++) {
     count += a->state[v];
     ASSERT(!a->state[v] || a->member[v]);
-    ASSERT(s->cperp[v] == (a->state[v] ? a->c_on[v] : 0.0));
+    ASSERT(s->c_perp[v] == (a->state[v] ? a->c_perp[v] : 0.0));
   }
   ASSERT(count == a->nplus);
   double drift = fx_energy_drift(s);
@@ -210,7 +210,7 @@ int test_activity_rejects(void) {
   ASSERT_OK(tt_activity_randomize(a, s, 3));
   ASSERT(a->nplus == 3);
   ASSERT_OK(tt_activity_set_zone(a, s, zone + 1, 2));  /* 0 leaves */
-  ASSERT(a->nplus == 2 && a->state[0] == 0 && s->cperp[0] == 0.0);
+  ASSERT(a->nplus == 2 && a->state[0] == 0 && s->c_perp[0] == 0.0);
   tt_activity_free(a);
   tt_activity_free(NULL);
   tt_sim_free(s);

@@ -887,7 +887,7 @@ static int stabilize(tt_sim *s, const tt_graft_opts *o) {
     s->kappa[v] = kappa;
     s->kpar[v] = 20;
     s->kperp[v] = kperp;
-    s->cperp[v] = tube ? sqrt((kappa + kperp) / kperp) / o->tube_radius : 0;
+    s->c_perp[v] = tube ? sqrt((kappa + kperp) / kperp) / o->tube_radius : 0;
     if (!tube) continue;
     const double *x = s->m->x + 3 * v;
     int best = 0;

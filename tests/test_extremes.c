@@ -66,8 +66,8 @@ static int all_finite(const tt_sim *s, const char *what) {
     FINITE("ea", s->ea, 2 * nv);
     FINITE("kpar", s->kpar, nv);
     FINITE("kperp", s->kperp, nv);
-    FINITE("cpar", s->cpar, nv);
-    FINITE("cperp", s->cperp, nv);
+    FINITE("cpar", s->c_par, nv);
+    FINITE("cperp", s->c_perp, nv);
     if (s->ell) FINITE("ell", s->ell, ne);
     for (size_t v = 0; v < nv; v++) {
       const double *n = s->dir + 3 * v, *N = s->g.vn + TT_VN * v;
@@ -140,7 +140,7 @@ static int caches_fresh(const tt_sim *s, const char *what) {
   return 0;
 }
 
-/* activity bookkeeping: N+ is the count of states, cperp follows them */
+/* activity bookkeeping: N+ is the count of states, c_perp follows them */
 static int activity_ok(const tt_activity *a, const tt_sim *s, const char *what) {
   int count = 0;
   for (int v = 0; v < s->m->nv; v++) {
@@ -149,9 +149,9 @@ static int activity_ok(const tt_activity *a, const tt_sim *s, const char *what) 
       fprintf(stderr, "%s: vertex %d active outside the zone\n", what, v);
       return 1;
     }
-    if (a->member[v] && s->cperp[v] != (a->state[v] ? a->c_on[v] : 0.0)) {
+    if (a->member[v] && s->c_perp[v] != (a->state[v] ? a->c_perp[v] : 0.0)) {
       fprintf(stderr, "%s: vertex %d cperp %g does not follow its state %d\n", what, v,
-              s->cperp[v], a->state[v]);
+              s->c_perp[v], a->state[v]);
       return 1;
     }
   }
@@ -226,15 +226,15 @@ static int soak(tt_sim *s, tt_activity *a, long n, const char *what, double *acc
 /* scenes                                                            */
 
 /* icosphere of frequency nu, kappa everywhere; full adds the paper's
-** nematic terms (kpar 20, kperp 30, cperp 1, eps_LL 6) */
+** nematic terms (kpar 20, kperp 30, c_perp 1, eps_LL 6) */
 static int sphere(int nu, unsigned long seed, double kappa, int full, tt_sim **out) {
   return fx_sphere(nu, seed, full ? TT_TERM_ANISO | TT_TERM_LL : 0,
                    (fx_coef){kappa, 20, 30, 1.0, full ? 6 : 0}, out);
 }
 
-static void set_aniso(tt_sim *s, double kpar, double kperp, double cperp) {
+static void set_aniso(tt_sim *s, double kpar, double kperp, double c_perp) {
   for (int v = 0; v < s->m->nv; v++) {
-    s->kpar[v] = kpar; s->kperp[v] = kperp; s->cperp[v] = cperp;
+    s->kpar[v] = kpar; s->kperp[v] = kperp; s->c_perp[v] = c_perp;
   }
   tt_sim_refresh(s);
 }
@@ -270,7 +270,7 @@ int test_extreme_kappa(void) {
   return 0;
 }
 
-/* kpar and kperp each 0 and 1e3 (all four pairs), cperp 1, kappa 10,
+/* kpar and kperp each 0 and 1e3 (all four pairs), c_perp 1, kappa 10,
 ** eps_LL 6, 200 sweeps each on N = 252. */
 int test_extreme_aniso(void) {
   static const double k[2] = {0.0, 1e3};
@@ -286,11 +286,11 @@ int test_extreme_aniso(void) {
   return 0;
 }
 
-/* cperp 0, 1 and 1.5 (a preferred tube of radius 2/3, narrower than the
+/* c_perp 0, 1 and 1.5 (a preferred tube of radius 2/3, narrower than the
 ** tethers allow) with kperp 30 and kpar 20, kappa 10, eps_LL 6, 300 sweeps
-** each on N = 252; and cperp 1.5 with kperp 1e3, where the hard
+** each on N = 252; and c_perp 1.5 with kperp 1e3, where the hard
 ** constraints alone hold the surface. */
-int test_extreme_cperp(void) {
+int test_extreme_c_perp(void) {
   static const double c[4] = {0.0, 1.0, 1.5, 1.5}, kp[4] = {30, 30, 30, 1e3};
   for (int i = 0; i < 4; i++) {
     tt_sim *s;
@@ -333,7 +333,7 @@ int test_extreme_ll(void) {
 ** with A far from A0 both ways: 95% of the zone active against a target
 ** of none, and 5% active against a target of all; the zone is every
 ** vertex, f_switch 0.5, 300 sweeps each on N = 252. N+ stays the count
-** of active states and cperp follows them. */
+** of active states and c_perp follows them. */
 int test_extreme_activity(void) {
   static const double mu[2] = {0.0, 1e6};
   for (int i = 0; i < 4; i++) {
@@ -481,7 +481,7 @@ int test_extreme_large_mesh(void) {
 }
 
 /* A nearly flat surface: the slab of fixtures.h (two flat hexagonal
-** patches, 6 rings, N = 254), Helfrich then full model with cperp 1,
+** patches, 6 rings, N = 254), Helfrich then full model with c_perp 1,
 ** 300 sweeps each; at the start every inner vertex has H = 0 exactly. */
 int test_extreme_flat(void) {
   for (int full = 0; full < 2; full++) {

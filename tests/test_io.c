@@ -63,7 +63,7 @@ static int hydra_sim(unsigned long seed, int n, tt_sim **out, tt_activity **act)
     s->kappa[v] = s->label[v] == TT_TAG_CAP ? 10.0 : 40.0 + 0.001 * v;
     s->kpar[v] = 20.0;
     s->kperp[v] = 30.0;
-    s->cpar[v] = 0.0;
+    s->c_par[v] = 0.0;
   }
   s->eps_ll = 3.0;
   s->kv = 0.5;
@@ -162,8 +162,8 @@ static int same_sim(const tt_sim *a, const tt_sim *b) {
   SAME("kappa", a->kappa, b->kappa, nv * sizeof(double));
   SAME("kpar", a->kpar, b->kpar, nv * sizeof(double));
   SAME("kperp", a->kperp, b->kperp, nv * sizeof(double));
-  SAME("cpar", a->cpar, b->cpar, nv * sizeof(double));
-  SAME("cperp", a->cperp, b->cperp, nv * sizeof(double));
+  SAME("cpar", a->c_par, b->c_par, nv * sizeof(double));
+  SAME("cperp", a->c_perp, b->c_perp, nv * sizeof(double));
   SAME("dir", a->dir, b->dir, 3 * nv * sizeof(double));
   SAME("pin_dir", a->pin_dir, b->pin_dir, 3 * nv * sizeof(double));
   SAME("pinned", a->pinned, b->pinned, nv);
@@ -208,7 +208,7 @@ static int same_activity(const tt_activity *a, const tt_activity *b) {
   SAME("zone", a->zone, b->zone, (size_t)a->n * sizeof(int));
   SAME("member", a->member, b->member, (size_t)a->nv);
   SAME("state", a->state, b->state, (size_t)a->nv);
-  SAME("c_on", a->c_on, b->c_on, (size_t)a->nv * sizeof(double));
+  SAME("c_on", a->c_perp, b->c_perp, (size_t)a->nv * sizeof(double));
   return 0;
 }
 
@@ -251,7 +251,7 @@ static int check_vtu(const tt_sim *s, const unsigned char *act, const signed cha
     tt_geom_principal(&s->g, m, v, &a1, &a2, NULL, NULL, &h, &k);
     ok &= ac[v] == (act && act[v] ? 1 : 0);
     ok &= zo[v] == s->label[v] && pi[v] == s->pinned[v] && ka[v] == s->kappa[v];
-    ok &= cp[v] == (s->cperp ? s->cperp[v] : 0.0);
+    ok &= cp[v] == (s->c_perp ? s->c_perp[v] : 0.0);
     ok &= H[v] == h && K[v] == k && c1[v] == a1 && c2[v] == a2;
     for (int c = 0; c < 3; c++) {
       ok &= di[3 * v + c] == (s->dir ? s->dir[3 * v + c] : 0.0);

@@ -53,7 +53,7 @@ static void set_axial(tt_sim *s, int azimuthal) {
 }
 
 /* Cylinder of radius r: an axial director has H_par ~ 0 and H_perp within
-** 3% of 1/r, an azimuthal one the reverse; with cperp = 1/r, kperp > 0 the
+** 3% of 1/r, an azimuthal one the reverse; with c_perp = 1/r, kperp > 0 the
 ** axial field has the lower energy. */
 int test_nem_cylinder(void) {
   tt_hydra_opts o;
@@ -80,7 +80,7 @@ int test_nem_cylinder(void) {
     ASSERT_NEAR(az ? par : perp, 1.0, 0.03);
   }
   double e[2];
-  for (int v = 0; v < s->m->nv; v++) { s->kperp[v] = 30; s->cperp[v] = 1.0 / r; s->kappa[v] = 0; }
+  for (int v = 0; v < s->m->nv; v++) { s->kperp[v] = 30; s->c_perp[v] = 1.0 / r; s->kappa[v] = 0; }
   for (int az = 0; az < 2; az++) {
     set_axial(s, az);
     e[az] = 0;
@@ -123,7 +123,7 @@ int test_nem_umbilic(void) {
   ASSERT_OK(fx_slab(4, &m, &ninner));
   ASSERT_OK(tt_sim_new(m, 3, &s));
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL));
-  for (int v = 0; v < s->m->nv; v++) { s->kpar[v] = 20; s->kperp[v] = 30; s->cperp[v] = 1; }
+  for (int v = 0; v < s->m->nv; v++) { s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = 1; }
   s->eps_ll = 6;
   tt_sim_refresh(s);
   for (int v = 0; v < s->m->nv; v++) {
@@ -168,11 +168,11 @@ int test_nem_chord_transport(void) {
   return 0;
 }
 
-/* the paper's values, with cperp 1 on two vertices in three */
+/* the paper's values, with c_perp 1 on two vertices in three */
 static int full_model(int nu, unsigned long seed, tt_sim **out) {
   int st = fx_sphere(nu, seed, TT_TERM_ANISO | TT_TERM_LL, (fx_coef){10, 20, 30, 1.0, 6}, out);
   if (st) return st;
-  for (int v = 0; v < (*out)->m->nv; v++) (*out)->cperp[v] = v % 3 ? 1.0 : 0.0;
+  for (int v = 0; v < (*out)->m->nv; v++) (*out)->c_perp[v] = v % 3 ? 1.0 : 0.0;
   tt_sim_refresh(*out);
   return TT_OK;
 }
@@ -274,7 +274,7 @@ int test_nem_chord_bonds(void) {
   tt_sim *s;
   ASSERT_OK(tt_sim_new(m, 3, &s));
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL));
-  for (int v = 0; v < 5; v++) { s->kpar[v] = 20; s->kperp[v] = 30; s->cperp[v] = 1; }
+  for (int v = 0; v < 5; v++) { s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = 1; }
   s->eps_ll = 6;
   tt_sim_refresh(s);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
@@ -309,7 +309,7 @@ int test_nem_off_costs_nothing(void) {
   ASSERT_OK(full_model(4, 1, &s));
   ASSERT(s->dir && s->ea && s->ell);
   ASSERT_OK(tt_sim_set_terms(s, 0));
-  ASSERT(!s->dir && !s->ea && !s->ell && !s->kpar && !s->cperp);
+  ASSERT(!s->dir && !s->ea && !s->ell && !s->kpar && !s->c_perp);
   tt_sweeps(s, 10, NULL);
   ASSERT(s->att[TT_MOVE_ROTATE] == 0);
   ASSERT(s->e[TT_E_PAR] == 0 && s->e[TT_E_PERP] == 0 && s->e[TT_E_LL] == 0);

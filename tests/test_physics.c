@@ -40,7 +40,7 @@ typedef struct ph_model {
   int nv, nf, ne;
   int *f;                         /* 3 nf, counter-clockwise from outside */
   ph_edge *e;
-  const double *kappa, *kpar, *kperp, *cpar, *cperp;  /* the sim's inputs */
+  const double *kappa, *kpar, *kperp, *c_par, *c_perp;  /* the sim's inputs */
   double eps, kv, v0, dp;
   unsigned terms;
   double *fn, *fa;                /* face unit normals, areas */
@@ -92,7 +92,7 @@ static int ph_new(const tt_sim *s, ph_model *p) {
   }
   free(h);
   p->kappa = s->kappa; p->kpar = s->kpar; p->kperp = s->kperp;
-  p->cpar = s->cpar; p->cperp = s->cperp;
+  p->c_par = s->c_par; p->c_perp = s->c_perp;
   p->eps = s->eps_ll; p->kv = s->kv; p->v0 = s->v0; p->dp = s->dp;
   p->terms = s->terms;
   return TT_OK;
@@ -177,8 +177,8 @@ static void ph_vertex(const ph_model *p, int v, const double *n, double e[3]) {
   double mm[3];
   cross(p->N + 3 * v, n, mm);
   double hpar = form(S, n, n), hperp = form(S, mm, mm);
-  e[1] = a * p->kpar[v] / 2 * (hpar - p->cpar[v]) * (hpar - p->cpar[v]);
-  e[2] = a * p->kperp[v] / 2 * (hperp - p->cperp[v]) * (hperp - p->cperp[v]);
+  e[1] = a * p->kpar[v] / 2 * (hpar - p->c_par[v]) * (hpar - p->c_par[v]);
+  e[2] = a * p->kperp[v] / 2 * (hperp - p->c_perp[v]) * (hperp - p->c_perp[v]);
 }
 
 /* -eps cos^2 phi_ij with chord transport: zeta = unit P r,
@@ -277,7 +277,7 @@ typedef struct rot_setup {
   int v, deg, nb[TT_DEG_MAX];
   double A, S[9], N[3], e1[3], e2[3];
   double xv[3], xn[TT_DEG_MAX][3], Nn[TT_DEG_MAX][3], dn[TT_DEG_MAX][3];
-  double kpar, kperp, cpar, cperp, eps;
+  double kpar, kperp, c_par, c_perp, eps;
 } rot_setup;
 
 static int rot_new(rot_setup *r) {
@@ -289,12 +289,12 @@ static int rot_new(rot_setup *r) {
   if (st || (st = tt_sim_new(m, 11, &r->s))) return st;
   tt_sim *s = r->s;
   if ((st = tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL))) return st;
-  r->kpar = 20; r->kperp = 30; r->cpar = 0.15; r->cperp = 0.5; r->eps = 1.5;
+  r->kpar = 20; r->kperp = 30; r->c_par = 0.15; r->c_perp = 0.5; r->eps = 1.5;
   int nv = s->m->nv, best = -1;
   double zmid = 0.5 * (o.z_foot + o.z_cap);
   for (int v = 0; v < nv; v++) {
     s->kappa[v] = 10; s->kpar[v] = r->kpar; s->kperp[v] = r->kperp;
-    s->cpar[v] = r->cpar; s->cperp[v] = r->cperp;
+    s->c_par[v] = r->c_par; s->c_perp[v] = r->c_perp;
     if (s->m->tag[v] == TT_TAG_CYLINDER &&
         (best < 0 || fabs(s->m->x[3 * v + 2] - zmid) < fabs(s->m->x[3 * best + 2] - zmid)))
       best = v;
@@ -340,8 +340,8 @@ static double rot_energy(const rot_setup *r, double phi) {
   for (int k = 0; k < 3; k++) n[k] = cos(phi) * r->e1[k] + sin(phi) * r->e2[k];
   cross(r->N, n, m);
   double hpar = form(r->S, n, n), hperp = form(r->S, m, m);
-  double e = r->A / 2 * (r->kpar * (hpar - r->cpar) * (hpar - r->cpar) +
-                         r->kperp * (hperp - r->cperp) * (hperp - r->cperp));
+  double e = r->A / 2 * (r->kpar * (hpar - r->c_par) * (hpar - r->c_par) +
+                         r->kperp * (hperp - r->c_perp) * (hperp - r->c_perp));
   for (int j = 0; j < r->deg; j++) e += ph_bond(r->eps, r->xv, r->xn[j], r->N, r->Nn[j], n, r->dn[j]);
   return e;
 }
@@ -855,11 +855,11 @@ int test_phys_accept_moves(void) {
 /*
 ** Cylinder of radius r (the middle half of a 3000-vertex body plan's
 ** cylinder, r about 11.3, edges about 1.1): per unit area, axial
-** directors give bending kappa/2 r^-2, E_par kpar/2 cpar^2 and E_perp
-** kperp/2 (1/r - cperp)^2; azimuthal ones kpar/2 (1/r - cpar)^2 and
-** kperp/2 cperp^2. The discrete curvature of this mesh is within 2% of
+** directors give bending kappa/2 r^-2, E_par kpar/2 c_par^2 and E_perp
+** kperp/2 (1/r - c_perp)^2; azimuthal ones kpar/2 (1/r - c_par)^2 and
+** kperp/2 c_perp^2. The discrete curvature of this mesh is within 2% of
 ** 1/r (geom_cylinder; (l/r)^2 is about 1%) and H_par of an axial
-** director below 0.05/r; with cpar = -0.3/r and cperp = -0.5/r (signs
+** director below 0.05/r; with c_par = -0.3/r and c_perp = -0.5/r (signs
 ** chosen so that a sign error changes a term by a factor of 2 or more)
 ** each term is within 4% (twice the curvature error on a square).
 */
@@ -873,11 +873,11 @@ int test_phys_cylinder(void) {
   tt_sim *s;
   ASSERT_OK(tt_sim_new(m, 1, &s));
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO));
-  double r = o.radius, kappa = 7, kpar = 20, kperp = 30, cpar = -0.3 / r, cperp = -0.5 / r;
+  double r = o.radius, kappa = 7, kpar = 20, kperp = 30, c_par = -0.3 / r, c_perp = -0.5 / r;
   int nv = s->m->nv;
   for (int v = 0; v < nv; v++) {
     s->kappa[v] = kappa; s->kpar[v] = kpar; s->kperp[v] = kperp;
-    s->cpar[v] = cpar; s->cperp[v] = cperp;
+    s->c_par[v] = c_par; s->c_perp[v] = c_perp;
   }
   double lo = o.z_foot + 0.25 * o.length, hi = o.z_cap - 0.25 * o.length;
   for (int az = 0; az < 2; az++) {
@@ -902,8 +902,8 @@ int test_phys_cylinder(void) {
     }
     ASSERT(n > 200);
     double hpar = az ? 1 / r : 0, hperp = az ? 0 : 1 / r;
-    double wb = kappa / 2 / (r * r), wp = kpar / 2 * (hpar - cpar) * (hpar - cpar),
-           wq = kperp / 2 * (hperp - cperp) * (hperp - cperp);
+    double wb = kappa / 2 / (r * r), wp = kpar / 2 * (hpar - c_par) * (hpar - c_par),
+           wq = kperp / 2 * (hperp - c_perp) * (hperp - c_perp);
     printf("cylinder r %.3f, %s, %d vertices: bend %.6g (%.6g), par %.6g (%.6g), perp %.6g (%.6g)\n",
            r, az ? "azimuthal" : "axial", n, eb / a, wb, ep / a, wp, eq / a, wq);
     ASSERT_REL(eb / a, wb, 0.04);
@@ -917,8 +917,8 @@ int test_phys_cylinder(void) {
 /*
 ** Sphere (icosphere of frequency 8, R about 8.5): the bending energy is
 ** 8 pi kappa, and with every H_par = H_perp = 1/R the anisotropic ones
-** are 4 pi R^2 kpar/2 (1/R - cpar)^2 and 4 pi R^2 kperp/2 (1/R - cperp)^2
-** (cpar = 0.4/R, cperp = -0.6/R). The discrete mean curvature of a
+** are 4 pi R^2 kpar/2 (1/R - c_par)^2 and 4 pi R^2 kperp/2 (1/R - c_perp)^2
+** (c_par = 0.4/R, c_perp = -0.6/R). The discrete mean curvature of a
 ** regular icosphere is within about (l/R)^2 ~ 2% of 1/R: 4% on each.
 */
 int test_phys_sphere(void) {
@@ -928,7 +928,7 @@ int test_phys_sphere(void) {
   double R;
   ASSERT_OK(tt_build_icosphere(8, &m, &R));
   tt_mesh_free(m);
-  for (int v = 0; v < s->m->nv; v++) { s->cpar[v] = 0.4 / R; s->cperp[v] = -0.6 / R; }
+  for (int v = 0; v < s->m->nv; v++) { s->c_par[v] = 0.4 / R; s->c_perp[v] = -0.6 / R; }
   tt_sim_refresh(s);
   double A = 4 * M_PI * R * R;
   printf("sphere R %.3f: bend %.5f (%.5f), par %.5f (%.5f), perp %.5f (%.5f)\n", R,

@@ -45,11 +45,11 @@ static void setup_helfrich(tt_sim *s) {
   tt_sim_refresh(s);
 }
 
-/* the paper's values: kappa 10, kpar 20, kperp 30, cperp 1, eps_LL 6 */
+/* the paper's values: kappa 10, kpar 20, kperp 30, c_perp 1, eps_LL 6 */
 static void setup_full(tt_sim *s) {
   tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL);
   for (int v = 0; v < s->m->nv; v++) {
-    s->kappa[v] = 10.0; s->kpar[v] = 20.0; s->kperp[v] = 30.0; s->cperp[v] = 1.0;
+    s->kappa[v] = 10.0; s->kpar[v] = 20.0; s->kperp[v] = 30.0; s->c_perp[v] = 1.0;
   }
   s->eps_ll = 6.0;
   tt_sim_refresh(s);

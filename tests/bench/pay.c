@@ -90,7 +90,7 @@ static int setup(const pcase *c, int nu, unsigned long seed, run *r) {
   if ((st = tt_sim_set_terms(s, c->terms))) return st;
   for (int v = 0; v < s->m->nv; v++) {
     s->kappa[v] = 10;
-    if (s->dir && c->coeffs == 2) { s->kpar[v] = 20; s->kperp[v] = 30; s->cperp[v] = 1; }
+    if (s->dir && c->coeffs == 2) { s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = 1; }
   }
   if (c->terms & TT_TERM_LL) s->eps_ll = c->coeffs == 2 ? 6 : 0;
   if (c->terms & TT_TERM_VOLUME) { s->kv = 10; s->v0 = tt_geom_volume(s->m); }

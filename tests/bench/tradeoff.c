@@ -12,8 +12,8 @@
 **           per-vertex scatter, and the vertex sum of A_v H_v against the
 **           polyhedron's exact total mean curvature (1/2) sum_e l_e theta_e);
 **   energy  sphere bending energy against 8 pi kappa; anisotropic energy
-**           of a tube with axial directors against kperp/2 (1/r - cperp)^2
-**           times its area (cperp 0 and 1/(2r));
+**           of a tube with axial directors against kperp/2 (1/r - c_perp)^2
+**           times its area (c_perp 0 and 1/(2r));
 **   cost    CPU nanoseconds per vertex per sweep and sweeps per second,
 **           Helfrich and the full model, median of 5 blocks;
 **   tau     integrated autocorrelation time of the energy and of N+
@@ -88,11 +88,11 @@ void set_kappa(tt_sim *s, double kappa) {
   tt_sim_refresh(s);
 }
 
-void set_full(tt_sim *s, double cperp) {
+void set_full(tt_sim *s, double c_perp) {
   int st = tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL);
   if (st) die("terms", st);
   for (int v = 0; v < s->m->nv; v++) {
-    s->kappa[v] = 10; s->kpar[v] = 20; s->kperp[v] = 30; s->cperp[v] = cperp; s->cpar[v] = 0;
+    s->kappa[v] = 10; s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = c_perp; s->c_par[v] = 0;
   }
   s->eps_ll = 6;
   tt_sim_refresh(s);

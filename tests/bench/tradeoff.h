@@ -122,9 +122,9 @@ void add_en(const char *what, const char *mesh, int n, double value, double exac
 /* scenes (tradeoff.c) */
 tt_sim *icosphere_sim(int nu, unsigned long seed, double *radius);
 void set_kappa(tt_sim *s, double kappa);
-/* the paper's values on every vertex: kappa 10, kpar 20, kperp 30, cperp
-** cperp, eps_LL 6 */
-void set_full(tt_sim *s, double cperp);
+/* the paper's values on every vertex: kappa 10, kpar 20, kperp 30, c_perp
+** as given, eps_LL 6 */
+void set_full(tt_sim *s, double c_perp);
 int degree_defect(const tt_mesh *m, int v);
 
 /* the studies */

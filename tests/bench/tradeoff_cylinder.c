@@ -42,8 +42,8 @@ static void band_axis(const tt_mesh *m, const band *b, int measured, double ax[2
 /* per measured vertex: c1 r - 1, c2 r, and the curvatures along the
 ** axial tangent n (H_ax = n.S n, exact 0) and the azimuthal one (H_az =
 ** 2H - H_ax, exact 1/r): H_ax r and H_az r - 1 (errors in 1/a0 alongside);
-** the tube energies with the axial director (kperp 30, cperp 0 and
-** 1/(2r); kpar 20, cpar 0) and the measured area into out[4] */
+** the tube energies with the axial director (kperp 30, c_perp 0 and
+** 1/(2r); kpar 20, c_par 0) and the measured area into out[4] */
 typedef struct tube_errs { errs c1, c2, ax, az; } tube_errs;
 
 static void tube_measure(const tt_mesh *m, const tt_geom *g, const band *b, double r,

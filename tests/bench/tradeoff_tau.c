@@ -120,7 +120,7 @@ void tau_part(const cfg *c) {
   }
   tt_sim_free(s);
   /* nematic vesicle with activity: the paper's moduli, every vertex in the
-  ** zone, active ones preferring the sphere's own curvature (c_on = 1/R:
+  ** zone, active ones preferring the sphere's own curvature (c_perp = 1/R:
   ** a stationary state, no tubes), N0+/N = 0.6 */
   s = icosphere_sim(c->tau_nu, 4001, &R);
   set_full(s, 0.0);
@@ -131,7 +131,7 @@ void tau_part(const cfg *c) {
   int st = tt_activity_new(s, zone, nv, &a);
   free(zone);
   if (st) die("activity", st);
-  for (int v = 0; v < nv; v++) a->c_on[v] = 1.0 / R;
+  for (int v = 0; v < nv; v++) a->c_perp[v] = 1.0 / R;
   a->n0plus = 0.6 * nv;
   if ((st = tt_activity_randomize(a, s, (int)lround(0.6 * nv)))) die("activity", st);
   for (long i = 0; i < c->tau_eq; i++) {
