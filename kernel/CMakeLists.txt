@@ -22,10 +22,10 @@ find_package(Threads REQUIRED)
 target_link_libraries(tt_kernel PUBLIC GSL::gsl m Threads::Threads)
 set_target_properties(tt_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # GCC's straight-line (SLP) vectorizer packs pairs of the rows' scalar
-# products into 2-lane vectors and pays more in shuffles than it saves: off,
-# the kernel runs 3-5% faster (paired bench, docs/performance.md) with 1%
-# fewer instructions, and the same results bit for bit (lane-wise IEEE
-# operations either way). Loop vectorization stays on.
+# products into 2-lane vectors and pays more in shuffles than it saves, so
+# it is off (docs/performance.md, method: build); the results are the same
+# bit for bit (lane-wise IEEE operations either way). Loop vectorization
+# stays on.
 include(CheckCCompilerFlag)
 check_c_compiler_flag(-fno-tree-slp-vectorize TT_HAVE_NO_SLP)
 if(TT_HAVE_NO_SLP)

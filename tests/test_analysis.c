@@ -393,10 +393,10 @@ static int load_frame(const char *name, tt_sim **s) {
 
 /*
 ** Frames the overexpression protocol grew (tests/data/README.md): at N =
-** 2000 after 31000 sweeps (nine tubes of radius 1.4-1.8 on the body, the
-** scene where the chord-transport count of the previous method totalled
-** +1 instead of +2, for its own field and for every random field tried)
-** and at N = 1000 after 41000 sweeps (the whole surface a branched tube
+** 2000 after 31000 sweeps (nine tubes of radius 1.4-1.8 on the body, a
+** scene where a count by parallel transport along the chords totals +1
+** instead of +2, for its own field and for random fields alike) and at
+** N = 1000 after 41000 sweeps (the whole surface a branched tube
 ** of radius ~1.4). The frame's own field and 10 random fields on each:
 ** exact total +4, every face -1, 0 or +1, every face equal to the
 ** definition computed the long way.

@@ -723,7 +723,8 @@ int test_io_ckpt_corrupt(void) {
   tt_activity_free(c);
   tt_sim_free(t);
   ASSERT(tt_checkpoint_load(OUT("io_no_such.ckpt"), &t, &c, &x, &nx, msg, sizeof msg) == TT_EIO);
-  /* a file with the generator of earlier versions (mt19937) loads with
+  /* a file with an mt19937 generator (the format names the generator:
+  ** any of GSL's loads, mt19937 and taus2 states are checked) loads with
   ** its state, and a state index out of range is refused */
   gsl_rng *mt = gsl_rng_alloc(gsl_rng_mt19937);
   ASSERT(mt);
