@@ -3,10 +3,12 @@ add_library(tt_kernel STATIC
   status.c
   fileio.c
   mesh.c
-  build.c
+  build_icosphere.c
+  build_hydra.c
   geometry.c
   cells.c
   energy.c
+  state.c
   sim.c
   moves.c
   team.c
@@ -30,10 +32,10 @@ find_package(Threads REQUIRED)
 target_link_libraries(tt_kernel PUBLIC GSL::gsl m Threads::Threads)
 set_target_properties(tt_kernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # GCC's straight-line (SLP) vectorizer packs pairs of the rows' scalar
-# products into 2-lane vectors and pays more in shuffles than it saves: off,
-# the kernel runs 3-5% faster (paired bench, docs/performance.md) with 1%
-# fewer instructions, and the same results bit for bit (lane-wise IEEE
-# operations either way). Loop vectorization stays on.
+# products into 2-lane vectors and pays more in shuffles than it saves, so
+# it is off (docs/performance.md, method: build); the results are the same
+# bit for bit (lane-wise IEEE operations either way). Loop vectorization
+# stays on.
 include(CheckCCompilerFlag)
 check_c_compiler_flag(-fno-tree-slp-vectorize TT_HAVE_NO_SLP)
 if(TT_HAVE_NO_SLP)
@@ -52,7 +54,7 @@ endif()
 # Frames (.vtu/.pvd), checkpoints and PNG pictures. zlib compresses the
 # binary frames and gives the checkpoints' CRC-32 (both work without it);
 # cairo draws the pictures (tt_render_png fails cleanly without it).
-target_sources(tt_kernel PRIVATE vtu.c checkpoint.c render.c)
+target_sources(tt_kernel PRIVATE vtu_write.c vtu_read.c checkpoint.c render.c)
 find_package(ZLIB)
 if(ZLIB_FOUND)
   target_compile_definitions(tt_kernel PRIVATE TT_HAVE_ZLIB)

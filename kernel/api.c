@@ -136,8 +136,8 @@ static double *param_array(const tt_sim *s, int p) {
     case TT_PARAM_KAPPA: return s->kappa;
     case TT_PARAM_KPAR: return s->kpar;
     case TT_PARAM_KPERP: return s->kperp;
-    case TT_PARAM_CPAR: return s->cpar;
-    case TT_PARAM_CPERP: return s->cperp;
+    case TT_PARAM_CPAR: return s->c_par;
+    case TT_PARAM_CPERP: return s->c_perp;
     default: return NULL;
   }
 }
@@ -230,11 +230,11 @@ int tt_activity_nplus(const tt_activity *a) { return a->nplus; }
 int tt_activity_member(const tt_activity *a, int v) { return a->member[v]; }
 int tt_activity_active(const tt_activity *a, int v) { return a->state[v]; }
 const unsigned char *tt_activity_states(const tt_activity *a) { return a->state; }
-double tt_activity_c_perp(const tt_activity *a, int v) { return a->c_on[v]; }
+double tt_activity_c_perp(const tt_activity *a, int v) { return a->c_perp[v]; }
 
 int tt_activity_set_c_perp(tt_activity *a, tt_sim *s, int v, double c) {
   if (v < 0 || v >= a->nv || !isfinite(c)) return TT_EINVAL;
-  a->c_on[v] = c;
+  a->c_perp[v] = c;
   if (a->state[v]) tt_activity_set(a, s, v, 1);
   return TT_OK;
 }

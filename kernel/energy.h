@@ -10,7 +10,7 @@
 #ifndef TT_ENERGY_H
 #define TT_ENERGY_H
 
-#include "sim.h"
+#include "state.h"
 
 /* a switchable term (tt_term): the public header */
 

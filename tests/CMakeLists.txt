@@ -3,6 +3,7 @@ add_executable(tt_tests
   main.c
   test_mesh.c
   fixtures.c
+  build_tubes.c
   test_geometry.c
   test_moves.c
   test_split.c
@@ -49,7 +50,9 @@ else()
 endif()
 
 # Speed against accuracy (run by scripts/tradeoff, not by ctest).
-add_executable(tt_tradeoff bench/tradeoff.c fixtures.c)
+add_executable(tt_tradeoff bench/tradeoff.c bench/tradeoff_sphere.c
+               bench/tradeoff_cylinder.c bench/tradeoff_cost.c bench/tradeoff_tau.c
+               bench/tradeoff_slow.c bench/tradeoff_out.c fixtures.c)
 target_include_directories(tt_tradeoff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tt_tradeoff PRIVATE tt_kernel_internal)
 add_executable(tt_pay bench/pay.c)
@@ -123,7 +126,11 @@ add_test(NAME readme_length
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} readme)
 add_test(NAME repo_includes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} includes)
-set_tests_properties(repo_paths readme_length repo_includes PROPERTIES LABELS repo)
+# No include cycle among the modules of kernel/ and bindings/
+# (check_includes.sh).
+add_test(NAME include_cycles
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo_paths readme_length repo_includes include_cycles PROPERTIES LABELS repo)
 set_tests_properties(repo_paths PROPERTIES SKIP_RETURN_CODE 77)
 
 # libFuzzer harnesses of the checkpoint and VTU readers (tests/fuzz/,

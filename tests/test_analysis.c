@@ -11,7 +11,7 @@
 #include "test.h"
 #include "analysis.h"
 #include "activity.h"
-#include "build.h"
+#include "build_tubes.h"
 #include "checkpoint.h"
 #include "fixtures.h"
 #include "moves.h"
@@ -393,10 +393,10 @@ static int load_frame(const char *name, tt_sim **s) {
 
 /*
 ** Frames the overexpression protocol grew (tests/data/README.md): at N =
-** 2000 after 31000 sweeps (nine tubes of radius 1.4-1.8 on the body, the
-** scene where the chord-transport count of the previous method totalled
-** +1 instead of +2, for its own field and for every random field tried)
-** and at N = 1000 after 41000 sweeps (the whole surface a branched tube
+** 2000 after 31000 sweeps (nine tubes of radius 1.4-1.8 on the body, a
+** scene where a count by parallel transport along the chords totals +1
+** instead of +2, for its own field and for random fields alike) and at
+** N = 1000 after 41000 sweeps (the whole surface a branched tube
 ** of radius ~1.4). The frame's own field and 10 random fields on each:
 ** exact total +4, every face -1, 0 or +1, every face equal to the
 ** definition computed the long way.
@@ -887,7 +887,7 @@ static int stabilize(tt_sim *s, const tt_graft_opts *o) {
     s->kappa[v] = kappa;
     s->kpar[v] = 20;
     s->kperp[v] = kperp;
-    s->cperp[v] = tube ? sqrt((kappa + kperp) / kperp) / o->tube_radius : 0;
+    s->c_perp[v] = tube ? sqrt((kappa + kperp) / kperp) / o->tube_radius : 0;
     if (!tube) continue;
     const double *x = s->m->x + 3 * v;
     int best = 0;
