@@ -309,32 +309,54 @@ static int sim_get(lua_State *L) {
 /* per-vertex parameters                                                   */
 
 /*
-** sim:set_vertex(sel, {kappa, kpar, kperp, cpar, cperp, c_on, label}):
-** per-vertex values on every selected vertex. kappa, kpar, kperp >= 0
-** (k_B T); cpar, cperp, c_on in 1/a0; label an integer zone label that
-** travels with the vertex. kpar..cperp need the 'aniso' term; cperp of an
-** activity-zone vertex belongs to the activity (set c_on instead); c_on
-** needs an activity. Recomputes the energy.
+** The per-vertex values by name: c_par, c_perp (the vertex's current
+** spontaneous curvatures) and c_perp_on (the activity's c_perp of an
+** active vertex); cpar, cperp and c_on are their older names, accepted
+** everywhere for now (docs/lua-api.md).
+*/
+static const char *const vertex_keys[] = {"kappa", "kpar", "kperp", "c_par", "c_perp",
+                                          "c_perp_on", "label", NULL};
+static const char *const vertex_alias[] = {NULL, NULL, NULL, "cpar", "cperp", "c_on", NULL};
+
+/* the name option i was given by in the options table at arg (its new
+** name, or its old one), NULL if neither; both at once is an error */
+static const char *vertex_key(lua_State *L, int arg, int i) {
+  int hn = ltt_opt_has(L, arg, vertex_keys[i]);
+  int ho = vertex_alias[i] && ltt_opt_has(L, arg, vertex_alias[i]);
+  if (hn && ho)
+    luaL_argerror(L, arg, lua_pushfstring(L, "options '%s' and '%s' name the same value: give one",
+                                          vertex_keys[i], vertex_alias[i]));
+  return hn ? vertex_keys[i] : ho ? vertex_alias[i] : NULL;
+}
+
+/*
+** sim:set_vertex(sel, {kappa, kpar, kperp, c_par, c_perp, c_perp_on,
+** label}): per-vertex values on every selected vertex. kappa, kpar, kperp
+** >= 0 (k_B T); c_par, c_perp, c_perp_on in 1/a0; label an integer zone
+** label that travels with the vertex. kpar..c_perp need the 'aniso' term;
+** c_perp of an activity-zone vertex belongs to the activity (set
+** c_perp_on instead); c_perp_on needs an activity. Recomputes the energy.
 */
 static int sim_set_vertex(lua_State *L) {
-  static const char *const keys[] = {"kappa", "kpar", "kperp", "cpar", "cperp", "c_on",
-                                     "label", NULL};
-  static const char *const aniso[] = {"kpar", "kperp", "cpar", "cperp"};
+  static const char *const keys[] = {"kappa", "kpar", "kperp", "c_par", "c_perp", "c_perp_on",
+                                     "label", "cpar", "cperp", "c_on", NULL};
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
   int nv = tt_sim_nv(s);
   ltt_sel *sel = ltt_sel_check(L, 2, nv);
   ltt_opt_keys(L, 3, keys);
-  for (int i = 0; i < 4; i++)
-    if (!tt_sim_has_param(s, TT_PARAM_KPAR) && ltt_opt_has(L, 3, aniso[i]))
+  const char *given[6];
+  for (int i = 0; i < 6; i++) given[i] = vertex_key(L, 3, i);
+  for (int i = 1; i <= 4; i++)
+    if (!tt_sim_has_param(s, TT_PARAM_KPAR) && given[i])
       return luaL_argerror(L, 3, lua_pushfstring(L,
-          "option '%s' needs the 'aniso' term (sim:set_terms)", aniso[i]));
+          "option '%s' needs the 'aniso' term (sim:set_terms)", given[i]));
   tt_vertex_values p;
   memset(&p, 0, sizeof p);
   const double lo[6] = {0, 0, 0, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (int i = 0; i < 6; i++) {
-    double x = ltt_opt_number(L, 3, keys[i], 0, lo[i], HUGE_VAL);
-    if (!ltt_opt_has(L, 3, keys[i])) continue;
+    if (!given[i]) continue;
+    double x = ltt_opt_number(L, 3, given[i], 0, lo[i], HUGE_VAL);
     if (i < TT_NPARAM) {
       p.has |= TT_SET_PARAM(i);
       p.value[i] = x;
@@ -346,20 +368,22 @@ static int sim_set_vertex(lua_State *L) {
   if (ltt_opt_has(L, 3, "label")) p.has |= TT_SET_LABEL;
   p.label = (int)ltt_opt_integer(L, 3, "label", 0, -2147483647, 2147483647);
   if ((p.has & TT_SET_C_PERP_ON) && !u->act)
-    return luaL_argerror(L, 3, "option 'c_on' needs an activity (sim:activity)");
+    return luaL_argerror(L, 3, lua_pushfstring(L, "option '%s' needs an activity (sim:activity)",
+                                               given[5]));
   int st = tt_sim_set_vertices(s, u->act, sel->in, &p);
   if (st == TT_EOWNED)  /* the kernel refuses: name the first such vertex */
     for (int v = 0; v < nv; v++)
       if (sel->in[v] && tt_activity_member(u->act, v))
         return luaL_argerror(L, 3, lua_pushfstring(L,
-            "option 'cperp': vertex %d is in the activity zone (set c_on instead)", v + 1));
+            "option '%s': vertex %d is in the activity zone (set %s instead)", given[4], v + 1,
+            given[4] == vertex_alias[4] ? "c_on" : "c_perp_on"));
   if (st != TT_OK) return ltt_kernel_error(L, "set_vertex", st);
   return 0;
 }
 
-static const char *const value_names[] = {"kappa", "kpar", "kperp", "cpar", "cperp", "c_on",
-                                          "label", "tag", "pinned", "active", "member",
-                                          "degree", NULL};
+static const char *const value_names[] = {"kappa", "kpar", "kperp", "c_par", "c_perp",
+                                          "c_perp_on", "label", "tag", "pinned", "active",
+                                          "member", "degree", "cpar", "cperp", "c_on", NULL};
 const char *const ltt_tag_names[] = {"none", "apex", "cap", "cylinder", "foot", NULL};
 
 const char *ltt_tag_name(const tt_sim *s, int v) {
@@ -369,18 +393,21 @@ const char *ltt_tag_name(const tt_sim *s, int v) {
 
 /*
 ** sim:values(name) -> a new table of one per-vertex value for vertices
-** 1..N; name is one of kappa, kpar, kperp, cpar, cperp, c_on, label, tag
-** (tag names), pinned, active, member (booleans), degree
+** 1..N; name is one of kappa, kpar, kperp, c_par, c_perp, c_perp_on,
+** label, tag (tag names), pinned, active, member (booleans), degree (or
+** the older cpar, cperp, c_on)
 */
 static int sim_values(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
   tt_activity *a = u->act;
   int which = luaL_checkoption(L, 2, NULL, value_names);
-  if (which == 5 && !a) return luaL_argerror(L, 2, "'c_on' needs an activity (sim:activity)");
+  const char *name = value_names[which];
+  if (which >= 12) which -= 9;  /* cpar, cperp, c_on: c_par, c_perp, c_perp_on */
+  if (which == 5 && !a)
+    return luaL_argerror(L, 2, lua_pushfstring(L, "'%s' needs an activity (sim:activity)", name));
   if (which >= 1 && which <= 4 && !tt_sim_has_param(s, which))
-    return luaL_argerror(L, 2, lua_pushfstring(L, "'%s' needs the 'aniso' term",
-                                               value_names[which]));
+    return luaL_argerror(L, 2, lua_pushfstring(L, "'%s' needs the 'aniso' term", name));
   int nv = tt_sim_nv(s);
   lua_createtable(L, nv, 0);
   for (int v = 0; v < nv; v++) {
@@ -402,8 +429,9 @@ static int sim_values(lua_State *L) {
 /*
 ** sim:vertex(i) -> a table describing vertex i: x, y, z, normal, area,
 ** H (mean curvature, 1/a0), tag, label, degree, pinned, kappa, and with
-** directors kpar, kperp, cpar, cperp, director, frozen; with an activity
-** member, active, c_on
+** directors kpar, kperp, c_par, c_perp, director, frozen; with an
+** activity member, active, c_perp_on (and the older names cpar, cperp,
+** c_on with the same values)
 */
 static int sim_vertex(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
@@ -426,10 +454,13 @@ static int sim_vertex(lua_State *L) {
   lua_pushboolean(L, tt_sim_pinned(s, v)); lua_setfield(L, -2, "pinned");
   lua_pushnumber(L, tt_sim_param(s, TT_PARAM_KAPPA, v)); lua_setfield(L, -2, "kappa");
   if (tt_sim_has_param(s, TT_PARAM_KPAR)) {
-    static const char *const names[] = {"kpar", "kperp", "cpar", "cperp"};
     for (int p = TT_PARAM_KPAR; p <= TT_PARAM_CPERP; p++) {
       lua_pushnumber(L, tt_sim_param(s, p, v));
-      lua_setfield(L, -2, names[p - TT_PARAM_KPAR]);
+      lua_setfield(L, -2, vertex_keys[p]);
+      if (vertex_alias[p]) {
+        lua_pushnumber(L, tt_sim_param(s, p, v));
+        lua_setfield(L, -2, vertex_alias[p]);
+      }
     }
   }
   if (tt_sim_directors(s)) {
@@ -439,6 +470,7 @@ static int sim_vertex(lua_State *L) {
   if (a) {
     lua_pushboolean(L, tt_activity_member(a, v)); lua_setfield(L, -2, "member");
     lua_pushboolean(L, tt_activity_active(a, v)); lua_setfield(L, -2, "active");
+    lua_pushnumber(L, tt_activity_c_perp(a, v)); lua_setfield(L, -2, "c_perp_on");
     lua_pushnumber(L, tt_activity_c_perp(a, v)); lua_setfield(L, -2, "c_on");
   }
   return 1;

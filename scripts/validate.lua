@@ -244,7 +244,7 @@ local function nematic_run(cperp, seed)
   sim:set_terms{aniso = true, ll = true}
   sim:set{eps_ll = NEMATIC.eps_ll}
   sim:set_vertex(sim:all(), {kappa = NEMATIC.kappa, kpar = NEMATIC.kpar,
-                             kperp = NEMATIC.kperp, cpar = 0, cperp = cperp})
+                             kperp = NEMATIC.kperp, c_par = 0, c_perp = cperp})
   local N, NL = sim:size()
   log("nematic: N = %d, c_perp = %g, %d + %d sweeps", N, cperp, L.nem_equil, L.nem_sweeps)
   local series, acc, cpu = produce(sim, L.nem_equil, L.nem_sweeps, L.nem_every, function(s)

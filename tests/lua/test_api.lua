@@ -334,6 +334,25 @@ describe("api", function()
     sim:set_vertex(cyl, {cperp = 0})  -- outside the zone: fine
     assert.error_contains(function() sim:set_active(head, true) end, "is not in the activity zone")
     assert.error_contains(function() sim:activity_rates(0) end, "vertex index must be in")
+    -- the names c_par, c_perp, c_perp_on and their older cpar, cperp, c_on
+    sim:set_vertex(zone, {c_perp_on = 1.75})
+    local a1 = act:indices()[1]
+    local va = sim:vertex(a1)
+    assert.are.equal(1.75, va.c_perp, "c_perp_on re-applied to active vertices")
+    assert.is_truthy(va.c_perp == va.cperp and va.c_perp_on == 1.75 and va.c_on == 1.75
+      and va.c_par == va.cpar, "vertex(): both names, the same values")
+    local cp_new, cp_old = sim:values("c_perp"), sim:values("cperp")
+    for i = 1, N do
+      if cp_new[i] ~= cp_old[i] then error("values c_perp/cperp differ at " .. i) end
+    end
+    assert.are.equal(1.75, sim:values("c_perp_on")[a1], "values c_perp_on")
+    assert.error_contains(function() sim:set_vertex(zone, {c_perp = 1}) end,
+      "option 'c_perp': vertex", "is in the activity zone (set c_perp_on instead)")
+    assert.error_contains(function() sim:set_vertex(cyl, {c_perp = 0, cperp = 0}) end,
+      "options 'c_perp' and 'cperp' name the same value: give one")
+    sim:set_vertex(cyl, {c_par = 0.25})
+    assert.are.equal(0.25, sim:values("cpar")[cyl:indices()[1]], "c_par sets what cpar reads")
+    sim:set_vertex(cyl, {cpar = 0})
     sim:set_vertex(zone, {c_on = 1.5})
     assert.are.equal(1.5, sim:vertex(act:indices()[1]).cperp, "c_on re-applied to active vertices")
     sim:activity_set{mu = 0.5, f_switch = 0.3, ["local"] = false, fraction = 0.6, c_on = 1}

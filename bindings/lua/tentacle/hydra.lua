@@ -167,7 +167,7 @@ function hydra.build(P, opts)
   sim:set_terms{aniso = true, ll = true}
   sim:set{eps_ll = C.eps_ll, temperature = P.temperature, sigma = P.sigma,
           sigma_phi = P.sigma_phi, moves = {flip = P.flips}, threads = P.threads}
-  sim:set_vertex(sim:all(), {kpar = C.kpar, kperp = C.kperp, cpar = 0})
+  sim:set_vertex(sim:all(), {kpar = C.kpar, kperp = C.kperp, c_par = 0})
   Z.cap = sim:tag("cap", "apex")
   Z.body = sim:tag("cylinder", "foot")
   -- initial directors: the body plan, then the cap's choice
@@ -186,7 +186,7 @@ function hydra.build(P, opts)
     -- zone of all vertices, all of them on, so frames colour them active
     Z.zone = sim:all()
     Z.initial = #Z.zone
-    sim:activity{zone = Z.zone, fraction = 1, c_on = P.c_perp, f_switch = 0,
+    sim:activity{zone = Z.zone, fraction = 1, c_perp = P.c_perp, f_switch = 0,
                  initial = Z.initial}
   elseif active ~= "none" then
     local zone = active == "everywhere" and sim:all() or Z.cap
@@ -200,7 +200,7 @@ function hydra.build(P, opts)
     -- the initial N0+ active vertices avoid the head; with an unpinned head
     -- (defect=none) the head is in the zone and N0+ may exceed what is left
     Z.initial = math.min(math.floor(P.fraction * #zone + 0.5), #(zone - Z.head))
-    sim:activity{zone = zone, fraction = P.fraction, c_on = P.c_perp,
+    sim:activity{zone = zone, fraction = P.fraction, c_perp = P.c_perp,
                  mu = P.mu_n / #zone, f_switch = P.f_switch, ["local"] = P["local"],
                  exclude = Z.head, initial = Z.initial}
   end
