@@ -44,8 +44,8 @@ static double opt_c_perp(lua_State *L, int arg, double def, int *has) {
 ** initial active vertices are drawn uniformly from zone minus exclude.
 */
 static int sim_activity(lua_State *L) {
-  static const char *const keys[] = {"zone", "fraction", "n0plus", "c_perp", "c_on", "mu",
-                                     "f_switch", "local", "initial", "initial_fraction",
+  static const char *const keys[] = {"zone",    "fraction", "n0plus", "c_perp",  "c_on",
+                                     "mu",      "f_switch", "local",  "initial", "initial_fraction",
                                      "exclude", NULL};
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
@@ -74,9 +74,12 @@ static int sim_activity(lua_State *L) {
     k0 = (lua_Integer)floor(n * ltt_opt_number(L, 2, "initial_fraction", 0, 0, 1) + 0.5);
   k0 = ltt_opt_integer(L, 2, "initial", k0, 0, n);
   if (k0 > eligible)
-    return luaL_argerror(L, 2, lua_pushfstring(L,
-        "%I initial active vertices but only %d zone vertices outside 'exclude' "
-        "(initial must be in [0, %d])", k0, eligible, eligible));
+    return luaL_argerror(
+        L, 2,
+        lua_pushfstring(L,
+                        "%I initial active vertices but only %d zone vertices outside 'exclude' "
+                        "(initial must be in [0, %d])",
+                        k0, eligible, eligible));
   int *z = ltt_scratch_ints(L, n), *pick = ltt_scratch_ints(L, eligible);
   for (int v = 0, i = 0, j = 0; v < nv; v++) {
     if (!zone->in[v]) continue;
@@ -86,7 +89,7 @@ static int sim_activity(lua_State *L) {
   tt_activity *a;
   int st = tt_activity_new(s, z, n, &a);
   if (st != TT_OK) return ltt_kernel_error(L, "activity", st);
-  if (u->act) {  /* the old zone's vertices go back to c_perp 0 */
+  if (u->act) { /* the old zone's vertices go back to c_perp 0 */
     tt_activity_handover(u->act, s, a);
     tt_activity_free(u->act);
   }
@@ -109,8 +112,8 @@ static tt_activity *check_act(lua_State *L, ltt_sim *u) {
 ** vertex; active vertices take it at once)
 */
 static int sim_activity_set(lua_State *L) {
-  static const char *const keys[] = {"fraction", "n0plus", "c_perp", "c_on", "mu", "f_switch",
-                                     "local", NULL};
+  static const char *const keys[] = {"fraction", "n0plus",   "c_perp", "c_on",
+                                     "mu",       "f_switch", "local",  NULL};
   ltt_sim *u = check_sim(L, 1);
   tt_activity *a = check_act(L, u);
   ltt_opt_keys(L, 2, keys);
@@ -126,8 +129,7 @@ static int sim_activity_set(lua_State *L) {
   int st = tt_activity_set_params(a, &p);
   if (st != TT_OK) return ltt_kernel_error(L, "activity_set", st);
   if (has_c)
-    for (int v = 0, nv = tt_sim_nv(u->s); v < nv; v++)
-      tt_activity_set_c_perp(a, u->s, v, c_perp);
+    for (int v = 0, nv = tt_sim_nv(u->s); v < nv; v++) tt_activity_set_c_perp(a, u->s, v, c_perp);
   return 0;
 }
 
@@ -164,27 +166,44 @@ static int sim_activity_zone(lua_State *L) {
 static int sim_activity_info(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
   tt_activity *a = u->act;
-  if (!a) { lua_pushnil(L); return 1; }
+  if (!a) {
+    lua_pushnil(L);
+    return 1;
+  }
   tt_activity_params p;
   tt_activity_get_params(a, &p);
   int n = tt_activity_size(a), nplus = tt_activity_nplus(a);
   long long tries, on, off;
   tt_activity_counters(a, &tries, &on, &off);
   lua_createtable(L, 0, 14);
-  lua_pushinteger(L, n); lua_setfield(L, -2, "n");
-  lua_pushinteger(L, nplus); lua_setfield(L, -2, "nplus");
-  lua_pushinteger(L, n - nplus); lua_setfield(L, -2, "nminus");
-  lua_pushinteger(L, 2 * nplus - n); lua_setfield(L, -2, "A");
-  lua_pushnumber(L, 2 * p.n0plus - n); lua_setfield(L, -2, "A0");
-  lua_pushnumber(L, p.n0plus); lua_setfield(L, -2, "n0plus");
-  lua_pushnumber(L, (double)nplus / n); lua_setfield(L, -2, "fraction");
-  lua_pushnumber(L, p.n0plus / n); lua_setfield(L, -2, "target");
-  lua_pushnumber(L, p.mu); lua_setfield(L, -2, "mu");
-  lua_pushnumber(L, p.f_switch); lua_setfield(L, -2, "f_switch");
-  lua_pushboolean(L, p.local); lua_setfield(L, -2, "local");
-  lua_pushinteger(L, (lua_Integer)tries); lua_setfield(L, -2, "tries");
-  lua_pushinteger(L, (lua_Integer)on); lua_setfield(L, -2, "on");
-  lua_pushinteger(L, (lua_Integer)off); lua_setfield(L, -2, "off");
+  lua_pushinteger(L, n);
+  lua_setfield(L, -2, "n");
+  lua_pushinteger(L, nplus);
+  lua_setfield(L, -2, "nplus");
+  lua_pushinteger(L, n - nplus);
+  lua_setfield(L, -2, "nminus");
+  lua_pushinteger(L, 2 * nplus - n);
+  lua_setfield(L, -2, "A");
+  lua_pushnumber(L, 2 * p.n0plus - n);
+  lua_setfield(L, -2, "A0");
+  lua_pushnumber(L, p.n0plus);
+  lua_setfield(L, -2, "n0plus");
+  lua_pushnumber(L, (double)nplus / n);
+  lua_setfield(L, -2, "fraction");
+  lua_pushnumber(L, p.n0plus / n);
+  lua_setfield(L, -2, "target");
+  lua_pushnumber(L, p.mu);
+  lua_setfield(L, -2, "mu");
+  lua_pushnumber(L, p.f_switch);
+  lua_setfield(L, -2, "f_switch");
+  lua_pushboolean(L, p.local);
+  lua_setfield(L, -2, "local");
+  lua_pushinteger(L, (lua_Integer)tries);
+  lua_setfield(L, -2, "tries");
+  lua_pushinteger(L, (lua_Integer)on);
+  lua_setfield(L, -2, "on");
+  lua_pushinteger(L, (lua_Integer)off);
+  lua_setfield(L, -2, "off");
   return 1;
 }
 
@@ -213,8 +232,8 @@ static int sim_set_active(lua_State *L) {
   int on = lua_toboolean(L, 3);
   for (int v = 0; v < sel->nv; v++)
     if (sel->in[v] && !tt_activity_member(a, v))
-      return luaL_argerror(L, 2, lua_pushfstring(L, "vertex %d is not in the activity zone",
-                                                 v + 1));
+      return luaL_argerror(L, 2,
+                           lua_pushfstring(L, "vertex %d is not in the activity zone", v + 1));
   for (int v = 0; v < sel->nv; v++)
     if (sel->in[v]) tt_activity_set(a, u->s, v, on);
   return 0;
@@ -232,13 +251,11 @@ static int sim_activity_step(lua_State *L) {
   return 0;
 }
 
-const luaL_Reg ltt_activity_methods[] = {
-  {"activity", sim_activity},
-  {"activity_set", sim_activity_set},
-  {"activity_zone", sim_activity_zone},
-  {"activity_info", sim_activity_info},
-  {"activity_rates", sim_activity_rates},
-  {"activity_step", sim_activity_step},
-  {"set_active", sim_set_active},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_activity_methods[] = {{"activity", sim_activity},
+                                         {"activity_set", sim_activity_set},
+                                         {"activity_zone", sim_activity_zone},
+                                         {"activity_info", sim_activity_info},
+                                         {"activity_rates", sim_activity_rates},
+                                         {"activity_step", sim_activity_step},
+                                         {"set_active", sim_set_active},
+                                         {NULL, NULL}};

@@ -17,14 +17,11 @@
 #define MAXDEF 4096
 #define MAXTUBE 256
 
-static void *scratch(lua_State *L, size_t n) {
-  return lua_newuserdatauv(L, n ? n : 1, 0);
-}
+static void *scratch(lua_State *L, size_t n) { return lua_newuserdatauv(L, n ? n : 1, 0); }
 
 /* face charges into q (nf, scratch pushed); 1 if computed, 0 without
 ** directors; *total the sum (half-units), *warn the kernel's complaint */
-static int charges(lua_State *L, const tt_sim *s, signed char **q, int *total,
-                   const char **warn) {
+static int charges(lua_State *L, const tt_sim *s, signed char **q, int *total, const char **warn) {
   *q = scratch(L, (size_t)tt_sim_nf(s));
   *total = 0;
   *warn = NULL;
@@ -36,9 +33,10 @@ static int charges(lua_State *L, const tt_sim *s, signed char **q, int *total,
   else if (st != TT_OK) luaL_error(L, "charges: %s", tt_strerror(st));
   for (int f = 0, nf = tt_sim_nf(s); f < nf; f++)
     if ((*q)[f] < -1 || (*q)[f] > 1) {
-      *warn = lua_pushfstring(L, "face %d carries charge %f: its share of the curvature "
-                                 "exceeds pi/2 (the mesh is too coarse there)", f + 1,
-                              0.5 * (*q)[f]);
+      *warn = lua_pushfstring(L,
+                              "face %d carries charge %f: its share of the curvature "
+                              "exceeds pi/2 (the mesh is too coarse there)",
+                              f + 1, 0.5 * (*q)[f]);
       break;
     }
   return 1;
@@ -65,7 +63,10 @@ static int sim_charges(lua_State *L) {
   signed char *q;
   int total;
   const char *warn;
-  if (!charges(L, s, &q, &total, &warn)) { lua_pushnil(L); return 1; }
+  if (!charges(L, s, &q, &total, &warn)) {
+    lua_pushnil(L);
+    return 1;
+  }
   int nf = tt_sim_nf(s);
   lua_createtable(L, nf, 0);
   for (int f = 0; f < nf; f++) {
@@ -73,7 +74,8 @@ static int sim_charges(lua_State *L) {
     lua_rawseti(L, -2, f + 1);
   }
   lua_pushnumber(L, 0.5 * total);
-  if (warn) lua_pushstring(L, warn); else lua_pushnil(L);
+  if (warn) lua_pushstring(L, warn);
+  else lua_pushnil(L);
   return 3;
 }
 
@@ -96,7 +98,10 @@ static int sim_defects(lua_State *L) {
   signed char *q;
   int total;
   const char *warn;
-  if (!charges(L, s, &q, &total, &warn)) { lua_pushnil(L); return 1; }
+  if (!charges(L, s, &q, &total, &warn)) {
+    lua_pushnil(L);
+    return 1;
+  }
   int w = warn ? lua_gettop(L) : 0;
   tt_defect *d;
   int n = defects(L, s, q, link, &d);
@@ -111,7 +116,8 @@ static int sim_defects(lua_State *L) {
     lua_rawseti(L, -2, i + 1);
   }
   lua_pushnumber(L, 0.5 * total);
-  if (w) lua_pushvalue(L, w); else lua_pushnil(L);
+  if (w) lua_pushvalue(L, w);
+  else lua_pushnil(L);
   return 3;
 }
 
@@ -142,7 +148,7 @@ void ltt_tube_opts(lua_State *L, int arg, tt_tube_opts *o, double *link) {
 ** (kernel/analysis.h); link is the defects' linking distance.
 */
 static int sim_tubes(lua_State *L) {
-  static const char *const keys[] = {"c_ref", "seed", "aniso", "grow", "smooth", "min_nv",
+  static const char *const keys[] = {"c_ref",      "seed",  "aniso",  "grow", "smooth", "min_nv",
                                      "min_aspect", "reach", "branch", "link", NULL};
   tt_sim *s = ltt_sim_check(L, 1)->s;
   tt_tube_opts o;
@@ -167,21 +173,29 @@ static int sim_tubes(lua_State *L) {
   lua_createtable(L, n, 0);
   for (int i = 0; i < n; i++) {
     lua_createtable(L, 0, 11);
-    lua_pushinteger(L, t[i].nv); lua_setfield(L, -2, "nv");
-    lua_pushinteger(L, t[i].nbase); lua_setfield(L, -2, "nbase");
-    lua_pushnumber(L, t[i].length); lua_setfield(L, -2, "length");
-    lua_pushnumber(L, t[i].radius); lua_setfield(L, -2, "radius");
-    lua_pushnumber(L, t[i].radius_c1); lua_setfield(L, -2, "radius_c1");
+    lua_pushinteger(L, t[i].nv);
+    lua_setfield(L, -2, "nv");
+    lua_pushinteger(L, t[i].nbase);
+    lua_setfield(L, -2, "nbase");
+    lua_pushnumber(L, t[i].length);
+    lua_setfield(L, -2, "length");
+    lua_pushnumber(L, t[i].radius);
+    lua_setfield(L, -2, "radius");
+    lua_pushnumber(L, t[i].radius_c1);
+    lua_setfield(L, -2, "radius_c1");
     ltt_set_vec(L, "tip", t[i].tip);
     ltt_set_vec(L, "base", t[i].base);
-    lua_pushinteger(L, t[i].tip_vertex + 1); lua_setfield(L, -2, "tip_vertex");
+    lua_pushinteger(L, t[i].tip_vertex + 1);
+    lua_setfield(L, -2, "tip_vertex");
     if (t[i].parent >= 0) {
       lua_pushinteger(L, t[i].parent + 1);
       lua_setfield(L, -2, "parent");
     }
     if (have) {
-      lua_pushnumber(L, 0.5 * t[i].tip_charge2); lua_setfield(L, -2, "tip_charge");
-      lua_pushnumber(L, 0.5 * t[i].base_charge2); lua_setfield(L, -2, "base_charge");
+      lua_pushnumber(L, 0.5 * t[i].tip_charge2);
+      lua_setfield(L, -2, "tip_charge");
+      lua_pushnumber(L, 0.5 * t[i].base_charge2);
+      lua_setfield(L, -2, "base_charge");
     }
     lua_rawseti(L, -2, i + 1);
   }
@@ -197,15 +211,15 @@ static int sim_curvatures(lua_State *L) {
   tt_sim *s = ltt_sim_check(L, 1)->s;
   static const char *const names[4] = {"H", "K", "c1", "c2"};
   if (!lua_isnone(L, 2))
-    return luaL_argerror(L, 2, lua_pushfstring(L, "no argument expected, got %s",
-                                               luaL_typename(L, 2)));
+    return luaL_argerror(L, 2,
+                         lua_pushfstring(L, "no argument expected, got %s", luaL_typename(L, 2)));
   int nv = tt_sim_nv(s);
-  lua_createtable(L, 0, 4);  /* 2 */
+  lua_createtable(L, 0, 4); /* 2 */
   for (int k = 0; k < 4; k++) {
     lua_createtable(L, nv, 0);
     lua_setfield(L, -2, names[k]);
   }
-  for (int k = 0; k < 4; k++) lua_getfield(L, 2, names[k]);  /* 3..6 */
+  for (int k = 0; k < 4; k++) lua_getfield(L, 2, names[k]); /* 3..6 */
   for (int v = 0; v < nv; v++) {
     double x[4];
     tt_sim_curvatures(s, v, x + 2, x + 3, x, x + 1);
@@ -218,10 +232,8 @@ static int sim_curvatures(lua_State *L) {
   return 1;
 }
 
-const luaL_Reg ltt_analysis_methods[] = {
-  {"curvatures", sim_curvatures},
-  {"charges", sim_charges},
-  {"defects", sim_defects},
-  {"tubes", sim_tubes},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_analysis_methods[] = {{"curvatures", sim_curvatures},
+                                         {"charges", sim_charges},
+                                         {"defects", sim_defects},
+                                         {"tubes", sim_tubes},
+                                         {NULL, NULL}};

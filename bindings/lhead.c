@@ -55,7 +55,10 @@ static int sim_set_directors(lua_State *L) {
   for (int v = 0; v < nv; v++) {
     if (!sel->in[v]) continue;
     double *o = d + 3 * v, w[3];
-    if (kind == LUA_TSTRING) { tt_sim_random_tangent(s, v, o); continue; }
+    if (kind == LUA_TSTRING) {
+      tt_sim_random_tangent(s, v, o);
+      continue;
+    }
     if (kind == LUA_TTABLE) {
       memcpy(w, c, sizeof w);
     } else {
@@ -69,15 +72,17 @@ static int sim_set_directors(lua_State *L) {
       ltt_sim_callback(L, u, 7, 3);
       for (int k = 0; k < 3; k++) {
         if (lua_type(L, k - 3) != LUA_TNUMBER)
-          return luaL_error(L, "set_directors: the function must return 3 numbers "
-                               "(vertex %d)", v + 1);
+          return luaL_error(L,
+                            "set_directors: the function must return 3 numbers "
+                            "(vertex %d)",
+                            v + 1);
         w[k] = lua_tonumber(L, k - 3);
       }
       lua_pop(L, 3);
     }
     if (tt_sim_tangent(s, v, w, o) != TT_OK)
-      return luaL_argerror(L, 3, lua_pushfstring(L,
-          "direction of vertex %d lies along its normal", v + 1));
+      return luaL_argerror(
+          L, 3, lua_pushfstring(L, "direction of vertex %d lies along its normal", v + 1));
   }
   for (int v = 0; v < nv; v++)
     if (sel->in[v]) tt_sim_set_director(s, v, d + 3 * v);
@@ -118,8 +123,9 @@ static int sim_head(lua_State *L) {
     for (int i = 0; p && head_patterns[i]; i++)
       if (strcmp(p, head_patterns[i]) == 0) pattern = i;
     if (pattern < 0)
-      return luaL_argerror(L, 2, lua_pushfstring(L, "invalid pattern '%s' (aster, ring, none)",
-                                                 p ? p : luaL_typename(L, -1)));
+      return luaL_argerror(L, 2,
+                           lua_pushfstring(L, "invalid pattern '%s' (aster, ring, none)",
+                                           p ? p : luaL_typename(L, -1)));
   }
   lua_pop(L, 1);
   int rings = (int)ltt_opt_integer(L, 2, "rings", 2, 0, 100);
@@ -128,8 +134,7 @@ static int sim_head(lua_State *L) {
     return luaL_argerror(L, 2, "patterns aster and ring need directors (a nematic term on)");
   int *head = ltt_scratch_ints(L, nv), nh = 0, bad = -1;
   int st = tt_sim_head(s, apex, rings, kinds[pattern], pin, head, &nh, &bad);
-  if (st == TT_EGEOM && bad == apex)
-    return luaL_error(L, "head: no tangent direction at the apex");
+  if (st == TT_EGEOM && bad == apex) return luaL_error(L, "head: no tangent direction at the apex");
   if (st == TT_EGEOM)
     return luaL_error(L, "head: director of vertex %d lies along its normal", bad + 1);
   if (st != TT_OK) return ltt_kernel_error(L, "head", st);
@@ -140,8 +145,4 @@ static int sim_head(lua_State *L) {
 }
 
 const luaL_Reg ltt_head_methods[] = {
-  {"pin", sim_pin},
-  {"set_directors", sim_set_directors},
-  {"head", sim_head},
-  {NULL, NULL}
-};
+    {"pin", sim_pin}, {"set_directors", sim_set_directors}, {"head", sim_head}, {NULL, NULL}};

@@ -24,9 +24,7 @@
 #define MSG 512
 
 /* n bytes of scratch owned by Lua's collector (pushed) */
-static void *scratch(lua_State *L, size_t n) {
-  return lua_newuserdatauv(L, n ? n : 1, 0);
-}
+static void *scratch(lua_State *L, size_t n) { return lua_newuserdatauv(L, n ? n : 1, 0); }
 
 /* push nil, msg; return 2 */
 static int fail(lua_State *L, const char *msg) {
@@ -59,7 +57,7 @@ static int sim_write_vtu(lua_State *L) {
   signed char *q = NULL;
   if (tt_sim_directors(u->s)) {
     q = scratch(L, (size_t)tt_sim_nf(u->s));
-    if (tt_face_charges(u->s, q, NULL) != TT_OK) q = NULL;  /* degenerate: zeros written */
+    if (tt_face_charges(u->s, q, NULL) != TT_OK) q = NULL; /* degenerate: zeros written */
   }
   char msg[MSG];
   int st = tt_vtu_write(u->s, u->act ? tt_activity_states(u->act) : NULL, q, path, ascii, msg,
@@ -86,7 +84,7 @@ static int l_write_pvd(lua_State *L) {
   for (lua_Integer i = 0; i < n; i++) {
     if (lua_rawgeti(L, 2, i + 1) != LUA_TSTRING)
       return luaL_argerror(L, 2, lua_pushfstring(L, "file %I is not a string", i + 1));
-    files[i] = lua_tostring(L, -1);  /* anchored by the table */
+    files[i] = lua_tostring(L, -1); /* anchored by the table */
     lua_pop(L, 1);
     if (lua_rawgeti(L, 3, i + 1) != LUA_TNUMBER)
       return luaL_argerror(L, 3, lua_pushfstring(L, "time %I is not a number", i + 1));
@@ -155,7 +153,7 @@ static int sim_restore(lua_State *L) {
     free(extra);
     return 2;
   }
-  int st = tt_sim_set_threads(s, tt_sim_threads(u->s));  /* a setting of the host's run */
+  int st = tt_sim_set_threads(s, tt_sim_threads(u->s)); /* a setting of the host's run */
   if (st != TT_OK) {
     tt_activity_free(a);
     tt_sim_free(s);
@@ -168,7 +166,7 @@ static int sim_restore(lua_State *L) {
   tt_sim_free(u->s);
   u->s = s;
   u->act = a;
-  lua_pushlstring(L, extra ? extra : "", extra ? nextra : 0);  /* (leaks extra on ENOMEM) */
+  lua_pushlstring(L, extra ? extra : "", extra ? nextra : 0); /* (leaks extra on ENOMEM) */
   free(extra);
   return 1;
 }
@@ -176,14 +174,14 @@ static int sim_restore(lua_State *L) {
 /* ====================================================================== */
 /* pictures                                                                */
 
-static const char *const color_names[] = {"activity", "H", "K", "c1", "c2", "kappa", "cperp",
-                                          "charge", NULL};
+static const char *const color_names[] = {"activity", "H",     "K",      "c1", "c2",
+                                          "kappa",    "cperp", "charge", NULL};
 enum { C_ACTIVITY, C_H, C_K, C_C1, C_C2, C_KAPPA, C_CPERP, C_CHARGE };
 
 /* the options table at arg into o and *color */
 static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
-  static const char *const keys[] = {"color", "view", "width", "height", "fill", "edges",
-                                     "min", "max", NULL};
+  static const char *const keys[] = {"color", "view", "width", "height", "fill",
+                                     "edges", "min",  "max",   NULL};
   tt_render_defaults(o);
   *color = C_ACTIVITY;
   if (lua_isnoneornil(L, arg)) return;
@@ -195,9 +193,11 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
     for (int i = 0; c && color_names[i]; i++)
       if (!strcmp(c, color_names[i])) k = i;
     if (k < 0)
-      luaL_argerror(L, arg, lua_pushfstring(L, "invalid color '%s' (activity, H, K, c1, c2, "
-                                               "kappa, cperp, charge)",
-                                            c ? c : luaL_typename(L, -1)));
+      luaL_argerror(L, arg,
+                    lua_pushfstring(L,
+                                    "invalid color '%s' (activity, H, K, c1, c2, "
+                                    "kappa, cperp, charge)",
+                                    c ? c : luaL_typename(L, -1)));
     *color = k;
   }
   lua_pop(L, 1);
@@ -206,8 +206,9 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
     const char *v = lua_tostring(L, -1);
     int k = v ? tt_render_view(v) : -1;
     if (k < 0)
-      luaL_argerror(L, arg, lua_pushfstring(L, "invalid view '%s' (front, side, top, iso)",
-                                            v ? v : luaL_typename(L, -1)));
+      luaL_argerror(L, arg,
+                    lua_pushfstring(L, "invalid view '%s' (front, side, top, iso)",
+                                    v ? v : luaL_typename(L, -1)));
     o->view = k;
   }
   lua_pop(L, 1);
@@ -218,8 +219,9 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
   o->vmin = ltt_opt_number(L, arg, "min", NAN, -HUGE_VAL, HUGE_VAL);
   o->vmax = ltt_opt_number(L, arg, "max", NAN, -HUGE_VAL, HUGE_VAL);
   if (o->vmin >= o->vmax)
-    luaL_argerror(L, arg, lua_pushfstring(L, "option 'min' (%s) must be below 'max' (%s)",
-                                          ltt_push_num(L, o->vmin), ltt_push_num(L, o->vmax)));
+    luaL_argerror(L, arg,
+                  lua_pushfstring(L, "option 'min' (%s) must be below 'max' (%s)",
+                                  ltt_push_num(L, o->vmin), ltt_push_num(L, o->vmax)));
 }
 
 /*
@@ -258,10 +260,12 @@ static int sim_render(lua_State *L) {
     scalar = scratch(L, sizeof(double) * (size_t)nv);
     for (int v = 0; v < nv; v++) {
       double c1, c2, h, k;
-      if (color == C_KAPPA) { scalar[v] = tt_sim_param(s, TT_PARAM_KAPPA, v); continue; }
+      if (color == C_KAPPA) {
+        scalar[v] = tt_sim_param(s, TT_PARAM_KAPPA, v);
+        continue;
+      }
       if (color == C_CPERP) {
-        scalar[v] = tt_sim_has_param(s, TT_PARAM_CPERP) ? tt_sim_param(s, TT_PARAM_CPERP, v)
-                                                        : 0.0;
+        scalar[v] = tt_sim_has_param(s, TT_PARAM_CPERP) ? tt_sim_param(s, TT_PARAM_CPERP, v) : 0.0;
         continue;
       }
       tt_sim_curvatures(s, v, &c1, &c2, &h, &k);
@@ -271,8 +275,8 @@ static int sim_render(lua_State *L) {
   }
   char msg[MSG];
   int st = tt_render_png(nv, tt_sim_positions(s), nf, faces, scalar,
-                         color == C_ACTIVITY && u->act ? tt_activity_states(u->act) : NULL,
-                         &o, path, msg, sizeof msg);
+                         color == C_ACTIVITY && u->act ? tt_activity_states(u->act) : NULL, &o,
+                         path, msg, sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;
@@ -298,27 +302,35 @@ static int l_render_vtu(lua_State *L) {
   double *spread = NULL;
   int st = TT_OK;
   if (!a || a->ncomp != 1) {
-    snprintf(msg, sizeof msg, "%s: no %s array '%s'", frame,
-             color == C_CHARGE ? "cell" : "point", color_names[color]);
+    snprintf(msg, sizeof msg, "%s: no %s array '%s'", frame, color == C_CHARGE ? "cell" : "point",
+             color_names[color]);
     st = TT_ECORRUPT;
   } else if (color == C_CHARGE) {
     /* a third of each face's charge to each of its vertices */
     spread = calloc((size_t)f->nv, sizeof *spread);
-    if (!spread) { st = TT_ENOMEM; snprintf(msg, sizeof msg, "%s: out of memory", frame); }
+    if (!spread) {
+      st = TT_ENOMEM;
+      snprintf(msg, sizeof msg, "%s: out of memory", frame);
+    }
     for (int t = 0; spread && t < f->nf; t++)
       for (int c = 0; c < 3; c++) spread[f->faces[3 * t + c]] += a->v[t] / 3;
     o.label = "charge";
   } else if (color == C_ACTIVITY) {
     act = malloc((size_t)f->nv);
-    if (!act) { st = TT_ENOMEM; snprintf(msg, sizeof msg, "%s: out of memory", frame); }
+    if (!act) {
+      st = TT_ENOMEM;
+      snprintf(msg, sizeof msg, "%s: out of memory", frame);
+    }
     for (int v = 0; act && v < f->nv; v++) act[v] = a->v[v] != 0;
   } else {
     o.label = color_names[color];
   }
   if (st == TT_OK)
     st = tt_render_png(f->nv, f->x, f->nf, f->faces,
-                       color == C_ACTIVITY ? NULL : spread ? spread : a->v, act, &o, path, msg,
-                       sizeof msg);
+                       color == C_ACTIVITY ? NULL
+                       : spread            ? spread
+                                           : a->v,
+                       act, &o, path, msg, sizeof msg);
   free(act);
   free(spread);
   tt_vtu_free(f);
@@ -349,21 +361,17 @@ static int l_isatty(lua_State *L) {
   return 1;
 }
 
-const luaL_Reg ltt_io_methods[] = {
-  {"write_vtu", sim_write_vtu},
-  {"checkpoint", sim_checkpoint},
-  {"restore", sim_restore},
-  {"render", sim_render},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_io_methods[] = {{"write_vtu", sim_write_vtu},
+                                   {"checkpoint", sim_checkpoint},
+                                   {"restore", sim_restore},
+                                   {"render", sim_render},
+                                   {NULL, NULL}};
 
-static const luaL_Reg funcs[] = {
-  {"write_pvd", l_write_pvd},
-  {"render_vtu", l_render_vtu},
-  {"clock", l_clock},
-  {"isatty", l_isatty},
-  {NULL, NULL}
-};
+static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd},
+                                 {"render_vtu", l_render_vtu},
+                                 {"clock", l_clock},
+                                 {"isatty", l_isatty},
+                                 {NULL, NULL}};
 
 void ltt_io_open(lua_State *L) {
   luaL_setfuncs(L, funcs, 0);

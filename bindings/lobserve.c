@@ -21,14 +21,15 @@
 #define MAXDEF 4096
 #define MAXTUBE 256
 
-static void *scratch(lua_State *L, size_t n) {
-  return lua_newuserdatauv(L, n ? n : 1, 0);
-}
+static void *scratch(lua_State *L, size_t n) { return lua_newuserdatauv(L, n ? n : 1, 0); }
 
 /* field k of the options table at arg as a finite 3-vector; 0 if absent */
 static int opt_vec3(lua_State *L, int arg, const char *k, double v[3]) {
   int t = lua_getfield(L, arg, k);
-  if (t == LUA_TNIL) { lua_pop(L, 1); return 0; }
+  if (t == LUA_TNIL) {
+    lua_pop(L, 1);
+    return 0;
+  }
   int ok = t == LUA_TTABLE;
   for (int i = 0; ok && i < 3; i++) {
     ok = lua_rawgeti(L, -1, i + 1) == LUA_TNUMBER;
@@ -37,8 +38,7 @@ static int opt_vec3(lua_State *L, int arg, const char *k, double v[3]) {
     lua_pop(L, 1);
   }
   if (!ok)
-    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s' must be a table of 3 finite numbers",
-                                          k));
+    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s' must be a table of 3 finite numbers", k));
   lua_pop(L, 1);
   return 1;
 }
@@ -56,7 +56,7 @@ static void push_clusters(lua_State *L, const tt_sim *s, const unsigned char *on
     lua_pushinteger(L, size[i]);
     lua_rawseti(L, -2, i + 1);
   }
-  lua_remove(L, -2);  /* the scratch */
+  lua_remove(L, -2); /* the scratch */
 }
 
 /*
@@ -97,7 +97,10 @@ static int sim_clusters(lua_State *L) {
     push_clusters(L, s, sel->in);
     return 1;
   }
-  if (!ls->act) { lua_pushnil(L); return 1; }
+  if (!ls->act) {
+    lua_pushnil(L);
+    return 1;
+  }
   push_clusters(L, s, tt_activity_states(ls->act));
   return 1;
 }
@@ -128,10 +131,9 @@ static void set_int(lua_State *L, const char *k, lua_Integer x) {
 ** charges are nil without directors. centre defaults to the origin.
 */
 static int sim_observe(lua_State *L) {
-  static const char *const keys[] = {"c_ref", "seed", "aniso", "grow", "smooth", "min_nv",
-                                     "min_aspect", "reach", "branch", "link", "centre", "axis",
-                                     "apex",
-                                     "apex_reach", NULL};
+  static const char *const keys[] = {"c_ref",  "seed",       "aniso", "grow",       "smooth",
+                                     "min_nv", "min_aspect", "reach", "branch",     "link",
+                                     "centre", "axis",       "apex",  "apex_reach", NULL};
   ltt_sim *ls = ltt_sim_check(L, 1);
   tt_sim *s = ls->s;
   const int nv = tt_sim_nv(s);
@@ -158,7 +160,7 @@ static int sim_observe(lua_State *L) {
   signed char *q = NULL;
   int total = 0, have = tt_sim_directors(s) != NULL, nd = 0;
   tt_defect *d = NULL;
-  int w = 0;  /* stack slot of the charges' warning */
+  int w = 0; /* stack slot of the charges' warning */
   if (have) {
     q = scratch(L, (size_t)tt_sim_nf(s));
     int st = tt_face_charges(s, q, &total);
@@ -167,8 +169,10 @@ static int sim_observe(lua_State *L) {
     if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
     for (int k = 0, nf = tt_sim_nf(s); k < nf; k++)
       if (q[k] < -1 || q[k] > 1) {
-        lua_pushfstring(L, "face %d carries charge %f: its share of the curvature exceeds "
-                           "pi/2 (the mesh is too coarse there)", k + 1, 0.5 * q[k]);
+        lua_pushfstring(L,
+                        "face %d carries charge %f: its share of the curvature exceeds "
+                        "pi/2 (the mesh is too coarse there)",
+                        k + 1, 0.5 * q[k]);
         w = lua_gettop(L);
         break;
       }
@@ -189,8 +193,8 @@ static int sim_observe(lua_State *L) {
   if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
   int apex_c = 0, apex_nf = 0;
   if (have && apex >= 0) {
-    st = tt_obs_charge_near(tt_sim_mesh(s), q, tt_sim_positions(s) + 3 * apex, apex_reach,
-                            &apex_c, &apex_nf);
+    st = tt_obs_charge_near(tt_sim_mesh(s), q, tt_sim_positions(s) + 3 * apex, apex_reach, &apex_c,
+                            &apex_nf);
     if (st != TT_OK) return luaL_error(L, "observe: %s", tt_strerror(st));
   }
   /* the result */
@@ -251,9 +255,7 @@ static int sim_observe(lua_State *L) {
   return 1;
 }
 
-const luaL_Reg ltt_observe_methods[] = {
-  {"body_axis", sim_body_axis},
-  {"clusters", sim_clusters},
-  {"observe", sim_observe},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_observe_methods[] = {{"body_axis", sim_body_axis},
+                                        {"clusters", sim_clusters},
+                                        {"observe", sim_observe},
+                                        {NULL, NULL}};

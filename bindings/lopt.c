@@ -16,8 +16,8 @@ void ltt_opt_keys(lua_State *L, int arg, const char *const names[]) {
   while (lua_next(L, arg)) {
     lua_pop(L, 1);
     if (lua_type(L, -1) != LUA_TSTRING)
-      luaL_argerror(L, arg, lua_pushfstring(L, "option names must be strings, got %s",
-                                            luaL_typename(L, -1)));
+      luaL_argerror(
+          L, arg, lua_pushfstring(L, "option names must be strings, got %s", luaL_typename(L, -1)));
     const char *k = lua_tostring(L, -1);
     int ok = 0;
     for (int i = 0; names[i]; i++) ok |= strcmp(k, names[i]) == 0;
@@ -44,23 +44,27 @@ static const char *range_text(lua_State *L, double lo, double hi, int lo_open) {
   return lua_pushfstring(L, "%s%s, %s]", lo_open ? "(" : "[", a, b);
 }
 
-static double opt_num(lua_State *L, int arg, const char *k, double def,
-                      double lo, double hi, int lo_open) {
+static double opt_num(lua_State *L, int arg, const char *k, double def, double lo, double hi,
+                      int lo_open) {
   int t = lua_getfield(L, arg, k);
-  if (t == LUA_TNIL) { lua_pop(L, 1); return def; }
+  if (t == LUA_TNIL) {
+    lua_pop(L, 1);
+    return def;
+  }
   if (t != LUA_TNUMBER)
-    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s': number expected, got %s",
-                                          k, luaL_typename(L, -1)));
+    luaL_argerror(
+        L, arg,
+        lua_pushfstring(L, "option '%s': number expected, got %s", k, luaL_typename(L, -1)));
   double x = lua_tonumber(L, -1);
   lua_pop(L, 1);
   if (!(lo_open ? x > lo : x >= lo) || !(x <= hi) || !isfinite(x))
-    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s' must be in %s, got %s",
-                                          k, range_text(L, lo, hi, lo_open), ltt_push_num(L, x)));
+    luaL_argerror(L, arg,
+                  lua_pushfstring(L, "option '%s' must be in %s, got %s", k,
+                                  range_text(L, lo, hi, lo_open), ltt_push_num(L, x)));
   return x;
 }
 
-double ltt_opt_number(lua_State *L, int arg, const char *k, double def,
-                      double lo, double hi) {
+double ltt_opt_number(lua_State *L, int arg, const char *k, double def, double lo, double hi) {
   return opt_num(L, arg, k, def, lo, hi, 0);
 }
 
@@ -68,29 +72,36 @@ double ltt_opt_pos(lua_State *L, int arg, const char *k, double def, double hi) 
   return opt_num(L, arg, k, def, 0, hi, 1);
 }
 
-lua_Integer ltt_opt_integer(lua_State *L, int arg, const char *k, lua_Integer def,
-                            lua_Integer lo, lua_Integer hi) {
+lua_Integer ltt_opt_integer(lua_State *L, int arg, const char *k, lua_Integer def, lua_Integer lo,
+                            lua_Integer hi) {
   int t = lua_getfield(L, arg, k);
-  if (t == LUA_TNIL) { lua_pop(L, 1); return def; }
+  if (t == LUA_TNIL) {
+    lua_pop(L, 1);
+    return def;
+  }
   int isint;
   lua_Integer x = lua_tointegerx(L, -1, &isint);
   if (t != LUA_TNUMBER || !isint)
-    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s': integer expected, got %s",
-                                          k, t == LUA_TNUMBER ? "non-integer number"
-                                                              : luaL_typename(L, -1)));
+    luaL_argerror(L, arg,
+                  lua_pushfstring(L, "option '%s': integer expected, got %s", k,
+                                  t == LUA_TNUMBER ? "non-integer number" : luaL_typename(L, -1)));
   lua_pop(L, 1);
   if (x < lo || x > hi)
-    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s' must be in [%I, %I], got %I",
-                                          k, lo, hi, x));
+    luaL_argerror(L, arg,
+                  lua_pushfstring(L, "option '%s' must be in [%I, %I], got %I", k, lo, hi, x));
   return x;
 }
 
 int ltt_opt_boolean(lua_State *L, int arg, const char *k, int def) {
   int t = lua_getfield(L, arg, k);
-  if (t == LUA_TNIL) { lua_pop(L, 1); return def; }
+  if (t == LUA_TNIL) {
+    lua_pop(L, 1);
+    return def;
+  }
   if (t != LUA_TBOOLEAN)
-    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s': boolean expected, got %s",
-                                          k, luaL_typename(L, -1)));
+    luaL_argerror(
+        L, arg,
+        lua_pushfstring(L, "option '%s': boolean expected, got %s", k, luaL_typename(L, -1)));
   int b = lua_toboolean(L, -1);
   lua_pop(L, 1);
   return b;
@@ -101,8 +112,7 @@ void ltt_check_vec3(lua_State *L, int arg, double v[3]) {
   luaL_checktype(L, arg, LUA_TTABLE);
   for (int k = 0; k < 3; k++) {
     int t = lua_rawgeti(L, arg, k + 1);
-    if (t != LUA_TNUMBER)
-      luaL_argerror(L, arg, "table of 3 numbers expected");
+    if (t != LUA_TNUMBER) luaL_argerror(L, arg, "table of 3 numbers expected");
     v[k] = lua_tonumber(L, -1);
     lua_pop(L, 1);
     if (!isfinite(v[k])) luaL_argerror(L, arg, "coordinates must be finite");
@@ -140,11 +150,14 @@ const char *const ltt_move_names[] = {"shift", "rotate", "flip", NULL};
 ** each kind a weight in [0, 100] or a boolean (false = off, true = on
 ** with weight 1 unless it already has one) */
 void ltt_opt_moves(lua_State *L, int arg, double w[TT_NMOVE]) {
-  if (lua_getfield(L, arg, "moves") == LUA_TNIL) { lua_pop(L, 1); return; }
+  if (lua_getfield(L, arg, "moves") == LUA_TNIL) {
+    lua_pop(L, 1);
+    return;
+  }
   int t = lua_gettop(L);
   if (!lua_istable(L, t))
-    luaL_argerror(L, arg, lua_pushfstring(L, "option 'moves': table expected, got %s",
-                                          luaL_typename(L, t)));
+    luaL_argerror(
+        L, arg, lua_pushfstring(L, "option 'moves': table expected, got %s", luaL_typename(L, t)));
   lua_pushnil(L);
   while (lua_next(L, t)) {
     lua_pop(L, 1);
@@ -152,8 +165,9 @@ void ltt_opt_moves(lua_State *L, int arg, double w[TT_NMOVE]) {
     int ok = 0;
     for (int i = 0; k && ltt_move_names[i]; i++) ok |= strcmp(k, ltt_move_names[i]) == 0;
     if (!ok)
-      luaL_argerror(L, arg, lua_pushfstring(L, "invalid move '%s' (moves are shift, rotate, flip)",
-                                            k ? k : luaL_typename(L, -1)));
+      luaL_argerror(L, arg,
+                    lua_pushfstring(L, "invalid move '%s' (moves are shift, rotate, flip)",
+                                    k ? k : luaL_typename(L, -1)));
   }
   for (int i = 0; i < TT_NMOVE; i++) {
     int ty = lua_getfield(L, t, ltt_move_names[i]);
@@ -163,12 +177,14 @@ void ltt_opt_moves(lua_State *L, int arg, double w[TT_NMOVE]) {
     } else if (ty == LUA_TNUMBER) {
       double x = lua_tonumber(L, -1);
       if (!(x >= 0 && x <= 100))
-        luaL_argerror(L, arg, lua_pushfstring(L, "move weight '%s' must be in [0, 100], got %f",
-                                              ltt_move_names[i], (lua_Number)x));
+        luaL_argerror(L, arg,
+                      lua_pushfstring(L, "move weight '%s' must be in [0, 100], got %f",
+                                      ltt_move_names[i], (lua_Number)x));
       w[i] = x;
     } else if (ty != LUA_TNIL) {
-      luaL_argerror(L, arg, lua_pushfstring(L, "move '%s': number or boolean expected, got %s",
-                                            ltt_move_names[i], luaL_typename(L, -1)));
+      luaL_argerror(L, arg,
+                    lua_pushfstring(L, "move '%s': number or boolean expected, got %s",
+                                    ltt_move_names[i], luaL_typename(L, -1)));
     }
     lua_pop(L, 1);
   }

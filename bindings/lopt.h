@@ -18,12 +18,11 @@
 void ltt_opt_keys(lua_State *L, int arg, const char *const names[]);
 /* field k of the options table at arg: number within [lo, hi] (def if
 ** absent); error names the option and the range */
-double ltt_opt_number(lua_State *L, int arg, const char *k, double def,
-                      double lo, double hi);
+double ltt_opt_number(lua_State *L, int arg, const char *k, double def, double lo, double hi);
 /* positive option: a number in (0, hi] */
 double ltt_opt_pos(lua_State *L, int arg, const char *k, double def, double hi);
-lua_Integer ltt_opt_integer(lua_State *L, int arg, const char *k,
-                            lua_Integer def, lua_Integer lo, lua_Integer hi);
+lua_Integer ltt_opt_integer(lua_State *L, int arg, const char *k, lua_Integer def, lua_Integer lo,
+                            lua_Integer hi);
 int ltt_opt_boolean(lua_State *L, int arg, const char *k, int def);
 /* 1 if field k is present (not nil) */
 int ltt_opt_has(lua_State *L, int arg, const char *k);

@@ -25,7 +25,7 @@
 extern const unsigned char tt_lparams_lua[], tt_ljson_lua[];
 extern const size_t tt_lparams_lua_size, tt_ljson_lua_size;
 
-static int stop_token;  /* its address is the "listing done" error value */
+static int stop_token; /* its address is the "listing done" error value */
 
 /* raise the formatted message as it is: no "file:line:" of the Lua
 ** caller (lparams.lua), as tentacle.params' other messages */
@@ -41,7 +41,10 @@ static int raise_plain(lua_State *L, const char *fmt, ...) {
 static int mkdir_p(const char *path) {
   char buf[4096];
   size_t n = strlen(path);
-  if (n == 0 || n >= sizeof buf) { errno = ENAMETOOLONG; return 0; }
+  if (n == 0 || n >= sizeof buf) {
+    errno = ENAMETOOLONG;
+    return 0;
+  }
   memcpy(buf, path, n + 1);
   for (size_t i = 1; i <= n; i++) {
     if (buf[i] != '/' && buf[i] != '\0') continue;
@@ -52,7 +55,10 @@ static int mkdir_p(const char *path) {
   }
   struct stat st;
   if (stat(path, &st) != 0) return 0;
-  if (!S_ISDIR(st.st_mode)) { errno = ENOTDIR; return 0; }
+  if (!S_ISDIR(st.st_mode)) {
+    errno = ENOTDIR;
+    return 0;
+  }
   return 1;
 }
 
@@ -68,7 +74,7 @@ static int l_mkdir(lua_State *L) {
 
 /* ---- the run directory: lock, and the outputs of a run in it ---- */
 
-static int lock_fd = -1;  /* the lock on the run directory, held until exit */
+static int lock_fd = -1; /* the lock on the run directory, held until exit */
 
 /* an exclusive fcntl lock on out/.lock (released by the system when the
 ** process ends, however it ends); raises naming the holder's pid */
@@ -87,10 +93,14 @@ static void lock_run_dir(lua_State *L, const char *out) {
     close(fd);
     if (e == EACCES || e == EAGAIN) {
       if (pid > 0)
-        raise_plain(L, "output directory '%s' is in use by another run (pid %d); wait for it "
-                    "to end, or give another out=", out, (int)pid);
-      raise_plain(L, "output directory '%s' is in use by another run; wait for it to end, or "
-                  "give another out=", out);
+        raise_plain(L,
+                    "output directory '%s' is in use by another run (pid %d); wait for it "
+                    "to end, or give another out=",
+                    out, (int)pid);
+      raise_plain(L,
+                  "output directory '%s' is in use by another run; wait for it to end, or "
+                  "give another out=",
+                  out);
     }
     raise_plain(L, "cannot lock %s: %s", path, strerror(e));
   }
@@ -106,8 +116,9 @@ static void lock_run_dir(lua_State *L, const char *out) {
 }
 
 /* the files a run writes into its directory (and *.tmp of each) */
-static const char *const run_files[] = {"params.json", "series.csv", "checkpoint.tt",
-  "summary.json", "final.png", "run.pvd", "calibrate.csv", "calibrate.png", NULL};
+static const char *const run_files[] = {"params.json",   "series.csv",    "checkpoint.tt",
+                                        "summary.json",  "final.png",     "run.pvd",
+                                        "calibrate.csv", "calibrate.png", NULL};
 
 /* path = a/b (and suffix); 0 when it does not fit */
 static int join(char *path, size_t n, const char *a, const char *b, const char *suffix) {
@@ -122,8 +133,8 @@ static int exists(const char *path) {
 
 /* NULL, or which file shows that dir holds a run */
 static const char *holds_run(const char *dir) {
-  static const char *const marks[] = {"params.json", "checkpoint.tt", "series.csv",
-                                      "summary.json", NULL};
+  static const char *const marks[] = {"params.json", "checkpoint.tt", "series.csv", "summary.json",
+                                      NULL};
   char path[4096];
   for (int i = 0; marks[i]; i++) {
     if (!join(path, sizeof path, dir, marks[i], "")) continue;
@@ -161,7 +172,7 @@ static void clear_run_dir(lua_State *L, const char *dir, int sub) {
       }
     }
     closedir(d);
-    if (join(path, sizeof path, dir, "frames", "")) rmdir(path);  /* only when empty */
+    if (join(path, sizeof path, dir, "frames", "")) rmdir(path); /* only when empty */
   }
   if (!sub) return;
   d = opendir(dir);
@@ -173,7 +184,7 @@ static void clear_run_dir(lua_State *L, const char *dir, int sub) {
     struct stat sb;
     if (stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode) || !holds_run(path)) continue;
     clear_run_dir(L, path, 0);
-    rmdir(path);  /* only when empty */
+    rmdir(path); /* only when empty */
   }
   closedir(d);
 }
@@ -241,11 +252,7 @@ static void load_chunk(lua_State *L, const unsigned char *text, size_t n, const 
   lua_call(L, nargs, 1);
 }
 
-static const luaL_Reg funcs[] = {
-  {"fatal", l_fatal},
-  {"mkdir", l_mkdir},
-  {NULL, NULL}
-};
+static const luaL_Reg funcs[] = {{"fatal", l_fatal}, {"mkdir", l_mkdir}, {NULL, NULL}};
 
 void ltt_params_open(lua_State *L) {
   int mod = lua_gettop(L);
@@ -261,10 +268,13 @@ void ltt_params_open(lua_State *L) {
   lua_setfield(L, mod, "read_json");
   /* lparams.lua(C, J): params, record, run_info */
   lua_createtable(L, 0, 8);
-  static const luaL_Reg prim[] = {
-    {"host", p_host}, {"mkdir", p_mkdir}, {"lock", p_lock}, {"holds_run", p_holds_run},
-    {"clear_run_dir", p_clear_run_dir}, {"fatal", l_fatal}, {NULL, NULL}
-  };
+  static const luaL_Reg prim[] = {{"host", p_host},
+                                  {"mkdir", p_mkdir},
+                                  {"lock", p_lock},
+                                  {"holds_run", p_holds_run},
+                                  {"clear_run_dir", p_clear_run_dir},
+                                  {"fatal", l_fatal},
+                                  {NULL, NULL}};
   luaL_setfuncs(L, prim, 0);
   lua_pushlightuserdata(L, &stop_token);
   lua_setfield(L, -2, "stop");

@@ -29,13 +29,15 @@ ltt_sel *ltt_opt_sel(lua_State *L, int arg, const char *k, int nv, int required)
   }
   ltt_sel *sel = luaL_testudata(L, -1, LTT_SEL);
   if (!sel)
-    luaL_argerror(L, arg, lua_pushfstring(L, "option '%s': selection expected, got %s",
-                                          k, luaL_typename(L, -1)));
+    luaL_argerror(
+        L, arg,
+        lua_pushfstring(L, "option '%s': selection expected, got %s", k, luaL_typename(L, -1)));
   if (sel->nv != nv)
-    luaL_argerror(L, arg, lua_pushfstring(L,
-        "option '%s': selection of a %d-vertex mesh used with a %d-vertex mesh",
-        k, sel->nv, nv));
-  lua_pop(L, 1);  /* the options table keeps it alive */
+    luaL_argerror(
+        L, arg,
+        lua_pushfstring(L, "option '%s': selection of a %d-vertex mesh used with a %d-vertex mesh",
+                        k, sel->nv, nv));
+  lua_pop(L, 1); /* the options table keeps it alive */
   return sel;
 }
 
@@ -48,8 +50,9 @@ void ltt_sel_recount(ltt_sel *sel) {
 ltt_sel *ltt_sel_check(lua_State *L, int arg, int nv) {
   ltt_sel *sel = luaL_checkudata(L, arg, LTT_SEL);
   if (nv >= 0 && sel->nv != nv)
-    luaL_argerror(L, arg, lua_pushfstring(L,
-        "selection of a %d-vertex mesh used with a %d-vertex mesh", sel->nv, nv));
+    luaL_argerror(L, arg,
+                  lua_pushfstring(L, "selection of a %d-vertex mesh used with a %d-vertex mesh",
+                                  sel->nv, nv));
   return sel;
 }
 
@@ -98,8 +101,9 @@ static int sel_binop(lua_State *L, int op) {
   ltt_sel *b = ltt_sel_check(L, 2, a->nv);
   ltt_sel *r = ltt_sel_push(L, a->nv);
   for (int v = 0; v < a->nv; v++)
-    r->in[v] = op == 0 ? (a->in[v] | b->in[v])
-             : op == 1 ? (a->in[v] & b->in[v]) : (a->in[v] & !b->in[v]);
+    r->in[v] = op == 0   ? (a->in[v] | b->in[v])
+               : op == 1 ? (a->in[v] & b->in[v])
+                         : (a->in[v] & !b->in[v]);
   ltt_sel_recount(r);
   return 1;
 }
@@ -135,28 +139,24 @@ static int sel_tostring(lua_State *L) {
   return 1;
 }
 
-static const luaL_Reg sel_methods[] = {
-  {"count", sel_count},
-  {"indices", sel_indices},
-  {"has", sel_has},
-  {"union", sel_union},
-  {"inter", sel_inter},
-  {"minus", sel_minus},
-  {"complement", sel_complement},
-  {NULL, NULL}
-};
+static const luaL_Reg sel_methods[] = {{"count", sel_count},
+                                       {"indices", sel_indices},
+                                       {"has", sel_has},
+                                       {"union", sel_union},
+                                       {"inter", sel_inter},
+                                       {"minus", sel_minus},
+                                       {"complement", sel_complement},
+                                       {NULL, NULL}};
 
-static const luaL_Reg sel_meta[] = {
-  {"__len", sel_count},
-  {"__add", sel_union},
-  {"__mul", sel_inter},
-  {"__sub", sel_minus},
-  {"__unm", sel_complement},
-  {"__eq", sel_eq},
-  {"__tostring", sel_tostring},
-  {"__index", NULL},  /* placeholder */
-  {NULL, NULL}
-};
+static const luaL_Reg sel_meta[] = {{"__len", sel_count},
+                                    {"__add", sel_union},
+                                    {"__mul", sel_inter},
+                                    {"__sub", sel_minus},
+                                    {"__unm", sel_complement},
+                                    {"__eq", sel_eq},
+                                    {"__tostring", sel_tostring},
+                                    {"__index", NULL}, /* placeholder */
+                                    {NULL, NULL}};
 
 void ltt_sel_open(lua_State *L) {
   luaL_newmetatable(L, LTT_SEL);

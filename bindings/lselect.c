@@ -60,7 +60,10 @@ static int sim_label(lua_State *L) {
   ltt_sel *sel = ltt_sel_push(L, tt_sim_nv(s));
   for (int v = 0; v < sel->nv; v++)
     for (int i = 2; i <= n; i++)
-      if (tt_sim_label(s, v) == lua_tointeger(L, i)) { sel->in[v] = 1; break; }
+      if (tt_sim_label(s, v) == lua_tointeger(L, i)) {
+        sel->in[v] = 1;
+        break;
+      }
   ltt_sel_recount(sel);
   return 1;
 }
@@ -143,8 +146,8 @@ static int sim_select(lua_State *L) {
     int isint;
     lua_Integer x = lua_tointegerx(L, -1, &isint);
     if (!isint || x < 1 || x > nv)
-      return luaL_argerror(L, 2, lua_pushfstring(L,
-          "entry %I must be a vertex index in [1, %d]", i, nv));
+      return luaL_argerror(L, 2,
+                           lua_pushfstring(L, "entry %I must be a vertex index in [1, %d]", i, nv));
     sel->in[x - 1] = 1;
     lua_pop(L, 1);
   }
@@ -201,16 +204,7 @@ static int sim_active(lua_State *L) {
 
 
 const luaL_Reg ltt_select_methods[] = {
-  {"all", sim_all},
-  {"none", sim_none},
-  {"tag", sim_tag},
-  {"label", sim_label},
-  {"halfspace", sim_halfspace},
-  {"ball", sim_ball},
-  {"rings", sim_rings},
-  {"select", sim_select},
-  {"where", sim_where},
-  {"pinned", sim_pinned},
-  {"active", sim_active},
-  {NULL, NULL}
-};
+    {"all", sim_all},       {"none", sim_none},           {"tag", sim_tag},
+    {"label", sim_label},   {"halfspace", sim_halfspace}, {"ball", sim_ball},
+    {"rings", sim_rings},   {"select", sim_select},       {"where", sim_where},
+    {"pinned", sim_pinned}, {"active", sim_active},       {NULL, NULL}};

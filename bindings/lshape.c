@@ -36,8 +36,10 @@ static int sim_shape_modes(lua_State *L) {
   int st = tt_shape_modes(tt_sim_mesh(s), lmax, a, &in);
   if (st == TT_EGEOM) {
     lua_pushnil(L);
-    lua_pushfstring(L, "shape_modes: the surface does not wind once around its centre "
-                       "(signed solid angles sum to %f, not 4 pi)", in.solid);
+    lua_pushfstring(L,
+                    "shape_modes: the surface does not wind once around its centre "
+                    "(signed solid angles sum to %f, not 4 pi)",
+                    in.solid);
     return 2;
   }
   if (st == TT_ENOMEM) return luaL_error(L, "shape_modes: out of memory");
@@ -87,7 +89,7 @@ static int sim_vertex_curvatures(lua_State *L) {
   for (int k = 0; k < nk; k++) {
     lua_createtable(L, nv, 0);
     lua_pushvalue(L, -1);
-    lua_setfield(L, 2, names[k]);  /* the lists at 3 .. 2 + nk */
+    lua_setfield(L, 2, names[k]); /* the lists at 3 .. 2 + nk */
   }
   for (int v = 0; v < nv; v++) {
     double x[6];
@@ -110,7 +112,4 @@ static int sim_vertex_curvatures(lua_State *L) {
 }
 
 const luaL_Reg ltt_shape_methods[] = {
-  {"shape_modes", sim_shape_modes},
-  {"vertex_curvatures", sim_vertex_curvatures},
-  {NULL, NULL}
-};
+    {"shape_modes", sim_shape_modes}, {"vertex_curvatures", sim_vertex_curvatures}, {NULL, NULL}};

@@ -35,8 +35,11 @@ void ltt_sim_callback(lua_State *L, ltt_sim *u, int nargs, int nresults) {
 
 void ltt_sim_unlocked(lua_State *L, const ltt_sim *u, const char *what) {
   if (u->running) luaL_error(L, "%s: not allowed while the sim runs a stage", what);
-  if (u->busy) luaL_error(L, "%s: not allowed inside a callback of this sim's where or "
-                             "set_directors", what);
+  if (u->busy)
+    luaL_error(L,
+               "%s: not allowed inside a callback of this sim's where or "
+               "set_directors",
+               what);
 }
 
 /* push a closed Sim with an empty info table as its user value */
@@ -111,8 +114,8 @@ static int l_hydra(lua_State *L) {
   tt_hydra_opts o;
   tt_hydra_defaults(&o);
   o.n = (int)ltt_opt_integer(L, 1, "n", o.n > 0 ? o.n : 2500, TT_HYDRA_N_MIN, TT_HYDRA_N_MAX);
-  o.length_ratio = ltt_opt_number(L, 1, "length_ratio", o.length_ratio, TT_HYDRA_RATIO_MIN,
-                                  TT_HYDRA_RATIO_MAX);
+  o.length_ratio =
+      ltt_opt_number(L, 1, "length_ratio", o.length_ratio, TT_HYDRA_RATIO_MIN, TT_HYDRA_RATIO_MAX);
   unsigned long seed = (unsigned long)ltt_opt_integer(L, 1, "seed", 1, 0, (lua_Integer)SEED_MAX);
   ltt_sim *u = push_sim(L);
   tt_mesh *m;
@@ -138,8 +141,10 @@ static int l_hydra(lua_State *L) {
 static int sim_close(lua_State *L) {
   ltt_sim *u = luaL_checkudata(L, 1, LTT_SIM);
   if (u->running) return luaL_error(L, "cannot close a sim while it runs a stage");
-  if (u->busy) return luaL_error(L, "cannot close a sim inside a callback of its where or "
-                                    "set_directors");
+  if (u->busy)
+    return luaL_error(L,
+                      "cannot close a sim inside a callback of its where or "
+                      "set_directors");
   tt_activity_free(u->act);
   u->act = NULL;
   tt_sim_free(u->s);
@@ -203,7 +208,7 @@ static int sim_set_terms(lua_State *L) {
   for (int i = 0; i < nt && i < 15; i++) keys[i] = t[i].name;
   keys[nt < 15 ? nt : 15] = NULL;
   ltt_opt_keys(L, 2, keys);
-  if (u->busy) ltt_sim_unlocked(L, u, "set_terms");  /* set_directors holds the directors */
+  if (u->busy) ltt_sim_unlocked(L, u, "set_terms"); /* set_directors holds the directors */
   unsigned terms = 0;
   for (int i = 0; i < nt; i++)
     if (ltt_opt_boolean(L, 2, t[i].name, 0)) terms |= t[i].bit;
@@ -247,8 +252,8 @@ static int sim_terms(lua_State *L) {
 ** Recomputes the energy.
 */
 static int sim_set(lua_State *L) {
-  static const char *const keys[] = {"eps_ll", "beta", "temperature", "kv", "v0", "dp",
-                                     "sigma", "sigma_phi", "moves", "threads", NULL};
+  static const char *const keys[] = {"eps_ll", "beta",      "temperature", "kv",      "v0", "dp",
+                                     "sigma",  "sigma_phi", "moves",       "threads", NULL};
   tt_sim *s = check_sim(L, 1)->s;
   ltt_opt_keys(L, 2, keys);
   if (ltt_opt_has(L, 2, "beta") && ltt_opt_has(L, 2, "temperature"))
@@ -271,7 +276,7 @@ static int sim_set(lua_State *L) {
   int st = tt_sim_set_threads(s, threads);
   if (st != TT_OK) return ltt_kernel_error(L, "sim:set{threads}", st);
   st = tt_sim_set_weights(s, w);
-  if (st == TT_OK) st = tt_sim_set_globals(s, &g);  /* recomputes the energy */
+  if (st == TT_OK) st = tt_sim_set_globals(s, &g); /* recomputes the energy */
   if (st != TT_OK) return ltt_kernel_error(L, "sim:set", st);
   return 0;
 }
@@ -287,15 +292,24 @@ static int sim_get(lua_State *L) {
   double w[TT_NMOVE];
   tt_sim_get_weights(s, w);
   lua_createtable(L, 0, 10);
-  lua_pushinteger(L, tt_sim_threads(s)); lua_setfield(L, -2, "threads");
-  lua_pushnumber(L, g.eps_ll); lua_setfield(L, -2, "eps_ll");
-  lua_pushnumber(L, g.beta); lua_setfield(L, -2, "beta");
-  lua_pushnumber(L, 1.0 / g.beta); lua_setfield(L, -2, "temperature");
-  lua_pushnumber(L, g.kv); lua_setfield(L, -2, "kv");
-  lua_pushnumber(L, g.v0); lua_setfield(L, -2, "v0");
-  lua_pushnumber(L, g.dp); lua_setfield(L, -2, "dp");
-  lua_pushnumber(L, g.sigma); lua_setfield(L, -2, "sigma");
-  lua_pushnumber(L, g.sigma_phi); lua_setfield(L, -2, "sigma_phi");
+  lua_pushinteger(L, tt_sim_threads(s));
+  lua_setfield(L, -2, "threads");
+  lua_pushnumber(L, g.eps_ll);
+  lua_setfield(L, -2, "eps_ll");
+  lua_pushnumber(L, g.beta);
+  lua_setfield(L, -2, "beta");
+  lua_pushnumber(L, 1.0 / g.beta);
+  lua_setfield(L, -2, "temperature");
+  lua_pushnumber(L, g.kv);
+  lua_setfield(L, -2, "kv");
+  lua_pushnumber(L, g.v0);
+  lua_setfield(L, -2, "v0");
+  lua_pushnumber(L, g.dp);
+  lua_setfield(L, -2, "dp");
+  lua_pushnumber(L, g.sigma);
+  lua_setfield(L, -2, "sigma");
+  lua_pushnumber(L, g.sigma_phi);
+  lua_setfield(L, -2, "sigma_phi");
   lua_createtable(L, 0, TT_NMOVE);
   for (int i = 0; i < TT_NMOVE; i++) {
     lua_pushnumber(L, w[i]);
@@ -314,8 +328,8 @@ static int sim_get(lua_State *L) {
 ** active vertex); cpar, cperp and c_on are their older names, accepted
 ** everywhere for now (docs/lua-api.md).
 */
-static const char *const vertex_keys[] = {"kappa", "kpar", "kperp", "c_par", "c_perp",
-                                          "c_perp_on", "label", NULL};
+static const char *const vertex_keys[] = {"kappa",  "kpar",      "kperp", "c_par",
+                                          "c_perp", "c_perp_on", "label", NULL};
 static const char *const vertex_alias[] = {NULL, NULL, NULL, "cpar", "cperp", "c_on", NULL};
 
 /* the name option i was given by in the options table at arg (its new
@@ -324,8 +338,9 @@ static const char *vertex_key(lua_State *L, int arg, int i) {
   int hn = ltt_opt_has(L, arg, vertex_keys[i]);
   int ho = vertex_alias[i] && ltt_opt_has(L, arg, vertex_alias[i]);
   if (hn && ho)
-    luaL_argerror(L, arg, lua_pushfstring(L, "options '%s' and '%s' name the same value: give one",
-                                          vertex_keys[i], vertex_alias[i]));
+    luaL_argerror(L, arg,
+                  lua_pushfstring(L, "options '%s' and '%s' name the same value: give one",
+                                  vertex_keys[i], vertex_alias[i]));
   return hn ? vertex_keys[i] : ho ? vertex_alias[i] : NULL;
 }
 
@@ -339,7 +354,7 @@ static const char *vertex_key(lua_State *L, int arg, int i) {
 */
 static int sim_set_vertex(lua_State *L) {
   static const char *const keys[] = {"kappa", "kpar", "kperp", "c_par", "c_perp", "c_perp_on",
-                                     "label", "cpar", "cperp", "c_on", NULL};
+                                     "label", "cpar", "cperp", "c_on",  NULL};
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
   int nv = tt_sim_nv(s);
@@ -349,8 +364,8 @@ static int sim_set_vertex(lua_State *L) {
   for (int i = 0; i < 6; i++) given[i] = vertex_key(L, 3, i);
   for (int i = 1; i <= 4; i++)
     if (!tt_sim_has_param(s, TT_PARAM_KPAR) && given[i])
-      return luaL_argerror(L, 3, lua_pushfstring(L,
-          "option '%s' needs the 'aniso' term (sim:set_terms)", given[i]));
+      return luaL_argerror(
+          L, 3, lua_pushfstring(L, "option '%s' needs the 'aniso' term (sim:set_terms)", given[i]));
   tt_vertex_values p;
   memset(&p, 0, sizeof p);
   const double lo[6] = {0, 0, 0, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
@@ -368,22 +383,23 @@ static int sim_set_vertex(lua_State *L) {
   if (ltt_opt_has(L, 3, "label")) p.has |= TT_SET_LABEL;
   p.label = (int)ltt_opt_integer(L, 3, "label", 0, -2147483647, 2147483647);
   if ((p.has & TT_SET_C_PERP_ON) && !u->act)
-    return luaL_argerror(L, 3, lua_pushfstring(L, "option '%s' needs an activity (sim:activity)",
-                                               given[5]));
+    return luaL_argerror(
+        L, 3, lua_pushfstring(L, "option '%s' needs an activity (sim:activity)", given[5]));
   int st = tt_sim_set_vertices(s, u->act, sel->in, &p);
-  if (st == TT_EOWNED)  /* the kernel refuses: name the first such vertex */
+  if (st == TT_EOWNED) /* the kernel refuses: name the first such vertex */
     for (int v = 0; v < nv; v++)
       if (sel->in[v] && tt_activity_member(u->act, v))
-        return luaL_argerror(L, 3, lua_pushfstring(L,
-            "option '%s': vertex %d is in the activity zone (set %s instead)", given[4], v + 1,
-            given[4] == vertex_alias[4] ? "c_on" : "c_perp_on"));
+        return luaL_argerror(
+            L, 3,
+            lua_pushfstring(L, "option '%s': vertex %d is in the activity zone (set %s instead)",
+                            given[4], v + 1, given[4] == vertex_alias[4] ? "c_on" : "c_perp_on"));
   if (st != TT_OK) return ltt_kernel_error(L, "set_vertex", st);
   return 0;
 }
 
-static const char *const value_names[] = {"kappa", "kpar", "kperp", "c_par", "c_perp",
-                                          "c_perp_on", "label", "tag", "pinned", "active",
-                                          "member", "degree", "cpar", "cperp", "c_on", NULL};
+static const char *const value_names[] = {
+    "kappa",  "kpar",   "kperp",  "c_par",  "c_perp", "c_perp_on", "label", "tag",
+    "pinned", "active", "member", "degree", "cpar",   "cperp",     "c_on",  NULL};
 const char *const ltt_tag_names[] = {"none", "apex", "cap", "cylinder", "foot", NULL};
 
 const char *ltt_tag_name(const tt_sim *s, int v) {
@@ -403,7 +419,7 @@ static int sim_values(lua_State *L) {
   tt_activity *a = u->act;
   int which = luaL_checkoption(L, 2, NULL, value_names);
   const char *name = value_names[which];
-  if (which >= 12) which -= 9;  /* cpar, cperp, c_on: c_par, c_perp, c_perp_on */
+  if (which >= 12) which -= 9; /* cpar, cperp, c_on: c_par, c_perp, c_perp_on */
   if (which == 5 && !a)
     return luaL_argerror(L, 2, lua_pushfstring(L, "'%s' needs an activity (sim:activity)", name));
   if (which >= 1 && which <= 4 && !tt_sim_has_param(s, which))
@@ -441,18 +457,27 @@ static int sim_vertex(lua_State *L) {
   const double *x = tt_sim_positions(s) + 3 * v;
   double n[3], area = tt_sim_normal(s, v, n);
   lua_createtable(L, 0, 20);
-  lua_pushnumber(L, x[0]); lua_setfield(L, -2, "x");
-  lua_pushnumber(L, x[1]); lua_setfield(L, -2, "y");
-  lua_pushnumber(L, x[2]); lua_setfield(L, -2, "z");
+  lua_pushnumber(L, x[0]);
+  lua_setfield(L, -2, "x");
+  lua_pushnumber(L, x[1]);
+  lua_setfield(L, -2, "y");
+  lua_pushnumber(L, x[2]);
+  lua_setfield(L, -2, "z");
   ltt_set_vec(L, "normal", n);
-  lua_pushnumber(L, area); lua_setfield(L, -2, "area");
-  lua_pushnumber(L, tt_sim_mean_curvature(s, v)); lua_setfield(L, -2, "H");
+  lua_pushnumber(L, area);
+  lua_setfield(L, -2, "area");
+  lua_pushnumber(L, tt_sim_mean_curvature(s, v));
+  lua_setfield(L, -2, "H");
   lua_pushstring(L, ltt_tag_name(s, v));
   lua_setfield(L, -2, "tag");
-  lua_pushinteger(L, tt_sim_label(s, v)); lua_setfield(L, -2, "label");
-  lua_pushinteger(L, tt_sim_degree(s, v)); lua_setfield(L, -2, "degree");
-  lua_pushboolean(L, tt_sim_pinned(s, v)); lua_setfield(L, -2, "pinned");
-  lua_pushnumber(L, tt_sim_param(s, TT_PARAM_KAPPA, v)); lua_setfield(L, -2, "kappa");
+  lua_pushinteger(L, tt_sim_label(s, v));
+  lua_setfield(L, -2, "label");
+  lua_pushinteger(L, tt_sim_degree(s, v));
+  lua_setfield(L, -2, "degree");
+  lua_pushboolean(L, tt_sim_pinned(s, v));
+  lua_setfield(L, -2, "pinned");
+  lua_pushnumber(L, tt_sim_param(s, TT_PARAM_KAPPA, v));
+  lua_setfield(L, -2, "kappa");
   if (tt_sim_has_param(s, TT_PARAM_KPAR)) {
     for (int p = TT_PARAM_KPAR; p <= TT_PARAM_CPERP; p++) {
       lua_pushnumber(L, tt_sim_param(s, p, v));
@@ -468,10 +493,14 @@ static int sim_vertex(lua_State *L) {
     ltt_set_vec(L, "frozen", tt_sim_frozen(s) + 3 * v);
   }
   if (a) {
-    lua_pushboolean(L, tt_activity_member(a, v)); lua_setfield(L, -2, "member");
-    lua_pushboolean(L, tt_activity_active(a, v)); lua_setfield(L, -2, "active");
-    lua_pushnumber(L, tt_activity_c_perp(a, v)); lua_setfield(L, -2, "c_perp_on");
-    lua_pushnumber(L, tt_activity_c_perp(a, v)); lua_setfield(L, -2, "c_on");
+    lua_pushboolean(L, tt_activity_member(a, v));
+    lua_setfield(L, -2, "member");
+    lua_pushboolean(L, tt_activity_active(a, v));
+    lua_setfield(L, -2, "active");
+    lua_pushnumber(L, tt_activity_c_perp(a, v));
+    lua_setfield(L, -2, "c_perp_on");
+    lua_pushnumber(L, tt_activity_c_perp(a, v));
+    lua_setfield(L, -2, "c_on");
   }
   return 1;
 }
@@ -495,8 +524,8 @@ static int sim_neighbours(lua_State *L) {
 /* ====================================================================== */
 /* queries                                                                 */
 
-static const char *const energy_names[TT_NENERGY] = {"bend", "par", "perp", "ll", "volume",
-                                                     "pressure"};
+static const char *const energy_names[TT_NENERGY] = {"bend", "par",    "perp",
+                                                     "ll",   "volume", "pressure"};
 
 static void push_energy(lua_State *L, const double *e) {
   lua_createtable(L, 0, TT_NENERGY + 1);
@@ -613,7 +642,10 @@ static const char *const dir_which[] = {"current", "frozen", NULL};
 static int sim_directors(lua_State *L) {
   tt_sim *s = check_sim(L, 1)->s;
   int w = luaL_checkoption(L, 2, "current", dir_which);
-  if (!tt_sim_directors(s)) { lua_pushnil(L); return 1; }
+  if (!tt_sim_directors(s)) {
+    lua_pushnil(L);
+    return 1;
+  }
   push_flat(L, w ? tt_sim_frozen(s) : tt_sim_directors(s), 3 * tt_sim_nv(s));
   return 1;
 }
@@ -651,7 +683,10 @@ static int sim_director(lua_State *L) {
   tt_sim *s = check_sim(L, 1)->s;
   int v = ltt_check_vertex(L, 2, tt_sim_nv(s));
   const double *d = tt_sim_directors(s);
-  if (!d) { lua_pushnil(L); return 1; }
+  if (!d) {
+    lua_pushnil(L);
+    return 1;
+  }
   for (int k = 0; k < 3; k++) lua_pushnumber(L, d[3 * v + k]);
   return 3;
 }
@@ -680,7 +715,10 @@ static int sim_check(lua_State *L) {
   tt_sim *s = check_sim(L, 1)->s;
   char msg[256];
   int st = tt_sim_check(s, msg, sizeof msg);
-  if (st == TT_OK) { lua_pushboolean(L, 1); return 1; }
+  if (st == TT_OK) {
+    lua_pushboolean(L, 1);
+    return 1;
+  }
   lua_pushnil(L);
   lua_pushfstring(L, "%s: %s", tt_strerror(st), msg);
   return 2;
@@ -704,9 +742,12 @@ static int l_terms(lua_State *L) {
   lua_createtable(L, nt, 0);
   for (int i = 0; i < nt; i++) {
     lua_createtable(L, 0, 3);
-    lua_pushstring(L, t[i].name); lua_setfield(L, -2, "name");
-    lua_pushboolean(L, t[i].nematic); lua_setfield(L, -2, "nematic");
-    lua_pushstring(L, t[i].what); lua_setfield(L, -2, "what");
+    lua_pushstring(L, t[i].name);
+    lua_setfield(L, -2, "name");
+    lua_pushboolean(L, t[i].nematic);
+    lua_setfield(L, -2, "nematic");
+    lua_pushstring(L, t[i].what);
+    lua_setfield(L, -2, "what");
     lua_rawseti(L, -2, i + 1);
   }
   return 1;
@@ -716,49 +757,41 @@ static int l_terms(lua_State *L) {
 /* ====================================================================== */
 /* registration                                                            */
 
-const luaL_Reg ltt_sim_methods[] = {
-  {"close", sim_close},
-  {"info", sim_info},
-  {"size", sim_size},
-  {"set_terms", sim_set_terms},
-  {"terms", sim_terms},
-  {"set", sim_set},
-  {"get", sim_get},
-  {"set_vertex", sim_set_vertex},
-  {"values", sim_values},
-  {"vertex", sim_vertex},
-  {"neighbours", sim_neighbours},
-  {"energy", sim_energy},
-  {"energy_full", sim_energy_full},
-  {"area", sim_area},
-  {"volume", sim_volume},
-  {"sweeps", sim_sweeps},
-  {"acceptance", sim_acceptance},
-  {"reset_counters", sim_reset_counters},
-  {"positions", sim_positions},
-  {"directors", sim_directors},
-  {"normals", sim_normals},
-  {"position", sim_position},
-  {"director", sim_director},
-  {"faces", sim_faces},
-  {"check", sim_check},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_sim_methods[] = {{"close", sim_close},
+                                    {"info", sim_info},
+                                    {"size", sim_size},
+                                    {"set_terms", sim_set_terms},
+                                    {"terms", sim_terms},
+                                    {"set", sim_set},
+                                    {"get", sim_get},
+                                    {"set_vertex", sim_set_vertex},
+                                    {"values", sim_values},
+                                    {"vertex", sim_vertex},
+                                    {"neighbours", sim_neighbours},
+                                    {"energy", sim_energy},
+                                    {"energy_full", sim_energy_full},
+                                    {"area", sim_area},
+                                    {"volume", sim_volume},
+                                    {"sweeps", sim_sweeps},
+                                    {"acceptance", sim_acceptance},
+                                    {"reset_counters", sim_reset_counters},
+                                    {"positions", sim_positions},
+                                    {"directors", sim_directors},
+                                    {"normals", sim_normals},
+                                    {"position", sim_position},
+                                    {"director", sim_director},
+                                    {"faces", sim_faces},
+                                    {"check", sim_check},
+                                    {NULL, NULL}};
 
-const luaL_Reg ltt_sim_funcs[] = {
-  {"icosphere", l_icosphere},
-  {"hydra", l_hydra},
-  {"logistic", l_logistic},
-  {"terms", l_terms},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_sim_funcs[] = {{"icosphere", l_icosphere},
+                                  {"hydra", l_hydra},
+                                  {"logistic", l_logistic},
+                                  {"terms", l_terms},
+                                  {NULL, NULL}};
 
 static const luaL_Reg sim_meta[] = {
-  {"__gc", sim_close},
-  {"__close", sim_close},
-  {"__tostring", sim_tostring},
-  {NULL, NULL}
-};
+    {"__gc", sim_close}, {"__close", sim_close}, {"__tostring", sim_tostring}, {NULL, NULL}};
 
 void ltt_sim_open(lua_State *L, const luaL_Reg *const tables[]) {
   luaL_newmetatable(L, LTT_SIM);

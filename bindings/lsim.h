@@ -15,11 +15,11 @@
 
 /* the userdata behind a "tentacle.Sim" */
 typedef struct ltt_sim {
-  tt_sim *s;                /* NULL once closed */
-  tt_activity *act;         /* NULL without activity */
-  int running;              /* a stage is in progress */
-  int busy;                 /* callbacks of where / set_directors in progress */
-  double wout[TT_NMOVE];    /* during a stage: the move weights outside it */
+  tt_sim *s;             /* NULL once closed */
+  tt_activity *act;      /* NULL without activity */
+  int running;           /* a stage is in progress */
+  int busy;              /* callbacks of where / set_directors in progress */
+  double wout[TT_NMOVE]; /* during a stage: the move weights outside it */
 } ltt_sim;
 
 /* argument arg must be an open Sim */

@@ -24,7 +24,7 @@ volatile int ltt_interrupt = 0;
 #define MAX_HOOKS 16
 
 static void on_signal(int sig) {
-  if (ltt_interrupt) {  /* second signal: give up at once */
+  if (ltt_interrupt) { /* second signal: give up at once */
     signal(sig, SIG_DFL);
     raise(sig);
     return;
@@ -45,14 +45,14 @@ static int traceback(lua_State *L) {
 
 typedef struct stage {
   long sweeps;
-  long start;           /* sweeps of the stage already done (resume) */
+  long start; /* sweeps of the stage already done (resume) */
   double w[TT_NMOVE];
   int activity;
   int nhooks;
-  long every[MAX_HOOKS];   /* 0 for a hook on the clock */
+  long every[MAX_HOOKS]; /* 0 for a hook on the clock */
   double seconds[MAX_HOOKS];
-  double due[MAX_HOOKS];   /* clock hooks: next call at this time */
-  int fn[MAX_HOOKS];    /* stack slots of the callbacks */
+  double due[MAX_HOOKS]; /* clock hooks: next call at this time */
+  int fn[MAX_HOOKS];     /* stack slots of the callbacks */
 } stage;
 
 typedef struct saved {
@@ -86,8 +86,9 @@ static void parse_hook(lua_State *L, int h, lua_Integer i, stage *st) {
     int ok = 0;
     for (int j = 0; k && hook_keys[j]; j++) ok |= strcmp(k, hook_keys[j]) == 0;
     if (!ok)
-      luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: unknown option '%s'", i,
-                                          k ? k : luaL_typename(L, -1)));
+      luaL_argerror(
+          L, 2,
+          lua_pushfstring(L, "hook %I: unknown option '%s'", i, k ? k : luaL_typename(L, -1)));
   }
   int has_every = lua_getfield(L, h, "every") != LUA_TNIL;
   int has_seconds = lua_getfield(L, h, "seconds") != LUA_TNIL;
@@ -109,7 +110,7 @@ static void parse_hook(lua_State *L, int h, lua_Integer i, stage *st) {
   lua_pop(L, 2);
   if (lua_getfield(L, h, "fn") != LUA_TFUNCTION)
     luaL_argerror(L, 2, lua_pushfstring(L, "hook %I: 'fn' must be a function", i));
-  lua_replace(L, h);  /* the function takes the hook table's slot */
+  lua_replace(L, h); /* the function takes the hook table's slot */
   st->every[st->nhooks] = ev;
   st->seconds[st->nhooks] = sec;
   st->fn[st->nhooks++] = h;
@@ -132,8 +133,8 @@ static void parse_hook(lua_State *L, int h, lua_Integer i, stage *st) {
 ** = true); the flag stays set, so later stages return at once.
 */
 static int sim_run(lua_State *L) {
-  static const char *const keys[] = {"sweeps", "start", "moves", "activity", "every", "sample",
-                                     "hooks", NULL};
+  static const char *const keys[] = {"sweeps", "start",  "moves", "activity",
+                                     "every",  "sample", "hooks", NULL};
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
   if (u->running) return luaL_error(L, "run: this sim is already running a stage");
@@ -150,12 +151,13 @@ static int sim_run(lua_State *L) {
   if (st.activity && !u->act)
     return luaL_argerror(L, 2, "option 'activity': no activity (set one up with sim:activity)");
   st.nhooks = 0;
-  lua_pushcfunction(L, traceback);  /* slot 3 */
+  lua_pushcfunction(L, traceback); /* slot 3 */
   int has_every = ltt_opt_has(L, 2, "every");
   if (lua_getfield(L, 2, "sample") != LUA_TNIL) {
     if (!lua_isfunction(L, -1))
-      return luaL_argerror(L, 2, lua_pushfstring(L, "option 'sample': function expected, got %s",
-                                                 luaL_typename(L, -1)));
+      return luaL_argerror(
+          L, 2,
+          lua_pushfstring(L, "option 'sample': function expected, got %s", luaL_typename(L, -1)));
     if (!has_every) return luaL_argerror(L, 2, "option 'sample' needs 'every'");
     st.every[0] = (long)ltt_opt_integer(L, 2, "every", 1, 1, LUA_MAXINTEGER);
     st.seconds[0] = 0;
@@ -168,8 +170,8 @@ static int sim_run(lua_State *L) {
   if (lua_getfield(L, 2, "hooks") != LUA_TNIL) {
     int ht = lua_gettop(L);
     if (!lua_istable(L, ht))
-      return luaL_argerror(L, 2, lua_pushfstring(L, "option 'hooks': table expected, got %s",
-                                                 luaL_typename(L, ht)));
+      return luaL_argerror(
+          L, 2, lua_pushfstring(L, "option 'hooks': table expected, got %s", luaL_typename(L, ht)));
     lua_Integer nh = (lua_Integer)lua_rawlen(L, ht);
     if (nh > MAX_HOOKS - 1)
       return luaL_argerror(L, 2, lua_pushfstring(L, "at most %d hooks", MAX_HOOKS - 1));
@@ -235,12 +237,6 @@ static int l_interrupted(lua_State *L) {
   return 1;
 }
 
-const luaL_Reg ltt_stage_methods[] = {
-  {"run", sim_run},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_stage_methods[] = {{"run", sim_run}, {NULL, NULL}};
 
-const luaL_Reg ltt_stage_funcs[] = {
-  {"interrupted", l_interrupted},
-  {NULL, NULL}
-};
+const luaL_Reg ltt_stage_funcs[] = {{"interrupted", l_interrupted}, {NULL, NULL}};

@@ -20,11 +20,11 @@
 #include "lstage.h"
 
 LTT_EXPORT int luaopen_tentacle(lua_State *L) {
-  static const luaL_Reg *const methods[] = {
-    ltt_sim_methods, ltt_select_methods, ltt_head_methods, ltt_activity_methods,
-    ltt_stage_methods, ltt_io_methods, ltt_analysis_methods, ltt_observe_methods,
-    ltt_shape_methods, NULL
-  };
+  static const luaL_Reg *const methods[] = {ltt_sim_methods,      ltt_select_methods,
+                                            ltt_head_methods,     ltt_activity_methods,
+                                            ltt_stage_methods,    ltt_io_methods,
+                                            ltt_analysis_methods, ltt_observe_methods,
+                                            ltt_shape_methods,    NULL};
   ltt_sim_open(L, methods);
   ltt_sel_open(L);
   lua_newtable(L);

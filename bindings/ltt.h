@@ -19,9 +19,9 @@
 #define LTT_EXPORT __attribute__((visibility("default")))
 
 /* registry keys */
-#define LTT_HOST "tentacle.host"  /* table set by the host: mode, script, args */
-#define LTT_STOP "tentacle.stop"  /* light userdata: "listing done" error value */
-#define LTT_PLAIN "tentacle.plain"  /* an error to print as one line (no traceback) */
+#define LTT_HOST "tentacle.host"   /* table set by the host: mode, script, args */
+#define LTT_STOP "tentacle.stop"   /* light userdata: "listing done" error value */
+#define LTT_PLAIN "tentacle.plain" /* an error to print as one line (no traceback) */
 
 LTT_EXPORT int luaopen_tentacle(lua_State *L);
 

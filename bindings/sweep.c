@@ -46,7 +46,7 @@ static char **string_list(lua_State *L, int idx, int first, int *n) {
     lua_rawgeti(L, idx, i);
     if (lua_type(L, -1) != LUA_TSTRING)
       luaL_argerror(L, idx, lua_pushfstring(L, "entry %d is not a string", (int)i));
-    v[first + i - 1] = (char *)lua_tostring(L, -1);  /* anchored by the table */
+    v[first + i - 1] = (char *)lua_tostring(L, -1); /* anchored by the table */
     lua_pop(L, 1);
   }
   v[first + len] = NULL;
@@ -175,7 +175,7 @@ static int proc_start(pid_t pid, char *buf, size_t n) {
   size_t len = fread(line, 1, sizeof line - 1, f);
   fclose(f);
   line[len] = 0;
-  char *p = strrchr(line, ')');  /* after the command name */
+  char *p = strrchr(line, ')'); /* after the command name */
   if (!p || p[1] != ' ') return 0;
   p += 2;
   if (*p == 'Z' || *p == 'X') return 0;
@@ -309,9 +309,8 @@ static int h_clear(lua_State *L) {
   int r = nftw(dir, clear_one, 16, FTW_DEPTH | FTW_PHYS);
   if (r != 0) {
     lua_pushnil(L);
-    lua_pushfstring(L, "cannot empty %s: %s%s%s", dir,
-                    strerror(clear_errno ? clear_errno : errno), clear_top ? " at " : "",
-                    clear_top ? clear_top : "");
+    lua_pushfstring(L, "cannot empty %s: %s%s%s", dir, strerror(clear_errno ? clear_errno : errno),
+                    clear_top ? " at " : "", clear_top ? clear_top : "");
     return 2;
   }
   lua_pushboolean(L, 1);
@@ -329,8 +328,7 @@ static int h_ncpu(lua_State *L) {
 ** task whose engine was killed stops with a checkpoint) */
 static int h_orphan_signal(lua_State *L) {
   pid_t parent = getppid();
-  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0)
-    return luaL_error(L, "prctl: %s", strerror(errno));
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0) return luaL_error(L, "prctl: %s", strerror(errno));
   /* the parent died between the two calls (then no signal would come) */
   if (getppid() != parent) raise(SIGTERM);
   return 0;
@@ -374,14 +372,26 @@ static int h_isatty(lua_State *L) {
   return 1;
 }
 
-static const luaL_Reg host_fns[] = {
-  {"check", h_check},   {"run", h_run},           {"spawn", h_spawn},
-  {"wait", h_wait},     {"alive", h_alive},       {"signal", h_signal},
-  {"sleep", h_sleep},   {"now", h_now},           {"exe", h_exe},
-  {"realpath", h_realpath}, {"hostname", h_hostname}, {"isdir", h_isdir},
-  {"clear", h_clear},   {"ncpu", h_ncpu},         {"orphan_signal", h_orphan_signal},
-  {"catch", h_catch},   {"caught", h_caught},     {"isatty", h_isatty},
-  {"pid", h_pid},       {NULL, NULL}};
+static const luaL_Reg host_fns[] = {{"check", h_check},
+                                    {"run", h_run},
+                                    {"spawn", h_spawn},
+                                    {"wait", h_wait},
+                                    {"alive", h_alive},
+                                    {"signal", h_signal},
+                                    {"sleep", h_sleep},
+                                    {"now", h_now},
+                                    {"exe", h_exe},
+                                    {"realpath", h_realpath},
+                                    {"hostname", h_hostname},
+                                    {"isdir", h_isdir},
+                                    {"clear", h_clear},
+                                    {"ncpu", h_ncpu},
+                                    {"orphan_signal", h_orphan_signal},
+                                    {"catch", h_catch},
+                                    {"caught", h_caught},
+                                    {"isatty", h_isatty},
+                                    {"pid", h_pid},
+                                    {NULL, NULL}};
 
 static int traceback(lua_State *L) {
   const char *msg = lua_tostring(L, 1);

@@ -34,32 +34,33 @@
 static const char *progname = "tentacle";
 
 static void usage(FILE *f) {
-  fprintf(f,
-          "usage: %s run PROTOCOL.lua [name=value ...]   run a protocol\n"
-          "       %s run PROTOCOL.lua resume=DIR             continue a run from DIR/checkpoint.tt\n"
-          "       %s params PROTOCOL.lua                 list its parameters\n"
-          "       %s check PROTOCOL.lua [name=value ...] check the values, run nothing\n"
-          "       %s sweep PROTOCOL.lua name=v1,v2 name=a:b:step seeds=1-5 out=DIR\n"
-          "             [engine=parallel|serial|slurm] [jobs=N] [quiet=1] [wait=1] ...\n"
-          "                                             a grid x replicas of runs\n"
-          "       %s sweep DIR status | merge | run    a sweep's tasks; its results; again\n"
-          "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
-          "       %s test DIR|FILE.lua [busted options]  run busted specs (docs/testing.md)\n"
-          "       %s --help | --version\n"
-          "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
-          "DIR/params.json with its parameters, seed and version. DIR is locked\n"
-          "while the run lasts; a new run into a DIR holding a run needs overwrite=1\n"
-          "(which removes that run's outputs first). require finds the package's\n"
-          "modules (tentacle.run, tentacle.hydra, ...) in PREFIX/share/lua/5.4;\n"
-          "PROTOCOL may also name an installed one (aster, ring, vesicle, ...:\n"
-          "PREFIX/share/tentacle/protocols), PREFIX being the directory above\n"
-          "the program's (%s).\n"
-          "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
-          "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
-          "  min= max= (colour range; each end not given is the data's)\n"
-          "sweep: see docs/sweep.md\n",
-          progname, progname, progname, progname, progname, progname, progname, progname,
-          progname, host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
+  fprintf(
+      f,
+      "usage: %s run PROTOCOL.lua [name=value ...]   run a protocol\n"
+      "       %s run PROTOCOL.lua resume=DIR             continue a run from DIR/checkpoint.tt\n"
+      "       %s params PROTOCOL.lua                 list its parameters\n"
+      "       %s check PROTOCOL.lua [name=value ...] check the values, run nothing\n"
+      "       %s sweep PROTOCOL.lua name=v1,v2 name=a:b:step seeds=1-5 out=DIR\n"
+      "             [engine=parallel|serial|slurm] [jobs=N] [quiet=1] [wait=1] ...\n"
+      "                                             a grid x replicas of runs\n"
+      "       %s sweep DIR status | merge | run    a sweep's tasks; its results; again\n"
+      "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
+      "       %s test DIR|FILE.lua [busted options]  run busted specs (docs/testing.md)\n"
+      "       %s --help | --version\n"
+      "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
+      "DIR/params.json with its parameters, seed and version. DIR is locked\n"
+      "while the run lasts; a new run into a DIR holding a run needs overwrite=1\n"
+      "(which removes that run's outputs first). require finds the package's\n"
+      "modules (tentacle.run, tentacle.hydra, ...) in PREFIX/share/lua/5.4;\n"
+      "PROTOCOL may also name an installed one (aster, ring, vesicle, ...:\n"
+      "PREFIX/share/tentacle/protocols), PREFIX being the directory above\n"
+      "the program's (%s).\n"
+      "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
+      "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
+      "  min= max= (colour range; each end not given is the data's)\n"
+      "sweep: see docs/sweep.md\n",
+      progname, progname, progname, progname, progname, progname, progname, progname, progname,
+      host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
 }
 
 /* message handler: the error with a traceback (once), objects with
@@ -69,7 +70,7 @@ static int msghandler(lua_State *L) {
   int stop = lua_rawequal(L, 1, -1);
   lua_pop(L, 1);
   if (stop) return 1;
-  lua_getfield(L, LUA_REGISTRYINDEX, LTT_PLAIN);  /* tentacle.params: the user's mistake */
+  lua_getfield(L, LUA_REGISTRYINDEX, LTT_PLAIN); /* tentacle.params: the user's mistake */
   int plain = lua_rawequal(L, 1, -1);
   lua_pop(L, 1);
   if (plain) return 1;
@@ -78,14 +79,13 @@ static int msghandler(lua_State *L) {
     if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING) return 1;
     msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
   }
-  if (strstr(msg, "\nstack traceback:")) return 1;  /* a stage callback's, already */
+  if (strstr(msg, "\nstack traceback:")) return 1; /* a stage callback's, already */
   luaL_traceback(L, L, msg, 1);
   return 1;
 }
 
 /* registry[LTT_HOST] = {mode, script, args = {...}}; global arg as lua.c */
-static void set_host(lua_State *L, const char *mode, const char *script, int argc,
-                     char **argv) {
+static void set_host(lua_State *L, const char *mode, const char *script, int argc, char **argv) {
   lua_createtable(L, 0, 3);
   lua_pushstring(L, mode);
   lua_setfield(L, -2, "mode");
@@ -117,7 +117,7 @@ const char *host_prefix(void) {
     ssize_t n = readlink("/proc/self/exe", prefix, sizeof prefix - 1);
     if (n > 0 && (size_t)n < sizeof prefix - 1) {
       prefix[n] = '\0';
-      for (int up = 0; up < 2; up++) {  /* PREFIX/bin/tentacle -> PREFIX ("" for /) */
+      for (int up = 0; up < 2; up++) { /* PREFIX/bin/tentacle -> PREFIX ("" for /) */
         char *slash = strrchr(prefix, '/');
         if (slash) *slash = '\0';
       }
@@ -197,8 +197,8 @@ int host_run_script(lua_State *L, const char *mode, const char *script, int argc
 /* tentacle render FRAME.vtu OUT.png [name=value ...]: 0 ok, 1 failed,
 ** 2 bad arguments. The options go to tentacle.render_vtu as a table. */
 static int render_cmd(lua_State *L, int argc, char **argv) {
-  static const char *const names[] = {"color", "view", "width", "height", "fill", "edges",
-                                      "min", "max", NULL};
+  static const char *const names[] = {"color", "view", "width", "height", "fill",
+                                      "edges", "min",  "max",   NULL};
   luaL_openlibs(L);
   luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
   lua_getfield(L, -1, "render_vtu");
@@ -216,8 +216,10 @@ static int render_cmd(lua_State *L, int argc, char **argv) {
     for (int j = 0; names[j]; j++)
       if (strlen(names[j]) == n && !strncmp(a, names[j], n)) k = j;
     if (k < 0) {
-      fprintf(stderr, "%s: render: unknown option '%.*s' (options: color, view, width, height, "
-              "fill, edges, min, max)\n", progname, (int)n, a);
+      fprintf(stderr,
+              "%s: render: unknown option '%.*s' (options: color, view, width, height, "
+              "fill, edges, min, max)\n",
+              progname, (int)n, a);
       return 2;
     }
     const char *v = eq + 1;
@@ -300,9 +302,10 @@ static int test_cmd(int argc, char **argv) {
   }
   lua_setglobal(L, "arg");
   lua_pushcfunction(L, msghandler);
-  int status = luaL_loadstring(L, "local ok, runner = pcall(require, 'busted.runner')\n"
-                                  "if not ok then return runner:match('^[^\\n]*') end\n"
-                                  "runner({standalone = false})\n");
+  int status = luaL_loadstring(L,
+                               "local ok, runner = pcall(require, 'busted.runner')\n"
+                               "if not ok then return runner:match('^[^\\n]*') end\n"
+                               "runner({standalone = false})\n");
   if (status == LUA_OK) status = lua_pcall(L, 0, 1, 1);
   if (status != LUA_OK) {
     fprintf(stderr, "%s: test: %s\n", progname, lua_tostring(L, -1));
@@ -317,7 +320,10 @@ static int test_cmd(int argc, char **argv) {
 
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
-  if (argc < 2) { usage(stderr); return 2; }
+  if (argc < 2) {
+    usage(stderr);
+    return 2;
+  }
   const char *cmd = argv[1];
   if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
     usage(stdout);
@@ -368,8 +374,11 @@ int main(int argc, char **argv) {
   if (!L) return 1;
   char path[4096];
   const char *script = host_protocol(argv[2], path, sizeof path);
-  int status = host_run_script(L, run ? "run" : params ? "params" : "check", script, argc - 3,
-                               argv + 3, NULL, 0);
+  int status = host_run_script(L,
+                               run      ? "run"
+                               : params ? "params"
+                                        : "check",
+                               script, argc - 3, argv + 3, NULL, 0);
   lua_close(L);
   return status;
 }

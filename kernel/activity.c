@@ -16,11 +16,11 @@
 #include <string.h>
 
 double tt_activity_logistic(double x) {
-  if (x > 0) {  /* e^-x <= 1: no overflow; exactly 0 once e^-x underflows */
+  if (x > 0) { /* e^-x <= 1: no overflow; exactly 0 once e^-x underflows */
     double e = exp(-x);
     return e / (1.0 + e);
   }
-  return 1.0 / (1.0 + exp(x));  /* x <= 0 (NaN falls here and stays NaN) */
+  return 1.0 / (1.0 + exp(x)); /* x <= 0 (NaN falls here and stays NaN) */
 }
 
 void tt_activity_free(tt_activity *a) {
@@ -104,7 +104,9 @@ int tt_activity_randomize(tt_activity *a, tt_sim *s, int k) {
   /* partial Fisher-Yates: the first k entries are a uniform k-subset */
   for (int i = 0; i < k; i++) {
     int j = i + (int)gsl_rng_uniform_int(s->rng, (unsigned long)(a->n - i));
-    int t = pick[i]; pick[i] = pick[j]; pick[j] = t;
+    int t = pick[i];
+    pick[i] = pick[j];
+    pick[j] = t;
   }
   for (int i = 0; i < a->n; i++) tt_activity_set(a, s, pick[i], i < k);
   free(pick);
@@ -114,20 +116,25 @@ int tt_activity_randomize(tt_activity *a, tt_sim *s, int k) {
 int tt_activity_set_zone(tt_activity *a, tt_sim *s, const int *zone, int n) {
   unsigned char *mark = calloc((size_t)a->nv, 1);
   int *z = malloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
-  if (!mark || !z) { free(mark); free(z); return TT_ENOMEM; }
+  if (!mark || !z) {
+    free(mark);
+    free(z);
+    return TT_ENOMEM;
+  }
   if (check_zone(zone, n, a->nv, mark) != TT_OK) {
-    free(mark); free(z);
+    free(mark);
+    free(z);
     return TT_EINVAL;
   }
   memcpy(z, zone, sizeof(int) * (size_t)n);
-  for (int i = 0; i < a->n; i++) {  /* leavers become inactive, c_perp 0 */
+  for (int i = 0; i < a->n; i++) { /* leavers become inactive, c_perp 0 */
     int v = a->zone[i];
     if (mark[v]) continue;
     if (a->state[v]) a->nplus--;
     a->state[v] = 0;
     set_c_perp(s, v, 0.0);
   }
-  for (int i = 0; i < n; i++) {  /* joiners start inactive */
+  for (int i = 0; i < n; i++) { /* joiners start inactive */
     int v = z[i];
     if (a->member[v]) continue;
     a->state[v] = 0;
@@ -189,7 +196,8 @@ void tt_activity_step(tt_activity *a, tt_sim *s) {
     a->tries++;
     if (gsl_rng_uniform(s->rng) < p) {
       tt_activity_set(a, s, v, !on);
-      if (on) a->off++; else a->on++;
+      if (on) a->off++;
+      else a->on++;
     }
   }
 }

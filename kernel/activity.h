@@ -19,18 +19,18 @@
 #include "sim.h"
 
 typedef struct tt_activity {
-  int nv;                 /* vertices of the mesh */
-  int n;                  /* zone size N */
-  int *zone;              /* n vertex indices */
-  unsigned char *member;  /* nv: 1 for zone members */
-  unsigned char *state;   /* nv: 1 active, 0 inactive (0 outside the zone) */
-  double *c_perp;         /* nv: c_perp of the vertex when active */
-  int nplus;              /* N+, exact */
-  double n0plus;          /* target N0+ (A0 = 2 N0+ - N) */
-  double mu;              /* steepness of the global factor (default 10 / N) */
-  double f_switch;        /* fraction of the zone tried per sweep (default 0.1) */
-  int local;              /* 1: include n+/n, n-/n (default); 0: mean field */
-  long long tries, on, off;  /* counters */
+  int nv;                   /* vertices of the mesh */
+  int n;                    /* zone size N */
+  int *zone;                /* n vertex indices */
+  unsigned char *member;    /* nv: 1 for zone members */
+  unsigned char *state;     /* nv: 1 active, 0 inactive (0 outside the zone) */
+  double *c_perp;           /* nv: c_perp of the vertex when active */
+  int nplus;                /* N+, exact */
+  double n0plus;            /* target N0+ (A0 = 2 N0+ - N) */
+  double mu;                /* steepness of the global factor (default 10 / N) */
+  double f_switch;          /* fraction of the zone tried per sweep (default 0.1) */
+  int local;                /* 1: include n+/n, n-/n (default); 0: mean field */
+  long long tries, on, off; /* counters */
 } tt_activity;
 
 /* L(x) = 1 / (1 + e^x) for any x, without overflow: exactly 1 and 0 in the

@@ -57,8 +57,7 @@ static void an_frame(const double *n, double e1[3], double e2[3]) {
 ** (f(psi) + f(psi + pi) - pi) / 2, so that n and -n give the same line.
 ** Returns 0, or -1 for a degenerate corner or edge.
 */
-static int an_chart(const tt_sim *s, int v, double *phi, int *wrapf,
-                    double *u) {
+static int an_chart(const tt_sim *s, int v, double *phi, int *wrapf, double *u) {
   const tt_mesh *m = s->m;
   const int d = m->deg[v];
   const int *r = TT_RING(m, v);
@@ -71,8 +70,7 @@ static int an_chart(const tt_sim *s, int v, double *phi, int *wrapf,
   }
   for (int k = 0; k < d; k++) {
     const double *p = a[k], *q = a[(k + 1) % d];
-    double c[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2],
-                   p[0] * q[1] - p[1] * q[0]};
+    double c[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
     th[k] = atan2(sqrt(dot3(c, c)), dot3(p, q));
     tot += th[k];
   }
@@ -109,12 +107,18 @@ static int an_chart(const tt_sim *s, int v, double *phi, int *wrapf,
   const double *n = s->dir + 3 * v;
   double psi = atan2(dot3(n, e2), dot3(n, e1));
   if (psi < 0) psi += 2 * AN_PI;
-  if (psi >= 2 * AN_PI) psi = 0;  /* a tiny negative angle rounds to 2 pi */
+  if (psi >= 2 * AN_PI) psi = 0; /* a tiny negative angle rounds to 2 pi */
   double f[2];
   for (int w = 0; w < 2; w++) {
     double p = psi + w * AN_PI, lift = 0;
-    if (p >= 2 * AN_PI) { p -= 2 * AN_PI; lift = 2 * AN_PI; }
-    if (folded) { f[w] = p + lift; continue; }
+    if (p >= 2 * AN_PI) {
+      p -= 2 * AN_PI;
+      lift = 2 * AN_PI;
+    }
+    if (folded) {
+      f[w] = p + lift;
+      continue;
+    }
     int k = 0;
     while (k < d - 1 && p >= ps[k + 1]) k++;
     double frac = (p - ps[k]) / (ps[k + 1] - ps[k]);
@@ -133,7 +137,10 @@ int tt_face_charges(const tt_sim *s, signed char *q, int *total) {
   int *ke = malloc(sizeof(int) * (size_t)ne);
   int *wrapf = calloc((size_t)nf, sizeof(int));
   if (!phi || !u || !ke || !wrapf) {
-    free(phi); free(u); free(ke); free(wrapf);
+    free(phi);
+    free(u);
+    free(ke);
+    free(wrapf);
     return TT_ENOMEM;
   }
   int st = TT_OK;
@@ -164,7 +171,10 @@ int tt_face_charges(const tt_sim *s, signed char *q, int *total) {
     q[f] = (signed char)qf;
     sum += qf;
   }
-  free(phi); free(u); free(ke); free(wrapf);
+  free(phi);
+  free(u);
+  free(ke);
+  free(wrapf);
   if (st != TT_OK) return st;
   if (total) *total = sum;
   return TT_OK;
@@ -174,11 +184,17 @@ int tt_face_charges(const tt_sim *s, signed char *q, int *total) {
 /* defects                                                           */
 
 static int uf_find(int *p, int a) {
-  while (p[a] != a) { p[a] = p[p[a]]; a = p[a]; }
+  while (p[a] != a) {
+    p[a] = p[p[a]];
+    a = p[a];
+  }
   return a;
 }
 
-typedef struct { double x; int i; } an_key;
+typedef struct {
+  double x;
+  int i;
+} an_key;
 
 static int an_key_cmp(const void *pa, const void *pb) {
   const an_key *a = pa, *b = pb;
@@ -193,10 +209,9 @@ static void face_centroid(const tt_mesh *m, int f, double c[3]) {
   for (int k = 0; k < 3; k++) c[k] = (a[k] + b[k] + d[k]) / 3;
 }
 
-int tt_defects(const tt_sim *s, const signed char *q, double link,
-               tt_defect *out, int max, int *n) {
-  if (!s || !q || !n || !(link > 0) || max < 0 || (max > 0 && !out))
-    return TT_EINVAL;
+int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *out, int max,
+               int *n) {
+  if (!s || !q || !n || !(link > 0) || max < 0 || (max > 0 && !out)) return TT_EINVAL;
   const tt_mesh *m = s->m;
   int nc = 0;
   for (int f = 0; f < m->nf; f++) nc += q[f] != 0;
@@ -208,7 +223,11 @@ int tt_defects(const tt_sim *s, const signed char *q, double link,
   double *c = malloc(sizeof(double) * 3 * (size_t)nc);
   an_key *key = malloc(sizeof(an_key) * (size_t)nc);
   if (!face || !par || !slot || !c || !key) {
-    free(face); free(par); free(slot); free(c); free(key);
+    free(face);
+    free(par);
+    free(slot);
+    free(c);
+    free(key);
     return TT_ENOMEM;
   }
   nc = 0;
@@ -230,7 +249,10 @@ int tt_defects(const tt_sim *s, const signed char *q, double link,
       double d0 = p[0] - r[0], d1 = p[1] - r[1], d2 = p[2] - r[2];
       if (d0 * d0 + d1 * d1 + d2 * d2 > l2) continue;
       int ra = uf_find(par, key[a].i), rb = uf_find(par, key[b].i);
-      if (ra != rb) { if (ra < rb) par[rb] = ra; else par[ra] = rb; }
+      if (ra != rb) {
+        if (ra < rb) par[rb] = ra;
+        else par[ra] = rb;
+      }
     }
   /* clusters in the order of their lowest face (roots are the lowest
   ** member, faces were collected in order) */
@@ -256,7 +278,11 @@ int tt_defects(const tt_sim *s, const signed char *q, double link,
   for (int k = 0; k < nd && k < max; k++)
     for (int t = 0; t < 3; t++) out[k].x[t] /= out[k].nfaces;
   *n = nd;
-  free(face); free(par); free(slot); free(c); free(key);
+  free(face);
+  free(par);
+  free(slot);
+  free(c);
+  free(key);
   return TT_OK;
 }
 
@@ -277,7 +303,9 @@ void tt_tube_defaults(tt_tube_opts *o) {
 
 /* packed symmetric (xx, yy, zz, xy, xz, yz) to full and back */
 static void sym_full(const double s[6], double a[3][3]) {
-  a[0][0] = s[0]; a[1][1] = s[1]; a[2][2] = s[2];
+  a[0][0] = s[0];
+  a[1][1] = s[1];
+  a[2][2] = s[2];
   a[0][1] = a[1][0] = s[3];
   a[0][2] = a[2][0] = s[4];
   a[1][2] = a[2][1] = s[5];
@@ -285,10 +313,8 @@ static void sym_full(const double s[6], double a[3][3]) {
 
 /* add w R S R^T to acc, R the minimal rotation taking unit a onto unit b
 ** (Rodrigues: R = I + [v]x + [v]x^2 / (1 + c), v = a x b, c = a . b) */
-static void add_rotated(double acc[6], const double s[6], const double *a,
-                        const double *b) {
-  double v[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                 a[0] * b[1] - a[1] * b[0]};
+static void add_rotated(double acc[6], const double s[6], const double *a, const double *b) {
+  double v[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
   double c = dot3(a, b);
   double R[3][3], S[3][3], T[3][3];
   double k = 1 / (1 + c);
@@ -311,13 +337,16 @@ static void add_rotated(double acc[6], const double s[6], const double *a,
       U[i][j] = 0;
       for (int l = 0; l < 3; l++) U[i][j] += T[i][l] * R[j][l];
     }
-  acc[0] += U[0][0]; acc[1] += U[1][1]; acc[2] += U[2][2];
-  acc[3] += U[0][1]; acc[4] += U[0][2]; acc[5] += U[1][2];
+  acc[0] += U[0][0];
+  acc[1] += U[1][1];
+  acc[2] += U[2][2];
+  acc[3] += U[0][1];
+  acc[4] += U[0][2];
+  acc[5] += U[1][2];
 }
 
 /* smoothed principal curvatures into c (2 nv: c1, c2); scratch: 12 nv */
-static void smoothed_principal(const tt_sim *s, int passes, double *c,
-                               double *buf) {
+static void smoothed_principal(const tt_sim *s, int passes, double *c, double *buf) {
   const tt_mesh *m = s->m;
   const int nv = m->nv;
   double *a = buf, *b = buf + 6 * (size_t)nv;
@@ -332,13 +361,15 @@ static void smoothed_principal(const tt_sim *s, int passes, double *c,
       for (int k = 0; k < m->deg[v]; k++) {
         int u = m->he_to[r[k]];
         const double *nu = s->g.vn + TT_VN * u;
-        if (!(dot3(nu, nvv) > -0.9)) continue;  /* no sane rotation */
+        if (!(dot3(nu, nvv) > -0.9)) continue; /* no sane rotation */
         add_rotated(acc, a + 6 * u, nu, nvv);
         cnt++;
       }
       for (int i = 0; i < 6; i++) acc[i] /= cnt;
     }
-    double *t = a; a = b; b = t;
+    double *t = a;
+    a = b;
+    b = t;
   }
   for (int v = 0; v < nv; v++) {
     double e1[3], e2[3], S[3][3];
@@ -362,9 +393,21 @@ static void smoothed_principal(const tt_sim *s, int passes, double *c,
 ** at most t */
 static double tri_cdf(const double d[3], double t) {
   double a = d[0], b = d[1], c = d[2], x;
-  if (a > b) { x = a; a = b; b = x; }
-  if (b > c) { x = b; b = c; c = x; }
-  if (a > b) { x = a; a = b; b = x; }
+  if (a > b) {
+    x = a;
+    a = b;
+    b = x;
+  }
+  if (b > c) {
+    x = b;
+    b = c;
+    c = x;
+  }
+  if (a > b) {
+    x = a;
+    a = b;
+    b = x;
+  }
   if (t <= a) return 0;
   if (t >= c) return 1;
   if (t <= b) return (t - a) * (t - a) / ((b - a) * (c - a));
@@ -376,12 +419,13 @@ static int an_dbl_cmp(const void *pa, const void *pb) {
   return (a > b) - (a < b);
 }
 
-#define AN_NBIN 64   /* most circumference bins along a tube */
-#define AN_HOLE 0.25 /* a hole has at most this fraction of its tube's
+#define AN_NBIN 64 /* most circumference bins along a tube */
+#define AN_HOLE \
+  0.25 /* a hole has at most this fraction of its tube's
                         vertices (a foot disc inside its rim is none) */
 
 typedef struct {
-  int label;      /* component label */
+  int label; /* component label */
   int nv, nbase, tip;
   double length, radius, radius_c1, base[3];
 } an_tube;
@@ -394,8 +438,8 @@ static int an_tube_cmp(const void *pa, const void *pb) {
 
 /* mean smoothed c1 over the tube's vertices (label c) with distance in
 ** [t1, t2]; 0 when none */
-static double band_c1(int nv, const int *lab, const double *dist,
-                      const double *cc, int c, double t1, double t2) {
+static double band_c1(int nv, const int *lab, const double *dist, const double *cc, int c,
+                      double t1, double t2) {
   double sum = 0;
   int cnt = 0;
   for (int v = 0; v < nv; v++)
@@ -406,12 +450,11 @@ static double band_c1(int nv, const int *lab, const double *dist,
   return cnt ? sum / cnt : 0;
 }
 
-int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
-             int nd, tt_tube *out, int max, int *n, int *vtube) {
-  if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 ||
-      (nd > 0 && !d) || !(o->c_ref > 0) || !(o->grow > 0) ||
-      !(o->seed >= o->grow) || !(o->aniso > 0) || o->smooth < 0 ||
-      o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0) ||
+int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd, tt_tube *out,
+             int max, int *n, int *vtube) {
+  if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 || (nd > 0 && !d) ||
+      !(o->c_ref > 0) || !(o->grow > 0) || !(o->seed >= o->grow) || !(o->aniso > 0) ||
+      o->smooth < 0 || o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0) ||
       !(o->branch >= 0))
     return TT_EINVAL;
   const tt_mesh *m = s->m;
@@ -424,20 +467,20 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   int *queue = malloc(sizeof(int) * (size_t)nv);
   int *heap = malloc(sizeof(int) * (size_t)nv);
   int *pos = malloc(sizeof(int) * (size_t)nv);
-  int *csize = malloc(sizeof(int) * (size_t)nv);   /* per component */
+  int *csize = malloc(sizeof(int) * (size_t)nv); /* per component */
   int *cadj = malloc(sizeof(int) * (size_t)nv);
-  int *seed = malloc(sizeof(int) * (size_t)nv);    /* per component */
+  int *seed = malloc(sizeof(int) * (size_t)nv); /* per component */
   int *uf = malloc(sizeof(int) * (size_t)nv);
   int *tipv = malloc(sizeof(int) * (size_t)nv);
   int *par = malloc(sizeof(int) * (size_t)nv);
   int *nlab = malloc(sizeof(int) * (size_t)nv);
-  int *bpar = malloc(sizeof(int) * (size_t)nv);    /* per branch */
+  int *bpar = malloc(sizeof(int) * (size_t)nv); /* per branch */
   unsigned char *flag = malloc((size_t)nv);
   an_key *key = malloc(sizeof(an_key) * (size_t)nv);
   an_tube *tb = NULL;
   int st = TT_ENOMEM;
-  if (!cc || !buf || !lab || !ntl || !queue || !heap || !pos || !csize ||
-      !cadj || !seed || !uf || !tipv || !par || !nlab || !bpar || !flag || !key)
+  if (!cc || !buf || !lab || !ntl || !queue || !heap || !pos || !csize || !cadj || !seed || !uf ||
+      !tipv || !par || !nlab || !bpar || !flag || !key)
     goto done;
   /* the smoothing scratch, reused afterwards */
   double *dist = buf, *tiph = buf + nv;
@@ -457,12 +500,16 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
       const int *r = TT_RING(m, v);
       for (int k = 0; k < m->deg[v]; k++) {
         int u = m->he_to[r[k]];
-        if (lab[u] == -2) { lab[u] = nt; queue[tail++] = u; }
+        if (lab[u] == -2) {
+          lab[u] = nt;
+          queue[tail++] = u;
+        }
       }
     }
     csize[nt++] = tail;
   }
-  for (int v = 0; v < nv; v++) if (lab[v] == -2) lab[v] = -1;
+  for (int v = 0; v < nv; v++)
+    if (lab[v] == -2) lab[v] = -1;
   /* components of the rest; the largest is the body, one next to a
   ** single tube and at most AN_HOLE of its size is a hole in it */
   for (int v = 0; v < nv; v++) ntl[v] = -1;
@@ -478,16 +525,21 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
       for (int k = 0; k < m->deg[v]; k++) {
         int u = m->he_to[r[k]];
         if (lab[u] >= 0) adj = adj == -1 || adj == lab[u] ? lab[u] : -3;
-        else if (ntl[u] < 0) { ntl[u] = nn; queue[tail++] = u; }
+        else if (ntl[u] < 0) {
+          ntl[u] = nn;
+          queue[tail++] = u;
+        }
       }
     }
-    if (tail > bsize) { bsize = tail; body = nn; }
+    if (tail > bsize) {
+      bsize = tail;
+      body = nn;
+    }
     cadj[nn] = adj >= 0 && tail <= AN_HOLE * csize[adj] ? adj : -1;
     nn++;
   }
   for (int v = 0; v < nv; v++)
-    if (lab[v] == -1 && ntl[v] != body && cadj[ntl[v]] >= 0)
-      lab[v] = cadj[ntl[v]];
+    if (lab[v] == -1 && ntl[v] != body && cadj[ntl[v]] >= 0) lab[v] = cadj[ntl[v]];
   /* Dijkstra from every base ring at once, each component on its own; a
   ** component that touches no rest (the whole surface tubular) starts
   ** from its flattest vertex */
@@ -499,16 +551,24 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
     if (lab[v] < 0) continue;
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++)
-      if (lab[m->he_to[r[k]]] == -1) { dist[v] = 0; break; }
-    if (dist[v] == 0) { tt_heap_push(&q, v); seed[lab[v]] = -2; }
+      if (lab[m->he_to[r[k]]] == -1) {
+        dist[v] = 0;
+        break;
+      }
+    if (dist[v] == 0) {
+      tt_heap_push(&q, v);
+      seed[lab[v]] = -2;
+    }
   }
   for (int v = 0; v < nv; v++) {
     int c = lab[v];
-    if (c >= 0 && seed[c] != -2 && (seed[c] < 0 || cc[2 * v] < cc[2 * seed[c]]))
-      seed[c] = v;
+    if (c >= 0 && seed[c] != -2 && (seed[c] < 0 || cc[2 * v] < cc[2 * seed[c]])) seed[c] = v;
   }
   for (int c = 0; c < nt; c++)
-    if (seed[c] >= 0) { dist[seed[c]] = 0; tt_heap_push(&q, seed[c]); }
+    if (seed[c] >= 0) {
+      dist[seed[c]] = 0;
+      tt_heap_push(&q, seed[c]);
+    }
   tt_ring_dijkstra(m, lab, dist, &q);
   /* branches: the superlevel sets of the distance grow from the tips
   ** down; where two meet, the one with the lower tip ends there if it
@@ -523,7 +583,11 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
     }
   qsort(key, (size_t)nk0, sizeof *key, an_key_cmp);
   const double hmin = o->branch / o->c_ref;
-  for (int v = 0; v < nv; v++) { uf[v] = -1; flag[v] = 0; par[v] = -1; }
+  for (int v = 0; v < nv; v++) {
+    uf[v] = -1;
+    flag[v] = 0;
+    par[v] = -1;
+  }
   for (int a = 0; a < nk0; a++) {
     int v = key[a].i, roots[TT_DEG_MAX], nr = 0, best = -1;
     uf[v] = v;
@@ -534,21 +598,22 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
       int u = m->he_to[r[k]];
       if (lab[u] != lab[v] || uf[u] < 0) continue;
       int ru = uf_find(uf, u);
-      if (flag[ru]) continue;  /* a finished side branch */
+      if (flag[ru]) continue; /* a finished side branch */
       int dup = 0;
       for (int i = 0; i < nr; i++) dup |= roots[i] == ru;
       if (dup) continue;
       roots[nr++] = ru;
-      if (best < 0 || tiph[ru] > tiph[best] ||
-          (tiph[ru] == tiph[best] && tipv[ru] < tipv[best]))
+      if (best < 0 || tiph[ru] > tiph[best] || (tiph[ru] == tiph[best] && tipv[ru] < tipv[best]))
         best = ru;
     }
-    if (best < 0) continue;  /* a new tip */
+    if (best < 0) continue; /* a new tip */
     for (int i = 0; i < nr; i++) {
       int b = roots[i];
       if (b == best) continue;
-      if (tiph[b] - dist[v] >= hmin) { flag[b] = 1; par[b] = best; }
-      else uf[b] = best;
+      if (tiph[b] - dist[v] >= hmin) {
+        flag[b] = 1;
+        par[b] = best;
+      } else uf[b] = best;
     }
     uf[v] = best;
   }
@@ -565,7 +630,10 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   /* Dijkstra again within each branch, from its base: its vertices next
   ** to the rest or to its parent, or the component's seed for a main
   ** branch that touches no rest */
-  for (int v = 0; v < nv; v++) { dist[v] = INFINITY; pos[v] = -1; }
+  for (int v = 0; v < nv; v++) {
+    dist[v] = INFINITY;
+    pos[v] = -1;
+  }
   q.n = 0;
   for (int v = 0; v < nv; v++) {
     int b = nlab[v];
@@ -576,7 +644,10 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
       int u = m->he_to[r[k]];
       base = lab[u] == -1 || (bpar[b] >= 0 && nlab[u] == bpar[b]);
     }
-    if (base) { dist[v] = 0; tt_heap_push(&q, v); }
+    if (base) {
+      dist[v] = 0;
+      tt_heap_push(&q, v);
+    }
   }
   for (int v = 0; v < nv; v++) lab[v] = nlab[v];
   nt = nbr;
@@ -598,7 +669,10 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
       t->nbase++;
       for (int k = 0; k < 3; k++) t->base[k] += m->x[3 * v + k];
     }
-    if (isfinite(dist[v]) && dist[v] > t->length) { t->length = dist[v]; t->tip = v; }
+    if (isfinite(dist[v]) && dist[v] > t->length) {
+      t->length = dist[v];
+      t->tip = v;
+    }
   }
   for (int c = 0; c < nt; c++) {
     an_tube *t = &tb[c];
@@ -645,8 +719,8 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   int nk = 0;
   for (int c = 0; c < nt; c++) {
     an_tube *t = &tb[c];
-    if (t->nv < o->min_nv || !t->nbase || t->tip < 0 ||
-        !(t->radius > 0) || t->length < o->min_aspect * t->radius)
+    if (t->nv < o->min_nv || !t->nbase || t->tip < 0 || !(t->radius > 0) ||
+        t->length < o->min_aspect * t->radius)
       continue;
     tb[nk++] = *t;
   }
@@ -677,8 +751,23 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
   *n = nk;
   st = TT_OK;
 done:
-  free(cc); free(buf); free(lab); free(ntl); free(queue); free(heap);
-  free(pos); free(csize); free(cadj); free(tb); free(seed); free(uf);
-  free(tipv); free(par); free(nlab); free(bpar); free(flag); free(key);
+  free(cc);
+  free(buf);
+  free(lab);
+  free(ntl);
+  free(queue);
+  free(heap);
+  free(pos);
+  free(csize);
+  free(cadj);
+  free(tb);
+  free(seed);
+  free(uf);
+  free(tipv);
+  free(par);
+  free(nlab);
+  free(bpar);
+  free(flag);
+  free(key);
   return st;
 }

@@ -72,8 +72,7 @@ int tt_face_charges(const tt_sim *s, signed char *q, int *total);
 ** min(*n, max) are written to out (out may be NULL when max is 0).
 ** TT_EINVAL unless link > 0 and max >= 0, TT_ENOMEM.
 */
-int tt_defects(const tt_sim *s, const signed char *q, double link,
-               tt_defect *out, int max, int *n);
+int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *out, int max, int *n);
 
 /* options of the tube detector; tt_tube_defaults fills them */
 /* tt_tube_opts: the public header */
@@ -146,7 +145,7 @@ void tt_tube_defaults(tt_tube_opts *o);
 ** positive, seed below grow, smooth outside [0, 100], negative reach,
 ** min_aspect or branch) or arguments, TT_ENOMEM.
 */
-int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
-             int nd, tt_tube *out, int max, int *n, int *vtube);
+int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd, tt_tube *out,
+             int max, int *n, int *vtube);
 
 #endif

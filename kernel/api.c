@@ -43,16 +43,15 @@ int tt_sim_pinned(const tt_sim *s, int v) { return s->pinned[v]; }
 
 double tt_sim_normal(const tt_sim *s, int v, double n[3]) {
   const double *r = s->g.vn + TT_VN * TT_IX(v);
-  n[0] = r[0]; n[1] = r[1]; n[2] = r[2];
+  n[0] = r[0];
+  n[1] = r[1];
+  n[2] = r[2];
   return r[3];
 }
 
-double tt_sim_mean_curvature(const tt_sim *s, int v) {
-  return 0.5 * tt_geom_2h(&s->g, s->m, v);
-}
+double tt_sim_mean_curvature(const tt_sim *s, int v) { return 0.5 * tt_geom_2h(&s->g, s->m, v); }
 
-void tt_sim_curvatures(const tt_sim *s, int v, double *c1, double *c2, double *h,
-                       double *k) {
+void tt_sim_curvatures(const tt_sim *s, int v, double *c1, double *c2, double *h, double *k) {
   double a, b, c, d;
   tt_geom_principal(&s->g, s->m, v, &a, &b, NULL, NULL, &c, &d);
   if (c1) *c1 = a;
@@ -61,8 +60,7 @@ void tt_sim_curvatures(const tt_sim *s, int v, double *c1, double *c2, double *h
   if (k) *k = d;
 }
 
-void tt_sim_curvature_along(const tt_sim *s, int v, const double d[3], double *h2,
-                            double *hpar) {
+void tt_sim_curvature_along(const tt_sim *s, int v, const double d[3], double *h2, double *hpar) {
   tt_geom_2h_par(&s->g, s->m, v, d, h2, hpar);
 }
 
@@ -70,9 +68,7 @@ unsigned tt_sim_terms(const tt_sim *s) { return s->terms; }
 
 long long tt_sim_sweeps(const tt_sim *s) { return s->sweeps; }
 
-void tt_sim_energies(const tt_sim *s, double e[TT_NENERGY]) {
-  memcpy(e, s->e, sizeof s->e);
-}
+void tt_sim_energies(const tt_sim *s, double e[TT_NENERGY]) { memcpy(e, s->e, sizeof s->e); }
 
 double tt_sim_area_now(const tt_sim *s) { return tt_geom_area(&s->g, s->m); }
 double tt_sim_volume_now(const tt_sim *s) { return tt_geom_volume(s->m); }
@@ -92,8 +88,8 @@ void tt_sim_get_globals(const tt_sim *s, tt_sim_globals *g) {
 
 int tt_sim_set_globals(tt_sim *s, const tt_sim_globals *g) {
   if (!isfinite(g->eps_ll) || !(g->beta > 0) || !(g->kv >= 0) || !isfinite(g->kv) ||
-      !(g->v0 >= 0) || !isfinite(g->v0) || !isfinite(g->dp) ||
-      !(g->sigma > 0 && g->sigma <= 1) || !(g->sigma_phi > 0 && g->sigma_phi <= API_PI))
+      !(g->v0 >= 0) || !isfinite(g->v0) || !isfinite(g->dp) || !(g->sigma > 0 && g->sigma <= 1) ||
+      !(g->sigma_phi > 0 && g->sigma_phi <= API_PI))
     return TT_EINVAL;
   s->eps_ll = g->eps_ll;
   s->beta = g->beta;
@@ -117,8 +113,7 @@ int tt_sim_set_weights(tt_sim *s, const double w[TT_NMOVE]) {
   return TT_OK;
 }
 
-void tt_sim_counters(const tt_sim *s, long long attempts[TT_NMOVE],
-                     long long accepted[TT_NMOVE]) {
+void tt_sim_counters(const tt_sim *s, long long attempts[TT_NMOVE], long long accepted[TT_NMOVE]) {
   memcpy(attempts, s->att, sizeof s->att);
   memcpy(accepted, s->acc, sizeof s->acc);
 }
@@ -239,8 +234,7 @@ int tt_activity_set_c_perp(tt_activity *a, tt_sim *s, int v, double c) {
   return TT_OK;
 }
 
-void tt_activity_counters(const tt_activity *a, long long *tries, long long *on,
-                          long long *off) {
+void tt_activity_counters(const tt_activity *a, long long *tries, long long *on, long long *off) {
   *tries = a->tries;
   *on = a->on;
   *off = a->off;
@@ -259,9 +253,11 @@ int tt_activity_activate(tt_activity *a, tt_sim *s, int *pool, int npool, int k)
   if (npool < 0 || k < 0 || k > npool) return TT_EINVAL;
   for (int i = 0; i < npool; i++)
     if (pool[i] < 0 || pool[i] >= a->nv || !a->member[pool[i]]) return TT_EINVAL;
-  for (int i = 0; i < k; i++) {  /* partial Fisher-Yates: a uniform k-subset */
+  for (int i = 0; i < k; i++) { /* partial Fisher-Yates: a uniform k-subset */
     int j = i + (int)gsl_rng_uniform_int(s->rng, (unsigned long)(npool - i));
-    int t = pool[i]; pool[i] = pool[j]; pool[j] = t;
+    int t = pool[i];
+    pool[i] = pool[j];
+    pool[j] = t;
     tt_activity_set(a, s, pool[i], 1);
   }
   return TT_OK;

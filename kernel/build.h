@@ -57,11 +57,11 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out);
 ** faces, counter-clockwise seen from outside, to f (at most na + nb) and
 ** returns their count. A ring of one vertex (a pole) makes no face.
 */
-#define TT_RING_CHORD 1.15      /* target in-ring chord */
-#define TT_RING_CHORD_MIN 1.02  /* least in-ring chord */
-#define TT_RING_CHORD_MAX 1.25  /* most in-ring chord, where avoidable */
-#define TT_RING_STEP_MIN 1.05   /* least arc-length step between rings */
-#define TT_RING_GAP_MIN 1.03    /* least 3D distance between adjacent rings */
+#define TT_RING_CHORD 1.15     /* target in-ring chord */
+#define TT_RING_CHORD_MIN 1.02 /* least in-ring chord */
+#define TT_RING_CHORD_MAX 1.25 /* most in-ring chord, where avoidable */
+#define TT_RING_STEP_MIN 1.05  /* least arc-length step between rings */
+#define TT_RING_GAP_MIN 1.03   /* least 3D distance between adjacent rings */
 int tt_ring_size(double r);
 int tt_ring_zip(int *f, const double *x, int a0, int na, int b0, int nb);
 

@@ -17,9 +17,9 @@
 
 #define BUILD_PI 3.14159265358979323846
 
-#define HY_CORNER_FRAC 0.2     /* rim radius over R ... */
-#define HY_CORNER_MIN 2.0      /* ... but at least this, and at most R/2 */
-#define HY_R_MIN 1.5           /* least radius the search tries */
+#define HY_CORNER_FRAC 0.2 /* rim radius over R ... */
+#define HY_CORNER_MIN 2.0  /* ... but at least this, and at most R/2 */
+#define HY_R_MIN 1.5       /* least radius the search tries */
 
 /*
 ** The profile, by arc length s from the foot pole: flat disc to s1, rim
@@ -75,9 +75,7 @@ static int hy_point(const hy_profile *p, double s, double *r, double *z) {
 }
 
 /* chord between neighbours of a ring of m vertices on radius r */
-static double hy_chord(double r, int m) {
-  return 2 * r * sin(BUILD_PI / m);
-}
+static double hy_chord(double r, int m) { return 2 * r * sin(BUILD_PI / m); }
 
 /* vertices on a ring of radius r: near TT_RING_CHORD apart, within
 ** [TT_RING_CHORD_MIN, TT_RING_CHORD_MAX] where the circumference allows */
@@ -85,8 +83,7 @@ int tt_ring_size(double r) {
   int m = (int)lround(2 * BUILD_PI * r / TT_RING_CHORD);
   if (m < 3) m = 3;
   while (m > 3 && hy_chord(r, m) < TT_RING_CHORD_MIN) m--;
-  while (hy_chord(r, m) > TT_RING_CHORD_MAX && hy_chord(r, m + 1) >= TT_RING_CHORD_MIN)
-    m++;
+  while (hy_chord(r, m) > TT_RING_CHORD_MAX && hy_chord(r, m + 1) >= TT_RING_CHORD_MIN) m++;
   return m;
 }
 
@@ -109,21 +106,20 @@ static double hy_radius(int n, double ratio) {
   ** cap 2 pi R^2, cylinder 2 pi R L, foot ~ pi R^2 */
   double R0 = sqrt(n * TT_RING_CHORD * TT_RING_STEP_MIN / (BUILD_PI * (3 + 2 * ratio)));
   double lo = fmax(R0, HY_R_MIN), hi = lo;
-  while (lo > HY_R_MIN && hy_count(lo, ratio) >= n)
-    lo = fmax(0.8 * lo, HY_R_MIN);
+  while (lo > HY_R_MIN && hy_count(lo, ratio) >= n) lo = fmax(0.8 * lo, HY_R_MIN);
   while (hy_count(hi, ratio) < n) hi *= 1.25;
   if (hy_count(lo, ratio) >= n) return lo;
   for (int it = 0; it < 60; it++) {
     double mid = 0.5 * (lo + hi);
-    if (hy_count(mid, ratio) >= n) hi = mid; else lo = mid;
+    if (hy_count(mid, ratio) >= n) hi = mid;
+    else lo = mid;
   }
   return n - hy_count(lo, ratio) < hy_count(hi, ratio) - n ? lo : hi;
 }
 
 static double hy_dist2(const double *x, int a, int b) {
   double d2 = 0;
-  for (int k = 0; k < 3; k++)
-    d2 += (x[3 * a + k] - x[3 * b + k]) * (x[3 * a + k] - x[3 * b + k]);
+  for (int k = 0; k < 3; k++) d2 += (x[3 * a + k] - x[3 * b + k]) * (x[3 * a + k] - x[3 * b + k]);
   return d2;
 }
 
@@ -150,10 +146,20 @@ int tt_ring_zip(int *f, const double *x, int a0, int na, int b0, int nb) {
     else adv_a = hy_dist2(x, an, bj) <= hy_dist2(x, ai, bn);
     int *g = f + 3 * nfo;
     if (adv_a) {
-      if (na > 1) { g[0] = ai; g[1] = an; g[2] = bj; nfo++; }
+      if (na > 1) {
+        g[0] = ai;
+        g[1] = an;
+        g[2] = bj;
+        nfo++;
+      }
       i++;
     } else {
-      if (nb > 1) { g[0] = ai; g[1] = bn; g[2] = bj; nfo++; }
+      if (nb > 1) {
+        g[0] = ai;
+        g[1] = bn;
+        g[2] = bj;
+        nfo++;
+      }
       j++;
     }
   }
@@ -171,8 +177,7 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
   if (!out) return TT_EINVAL;
   *out = NULL;
   if (!o || o->n < TT_HYDRA_N_MIN || o->n > TT_HYDRA_N_MAX ||
-      !(o->length_ratio >= TT_HYDRA_RATIO_MIN &&
-        o->length_ratio <= TT_HYDRA_RATIO_MAX))
+      !(o->length_ratio >= TT_HYDRA_RATIO_MIN && o->length_ratio <= TT_HYDRA_RATIO_MAX))
     return TT_EINVAL;
   hy_profile p;
   hy_profile_init(&p, hy_radius(o->n, o->length_ratio), o->length_ratio);
@@ -181,7 +186,9 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
   int *first = malloc(sizeof(int) * (size_t)(K + 1));
   double *phase = malloc(sizeof(double) * (size_t)(K + 1));
   if (!size || !first || !phase) {
-    free(size); free(first); free(phase);
+    free(size);
+    free(first);
+    free(phase);
     return TT_ENOMEM;
   }
   /* ring sizes and phases, each ring half a step of the ring below on
@@ -193,10 +200,9 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
     size[k] = k > 0 && k < K ? tt_ring_size(r) : 1;
     first[k] = nv;
     nv += size[k];
-    phase[k] = k < 2 ? 0 : fmod(phase[k - 1] + BUILD_PI / size[k - 1],
-                                2 * BUILD_PI);
+    phase[k] = k < 2 ? 0 : fmod(phase[k - 1] + BUILD_PI / size[k - 1], 2 * BUILD_PI);
   }
-  int nf = nv > 4 ? 2 * (nv - 2) : 4;  /* nv > 4 always: K >= 2, rings >= 3 */
+  int nf = nv > 4 ? 2 * (nv - 2) : 4; /* nv > 4 always: K >= 2, rings >= 3 */
   double *x = malloc(sizeof(double) * 3 * (size_t)nv);
   unsigned char *tag = malloc((size_t)nv);
   int *f = malloc(sizeof(int) * 3 * (size_t)nf);
@@ -206,7 +212,10 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
       double r, z;
       int t = hy_point(&p, k == K ? p.s4 : k * p.h, &r, &z);
       if (k == 0) r = 0;
-      if (k == K) { r = 0; t = TT_TAG_APEX; }
+      if (k == K) {
+        r = 0;
+        t = TT_TAG_APEX;
+      }
       for (int i = 0; i < size[k]; i++) {
         double a = phase[k] + 2 * BUILD_PI * i / size[k];
         double *v = x + 3 * (first[k] + i);
@@ -218,8 +227,7 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
     }
     int nfo = 0;
     for (int k = 0; k < K; k++)
-      nfo += tt_ring_zip(f + 3 * nfo, x, first[k], size[k], first[k + 1],
-                    size[k + 1]);
+      nfo += tt_ring_zip(f + 3 * nfo, x, first[k], size[k], first[k + 1], size[k + 1]);
     st = nfo == nf ? tt_mesh_new(nv, x, nf, f, out) : TT_ETOPO;
   }
   if (st == TT_OK) {
@@ -231,7 +239,11 @@ int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out) {
     o->z_cap = p.rc + p.L;
     o->apex = nv - 1;
   }
-  free(size); free(first); free(phase);
-  free(x); free(tag); free(f);
+  free(size);
+  free(first);
+  free(phase);
+  free(x);
+  free(tag);
+  free(f);
   return st;
 }

@@ -24,7 +24,7 @@ unsigned tt_cells_bucket(const tt_cells *c, const double p[3]) {
   return hash3(cube(p[0]), cube(p[1]), cube(p[2]), c->mask);
 }
 
-#define FAR 1e18f  /* a free slot's coordinates: no query comes near */
+#define FAR 1e18f /* a free slot's coordinates: no query comes near */
 
 static void grow_reach(tt_cells *c, const double p[3]) {
   for (int a = 0; a < 3; a++)
@@ -37,7 +37,9 @@ static void put(tt_cells *c, int v, const double p[3], unsigned b) {
   for (int s = 0; s < TT_SLOTS; s++)
     if (k->id[s] < 0) {
       k->id[s] = v;
-      k->x[s] = (float)p[0]; k->y[s] = (float)p[1]; k->z[s] = (float)p[2];
+      k->x[s] = (float)p[0];
+      k->y[s] = (float)p[1];
+      k->z[s] = (float)p[2];
       c->slot[v] = (signed char)s;
       return;
     }
@@ -93,7 +95,12 @@ int tt_cells_init(tt_cells *c, int nv, const double *x) {
 }
 
 void tt_cells_destroy(tt_cells *c) {
-  free(c->b); free(c->head); free(c->next); free(c->prev); free(c->bucket); free(c->slot);
+  free(c->b);
+  free(c->head);
+  free(c->next);
+  free(c->prev);
+  free(c->bucket);
+  free(c->slot);
   c->b = NULL;
   c->head = c->next = c->prev = NULL;
   c->bucket = NULL;
@@ -106,10 +113,12 @@ void tt_cells_move(tt_cells *c, int v, const double p[3]) {
   if (b == c->bucket[v] && c->slot[v] >= 0) {
     tt_bucket *k = c->b + b;
     int s = c->slot[v];
-    k->x[s] = (float)p[0]; k->y[s] = (float)p[1]; k->z[s] = (float)p[2];
+    k->x[s] = (float)p[0];
+    k->y[s] = (float)p[1];
+    k->z[s] = (float)p[2];
     return;
   }
-  if (b == c->bucket[v]) return;  /* on the overflow list: nothing stored */
+  if (b == c->bucket[v]) return; /* on the overflow list: nothing stored */
   take(c, v);
   put(c, v, p, b);
 }
@@ -155,8 +164,8 @@ static inline __attribute__((always_inline)) int clash(const tt_cells *c, const 
   unsigned base = hash3(ic[0], ic[1], ic[2], ~0u);
   unsigned bs[8];
   for (unsigned n = 0; n < 8; n++)
-    bs[n] = (base + ((n & 1) ? step[0] : 0) + ((n & 2) ? step[1] : 0) +
-             ((n & 4) ? step[2] : 0)) & c->mask;
+    bs[n] = (base + ((n & 1) ? step[0] : 0) + ((n & 2) ? step[1] : 0) + ((n & 4) ? step[2] : 0)) &
+            c->mask;
   /*
   ** The float filter: a stored coordinate and the query each carry a
   ** rounding error of at most 2^-24 of their size (<= reach + 2, the query

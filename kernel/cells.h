@@ -26,13 +26,13 @@ typedef struct tt_bucket {
 
 typedef struct tt_cells {
   int nv;
-  unsigned mask;      /* buckets - 1 */
-  tt_bucket *b;       /* buckets */
-  int *head;          /* buckets: first overflow vertex, -1 if none */
-  int *next, *prev;   /* nv: overflow links, -1 at the ends */
-  unsigned *bucket;   /* nv: the bucket each vertex is in */
-  signed char *slot;  /* nv: its slot there, -1 if on the overflow list */
-  double reach;       /* bound on |coordinate| of every position stored */
+  unsigned mask;     /* buckets - 1 */
+  tt_bucket *b;      /* buckets */
+  int *head;         /* buckets: first overflow vertex, -1 if none */
+  int *next, *prev;  /* nv: overflow links, -1 at the ends */
+  unsigned *bucket;  /* nv: the bucket each vertex is in */
+  signed char *slot; /* nv: its slot there, -1 if on the overflow list */
+  double reach;      /* bound on |coordinate| of every position stored */
 } tt_cells;
 
 int tt_cells_init(tt_cells *c, int nv, const double *x);
@@ -41,8 +41,7 @@ unsigned tt_cells_bucket(const tt_cells *c, const double p[3]);
 /* vertex v is now at p (its bucket entry and float copy follow) */
 void tt_cells_move(tt_cells *c, int v, const double p[3]);
 /* 1 if some vertex other than skip is closer than 1 to p, else 0 */
-int tt_cells_clash(const tt_cells *c, const double *x, const double p[3],
-                   int skip);
+int tt_cells_clash(const tt_cells *c, const double *x, const double p[3], int skip);
 /* the same, leaving out every vertex w with side[w] == other: their
 ** positions are not read (a split sweep's other thread may be writing
 ** them; it never brings them near p) */

@@ -29,15 +29,30 @@
 
 /* the SIMS section: 8-byte words (integers as int64, reals as double) */
 enum {
-  W_NV, W_NF, W_NE, W_TERMS, W_HASDIR, W_HASACT,
-  W_EPS, W_KV, W_V0, W_DP, W_BETA, W_SIGMA, W_SIGPHI,
-  W_WEIGHT, W_ATT = W_WEIGHT + TT_NMOVE, W_ACC = W_ATT + TT_NMOVE,
-  W_SWEEPS = W_ACC + TT_NMOVE, W_E, W_AREA = W_E + TT_NENERGY, W_VOLUME,
+  W_NV,
+  W_NF,
+  W_NE,
+  W_TERMS,
+  W_HASDIR,
+  W_HASACT,
+  W_EPS,
+  W_KV,
+  W_V0,
+  W_DP,
+  W_BETA,
+  W_SIGMA,
+  W_SIGPHI,
+  W_WEIGHT,
+  W_ATT = W_WEIGHT + TT_NMOVE,
+  W_ACC = W_ATT + TT_NMOVE,
+  W_SWEEPS = W_ACC + TT_NMOVE,
+  W_E,
+  W_AREA = W_E + TT_NENERGY,
+  W_VOLUME,
   W_NWORDS
 };
 /* the ACTS section */
-enum { A_NV, A_N, A_NPLUS, A_N0PLUS, A_MU, A_FSWITCH, A_LOCAL, A_TRIES, A_ON, A_OFF,
-       A_NWORDS };
+enum { A_NV, A_N, A_NPLUS, A_N0PLUS, A_MU, A_FSWITCH, A_LOCAL, A_TRIES, A_ON, A_OFF, A_NWORDS };
 
 
 /* ---------------------------------------------------------------- */
@@ -56,7 +71,7 @@ unsigned long tt_checkpoint_crc32(unsigned long crc, const void *p, size_t n) {
 #else
   static uint32_t table[256];
   static int ready;
-  if (!ready) {  /* idempotent: racing threads write the same values */
+  if (!ready) { /* idempotent: racing threads write the same values */
     for (uint32_t i = 0; i < 256; i++) {
       uint32_t c = i;
       for (int k = 0; k < 8; k++) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
@@ -76,12 +91,21 @@ unsigned long tt_checkpoint_crc32(unsigned long crc, const void *p, size_t n) {
 
 /* the mirror of GSL's mt19937 state (rng/mt.c): its padding is zeroed on
 ** save, its index checked on load */
-typedef struct { unsigned long mt[624]; int mti; } mt_state;
+typedef struct {
+  unsigned long mt[624];
+  int mti;
+} mt_state;
 /* and of taus2's (rng/taus.c): three 32-bit words, each above the bound
 ** its seeding guarantees (below it the sequence degenerates) */
-typedef struct { unsigned long s1, s2, s3; } taus_state;
+typedef struct {
+  unsigned long s1, s2, s3;
+} taus_state;
 
-typedef struct outbuf { unsigned char *p; size_t n; uint32_t nsect; } outbuf;
+typedef struct outbuf {
+  unsigned char *p;
+  size_t n;
+  uint32_t nsect;
+} outbuf;
 
 /* one section; with o->p NULL only counts */
 static void emit(outbuf *o, const char *tag, uint32_t esize, size_t count, const void *data) {
@@ -99,7 +123,10 @@ static void emit(outbuf *o, const char *tag, uint32_t esize, size_t count, const
   o->nsect++;
 }
 
-static void put_i(uint64_t *w, int k, long long v) { int64_t x = v; memcpy(&w[k], &x, 8); }
+static void put_i(uint64_t *w, int k, long long v) {
+  int64_t x = v;
+  memcpy(&w[k], &x, 8);
+}
 static void put_d(uint64_t *w, int k, double v) { memcpy(&w[k], &v, 8); }
 
 static void sections(outbuf *o, const tt_sim *s, const tt_activity *a, const void *extra,
@@ -141,21 +168,30 @@ static void sections(outbuf *o, const tt_sim *s, const tt_activity *a, const voi
   emit(o, "XTRA", 1, nextra, extra);
 }
 
-int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
-                       size_t nextra, const char *path, char *msg, size_t msglen) {
+int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra, size_t nextra,
+                       const char *path, char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!s || !path || (nextra && !extra))
     return tt_msg(msg, msglen, TT_EINVAL, "checkpoint: bad arguments");
   if (a && (a->nv != s->m->nv || a->n < 0 || a->n > a->nv || !a->zone))
-    return tt_msg(msg, msglen, TT_EINVAL, "%s: the activity object does not belong to this sim", path);
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: the activity object does not belong to this sim",
+                  path);
   uint64_t w[W_NWORDS], aw[A_NWORDS];
   memset(w, 0, sizeof w);
   memset(aw, 0, sizeof aw);
-  put_i(w, W_NV, s->m->nv); put_i(w, W_NF, s->m->nf); put_i(w, W_NE, s->m->ne);
-  put_i(w, W_TERMS, s->terms); put_i(w, W_HASDIR, s->dir != NULL); put_i(w, W_HASACT, a != NULL);
-  put_d(w, W_EPS, s->eps_ll); put_d(w, W_KV, s->kv); put_d(w, W_V0, s->v0);
-  put_d(w, W_DP, s->dp); put_d(w, W_BETA, s->beta);
-  put_d(w, W_SIGMA, s->sigma); put_d(w, W_SIGPHI, s->sigma_phi);
+  put_i(w, W_NV, s->m->nv);
+  put_i(w, W_NF, s->m->nf);
+  put_i(w, W_NE, s->m->ne);
+  put_i(w, W_TERMS, s->terms);
+  put_i(w, W_HASDIR, s->dir != NULL);
+  put_i(w, W_HASACT, a != NULL);
+  put_d(w, W_EPS, s->eps_ll);
+  put_d(w, W_KV, s->kv);
+  put_d(w, W_V0, s->v0);
+  put_d(w, W_DP, s->dp);
+  put_d(w, W_BETA, s->beta);
+  put_d(w, W_SIGMA, s->sigma);
+  put_d(w, W_SIGPHI, s->sigma_phi);
   for (int k = 0; k < TT_NMOVE; k++) {
     put_d(w, W_WEIGHT + k, s->weight[k]);
     put_i(w, W_ATT + k, s->att[k]);
@@ -166,10 +202,16 @@ int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
   put_d(w, W_AREA, s->area);
   put_d(w, W_VOLUME, s->volume);
   if (a) {
-    put_i(aw, A_NV, a->nv); put_i(aw, A_N, a->n); put_i(aw, A_NPLUS, a->nplus);
-    put_d(aw, A_N0PLUS, a->n0plus); put_d(aw, A_MU, a->mu); put_d(aw, A_FSWITCH, a->f_switch);
-    put_i(aw, A_LOCAL, a->local); put_i(aw, A_TRIES, a->tries);
-    put_i(aw, A_ON, a->on); put_i(aw, A_OFF, a->off);
+    put_i(aw, A_NV, a->nv);
+    put_i(aw, A_N, a->n);
+    put_i(aw, A_NPLUS, a->nplus);
+    put_d(aw, A_N0PLUS, a->n0plus);
+    put_d(aw, A_MU, a->mu);
+    put_d(aw, A_FSWITCH, a->f_switch);
+    put_i(aw, A_LOCAL, a->local);
+    put_i(aw, A_TRIES, a->tries);
+    put_i(aw, A_ON, a->on);
+    put_i(aw, A_OFF, a->off);
   }
   /* no uninitialized byte reaches the file: ring slots beyond the degree
   ** (never read) are stored as -1, the generator's padding as 0 */
@@ -177,7 +219,8 @@ int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
   int *ring = malloc(sizeof(int) * TT_DEG_MAX * nv);
   unsigned char *rng = malloc(rs ? rs : 1);
   if (!ring || !rng) {
-    free(ring); free(rng);
+    free(ring);
+    free(rng);
     return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
   }
   for (size_t v = 0; v < nv; v++)
@@ -197,7 +240,8 @@ int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
   size_t payload = o.n;
   unsigned char *file = malloc(TT_CKPT_HEADER + payload);
   if (!file) {
-    free(ring); free(rng);
+    free(ring);
+    free(rng);
     return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory (%zu bytes)", path, payload);
   }
   o.p = file + TT_CKPT_HEADER;
@@ -270,9 +314,21 @@ static const sect *find(const loader *l, const char *tag) {
   return NULL;
 }
 
-static int64_t word_i(const unsigned char *p, int k) { int64_t v; memcpy(&v, p + 8 * k, 8); return v; }
-static double word_d(const unsigned char *p, int k) { double v; memcpy(&v, p + 8 * k, 8); return v; }
-static int elem_i(const unsigned char *p, size_t k) { int v; memcpy(&v, p + sizeof(int) * k, sizeof v); return v; }
+static int64_t word_i(const unsigned char *p, int k) {
+  int64_t v;
+  memcpy(&v, p + 8 * k, 8);
+  return v;
+}
+static double word_d(const unsigned char *p, int k) {
+  double v;
+  memcpy(&v, p + 8 * k, 8);
+  return v;
+}
+static int elem_i(const unsigned char *p, size_t k) {
+  int v;
+  memcpy(&v, p + sizeof(int) * k, sizeof v);
+  return v;
+}
 
 /* header, checksums and the section table */
 static int parse_file(loader *l, const unsigned char *d, size_t size) {
@@ -292,10 +348,12 @@ static int parse_file(loader *l, const unsigned char *d, size_t size) {
     return corrupt(l, "bad header checksum");
   }
   if (bom != BOM) return corrupt(l, "written on a machine of the other byte order");
-  if (version != TT_CKPT_VERSION) return corrupt(l, "format version %u, this kernel reads %d", version, TT_CKPT_VERSION);
+  if (version != TT_CKPT_VERSION)
+    return corrupt(l, "format version %u, this kernel reads %d", version, TT_CKPT_VERSION);
   if (reserved != 0) return corrupt(l, "reserved header field is not 0");
   if (plen != size - TT_CKPT_HEADER)
-    return corrupt(l, "payload length %llu but the file holds %zu bytes after the header (truncated?)",
+    return corrupt(l,
+                   "payload length %llu but the file holds %zu bytes after the header (truncated?)",
                    (unsigned long long)plen, size - TT_CKPT_HEADER);
   if (pcrc != (uint32_t)tt_checkpoint_crc32(0, d + TT_CKPT_HEADER, (size_t)plen))
     return corrupt(l, "bad payload checksum");
@@ -329,11 +387,14 @@ static int parse_file(loader *l, const unsigned char *d, size_t size) {
 
 static int load_rng(loader *l, tt_sim *s) {
   const sect *n = find(l, "RNGN"), *st = find(l, "RNGS");
-  if (!n || !st || n->esize != 1 || st->esize != 1) return corrupt(l, "generator sections missing or malformed");
+  if (!n || !st || n->esize != 1 || st->esize != 1)
+    return corrupt(l, "generator sections missing or malformed");
   const gsl_rng_type *type = NULL;
   for (const gsl_rng_type **t = gsl_rng_types_setup(); *t; t++)
     if (strlen((*t)->name) == n->count && !memcmp((*t)->name, n->p, n->count)) type = *t;
-  if (!type) return corrupt(l, "unknown random generator '%.*s'", (int)(n->count < 40 ? n->count : 40), n->p);
+  if (!type)
+    return corrupt(l, "unknown random generator '%.*s'", (int)(n->count < 40 ? n->count : 40),
+                   n->p);
   if (type->size != st->count)
     return corrupt(l, "generator state of %llu bytes, '%s' has %zu", (unsigned long long)st->count,
                    type->name, type->size);
@@ -347,7 +408,8 @@ static int load_rng(loader *l, tt_sim *s) {
     memcpy(&t, st->p, sizeof t);
     if (t.s1 < 2 || t.s2 < 8 || t.s3 < 16 || t.s1 > 0xffffffffUL || t.s2 > 0xffffffffUL ||
         t.s3 > 0xffffffffUL)
-      return corrupt(l, "taus2 state (%lu, %lu, %lu) outside the generator's range", t.s1, t.s2, t.s3);
+      return corrupt(l, "taus2 state (%lu, %lu, %lu) outside the generator's range", t.s1, t.s2,
+                     t.s3);
   }
   if (s->rng->type != type) {
     gsl_rng *r = gsl_rng_alloc(type);
@@ -362,8 +424,8 @@ static int load_rng(loader *l, tt_sim *s) {
 /* every topology index in range, before anything follows one */
 static int check_indices(loader *l, int nv, int nf, int ne, const unsigned char *to,
                          const unsigned char *nx, const unsigned char *fc, const unsigned char *vhe,
-                         const unsigned char *fhe, const unsigned char *deg, const unsigned char *ring,
-                         const unsigned char *tag) {
+                         const unsigned char *fhe, const unsigned char *deg,
+                         const unsigned char *ring, const unsigned char *tag) {
   int nh = 2 * ne;
   for (int h = 0; h < nh; h++) {
     int a = elem_i(to, (size_t)h), b = elem_i(nx, (size_t)h), c = elem_i(fc, (size_t)h);
@@ -373,7 +435,8 @@ static int check_indices(loader *l, int nv, int nf, int ne, const unsigned char 
   for (int v = 0; v < nv; v++) {
     int h = elem_i(vhe, (size_t)v), d = elem_i(deg, (size_t)v);
     if (h < 0 || h >= nh) return corrupt(l, "vertex %d: half-edge index %d out of range", v, h);
-    if (d < TT_DEG_MIN || d > TT_DEG_MAX) return corrupt(l, "vertex %d: degree %d out of range", v, d);
+    if (d < TT_DEG_MIN || d > TT_DEG_MAX)
+      return corrupt(l, "vertex %d: degree %d out of range", v, d);
     for (int k = 0; k < d; k++) {
       int r = elem_i(ring, (size_t)TT_DEG_MAX * (size_t)v + (size_t)k);
       if (r < 0 || r >= nh) return corrupt(l, "vertex %d: ring entry %d out of range", v, k);
@@ -393,10 +456,12 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
   size_t nv = (size_t)s->m->nv;
   if ((st = need(l, "ACTS", 8, A_NWORDS, &w)) != TT_OK) return st;
   int64_t n = word_i(w, A_N), nplus = word_i(w, A_NPLUS), local = word_i(w, A_LOCAL);
-  if (word_i(w, A_NV) != (int64_t)nv) return corrupt(l, "activity is for %lld vertices, the mesh has %zu",
-                                                     (long long)word_i(w, A_NV), nv);
+  if (word_i(w, A_NV) != (int64_t)nv)
+    return corrupt(l, "activity is for %lld vertices, the mesh has %zu", (long long)word_i(w, A_NV),
+                   nv);
   if (n < 1 || n > (int64_t)nv) return corrupt(l, "activity zone of %lld vertices", (long long)n);
-  if (local != 0 && local != 1) return corrupt(l, "activity 'local' flag is %lld", (long long)local);
+  if (local != 0 && local != 1)
+    return corrupt(l, "activity 'local' flag is %lld", (long long)local);
   if (word_i(w, A_TRIES) < 0 || word_i(w, A_ON) < 0 || word_i(w, A_OFF) < 0)
     return corrupt(l, "negative activity counters");
   if (!(s->terms & TT_TERM_ANISO)) return corrupt(l, "activity without the anisotropic term");
@@ -417,7 +482,9 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
   st = tt_activity_new(s, z, (int)n, &a);
   free(z);
   if (st == TT_EINVAL) return corrupt(l, "activity zone has duplicate vertices");
-  if (st != TT_OK) return tt_msg(l->msg, l->msglen, st, "%s: cannot rebuild activity: %s", l->path, tt_strerror(st));
+  if (st != TT_OK)
+    return tt_msg(l->msg, l->msglen, st, "%s: cannot rebuild activity: %s", l->path,
+                  tt_strerror(st));
   int count = 0;
   for (size_t v = 0; v < nv; v++) {
     if (member[v] != a->member[v] || state[v] > 1 || (state[v] && !member[v])) {
@@ -428,15 +495,18 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
   }
   if (count != nplus) {
     tt_activity_free(a);
-    return corrupt(l, "activity counts %lld active vertices, the states say %d", (long long)nplus, count);
+    return corrupt(l, "activity counts %lld active vertices, the states say %d", (long long)nplus,
+                   count);
   }
   double n0 = word_d(w, A_N0PLUS), mu = word_d(w, A_MU), fsw = word_d(w, A_FSWITCH);
   int bad = !(n0 >= 0 && n0 <= (double)n) || !(mu >= 0 && isfinite(mu)) || !(fsw >= 0 && fsw <= 1);
   for (size_t v = 0; v < nv && !bad; v++) bad = !isfinite(word_d(con, (int)v));
   if (bad) {
     tt_activity_free(a);
-    return corrupt(l, "activity values out of range (N0+ %g of %lld, mu %g, f_switch %g, or a "
-                      "non-finite c_on)", n0, (long long)n, mu, fsw);
+    return corrupt(l,
+                   "activity values out of range (N0+ %g of %lld, mu %g, f_switch %g, or a "
+                   "non-finite c_on)",
+                   n0, (long long)n, mu, fsw);
   }
   memcpy(a->state, state, nv);
   memcpy(a->c_perp, con, sizeof(double) * nv);
@@ -465,7 +535,8 @@ static int check_values(loader *l, const unsigned char *w, size_t n, const unsig
   if (!(sig > 0 && sig <= 1)) return corrupt(l, "sigma %g outside (0, 1]", sig);
   if (!(sigphi > 0 && sigphi <= 3.14159265358979323846 * (1 + 1e-15)))
     return corrupt(l, "sigma_phi %g outside (0, pi]", sigphi);
-  if (!(beta > 0 && isfinite(beta))) return corrupt(l, "beta %g is not a finite positive number", beta);
+  if (!(beta > 0 && isfinite(beta)))
+    return corrupt(l, "beta %g is not a finite positive number", beta);
   if (!isfinite(eps)) return corrupt(l, "eps_ll %g is not finite", eps);
   if (!(kv >= 0 && isfinite(kv))) return corrupt(l, "kv %g is not a finite number >= 0", kv);
   if (!isfinite(v0) || v0 < 0) return corrupt(l, "v0 %g is not a finite number >= 0", v0);
@@ -479,7 +550,8 @@ static int check_values(loader *l, const unsigned char *w, size_t n, const unsig
       if (!isfinite(word_d(x, (int)(3 * v + (size_t)k))))
         return corrupt(l, "vertex %zu: position is not finite", v);
     double k0 = word_d(kap, (int)v);
-    if (!(k0 >= 0 && isfinite(k0))) return corrupt(l, "vertex %zu: kappa %g is not a finite number >= 0", v, k0);
+    if (!(k0 >= 0 && isfinite(k0)))
+      return corrupt(l, "vertex %zu: kappa %g is not a finite number >= 0", v, k0);
     if (!kpar) continue;
     double a = word_d(kpar, (int)v), b = word_d(kperp, (int)v);
     if (!(a >= 0 && isfinite(a) && b >= 0 && isfinite(b)))
@@ -494,7 +566,8 @@ static int check_values(loader *l, const unsigned char *w, size_t n, const unsig
         q += c * c;
       }
       if (!(fabs(q - 1) < 1e-6))
-        return corrupt(l, "vertex %zu: %s director is not a unit vector", v, j ? "frozen" : "current");
+        return corrupt(l, "vertex %zu: %s director is not a unit vector", v,
+                       j ? "frozen" : "current");
     }
   }
   return TT_OK;
@@ -515,60 +588,69 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
     return corrupt(l, "director flag %lld does not match the terms", (long long)hasdir);
   if (hasact != 0 && hasact != 1) return corrupt(l, "bad activity flag");
   if (hasact && !aout)
-    return tt_msg(l->msg, l->msglen, TT_EINVAL, "%s: the checkpoint holds activity but the caller takes none",
-                l->path);
+    return tt_msg(l->msg, l->msglen, TT_EINVAL,
+                  "%s: the checkpoint holds activity but the caller takes none", l->path);
   double sig = word_d(w, W_SIGMA), sigphi = word_d(w, W_SIGPHI);
   if (!isfinite(sig) || sig < 0 || !isfinite(sigphi) || sigphi < 0)
     return corrupt(l, "bad move steps (%g, %g)", sig, sigphi);
   for (int k = 0; k < TT_NMOVE; k++) {
     double wt = word_d(w, W_WEIGHT + k);
     if (!(wt >= 0 && wt <= WEIGHT_MAX)) return corrupt(l, "move weight %d is %g", k, wt);
-    if (word_i(w, W_ATT + k) < 0 || word_i(w, W_ACC + k) < 0 || word_i(w, W_ACC + k) > word_i(w, W_ATT + k))
+    if (word_i(w, W_ATT + k) < 0 || word_i(w, W_ACC + k) < 0 ||
+        word_i(w, W_ACC + k) > word_i(w, W_ATT + k))
       return corrupt(l, "bad move counters");
   }
   if (word_i(w, W_SWEEPS) < 0) return corrupt(l, "negative sweep count");
   /* every known section, and nothing else */
-  static const char *const known[] = {"SIMS", "POS ", "HETO", "HENX", "HEFC", "VHE ", "FHE ", "DEG ",
-    "RING", "TAG ", "KAPP", "PIN ", "LABL", "KPAR", "KPRP", "CPAR", "CPRP", "DIR ", "PDIR", "RNGN",
-    "RNGS", "ACTS", "ACTZ", "ACTM", "ACTT", "ACTC", "XTRA"};
+  static const char *const known[] = {"SIMS", "POS ", "HETO", "HENX", "HEFC", "VHE ", "FHE ",
+                                      "DEG ", "RING", "TAG ", "KAPP", "PIN ", "LABL", "KPAR",
+                                      "KPRP", "CPAR", "CPRP", "DIR ", "PDIR", "RNGN", "RNGS",
+                                      "ACTS", "ACTZ", "ACTM", "ACTT", "ACTC", "XTRA"};
   for (int i = 0; i < l->n; i++) {
     size_t k = 0;
     for (; k < sizeof known / sizeof known[0]; k++)
       if (!memcmp(l->s[i].tag, known[k], 4)) break;
     if (k == sizeof known / sizeof known[0]) return corrupt(l, "unknown section '%s'", l->s[i].tag);
-    if (!hasdir && k >= 13 && k <= 18) return corrupt(l, "director section '%s' without directors", l->s[i].tag);
-    if (!hasact && k >= 21 && k <= 25) return corrupt(l, "activity section '%s' without activity", l->s[i].tag);
+    if (!hasdir && k >= 13 && k <= 18)
+      return corrupt(l, "director section '%s' without directors", l->s[i].tag);
+    if (!hasact && k >= 21 && k <= 25)
+      return corrupt(l, "activity section '%s' without activity", l->s[i].tag);
   }
   size_t n = (size_t)nv, f = (size_t)nf, e = (size_t)ne, is = sizeof(int);
   const unsigned char *x = NULL, *to = NULL, *nx = NULL, *fc = NULL, *vhe = NULL, *fhe = NULL,
                       *deg = NULL, *ring = NULL, *tag = NULL, *kap = NULL, *pin = NULL, *lab = NULL;
   if ((st = need(l, "POS ", 8, 3 * n, &x)) || (st = need(l, "HETO", (uint32_t)is, 2 * e, &to)) ||
-      (st = need(l, "HENX", (uint32_t)is, 2 * e, &nx)) || (st = need(l, "HEFC", (uint32_t)is, 2 * e, &fc)) ||
-      (st = need(l, "VHE ", (uint32_t)is, n, &vhe)) || (st = need(l, "FHE ", (uint32_t)is, f, &fhe)) ||
+      (st = need(l, "HENX", (uint32_t)is, 2 * e, &nx)) ||
+      (st = need(l, "HEFC", (uint32_t)is, 2 * e, &fc)) ||
+      (st = need(l, "VHE ", (uint32_t)is, n, &vhe)) ||
+      (st = need(l, "FHE ", (uint32_t)is, f, &fhe)) ||
       (st = need(l, "DEG ", (uint32_t)is, n, &deg)) ||
-      (st = need(l, "RING", (uint32_t)is, TT_DEG_MAX * n, &ring)) || (st = need(l, "TAG ", 1, n, &tag)) ||
-      (st = need(l, "KAPP", 8, n, &kap)) || (st = need(l, "PIN ", 1, n, &pin)) ||
-      (st = need(l, "LABL", (uint32_t)is, n, &lab)))
+      (st = need(l, "RING", (uint32_t)is, TT_DEG_MAX * n, &ring)) ||
+      (st = need(l, "TAG ", 1, n, &tag)) || (st = need(l, "KAPP", 8, n, &kap)) ||
+      (st = need(l, "PIN ", 1, n, &pin)) || (st = need(l, "LABL", (uint32_t)is, n, &lab)))
     return st;
   for (size_t v = 0; v < n; v++)
     if (pin[v] > 1) return corrupt(l, "vertex %zu: pinned flag %d", v, pin[v]);
-  const unsigned char *kpar = NULL, *kperp = NULL, *c_par = NULL, *c_perp = NULL, *dir = NULL, *pdir = NULL;
-  if (hasdir &&
-      ((st = need(l, "KPAR", 8, n, &kpar)) || (st = need(l, "KPRP", 8, n, &kperp)) ||
-       (st = need(l, "CPAR", 8, n, &c_par)) || (st = need(l, "CPRP", 8, n, &c_perp)) ||
-       (st = need(l, "DIR ", 8, 3 * n, &dir)) || (st = need(l, "PDIR", 8, 3 * n, &pdir))))
+  const unsigned char *kpar = NULL, *kperp = NULL, *c_par = NULL, *c_perp = NULL, *dir = NULL,
+                      *pdir = NULL;
+  if (hasdir && ((st = need(l, "KPAR", 8, n, &kpar)) || (st = need(l, "KPRP", 8, n, &kperp)) ||
+                 (st = need(l, "CPAR", 8, n, &c_par)) || (st = need(l, "CPRP", 8, n, &c_perp)) ||
+                 (st = need(l, "DIR ", 8, 3 * n, &dir)) || (st = need(l, "PDIR", 8, 3 * n, &pdir))))
     return st;
   const sect *xs = find(l, "XTRA");
   if (!xs || xs->esize != 1) return corrupt(l, "section 'XTRA' is missing or malformed");
-  if ((st = check_indices(l, (int)nv, (int)nf, (int)ne, to, nx, fc, vhe, fhe, deg, ring, tag)) != TT_OK)
+  if ((st = check_indices(l, (int)nv, (int)nf, (int)ne, to, nx, fc, vhe, fhe, deg, ring, tag)) !=
+      TT_OK)
     return st;
-  if ((st = check_values(l, w, n, x, kap, kpar, kperp, c_par, c_perp, dir, pdir)) != TT_OK) return st;
+  if ((st = check_values(l, w, n, x, kap, kpar, kperp, c_par, c_perp, dir, pdir)) != TT_OK)
+    return st;
 
   /* a mesh of the right sizes, then the stored arrays over it */
   int *faces = malloc(sizeof(int) * 3 * f);
   double *pos = malloc(sizeof(double) * 3 * n);
   if (!faces || !pos) {
-    free(faces); free(pos);
+    free(faces);
+    free(pos);
     return tt_msg(l->msg, l->msglen, TT_ENOMEM, "%s: out of memory", l->path);
   }
   memcpy(pos, x, sizeof(double) * 3 * n);
@@ -583,7 +665,8 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   free(faces);
   free(pos);
   if (st == TT_ENOMEM) return tt_msg(l->msg, l->msglen, st, "%s: out of memory", l->path);
-  if (st != TT_OK) return corrupt(l, "the faces do not form a closed surface (%s)", tt_strerror(st));
+  if (st != TT_OK)
+    return corrupt(l, "the faces do not form a closed surface (%s)", tt_strerror(st));
   memcpy(m->he_to, to, is * 2 * e);
   memcpy(m->he_next, nx, is * 2 * e);
   memcpy(m->he_face, fc, is * 2 * e);
@@ -601,19 +684,29 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   }
   tt_sim *s;
   if ((st = tt_sim_new(m, 0, &s)) != TT_OK)
-    return tt_msg(l->msg, l->msglen, st, "%s: cannot rebuild the sim: %s", l->path, tt_strerror(st));
+    return tt_msg(l->msg, l->msglen, st, "%s: cannot rebuild the sim: %s", l->path,
+                  tt_strerror(st));
   if ((st = tt_sim_set_terms(s, (unsigned)terms)) != TT_OK) {
     tt_sim_free(s);
-    return tt_msg(l->msg, l->msglen, st, "%s: cannot switch the terms on: %s", l->path, tt_strerror(st));
+    return tt_msg(l->msg, l->msglen, st, "%s: cannot switch the terms on: %s", l->path,
+                  tt_strerror(st));
   }
   tt_activity *a = NULL;
-  if (hasact && (st = load_activity(l, s, &a)) != TT_OK) { tt_sim_free(s); return st; }
-  if ((st = load_rng(l, s)) != TT_OK) { tt_activity_free(a); tt_sim_free(s); return st; }
+  if (hasact && (st = load_activity(l, s, &a)) != TT_OK) {
+    tt_sim_free(s);
+    return st;
+  }
+  if ((st = load_rng(l, s)) != TT_OK) {
+    tt_activity_free(a);
+    tt_sim_free(s);
+    return st;
+  }
   void *blob = NULL;
   if (xs->count && extra) {
     blob = malloc((size_t)xs->count);
     if (!blob) {
-      tt_activity_free(a); tt_sim_free(s);
+      tt_activity_free(a);
+      tt_sim_free(s);
       return tt_msg(l->msg, l->msglen, TT_ENOMEM, "%s: out of memory", l->path);
     }
     memcpy(blob, xs->p, (size_t)xs->count);
@@ -653,12 +746,15 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   s->volume = word_d(w, W_VOLUME);
   *out = s;
   if (aout) *aout = a;
-  if (extra) { *extra = blob; *nextra = blob ? (size_t)xs->count : 0; }
+  if (extra) {
+    *extra = blob;
+    *nextra = blob ? (size_t)xs->count : 0;
+  }
   return TT_OK;
 }
 
-int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a,
-                       void **extra, size_t *nextra, char *msg, size_t msglen) {
+int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **extra, size_t *nextra,
+                       char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (s) *s = NULL;
   if (a) *a = NULL;
@@ -671,7 +767,10 @@ int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a,
   int st = tt_file_read(path, 0, &d, &size, msg, msglen);
   if (st != TT_OK) return st;
   loader *l = calloc(1, sizeof *l);
-  if (!l) { free(d); return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path); }
+  if (!l) {
+    free(d);
+    return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
+  }
   l->path = path;
   l->msg = msg;
   l->msglen = msglen;

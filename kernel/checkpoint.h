@@ -55,8 +55,8 @@
 ** extra (may be NULL when nextra is 0) to path. TT_OK, TT_EINVAL (a does
 ** not belong to a mesh of s's size), TT_ENOMEM or TT_EIO, with a message.
 */
-int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
-                       size_t nextra, const char *path, char *msg, size_t msglen);
+int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra, size_t nextra,
+                       const char *path, char *msg, size_t msglen);
 
 /*
 ** Load path into a new sim *s, a new activity *a (NULL if the file has
@@ -69,8 +69,8 @@ int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
 ** gives TT_ECORRUPT with a message saying what was wrong (else TT_EIO,
 ** TT_ENOMEM); on any error nothing is held and every output is NULL / 0.
 */
-int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a,
-                       void **extra, size_t *nextra, char *msg, size_t msglen);
+int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **extra, size_t *nextra,
+                       char *msg, size_t msglen);
 
 /* CRC-32 (the polynomial of zlib, PNG and gzip) of n bytes, continuing
 ** from crc (start with 0) */

@@ -14,10 +14,11 @@
 #include <string.h>
 
 static const tt_term terms[] = {
-  {"aniso", TT_TERM_ANISO, 1, "anisotropic bending kpar/2 (H_par-cpar)^2 + kperp/2 (H_perp-cperp)^2"},
-  {"ll", TT_TERM_LL, 1, "Lebwohl-Lasher alignment -eps_LL cos^2(phi_ij)"},
-  {"volume", TT_TERM_VOLUME, 0, "volume constraint K_V/(2 V0) (V-V0)^2"},
-  {"pressure", TT_TERM_PRESSURE, 0, "pressure -dP V"},
+    {"aniso", TT_TERM_ANISO, 1,
+     "anisotropic bending kpar/2 (H_par-cpar)^2 + kperp/2 (H_perp-cperp)^2"},
+    {"ll", TT_TERM_LL, 1, "Lebwohl-Lasher alignment -eps_LL cos^2(phi_ij)"},
+    {"volume", TT_TERM_VOLUME, 0, "volume constraint K_V/(2 V0) (V-V0)^2"},
+    {"pressure", TT_TERM_PRESSURE, 0, "pressure -dP V"},
 };
 
 const tt_term *tt_energy_terms(int *n) {
@@ -77,7 +78,9 @@ void tt_energy_aniso(const tt_sim *s, int v, double e[2]) {
 void tt_energy_vertex(const tt_sim *s, int v, double e[3]) {
   double o[3][B];
   s->vertex_energy(s, &v, 1, o);
-  e[0] = o[0][0]; e[1] = o[1][0]; e[2] = o[2][0];
+  e[0] = o[0][0];
+  e[1] = o[1][0];
+  e[2] = o[2][0];
 }
 
 tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
@@ -94,11 +97,13 @@ tt_vertex_energy_fn tt_energy_vertex_fn(unsigned t) {
 ** P_i r has components u_i = (n_i.r, m_i.r) in it and |P_i r| = |u_i|:
 ** cos^2 phi = (u_i.u_j)^2 / (|u_i|^2 |u_j|^2), with no square root.
 */
-TT_HOT double bond_c2(const double *xi, const double *xj, const double *ni,
-                      const double *nj, const double *mi, const double *mj) {
+TT_HOT double bond_c2(const double *xi, const double *xj, const double *ni, const double *nj,
+                      const double *mi, const double *mj) {
   double r0 = xj[0] - xi[0], r1 = xj[1] - xi[1], r2 = xj[2] - xi[2];
-  double ai = TT_DOT3(ni[0], ni[1], ni[2], r0, r1, r2), bi = TT_DOT3(mi[0], mi[1], mi[2], r0, r1, r2);
-  double aj = TT_DOT3(nj[0], nj[1], nj[2], r0, r1, r2), bj = TT_DOT3(mj[0], mj[1], mj[2], r0, r1, r2);
+  double ai = TT_DOT3(ni[0], ni[1], ni[2], r0, r1, r2),
+         bi = TT_DOT3(mi[0], mi[1], mi[2], r0, r1, r2);
+  double aj = TT_DOT3(nj[0], nj[1], nj[2], r0, r1, r2),
+         bj = TT_DOT3(mj[0], mj[1], mj[2], r0, r1, r2);
   double num = TT_FMA(ai, aj, bi * bj);
   double den = TT_FMA(ai, ai, bi * bi) * TT_FMA(aj, aj, bj * bj);
   return den > 0 ? num * num / den : 1.0;
@@ -130,10 +135,9 @@ double tt_energy_bonds(const tt_sim *s, const int *e, const int *bi, const int *
   return d;
 }
 
-double tt_energy_bonds_at(const tt_sim *s, int v, const int *e, const int *bj, int n,
-                          double *out) {
+double tt_energy_bonds_at(const tt_sim *s, int v, const int *e, const int *bj, int n, double *out) {
   const double *x = s->m->x, *dir = s->dir, *md = s->mdir, *ell = s->ell;
-  double xi[3], ni[3], mi[3];  /* copies: the stores to out[] cannot touch them */
+  double xi[3], ni[3], mi[3]; /* copies: the stores to out[] cannot touch them */
   memcpy(xi, x + 3 * v, sizeof xi);
   memcpy(ni, dir + 3 * v, sizeof ni);
   memcpy(mi, md + 3 * v, sizeof mi);
@@ -169,10 +173,15 @@ static void all_vertices(const tt_sim *s, tt_sim *c, double tot[3]) {
     for (int i = 0; i < n; i++) idx[i] = at + i;
     s->vertex_energy(s, idx, n, e);
     for (int i = 0; i < n; i++) {
-      tot[0] += e[0][i]; tot[1] += e[1][i]; tot[2] += e[2][i];
+      tot[0] += e[0][i];
+      tot[1] += e[1][i];
+      tot[2] += e[2][i];
       if (!c) continue;
       c->eb[at + i] = e[0][i];
-      if (c->ea) { c->ea[2 * (at + i)] = e[1][i]; c->ea[2 * (at + i) + 1] = e[2][i]; }
+      if (c->ea) {
+        c->ea[2 * (at + i)] = e[1][i];
+        c->ea[2 * (at + i) + 1] = e[2][i];
+      }
     }
   }
 }
@@ -187,7 +196,10 @@ void tt_energy_refresh(tt_sim *s) {
     for (int v = 0; v < m->nv; v++)
       tt_energy_axis(s->g.vn + TT_VN * v, s->dir + 3 * v, s->mdir + 3 * v);
   s->e[TT_E_BEND] = t[0];
-  if (s->ea) { s->e[TT_E_PAR] = t[1]; s->e[TT_E_PERP] = t[2]; }
+  if (s->ea) {
+    s->e[TT_E_PAR] = t[1];
+    s->e[TT_E_PERP] = t[2];
+  }
   if (s->ell)
     for (int e = 0; e < m->ne; e++) {
       s->ell[e] = tt_energy_bond(s, e);
@@ -202,12 +214,14 @@ void tt_energy_refresh(tt_sim *s) {
 }
 
 int tt_energy_full(const tt_sim *s, double out[TT_NENERGY]) {
-  tt_sim t = *s;  /* shallow copy reading fresh geometry */
+  tt_sim t = *s; /* shallow copy reading fresh geometry */
   if (tt_geom_init(&t.g, s->m) != TT_OK) return TT_ENOMEM;
   for (int k = 0; k < TT_NENERGY; k++) out[k] = 0;
   double v[3] = {0, 0, 0};
   all_vertices(&t, NULL, v);
-  out[TT_E_BEND] = v[0]; out[TT_E_PAR] = v[1]; out[TT_E_PERP] = v[2];
+  out[TT_E_BEND] = v[0];
+  out[TT_E_PAR] = v[1];
+  out[TT_E_PERP] = v[2];
   if (s->terms & TT_TERM_LL)
     for (int e = 0; e < s->m->ne; e++) out[TT_E_LL] += tt_energy_bond(&t, e);
   double gl[2];

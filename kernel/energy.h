@@ -42,8 +42,7 @@ double tt_energy_bond(const tt_sim *s, int e);
 double tt_energy_bonds(const tt_sim *s, const int *e, const int *bi, const int *bj, int n,
                        double *out);
 /* the same for bonds e[] all from v (to bj[]) */
-double tt_energy_bonds_at(const tt_sim *s, int v, const int *e, const int *bj, int n,
-                          double *out);
+double tt_energy_bonds_at(const tt_sim *s, int v, const int *e, const int *bj, int n, double *out);
 /* volume and pressure energies at volume vol into e[0], e[1] */
 void tt_energy_global(const tt_sim *s, double vol, double e[2]);
 

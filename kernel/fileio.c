@@ -36,11 +36,17 @@ static void sync_dir(const char *path) {
   else if (slash == path) dir = strdup("/");
   else {
     dir = malloc((size_t)(slash - path) + 1);
-    if (dir) { memcpy(dir, path, (size_t)(slash - path)); dir[slash - path] = 0; }
+    if (dir) {
+      memcpy(dir, path, (size_t)(slash - path));
+      dir[slash - path] = 0;
+    }
   }
   if (!dir) return;
   int fd = open(dir, O_RDONLY);
-  if (fd >= 0) { (void)fsync(fd); close(fd); }
+  if (fd >= 0) {
+    (void)fsync(fd);
+    close(fd);
+  }
   free(dir);
 }
 
@@ -62,8 +68,8 @@ int tt_file_commit(const char *path, const void *data, size_t n, char *msg, size
     st = tt_msg(msg, len, TT_EIO, "%s: close failed: %s", tmp, strerror(errno));
     remove(tmp);
   } else if (rename(tmp, path) != 0) {
-    st = tt_msg(msg, len, TT_EIO, "%s: cannot rename %s into place: %s", path, tmp,
-                strerror(errno));
+    st =
+        tt_msg(msg, len, TT_EIO, "%s: cannot rename %s into place: %s", path, tmp, strerror(errno));
     remove(tmp);
   } else {
     sync_dir(path);
@@ -100,7 +106,7 @@ int tt_file_read(const char *path, size_t pad, unsigned char **data, size_t *siz
     return tt_msg(msg, len, TT_ENOMEM, "%s: out of memory (%zu bytes)", path, n);
   }
   size_t got = fread(d, 1, n, f);
-  int bad = ferror(f) || fgetc(f) != EOF;  /* changed size while read */
+  int bad = ferror(f) || fgetc(f) != EOF; /* changed size while read */
   fclose(f);
   if (got != n || bad) {
     free(d);

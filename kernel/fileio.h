@@ -13,9 +13,9 @@
 /* format into msg (len bytes, may be 0) and return st */
 int tt_msg(char *msg, size_t len, int st, const char *fmt, ...)
 #if defined(__GNUC__)
-  __attribute__((format(printf, 4, 5)))
+    __attribute__((format(printf, 4, 5)))
 #endif
-  ;
+    ;
 
 /* prefix, then fmt formatted from ap, into msg; returns st */
 int tt_vmsg(char *msg, size_t len, int st, const char *prefix, const char *fmt, va_list ap);

@@ -25,13 +25,18 @@ int tt_geom_init(tt_geom *g, const tt_mesh *m) {
   g->fn = rows((size_t)m->nf, TT_FN);
   g->ed = rows((size_t)m->ne, TT_ED);
   g->vn = rows((size_t)m->nv, TT_VN);
-  if (!g->fn || !g->ed || !g->vn) { tt_geom_destroy(g); return TT_ENOMEM; }
+  if (!g->fn || !g->ed || !g->vn) {
+    tt_geom_destroy(g);
+    return TT_ENOMEM;
+  }
   tt_geom_update(g, m);
   return TT_OK;
 }
 
 void tt_geom_destroy(tt_geom *g) {
-  free(g->fn); free(g->ed); free(g->vn);
+  free(g->fn);
+  free(g->ed);
+  free(g->vn);
   g->fn = g->ed = g->vn = NULL;
 }
 
@@ -50,14 +55,17 @@ TT_HOT void face1(tt_geom *g, const tt_mesh *m, int f) {
   double w0 = c[0] - a[0], w1 = c[1] - a[1], w2 = c[2] - a[2];
   double n0 = u1 * w2 - u2 * w1, n1 = u2 * w0 - u0 * w2, n2 = u0 * w1 - u1 * w0;
   double l = sqrt(TT_DOT3(n0, n1, n2, n0, n1, n2));
-  double il = 1.0 / l;  /* l > 0: tethers and bead size forbid flat faces */
+  double il = 1.0 / l; /* l > 0: tethers and bead size forbid flat faces */
   double *r = g->fn + TT_FN * TT_IX(f);
-  r[0] = n0 * il; r[1] = n1 * il; r[2] = n2 * il; r[3] = 0.5 * l;
+  r[0] = n0 * il;
+  r[1] = n1 * il;
+  r[2] = n2 * il;
+  r[3] = 0.5 * l;
 }
 
 /* the row of edge e; returns N_f1.N_f2 */
 TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
-  size_t h = 2 * TT_IX(e);  /* the pair h, h + 1 side by side */
+  size_t h = 2 * TT_IX(e); /* the pair h, h + 1 side by side */
   const int *to = m->he_to + h, *fc = m->he_face + h;
   const double *xa = m->x + 3 * TT_IX(to[1]), *xb = m->x + 3 * TT_IX(to[0]);
   const double *n1 = g->fn + TT_FN * TT_IX(fc[0]), *n2 = g->fn + TT_FN * TT_IX(fc[1]);
@@ -74,8 +82,12 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
   double sg = side < 0 ? -1.0 : 1.0;
   double hh = sg * (0.5 * rr * sqrt(dd) * gi);
   double *q = g->ed + TT_ED * TT_IX(e);
-  q[0] = s0 * hh; q[1] = s1 * hh; q[2] = s2 * hh;
-  q[3] = b0 * gi; q[4] = b1 * gi; q[5] = b2 * gi;
+  q[0] = s0 * hh;
+  q[1] = s1 * hh;
+  q[2] = s2 * hh;
+  q[3] = b0 * gi;
+  q[4] = b1 * gi;
+  q[5] = b2 * gi;
   q[6] = sg;
   q[7] = c;
   return c;
@@ -97,26 +109,27 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
 #define LANES 4
 
 /* components 0..3 of the 4-double rows at p0..p3, read by load, as lanes */
-#define LANES4L(load, p0, p1, p2, p3, c0, c1, c2, c3) do {                      \
-    __m256d r0_ = load(p0), r1_ = load(p1), r2_ = load(p2), r3_ = load(p3);    \
+#define LANES4L(load, p0, p1, p2, p3, c0, c1, c2, c3)                               \
+  do {                                                                              \
+    __m256d r0_ = load(p0), r1_ = load(p1), r2_ = load(p2), r3_ = load(p3);         \
     __m256d t0_ = _mm256_unpacklo_pd(r0_, r1_), t1_ = _mm256_unpackhi_pd(r0_, r1_); \
     __m256d t2_ = _mm256_unpacklo_pd(r2_, r3_), t3_ = _mm256_unpackhi_pd(r2_, r3_); \
-    c0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);                               \
-    c1 = _mm256_permute2f128_pd(t1_, t3_, 0x20);                               \
-    c2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);                               \
-    c3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);                               \
+    c0 = _mm256_permute2f128_pd(t0_, t2_, 0x20);                                    \
+    c1 = _mm256_permute2f128_pd(t1_, t3_, 0x20);                                    \
+    c2 = _mm256_permute2f128_pd(t0_, t2_, 0x31);                                    \
+    c3 = _mm256_permute2f128_pd(t1_, t3_, 0x31);                                    \
   } while (0)
 #define LANES4(p0, p1, p2, p3, c0, c1, c2, c3) \
   LANES4L(_mm256_loadu_pd, p0, p1, p2, p3, c0, c1, c2, c3)
 
 /* components 0, 1, 2 alone (the compiler drops the fourth's permute) */
-#define LANES3L(load, p0, p1, p2, p3, c0, c1, c2) do {                          \
-    __m256d c3_;                                                               \
-    LANES4L(load, p0, p1, p2, p3, c0, c1, c2, c3_);                            \
-    (void)c3_;                                                                 \
+#define LANES3L(load, p0, p1, p2, p3, c0, c1, c2)   \
+  do {                                              \
+    __m256d c3_;                                    \
+    LANES4L(load, p0, p1, p2, p3, c0, c1, c2, c3_); \
+    (void)c3_;                                      \
   } while (0)
-#define LANES3(p0, p1, p2, p3, c0, c1, c2) \
-  LANES3L(_mm256_loadu_pd, p0, p1, p2, p3, c0, c1, c2)
+#define LANES3(p0, p1, p2, p3, c0, c1, c2) LANES3L(_mm256_loadu_pd, p0, p1, p2, p3, c0, c1, c2)
 
 /* the first three doubles at p, the fourth lane zero: a position, with
 ** no read of the next one (the other half of a split sweep may be
@@ -129,13 +142,14 @@ static inline __m256d load3(const double *p) {
 #define POS3(p0, p1, p2, p3, c0, c1, c2) LANES3L(load3, p0, p1, p2, p3, c0, c1, c2)
 
 /* rows q0..q3 get lane l of (a, b, c, d) at offset o */
-#define ROWS4(q0, q1, q2, q3, o, a, b, c, d) do {                               \
-    __m256d t0_ = _mm256_unpacklo_pd(a, b), t1_ = _mm256_unpackhi_pd(a, b);    \
-    __m256d t2_ = _mm256_unpacklo_pd(c, d), t3_ = _mm256_unpackhi_pd(c, d);    \
-    _mm256_store_pd((q0) + (o), _mm256_permute2f128_pd(t0_, t2_, 0x20));       \
-    _mm256_store_pd((q1) + (o), _mm256_permute2f128_pd(t1_, t3_, 0x20));       \
-    _mm256_store_pd((q2) + (o), _mm256_permute2f128_pd(t0_, t2_, 0x31));       \
-    _mm256_store_pd((q3) + (o), _mm256_permute2f128_pd(t1_, t3_, 0x31));       \
+#define ROWS4(q0, q1, q2, q3, o, a, b, c, d)                                \
+  do {                                                                      \
+    __m256d t0_ = _mm256_unpacklo_pd(a, b), t1_ = _mm256_unpackhi_pd(a, b); \
+    __m256d t2_ = _mm256_unpacklo_pd(c, d), t3_ = _mm256_unpackhi_pd(c, d); \
+    _mm256_store_pd((q0) + (o), _mm256_permute2f128_pd(t0_, t2_, 0x20));    \
+    _mm256_store_pd((q1) + (o), _mm256_permute2f128_pd(t1_, t3_, 0x20));    \
+    _mm256_store_pd((q2) + (o), _mm256_permute2f128_pd(t0_, t2_, 0x31));    \
+    _mm256_store_pd((q3) + (o), _mm256_permute2f128_pd(t1_, t3_, 0x31));    \
   } while (0)
 
 /* a0 b0 + a1 b1 + a2 b2 lane by lane, as TT_DOT3 */
@@ -149,11 +163,11 @@ TT_HOT void face4(tt_geom *g, const tt_mesh *m, const int *f) {
   int h0 = m->f_he[f[0]], h1 = m->f_he[f[1]], h2 = m->f_he[f[2]], h3 = m->f_he[f[3]];
   __m256d a0, a1, a2, b0, b1, b2, c0, c1, c2;
   POS3(x + 3 * TT_IX(to[h0 ^ 1]), x + 3 * TT_IX(to[h1 ^ 1]), x + 3 * TT_IX(to[h2 ^ 1]),
-         x + 3 * TT_IX(to[h3 ^ 1]), a0, a1, a2);
-  POS3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
-         x + 3 * TT_IX(to[h3]), b0, b1, b2);
+       x + 3 * TT_IX(to[h3 ^ 1]), a0, a1, a2);
+  POS3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]), x + 3 * TT_IX(to[h3]),
+       b0, b1, b2);
   POS3(x + 3 * TT_IX(to[nx[h0]]), x + 3 * TT_IX(to[nx[h1]]), x + 3 * TT_IX(to[nx[h2]]),
-         x + 3 * TT_IX(to[nx[h3]]), c0, c1, c2);
+       x + 3 * TT_IX(to[nx[h3]]), c0, c1, c2);
   __m256d u0 = _mm256_sub_pd(b0, a0), u1 = _mm256_sub_pd(b1, a1), u2 = _mm256_sub_pd(b2, a2);
   __m256d w0 = _mm256_sub_pd(c0, a0), w1 = _mm256_sub_pd(c1, a1), w2 = _mm256_sub_pd(c2, a2);
   __m256d n0 = _mm256_sub_pd(_mm256_mul_pd(u1, w2), _mm256_mul_pd(u2, w1));
@@ -174,9 +188,9 @@ TT_HOT double edge4(tt_geom *g, const tt_mesh *m, const int *e) {
   size_t h0 = 2 * TT_IX(e[0]), h1 = 2 * TT_IX(e[1]), h2 = 2 * TT_IX(e[2]), h3 = 2 * TT_IX(e[3]);
   __m256d xa0, xa1, xa2, xb0, xb1, xb2, n10, n11, n12, n20, n21, n22;
   POS3(x + 3 * TT_IX(to[h0 + 1]), x + 3 * TT_IX(to[h1 + 1]), x + 3 * TT_IX(to[h2 + 1]),
-         x + 3 * TT_IX(to[h3 + 1]), xa0, xa1, xa2);
-  POS3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]),
-         x + 3 * TT_IX(to[h3]), xb0, xb1, xb2);
+       x + 3 * TT_IX(to[h3 + 1]), xa0, xa1, xa2);
+  POS3(x + 3 * TT_IX(to[h0]), x + 3 * TT_IX(to[h1]), x + 3 * TT_IX(to[h2]), x + 3 * TT_IX(to[h3]),
+       xb0, xb1, xb2);
   LANES3(fn + TT_FN * TT_IX(fc[h0]), fn + TT_FN * TT_IX(fc[h1]), fn + TT_FN * TT_IX(fc[h2]),
          fn + TT_FN * TT_IX(fc[h3]), n10, n11, n12);
   LANES3(fn + TT_FN * TT_IX(fc[h0 + 1]), fn + TT_FN * TT_IX(fc[h1 + 1]),
@@ -191,10 +205,13 @@ TT_HOT double edge4(tt_geom *g, const tt_mesh *m, const int *e) {
   __m256d b2 = _mm256_sub_pd(_mm256_mul_pd(r0, s1), _mm256_mul_pd(r1, s0));
   const __m256d one = _mm256_set1_pd(1.0), two = _mm256_set1_pd(2.0);
   __m256d side = _mm256_xor_pd(DOT3V(d0, d1, d2, b0, b1, b2), _mm256_set1_pd(-0.0));
-  __m256d gi = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_mul_pd(rr, _mm256_add_pd(two, _mm256_mul_pd(two, c)))));
-  __m256d sg = _mm256_blendv_pd(one, _mm256_set1_pd(-1.0), _mm256_cmp_pd(side, _mm256_setzero_pd(), _CMP_LT_OQ));
-  __m256d hh = _mm256_mul_pd(sg, _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(0.5), rr),
-                                                              _mm256_sqrt_pd(dd)), gi));
+  __m256d gi = _mm256_div_pd(
+      one, _mm256_sqrt_pd(_mm256_mul_pd(rr, _mm256_add_pd(two, _mm256_mul_pd(two, c)))));
+  __m256d sg = _mm256_blendv_pd(one, _mm256_set1_pd(-1.0),
+                                _mm256_cmp_pd(side, _mm256_setzero_pd(), _CMP_LT_OQ));
+  __m256d hh = _mm256_mul_pd(
+      sg,
+      _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(0.5), rr), _mm256_sqrt_pd(dd)), gi));
   double *ed = g->ed;
   double *q0 = ed + TT_ED * TT_IX(e[0]), *q1 = ed + TT_ED * TT_IX(e[1]);
   double *q2 = ed + TT_ED * TT_IX(e[2]), *q3 = ed + TT_ED * TT_IX(e[3]);
@@ -238,12 +255,17 @@ TT_HOT void vertex1(tt_geom *g, const tt_mesh *m, int v) {
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
     const double *f = g->fn + TT_FN * TT_IX(m->he_face[r[k]]);
-    s0 = TT_FMA(f[3], f[0], s0); s1 = TT_FMA(f[3], f[1], s1); s2 = TT_FMA(f[3], f[2], s2);
+    s0 = TT_FMA(f[3], f[0], s0);
+    s1 = TT_FMA(f[3], f[1], s1);
+    s2 = TT_FMA(f[3], f[2], s2);
     a += f[3];
   }
   double il = 1.0 / sqrt(TT_DOT3(s0, s1, s2, s0, s1, s2));
   double *q = g->vn + TT_VN * TT_IX(v);
-  q[0] = s0 * il; q[1] = s1 * il; q[2] = s2 * il; q[3] = a / 3.0;
+  q[0] = s0 * il;
+  q[1] = s1 * il;
+  q[2] = s2 * il;
+  q[3] = a / 3.0;
 }
 
 #if LANES
@@ -252,12 +274,12 @@ TT_HOT void vertex1(tt_geom *g, const tt_mesh *m, int v) {
 static _Alignas(64) const double zero_row[8] = {0, 0, 0, 0, 0, 0, 0, 0};
 
 /* the ring slots of v[0..3] and their degrees, and the largest degree */
-#define RINGS4(m, v)                                                           \
-  const int *r0 = TT_RING(m, (v)[0]), *r1 = TT_RING(m, (v)[1]);                \
-  const int *r2 = TT_RING(m, (v)[2]), *r3 = TT_RING(m, (v)[3]);                \
+#define RINGS4(m, v)                                                                              \
+  const int *r0 = TT_RING(m, (v)[0]), *r1 = TT_RING(m, (v)[1]);                                   \
+  const int *r2 = TT_RING(m, (v)[2]), *r3 = TT_RING(m, (v)[3]);                                   \
   int d0 = (m)->deg[(v)[0]], d1 = (m)->deg[(v)[1]], d2 = (m)->deg[(v)[2]], d3 = (m)->deg[(v)[3]]; \
-  int dm = d0 > d1 ? d0 : d1;                                                  \
-  dm = dm > d2 ? dm : d2;                                                      \
+  int dm = d0 > d1 ? d0 : d1;                                                                     \
+  dm = dm > d2 ? dm : d2;                                                                         \
   dm = dm > d3 ? dm : d3
 
 /* the normals and areas of v[0..3], as vertex1 lane by lane */
@@ -320,22 +342,25 @@ void tt_geom_shape(const tt_geom *g, const tt_mesh *m, int v, double s[6]) {
     double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
     double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
     double p0 = q[3] - nb * nv[0], p1 = q[4] - nb * nv[1], p2 = q[5] - nb * nv[2];
-    s[0] += w * p0 * p0; s[1] += w * p1 * p1; s[2] += w * p2 * p2;
-    s[3] += w * p0 * p1; s[4] += w * p0 * p2; s[5] += w * p1 * p2;
+    s[0] += w * p0 * p0;
+    s[1] += w * p1 * p1;
+    s[2] += w * p2 * p2;
+    s[3] += w * p0 * p1;
+    s[4] += w * p0 * p2;
+    s[5] += w * p1 * p2;
   }
   for (int i = 0; i < 6; i++) s[i] /= nv[3];
 }
 
 /* quadratic form t^T S u of the packed symmetric S */
 static double sform(const double s[6], const double t[3], const double u[3]) {
-  return t[0] * (s[0] * u[0] + s[3] * u[1] + s[4] * u[2])
-       + t[1] * (s[3] * u[0] + s[1] * u[1] + s[5] * u[2])
-       + t[2] * (s[4] * u[0] + s[5] * u[1] + s[2] * u[2]);
+  return t[0] * (s[0] * u[0] + s[3] * u[1] + s[4] * u[2]) +
+         t[1] * (s[3] * u[0] + s[1] * u[1] + s[5] * u[2]) +
+         t[2] * (s[4] * u[0] + s[5] * u[1] + s[2] * u[2]);
 }
 
-void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v,
-                       double *c1, double *c2, double t1[3], double t2[3],
-                       double *hm, double *kg) {
+void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v, double *c1, double *c2,
+                       double t1[3], double t2[3], double *hm, double *kg) {
   double s[6];
   tt_geom_shape(g, m, v, s);
   const double *n = g->vn + TT_VN * v;
@@ -347,7 +372,9 @@ void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v,
   double d = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
   double e1[3] = {a[0] - d * n[0], a[1] - d * n[1], a[2] - d * n[2]};
   double l = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-  e1[0] /= l; e1[1] /= l; e1[2] /= l;
+  e1[0] /= l;
+  e1[1] /= l;
+  e1[2] /= l;
   double e2[3] = {n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2],
                   n[0] * e1[1] - n[1] * e1[0]};
   double saa = sform(s, e1, e1), sbb = sform(s, e2, e2), sab = sform(s, e1, e2);
@@ -356,16 +383,20 @@ void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v,
   if (c1) *c1 = mean + disc;
   if (c2) *c2 = mean - disc;
   if (hm) *hm = mean;
-  if (kg) {  /* K = ((tr S)^2 - tr S^2) / 2, no eigen-decomposition */
+  if (kg) { /* K = ((tr S)^2 - tr S^2) / 2, no eigen-decomposition */
     double tr = s[0] + s[1] + s[2];
-    double tr2 = s[0] * s[0] + s[1] * s[1] + s[2] * s[2]
-               + 2 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+    double tr2 =
+        s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + 2 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
     *kg = 0.5 * (tr * tr - tr2);
   }
   if (t1 || t2) {
     double th = 0.5 * atan2(2 * sab, saa - sbb), c = cos(th), sn = sin(th);
     double u[3] = {c * e1[0] + sn * e2[0], c * e1[1] + sn * e2[1], c * e1[2] + sn * e2[2]};
-    if (t1) { t1[0] = u[0]; t1[1] = u[1]; t1[2] = u[2]; }
+    if (t1) {
+      t1[0] = u[0];
+      t1[1] = u[1];
+      t1[2] = u[2];
+    }
     if (t2) {
       t2[0] = n[1] * u[2] - n[2] * u[1];
       t2[1] = n[2] * u[0] - n[0] * u[2];
@@ -387,8 +418,8 @@ double tt_geom_volume(const tt_mesh *m) {
     const double *a = m->x + 3 * m->he_to[h ^ 1];
     const double *b = m->x + 3 * m->he_to[h];
     const double *c = m->x + 3 * m->he_to[m->he_next[h]];
-    v += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
-       + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return v / 6.0;
 }

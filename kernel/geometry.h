@@ -38,14 +38,14 @@
 #define TT_DOT3(a0, a1, a2, b0, b1, b2) TT_FMA((a0), (b0), TT_FMA((a1), (b1), (a2) * (b2)))
 
 /* layout of the cache rows */
-#define TT_FN 4  /* face:   n[3], area */
-#define TT_ED 8  /* edge:   h_e N_e[3], b_e[3], sign of h_e (+-1), N_f1.N_f2 */
-#define TT_VN 4  /* vertex: N_v[3], A_v */
+#define TT_FN 4 /* face:   n[3], area */
+#define TT_ED 8 /* edge:   h_e N_e[3], b_e[3], sign of h_e (+-1), N_f1.N_f2 */
+#define TT_VN 4 /* vertex: N_v[3], A_v */
 
 typedef struct tt_geom {
-  double *fn;  /* TT_FN nf */
-  double *ed;  /* TT_ED ne */
-  double *vn;  /* TT_VN nv */
+  double *fn; /* TT_FN nf */
+  double *ed; /* TT_ED ne */
+  double *vn; /* TT_VN nv */
 } tt_geom;
 
 int tt_geom_init(tt_geom *g, const tt_mesh *m);
@@ -57,9 +57,8 @@ void tt_geom_update(tt_geom *g, const tt_mesh *m);
 void tt_geom_shape(const tt_geom *g, const tt_mesh *m, int v, double s[6]);
 /* principal curvatures c1 >= c2, directions t1, t2 (may be NULL), mean
 ** H and Gaussian K at v */
-void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v,
-                       double *c1, double *c2, double t1[3], double t2[3],
-                       double *h, double *k);
+void tt_geom_principal(const tt_geom *g, const tt_mesh *m, int v, double *c1, double *c2,
+                       double t1[3], double t2[3], double *h, double *k);
 
 /* total area and enclosed volume (1/6 sum a.(b x c)) from scratch */
 double tt_geom_area(const tt_geom *g, const tt_mesh *m);
@@ -87,7 +86,7 @@ double tt_geom_volume(const tt_mesh *m);
 ** two square roots and one division. |D| comes from D itself, never from
 ** 2 - 2c, so flat hinges give exactly zero.
 */
-#define TT_BATCH 16  /* most vertices per vertex-energy call */
+#define TT_BATCH 16 /* most vertices per vertex-energy call */
 
 /* the rows of faces f[0..n-1] from the positions */
 void tt_geom_faces(tt_geom *g, const tt_mesh *m, const int *f, int n);
@@ -113,8 +112,8 @@ TT_HOT double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
 
 /* the same and sum_e (N_v.h_e N_e)(n.b_e)^2 (A_v n^T S_v n) for the unit
 ** tangent director n */
-TT_HOT void tt_geom_tr_par(const tt_geom *g, const tt_mesh *m, int v,
-                                  const double n[3], double *tr, double *par) {
+TT_HOT void tt_geom_tr_par(const tt_geom *g, const tt_mesh *m, int v, const double n[3], double *tr,
+                           double *par) {
   const double *nv = g->vn + TT_VN * TT_IX(v);
   double t = 0, p = 0;
   const int *r = TT_RING(m, v);
@@ -137,8 +136,8 @@ static inline double tt_geom_2h(const tt_geom *g, const tt_mesh *m, int v) {
 
 /* 2H and H_par = n^T S n for the unit tangent director n; H_perp is
 ** 2H - H_par */
-static inline void tt_geom_2h_par(const tt_geom *g, const tt_mesh *m, int v,
-                                  const double n[3], double *h2, double *hpar) {
+static inline void tt_geom_2h_par(const tt_geom *g, const tt_mesh *m, int v, const double n[3],
+                                  double *h2, double *hpar) {
   double tr, par;
   tt_geom_tr_par(g, m, v, n, &tr, &par);
   *h2 = tr / g->vn[TT_VN * v + 3];

@@ -16,16 +16,18 @@
 
 /* the pattern's director of ring vertex v (dist: graph distances from the
 ** apex at xc) into o; TT_EINVAL when it lies along the normal */
-static int head_director(const tt_sim *s, int v, const double *xc, int pattern,
-                         const int *dist, double o[3]) {
+static int head_director(const tt_sim *s, int v, const double *xc, int pattern, const int *dist,
+                         double o[3]) {
   const double *xv = s->m->x + 3 * v, *n = s->g.vn + TT_VN * v;
   double r[3] = {xc[0] - xv[0], xc[1] - xv[1], xc[2] - xv[2]}, w[3];
   memcpy(w, r, sizeof w);
-  if (pattern == TT_HEAD_RING) {  /* azimuthal: the same-ring neighbour most along N x r */
+  if (pattern == TT_HEAD_RING) { /* azimuthal: the same-ring neighbour most along N x r */
     double az[3] = {n[1] * r[2] - n[2] * r[1], n[2] * r[0] - n[0] * r[2],
                     n[0] * r[1] - n[1] * r[0]};
     double best = 0;
-    w[0] = az[0]; w[1] = az[1]; w[2] = az[2];
+    w[0] = az[0];
+    w[1] = az[1];
+    w[2] = az[2];
     int nb[TT_DEG_MAX], dg = tt_mesh_ring(s->m, v, nb);
     for (int k = 0; k < dg; k++) {
       if (dist[nb[k]] != dist[v]) continue;
@@ -33,14 +35,17 @@ static int head_director(const tt_sim *s, int v, const double *xc, int pattern,
       double e[3] = {xj[0] - xv[0], xj[1] - xv[1], xj[2] - xv[2]};
       double le = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
       double q = (e[0] * az[0] + e[1] * az[1] + e[2] * az[2]) / le;
-      if (q > best) { best = q; memcpy(w, e, sizeof w); }
+      if (q > best) {
+        best = q;
+        memcpy(w, e, sizeof w);
+      }
     }
   }
   return tt_sim_tangent(s, v, w, o);
 }
 
-int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts,
-                int *n, int *bad) {
+int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts, int *n,
+                int *bad) {
   int nv = s->m->nv;
   if (bad) *bad = -1;
   if (apex < 0 || apex >= nv || rings < 0 || !verts || !n) return TT_EINVAL;
@@ -53,9 +58,12 @@ int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts
   int st = TT_OK;
   if (pattern != TT_HEAD_NONE) {
     double *d = malloc(sizeof(double) * 3 * (size_t)nh);
-    if (!d) { free(dist); return TT_ENOMEM; }
+    if (!d) {
+      free(dist);
+      return TT_ENOMEM;
+    }
     const double *xc = s->m->x + 3 * apex;
-    for (int i = 1; i < nh && st == TT_OK; i++) {  /* verts[0] is the apex */
+    for (int i = 1; i < nh && st == TT_OK; i++) { /* verts[0] is the apex */
       if (head_director(s, verts[i], xc, pattern, dist, d + 3 * i) != TT_OK) {
         st = TT_EGEOM;
         if (bad) *bad = verts[i];

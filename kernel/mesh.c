@@ -14,7 +14,9 @@
 /* ---------------------------------------------------------------- */
 /* construction                                                      */
 
-typedef struct { int lo, hi, he; } dedge;  /* directed edge, sort key */
+typedef struct {
+  int lo, hi, he;
+} dedge; /* directed edge, sort key */
 
 static int dedge_cmp(const void *pa, const void *pb) {
   const dedge *a = pa, *b = pb;
@@ -26,7 +28,9 @@ static int dedge_cmp(const void *pa, const void *pb) {
 static tt_mesh *mesh_alloc(int nv, int nf, int ne) {
   tt_mesh *m = calloc(1, sizeof *m);
   if (!m) return NULL;
-  m->nv = nv; m->nf = nf; m->ne = ne;
+  m->nv = nv;
+  m->nf = nf;
+  m->ne = ne;
   m->x = calloc(3 * (size_t)nv, sizeof(double));
   m->he_to = malloc(sizeof(int) * 2 * (size_t)ne);
   m->he_next = malloc(sizeof(int) * 2 * (size_t)ne);
@@ -36,17 +40,16 @@ static tt_mesh *mesh_alloc(int nv, int nf, int ne) {
   m->deg = calloc((size_t)nv, sizeof(int));
   m->tag = calloc((size_t)nv, 1);
   m->ring = malloc(sizeof(int) * TT_DEG_MAX * (size_t)nv);
-  if (!m->x || !m->he_to || !m->he_next || !m->he_face || !m->v_he ||
-      !m->f_he || !m->deg || !m->tag || !m->ring) {
+  if (!m->x || !m->he_to || !m->he_next || !m->he_face || !m->v_he || !m->f_he || !m->deg ||
+      !m->tag || !m->ring) {
     tt_mesh_free(m);
     return NULL;
   }
-  for (size_t i = 0; i < TT_DEG_MAX * (size_t)nv; i++) m->ring[i] = -1;  /* unused slots */
+  for (size_t i = 0; i < TT_DEG_MAX * (size_t)nv; i++) m->ring[i] = -1; /* unused slots */
   return m;
 }
 
-int tt_mesh_new(int nv, const double *x, int nf, const int *faces,
-                tt_mesh **out) {
+int tt_mesh_new(int nv, const double *x, int nf, const int *faces, tt_mesh **out) {
   *out = NULL;
   if (nv < 4 || nf < 4 || (nf & 1) || !x || !faces) return TT_EINVAL;
   for (int i = 0; i < 3 * nf; i++)
@@ -56,28 +59,43 @@ int tt_mesh_new(int nv, const double *x, int nf, const int *faces,
   if (nv - ne + nf != 2) return TT_ETOPO;
   dedge *de = malloc(sizeof *de * 3 * (size_t)nf);
   tt_mesh *m = mesh_alloc(nv, nf, ne);
-  if (!de || !m) { free(de); tt_mesh_free(m); return TT_ENOMEM; }
+  if (!de || !m) {
+    free(de);
+    tt_mesh_free(m);
+    return TT_ENOMEM;
+  }
   memcpy(m->x, x, sizeof(double) * 3 * (size_t)nv);
   for (int f = 0; f < nf; f++)
     for (int k = 0; k < 3; k++) {
       int a = faces[3 * f + k], b = faces[3 * f + (k + 1) % 3];
       dedge *d = &de[3 * f + k];
-      d->lo = a < b ? a : b; d->hi = a < b ? b : a;
-      d->he = 3 * f + k;  /* provisional: face slot */
+      d->lo = a < b ? a : b;
+      d->hi = a < b ? b : a;
+      d->he = 3 * f + k; /* provisional: face slot */
     }
   qsort(de, 3 * (size_t)nf, sizeof *de, dedge_cmp);
   /* each undirected edge must appear exactly twice, once each way */
   int *slot_he = malloc(sizeof(int) * 3 * (size_t)nf);
-  if (!slot_he) { free(de); tt_mesh_free(m); return TT_ENOMEM; }
+  if (!slot_he) {
+    free(de);
+    tt_mesh_free(m);
+    return TT_ENOMEM;
+  }
   int st = TT_OK, e = 0;
   for (int i = 0; i < 3 * nf; i += 2, e++) {
     if (i + 1 >= 3 * nf || dedge_cmp(&de[i], &de[i + 1]) != 0 ||
-        (i + 2 < 3 * nf && dedge_cmp(&de[i], &de[i + 2]) == 0) ||
-        de[i].lo == de[i].hi) { st = TT_ETOPO; break; }
+        (i + 2 < 3 * nf && dedge_cmp(&de[i], &de[i + 2]) == 0) || de[i].lo == de[i].hi) {
+      st = TT_ETOPO;
+      break;
+    }
     int s0 = de[i].he, s1 = de[i + 1].he;
     int a0 = faces[s0], a1 = faces[s1];
-    if (a0 == a1) { st = TT_ETOPO; break; }  /* inconsistent orientation */
-    slot_he[s0] = 2 * e; slot_he[s1] = 2 * e + 1;
+    if (a0 == a1) {
+      st = TT_ETOPO;
+      break;
+    } /* inconsistent orientation */
+    slot_he[s0] = 2 * e;
+    slot_he[s1] = 2 * e + 1;
   }
   if (st == TT_OK && e != ne) st = TT_ETOPO;
   if (st == TT_OK) {
@@ -95,7 +113,10 @@ int tt_mesh_new(int nv, const double *x, int nf, const int *faces,
     }
     /* every vertex used, a single umbrella around it, degree in range */
     for (int v = 0; v < nv && st == TT_OK; v++) {
-      if (m->deg[v] == 0 || m->deg[v] > TT_DEG_MAX) { st = TT_ETOPO; break; }
+      if (m->deg[v] == 0 || m->deg[v] > TT_DEG_MAX) {
+        st = TT_ETOPO;
+        break;
+      }
       int h0 = m->v_he[v], h = h0, n = 0;
       do {
         if (n < TT_DEG_MAX) TT_RING(m, v)[n] = h;
@@ -107,7 +128,10 @@ int tt_mesh_new(int nv, const double *x, int nf, const int *faces,
   }
   free(slot_he);
   free(de);
-  if (st != TT_OK) { tt_mesh_free(m); return st; }
+  if (st != TT_OK) {
+    tt_mesh_free(m);
+    return st;
+  }
   *out = m;
   return TT_OK;
 }
@@ -132,14 +156,21 @@ int tt_mesh_clone(const tt_mesh *m, tt_mesh **out) {
 
 void tt_mesh_free(tt_mesh *m) {
   if (!m) return;
-  free(m->x); free(m->he_to); free(m->he_next); free(m->he_face);
-  free(m->v_he); free(m->f_he); free(m->deg); free(m->tag); free(m->ring);
+  free(m->x);
+  free(m->he_to);
+  free(m->he_next);
+  free(m->he_face);
+  free(m->v_he);
+  free(m->f_he);
+  free(m->deg);
+  free(m->tag);
+  free(m->ring);
   free(m);
 }
 
 size_t tt_mesh_bytes(const tt_mesh *m) {
-  return sizeof *m + (size_t)m->nv * (3 * sizeof(double) + (2 + TT_DEG_MAX) * sizeof(int) + 1)
-       + (size_t)m->ne * 6 * sizeof(int) + (size_t)m->nf * sizeof(int);
+  return sizeof *m + (size_t)m->nv * (3 * sizeof(double) + (2 + TT_DEG_MAX) * sizeof(int) + 1) +
+         (size_t)m->ne * 6 * sizeof(int) + (size_t)m->nf * sizeof(int);
 }
 
 /* ---------------------------------------------------------------- */
@@ -195,19 +226,26 @@ void tt_mesh_flip(tt_mesh *m, int e) {
   int f1 = m->he_face[h], f2 = m->he_face[t];
   /* f1 = (d, c, a): h d->c, h2 c->a, t1 a->d */
   m->he_to[h] = c;
-  m->he_next[h] = h2; m->he_next[h2] = t1; m->he_next[t1] = h;
+  m->he_next[h] = h2;
+  m->he_next[h2] = t1;
+  m->he_next[t1] = h;
   m->he_face[t1] = f1;
   /* f2 = (c, d, b): t c->d, t2 d->b, h1 b->c */
   m->he_to[t] = d;
-  m->he_next[t] = t2; m->he_next[t2] = h1; m->he_next[h1] = t;
+  m->he_next[t] = t2;
+  m->he_next[t2] = h1;
+  m->he_next[h1] = t;
   m->he_face[h1] = f2;
-  m->f_he[f1] = h; m->f_he[f2] = t;
+  m->f_he[f1] = h;
+  m->f_he[f2] = t;
   ring_remove(m, a, h);
   ring_remove(m, b, t);
-  ring_insert_after(m, c, h2, t);  /* c: ..., c->a, c->d, c->b, ... */
-  ring_insert_after(m, d, t2, h);  /* d: ..., d->b, d->c, d->a, ... */
-  m->v_he[a] = TT_RING(m, a)[0]; m->v_he[b] = TT_RING(m, b)[0];
-  m->v_he[c] = TT_RING(m, c)[0]; m->v_he[d] = TT_RING(m, d)[0];
+  ring_insert_after(m, c, h2, t); /* c: ..., c->a, c->d, c->b, ... */
+  ring_insert_after(m, d, t2, h); /* d: ..., d->b, d->c, d->a, ... */
+  m->v_he[a] = TT_RING(m, a)[0];
+  m->v_he[b] = TT_RING(m, b)[0];
+  m->v_he[c] = TT_RING(m, c)[0];
+  m->v_he[d] = TT_RING(m, d)[0];
 }
 
 /* ---------------------------------------------------------------- */
@@ -230,10 +268,17 @@ static void face_normal(const tt_mesh *m, int f, double n[3]) {
   n[1] = u[2] * w[0] - u[0] * w[2];
   n[2] = u[0] * w[1] - u[1] * w[0];
   double l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (l > 0) { n[0] /= l; n[1] /= l; n[2] /= l; }
+  if (l > 0) {
+    n[0] /= l;
+    n[1] /= l;
+    n[2] /= l;
+  }
 }
 
-typedef struct { double x; int v; } xkey;
+typedef struct {
+  double x;
+  int v;
+} xkey;
 static int by_x(const void *pa, const void *pb) {
   double a = ((const xkey *)pa)->x, b = ((const xkey *)pb)->x;
   return a < b ? -1 : a > b;
@@ -243,15 +288,13 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
   int nv = m->nv, nf = m->nf, ne = m->ne, nh = 2 * ne;
   if (msg && len) msg[0] = 0;
   if (nv - ne + nf != 2)
-    return tt_msg(msg, len, TT_ETOPO, "Euler characteristic %d, not 2",
-                nv - ne + nf);
+    return tt_msg(msg, len, TT_ETOPO, "Euler characteristic %d, not 2", nv - ne + nf);
   if (3 * nf != 2 * ne)
-    return tt_msg(msg, len, TT_ETOPO, "3 faces != 2 edges (%d faces, %d edges)",
-                nf, ne);
+    return tt_msg(msg, len, TT_ETOPO, "3 faces != 2 edges (%d faces, %d edges)", nf, ne);
   for (int h = 0; h < nh; h++) {
     int n1 = m->he_next[h];
-    if (n1 < 0 || n1 >= nh || m->he_to[h] < 0 || m->he_to[h] >= nv ||
-        m->he_face[h] < 0 || m->he_face[h] >= nf)
+    if (n1 < 0 || n1 >= nh || m->he_to[h] < 0 || m->he_to[h] >= nv || m->he_face[h] < 0 ||
+        m->he_face[h] >= nf)
       return tt_msg(msg, len, TT_ETOPO, "half-edge %d has an index out of range", h);
     if (m->he_next[m->he_next[n1]] != h)
       return tt_msg(msg, len, TT_ETOPO, "face of half-edge %d is not a triangle", h);
@@ -269,7 +312,11 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
       return tt_msg(msg, len, TT_ETOPO, "face %d: its half-edge lies in another face", f);
   int *cnt = calloc((size_t)nv, sizeof(int));
   int *mark = malloc(sizeof(int) * (size_t)nv);
-  if (!cnt || !mark) { free(cnt); free(mark); return TT_ENOMEM; }
+  if (!cnt || !mark) {
+    free(cnt);
+    free(mark);
+    return TT_ENOMEM;
+  }
   int st = TT_OK;
   for (int h = 0; h < nh; h++) cnt[tt_he_from(m, h)]++;
   for (int v = 0; v < nv; v++) mark[v] = -1;
@@ -291,13 +338,13 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
     } while (h != h0 && n <= cnt[v]);
     if (st != TT_OK) break;
     if (n != cnt[v])
-      st = tt_msg(msg, len, TT_ETOPO, "vertex %d is not a single umbrella (%d of %d edges on its ring)",
-                v, n, cnt[v]);
+      st = tt_msg(msg, len, TT_ETOPO,
+                  "vertex %d is not a single umbrella (%d of %d edges on its ring)", v, n, cnt[v]);
     else if (m->deg[v] != n)
       st = tt_msg(msg, len, TT_ETOPO, "vertex %d: stored degree %d, actual %d", v, m->deg[v], n);
     else if (n < TT_DEG_MIN || n > TT_DEG_MAX)
-      st = tt_msg(msg, len, TT_ETOPO, "vertex %d has degree %d, outside [%d, %d]",
-                v, n, TT_DEG_MIN, TT_DEG_MAX);
+      st = tt_msg(msg, len, TT_ETOPO, "vertex %d has degree %d, outside [%d, %d]", v, n, TT_DEG_MIN,
+                  TT_DEG_MAX);
     else {
       const int *r = TT_RING(m, v);
       for (int k = 0; k < n; k++)
@@ -306,12 +353,14 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
           st = tt_msg(msg, len, TT_ETOPO, "vertex %d: ring entry %d is out of order", v, k);
           break;
         }
-      for (int k = n; k < TT_DEG_MAX && st == TT_OK; k++)  /* the moves rely on it */
+      for (int k = n; k < TT_DEG_MAX && st == TT_OK; k++) /* the moves rely on it */
         if (r[k] != -1)
-          st = tt_msg(msg, len, TT_ETOPO, "vertex %d: unused ring slot %d is %d, not -1", v, k, r[k]);
+          st = tt_msg(msg, len, TT_ETOPO, "vertex %d: unused ring slot %d is %d, not -1", v, k,
+                      r[k]);
     }
   }
-  free(cnt); free(mark);
+  free(cnt);
+  free(mark);
   if (st != TT_OK || !geom) return st;
   for (int v = 0; v < 3 * nv; v++)
     if (!isfinite(m->x[v]))
@@ -320,19 +369,22 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
     int a = m->he_to[2 * e + 1], b = m->he_to[2 * e];
     double l2 = dist2(m->x + 3 * a, m->x + 3 * b);
     if (l2 < TT_TETHER_MIN2 || l2 >= TT_TETHER_MAX2)
-      return tt_msg(msg, len, TT_EGEOM, "tether %d-%d has length %.6f, outside [1, sqrt 3)",
-                  a, b, sqrt(l2));
+      return tt_msg(msg, len, TT_EGEOM, "tether %d-%d has length %.6f, outside [1, sqrt 3)", a, b,
+                    sqrt(l2));
     double n1[3], n2[3];
     face_normal(m, m->he_face[2 * e], n1);
     face_normal(m, m->he_face[2 * e + 1], n2);
     double dot = n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2];
     if (dot < TT_HINGE_MIN)
-      return tt_msg(msg, len, TT_EGEOM, "hinge %d-%d folded: face normals dot %.4f < %.2f",
-                  a, b, dot, TT_HINGE_MIN);
+      return tt_msg(msg, len, TT_EGEOM, "hinge %d-%d folded: face normals dot %.4f < %.2f", a, b,
+                    dot, TT_HINGE_MIN);
   }
   xkey *ord = malloc(sizeof *ord * (size_t)nv);
   if (!ord) return TT_ENOMEM;
-  for (int v = 0; v < nv; v++) { ord[v].x = m->x[3 * v]; ord[v].v = v; }
+  for (int v = 0; v < nv; v++) {
+    ord[v].x = m->x[3 * v];
+    ord[v].v = v;
+  }
   qsort(ord, (size_t)nv, sizeof *ord, by_x);
   for (int i = 0; i < nv && st == TT_OK; i++) {
     const double *p = m->x + 3 * ord[i].v;
@@ -341,7 +393,7 @@ int tt_mesh_check(const tt_mesh *m, int geom, char *msg, size_t len) {
       if (q[0] - p[0] >= 1.0) break;
       if (dist2(p, q) < TT_BEAD2) {
         st = tt_msg(msg, len, TT_EGEOM, "vertices %d and %d are %.6f apart, closer than 1",
-                  ord[i].v, ord[j].v, sqrt(dist2(p, q)));
+                    ord[i].v, ord[j].v, sqrt(dist2(p, q)));
         break;
       }
     }
@@ -364,7 +416,10 @@ int tt_mesh_rings(const tt_mesh *m, int v, int k, int *dist, int *queue) {
     const int *r = TT_RING(m, w);
     for (int j = 0; j < m->deg[w]; j++) {
       int x = m->he_to[r[j]];
-      if (dist[x] < 0) { dist[x] = dist[w] + 1; queue[tail++] = x; }
+      if (dist[x] < 0) {
+        dist[x] = dist[w] + 1;
+        queue[tail++] = x;
+      }
     }
   }
   return tail;

@@ -15,26 +15,26 @@
 
 #define TT_DEG_MIN 3
 /* TT_DEG_MAX (9): the public header */
-#define TT_TETHER_MIN2 1.0   /* squared tether bounds: 1 <= l < sqrt(3) */
+#define TT_TETHER_MIN2 1.0 /* squared tether bounds: 1 <= l < sqrt(3) */
 #define TT_TETHER_MAX2 3.0
-#define TT_BEAD2 1.0         /* squared self-avoidance distance */
-#define TT_HINGE_MIN (-0.5)  /* least dot product of adjacent face normals */
+#define TT_BEAD2 1.0        /* squared self-avoidance distance */
+#define TT_HINGE_MIN (-0.5) /* least dot product of adjacent face normals */
 
 /* build tags (TT_TAG_*): the public header */
 
 typedef struct tt_mesh {
-  int nv, nf, ne;      /* vertices, faces, edges (half-edges: 2 ne) */
-  double *x;           /* 3 nv positions */
-  int *he_to;          /* 2 ne: head vertex of each half-edge */
-  int *he_next;        /* 2 ne: next half-edge in its face */
-  int *he_face;        /* 2 ne: face on the left of each half-edge */
-  int *v_he;           /* nv: one half-edge leaving each vertex */
-  int *f_he;           /* nf: one half-edge of each face */
-  int *deg;            /* nv: vertex degrees */
-  int *ring;           /* TT_DEG_MAX nv: the half-edges leaving each vertex,
+  int nv, nf, ne;     /* vertices, faces, edges (half-edges: 2 ne) */
+  double *x;          /* 3 nv positions */
+  int *he_to;         /* 2 ne: head vertex of each half-edge */
+  int *he_next;       /* 2 ne: next half-edge in its face */
+  int *he_face;       /* 2 ne: face on the left of each half-edge */
+  int *v_he;          /* nv: one half-edge leaving each vertex */
+  int *f_he;          /* nf: one half-edge of each face */
+  int *deg;           /* nv: vertex degrees */
+  int *ring;          /* TT_DEG_MAX nv: the half-edges leaving each vertex,
                           counter-clockwise, first one v_he[v]; the slots
                           beyond the degree hold -1 */
-  unsigned char *tag;  /* nv: TT_TAG_* */
+  unsigned char *tag; /* nv: TT_TAG_* */
 } tt_mesh;
 
 /* an index (never negative) as an array offset: a zero extension, which
@@ -46,17 +46,11 @@ typedef struct tt_mesh {
 #define TT_EDGE(h) ((h) >> 1)
 
 /* tail vertex of half-edge h */
-static inline int tt_he_from(const tt_mesh *m, int h) {
-  return m->he_to[h ^ 1];
-}
+static inline int tt_he_from(const tt_mesh *m, int h) { return m->he_to[h ^ 1]; }
 /* previous half-edge in the face of h (faces are triangles) */
-static inline int tt_he_prev(const tt_mesh *m, int h) {
-  return m->he_next[m->he_next[h]];
-}
+static inline int tt_he_prev(const tt_mesh *m, int h) { return m->he_next[m->he_next[h]]; }
 /* next half-edge leaving the same vertex (counter-clockwise one-ring walk) */
-static inline int tt_he_rot(const tt_mesh *m, int h) {
-  return tt_he_prev(m, h) ^ 1;
-}
+static inline int tt_he_rot(const tt_mesh *m, int h) { return tt_he_prev(m, h) ^ 1; }
 
 /*
 ** Build a mesh from nv positions (3 nv doubles) and nf triangles (3 nf
@@ -65,8 +59,7 @@ static inline int tt_he_rot(const tt_mesh *m, int h) {
 ** Euler characteristic 2 with every degree at most TT_DEG_MAX.
 ** Geometric constraints are not checked here.
 */
-int tt_mesh_new(int nv, const double *x, int nf, const int *faces,
-                tt_mesh **out);
+int tt_mesh_new(int nv, const double *x, int nf, const int *faces, tt_mesh **out);
 int tt_mesh_clone(const tt_mesh *m, tt_mesh **out);
 void tt_mesh_free(tt_mesh *m);
 size_t tt_mesh_bytes(const tt_mesh *m);

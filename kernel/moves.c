@@ -39,10 +39,10 @@
 typedef struct undo {
   int nf, ne, nv, nb;
   int f[MAXF], e[MAXE], v[MAXV];
-  int b[MAXB], bi[MAXB], bj[MAXB];  /* bonds and their ends */
+  int b[MAXB], bi[MAXB], bj[MAXB]; /* bonds and their ends */
   double fn[MAXF * TT_FN], ed[MAXE * TT_ED], vn[MAXV * TT_VN];
   double eb[MAXV], ea[2 * MAXV], dir[3 * MAXV], md[3 * MAXV];
-  double ell[MAXB];                 /* the bonds' new energies (kept on commit) */
+  double ell[MAXB]; /* the bonds' new energies (kept on commit) */
 } undo;
 
 /*
@@ -54,17 +54,17 @@ typedef struct undo {
 */
 typedef struct ctx {
   gsl_rng *rng;
-  tt_cells *cells;          /* queried and updated */
-  tt_cells *mirror;         /* a second list kept in step, or NULL */
-  unsigned *stamp, step;    /* stamps run *stamp + step, + 2 step, ... */
+  tt_cells *cells;       /* queried and updated */
+  tt_cells *mirror;      /* a second list kept in step, or NULL */
+  unsigned *stamp, step; /* stamps run *stamp + step, + 2 step, ... */
   double *e, *area, *volume;
   long long *att, *acc;
-  const int *verts;         /* shift and rotation targets */
-  const int *edges;         /* split: flip targets (serial: all edges) */
+  const int *verts; /* shift and rotation targets */
+  const int *edges; /* split: flip targets (serial: all edges) */
   int nverts, nedges;
-  const signed char *side;  /* split: each vertex's side (-1: in a buffer), or NULL */
-  int me;                   /* split: this half's side */
-  double u[3], off, w, h;   /* split: the slabs (see side_of) */
+  const signed char *side; /* split: each vertex's side (-1: in a buffer), or NULL */
+  int me;                  /* split: this half's side */
+  double u[3], off, w, h;  /* split: the slabs (see side_of) */
 } ctx;
 
 static void ctx_serial(tt_sim *s, ctx *c) {
@@ -89,7 +89,7 @@ static void ctx_serial(tt_sim *s, ctx *c) {
 
 /* recompute the faces f[0..n-1] (their old rows into u) */
 static void redo_faces(tt_sim *s, undo *u, const int *f, int n) {
-  double *o = u->fn + TT_FN * u->nf;  /* the counter stays in a register */
+  double *o = u->fn + TT_FN * u->nf; /* the counter stays in a register */
   for (int i = 0; i < n; i++)
     memcpy(o + TT_FN * i, s->g.fn + TT_FN * TT_IX(f[i]), sizeof(double) * TT_FN);
   memcpy(u->f + u->nf, f, sizeof(int) * (size_t)n);
@@ -125,7 +125,11 @@ static void project(double *n, const double *p, const double *N) {
   double c = p[0] * N[0] + p[1] * N[1] + p[2] * N[2];
   double q0 = p[0] - c * N[0], q1 = p[1] - c * N[1], q2 = p[2] - c * N[2];
   double l = sqrt(q0 * q0 + q1 * q1 + q2 * q2);
-  if (l > 0) { n[0] = q0 / l; n[1] = q1 / l; n[2] = q2 / l; }
+  if (l > 0) {
+    n[0] = q0 / l;
+    n[1] = q1 / l;
+    n[2] = q2 / l;
+  }
 }
 
 /* recompute the normals and areas of v[0..n-1] (n <= TT_BATCH), carry
@@ -226,8 +230,12 @@ static void shift_bonds(tt_sim *s, ctx *c, undo *u, int v, const int *hs, const 
   const tt_mesh *m = s->m;
   int n = 0;
   for (int k = 0; k < d; k++) {
-    u->b[n] = es[2 * k]; u->bi[n] = v; u->bj[n++] = nb[k];
-    u->b[n] = es[2 * k + 1]; u->bi[n] = nb[k]; u->bj[n++] = nb[k + 1 < d ? k + 1 : 0];
+    u->b[n] = es[2 * k];
+    u->bi[n] = v;
+    u->bj[n++] = nb[k];
+    u->b[n] = es[2 * k + 1];
+    u->bi[n] = nb[k];
+    u->bj[n++] = nb[k + 1 < d ? k + 1 : 0];
   }
   unsigned stamp = next_stamp(s, c);
   for (int k = 0; k < d; k++) {
@@ -238,7 +246,9 @@ static void shift_bonds(tt_sim *s, ctx *c, undo *u, int v, const int *hs, const 
       int q = p + j < dw ? p + j : p + j - dw, e = r[q] >> 1;
       if (s->emark[e] == stamp) continue;
       s->emark[e] = stamp;
-      u->b[n] = e; u->bi[n] = w; u->bj[n++] = m->he_to[r[q]];
+      u->b[n] = e;
+      u->bi[n] = w;
+      u->bj[n++] = m->he_to[r[q]];
     }
   }
   u->nb = n;
@@ -271,15 +281,14 @@ static void restore(tt_sim *s, const undo *u) {
 /* change of total area over the faces recomputed so far */
 static double area_delta(const tt_sim *s, const undo *u) {
   double d = 0;
-  for (int i = 0; i < u->nf; i++)
-    d += s->g.fn[TT_FN * u->f[i] + 3] - u->fn[TT_FN * i + 3];
+  for (int i = 0; i < u->nf; i++) d += s->g.fn[TT_FN * u->f[i] + 3] - u->fn[TT_FN * i + 3];
   return d;
 }
 
 static int metropolis(const tt_sim *s, ctx *c, double de) {
   if (de <= 0) return 1;
   double x = s->beta * de;
-  if (x > 745.0) return 0;  /* exp(-x) is below the smallest double */
+  if (x > 745.0) return 0; /* exp(-x) is below the smallest double */
   return tt_rng_uniform(c->rng) < exp(-x);
 }
 
@@ -313,8 +322,8 @@ static double total_delta(tt_sim *s, double dv, double de[TT_NENERGY]) {
 }
 
 static double triple(const double *a, const double *b, const double *c) {
-  return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
-       + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
 /* ---------------------------------------------------------------- */
@@ -376,7 +385,9 @@ TT_HOT int shift(tt_sim *s, ctx *c, int split, int v, const double y[3], int for
     es[2 * k + 1] = m->he_next[hs[k]] >> 1;
     vs[k + 1] = nb[k];
   }
-  xv[0] = y[0]; xv[1] = y[1]; xv[2] = y[2];
+  xv[0] = y[0];
+  xv[1] = y[1];
+  xv[2] = y[2];
   int rej = TT_REJ_HINGE;
   redo_faces(s, &u, fs, d);
   if (!redo_edges(s, &u, es, 2 * d)) goto reject;
@@ -396,7 +407,9 @@ TT_HOT int shift(tt_sim *s, ctx *c, int split, int v, const double y[3], int for
   commit(s, c, &u, de, dv, dE, de_out);
   return TT_ACCEPT;
 reject:
-  xv[0] = xold[0]; xv[1] = xold[1]; xv[2] = xold[2];
+  xv[0] = xold[0];
+  xv[1] = xold[1];
+  xv[2] = xold[2];
   restore(s, &u);
   return rej;
 }
@@ -410,8 +423,7 @@ int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out
 /* ---------------------------------------------------------------- */
 /* director rotation                                                 */
 
-static int rotate(tt_sim *s, ctx *cx, int v, double ang, int force, double thr,
-                  double *de_out) {
+static int rotate(tt_sim *s, ctx *cx, int v, double ang, int force, double thr, double *de_out) {
   if (!s->dir) return TT_REJ_PINNED;
   if (s->pinned[v]) return TT_REJ_PINNED;
   undo u;
@@ -428,12 +440,12 @@ static int rotate(tt_sim *s, ctx *cx, int v, double ang, int force, double thr,
   double *md = s->mdir + 3 * v, mold[3] = {md[0], md[1], md[2]};
   tt_energy_axis(N, n, md);
   double de[TT_NENERGY] = {0, 0, 0, 0, 0, 0}, e[2] = {0, 0};
-  if (s->terms & TT_TERM_ANISO) {  /* the bending energy does not change */
+  if (s->terms & TT_TERM_ANISO) { /* the bending energy does not change */
     tt_energy_aniso(s, v, e);
     de[TT_E_PAR] = e[0] - oa;
     de[TT_E_PERP] = e[1] - ob;
   }
-  if (s->terms & TT_TERM_LL) {  /* the bonds of one vertex: all distinct */
+  if (s->terms & TT_TERM_LL) { /* the bonds of one vertex: all distinct */
     const int *r = TT_RING(s->m, v);
     for (int k = 0, d = s->m->deg[v]; k < d; k++) {
       u.b[k] = r[k] >> 1;
@@ -442,7 +454,7 @@ static int rotate(tt_sim *s, ctx *cx, int v, double ang, int force, double thr,
     u.nb = s->m->deg[v];
     de[TT_E_LL] = tt_energy_bonds_at(s, v, u.b, u.bj, u.nb, u.ell);
   }
-  double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL];  /* no global term moves */
+  double dE = de[TT_E_PAR] + de[TT_E_PERP] + de[TT_E_LL]; /* no global term moves */
   if (!force && !accept(s, cx, dE, thr)) {
     memcpy(n, old, sizeof old);
     memcpy(md, mold, sizeof mold);
@@ -464,7 +476,7 @@ int tt_move_rotate(tt_sim *s, int v, double ang, int force, double *de_out) {
 /* ---------------------------------------------------------------- */
 /* link flip                                                         */
 
-typedef struct topo {  /* the topology entries a flip writes */
+typedef struct topo { /* the topology entries a flip writes */
   int h[6], to[6], next[6], face[6];
   int f_he[2], v_he[4], deg[4], ring[4][TT_DEG_MAX];
 } topo;
@@ -491,10 +503,11 @@ static int flip(tt_sim *s, ctx *cx, int split, int e, int force, double *de_out)
   int a = m->he_to[t], b = m->he_to[h];
   if (s->pinned[a] | s->pinned[b] | s->pinned[c] | s->pinned[d]) return TT_REJ_PINNED;
   if (split && (cx->side[a] != cx->me || cx->side[b] != cx->me || cx->side[c] != cx->me ||
-                   cx->side[d] != cx->me))
+                cx->side[d] != cx->me))
     return TT_REJ_REGION;
-  if (m->deg[a] <= TT_DEG_MIN || m->deg[b] <= TT_DEG_MIN ||
-      m->deg[c] >= TT_DEG_MAX || m->deg[d] >= TT_DEG_MAX) return TT_REJ_DEGREE;
+  if (m->deg[a] <= TT_DEG_MIN || m->deg[b] <= TT_DEG_MIN || m->deg[c] >= TT_DEG_MAX ||
+      m->deg[d] >= TT_DEG_MAX)
+    return TT_REJ_DEGREE;
   if (tt_mesh_find_he(m, c, d) >= 0) return TT_REJ_EXISTS;
 
   int f1 = m->he_face[h], f2 = m->he_face[t];
@@ -507,7 +520,8 @@ static int flip(tt_sim *s, ctx *cx, int split, int e, int force, double *de_out)
     tp.next[i] = m->he_next[hh[i]];
     tp.face[i] = m->he_face[hh[i]];
   }
-  tp.f_he[0] = m->f_he[f1]; tp.f_he[1] = m->f_he[f2];
+  tp.f_he[0] = m->f_he[f1];
+  tp.f_he[1] = m->f_he[f2];
   for (int i = 0; i < 4; i++) {
     tp.v_he[i] = m->v_he[vs[i]];
     tp.deg[i] = m->deg[vs[i]];
@@ -523,7 +537,7 @@ static int flip(tt_sim *s, ctx *cx, int split, int e, int force, double *de_out)
     dv = (triple(xc, xa, xd) + triple(xd, xb, xc) - triple(xa, xb, xc) - triple(xb, xa, xd)) / 6.0;
   }
   tt_mesh_flip(m, e);
-  if (s->ell) {  /* after the flip: the bonds' ends as they are now */
+  if (s->ell) { /* after the flip: the bonds' ends as they are now */
     unsigned stamp = next_stamp(s, cx);
     for (int i = 0; i < 4; i++) collect_bonds(s, &u, vs[i], stamp);
   }
@@ -544,7 +558,8 @@ reject:
     m->he_next[tp.h[i]] = tp.next[i];
     m->he_face[tp.h[i]] = tp.face[i];
   }
-  m->f_he[f1] = tp.f_he[0]; m->f_he[f2] = tp.f_he[1];
+  m->f_he[f1] = tp.f_he[0];
+  m->f_he[f2] = tp.f_he[1];
   for (int i = 0; i < 4; i++) {
     m->v_he[vs[i]] = tp.v_he[i];
     m->deg[vs[i]] = tp.deg[i];
@@ -592,8 +607,8 @@ static long quota(double w, int n) {
 
 typedef struct pending {
   int kind, target;
-  double u[3];  /* shift: the three displacement uniforms; rotate: u[0] */
-  double thr;   /* shift, rotate: the Metropolis threshold */
+  double u[3]; /* shift: the three displacement uniforms; rotate: u[0] */
+  double thr;  /* shift, rotate: the Metropolis threshold */
 } pending;
 
 /* what an attempt reads first (its neighbours' rows come later, in the
@@ -709,7 +724,8 @@ TT_HOT void attempts(tt_sim *s, ctx *c, int split, const long want[TT_NMOVE],
   pending q[AHEAD];
   for (long i = 0; i < total + AHEAD; i++) {
     pending *p = q + i % AHEAD;
-    if (i >= AHEAD - STAGE2 && i + STAGE2 < total + AHEAD) prefetch_ring(s, q + (i + STAGE2) % AHEAD);
+    if (i >= AHEAD - STAGE2 && i + STAGE2 < total + AHEAD)
+      prefetch_ring(s, q + (i + STAGE2) % AHEAD);
     if (i >= AHEAD) run(s, c, split, p);
     if (i < total) draw(s, c, split, plan ? plan[i] : next_kind(want, done), p);
   }
@@ -755,7 +771,7 @@ TT_HOT void attempts(tt_sim *s, ctx *c, int split, const long want[TT_NMOVE],
 ** the serial one. Sweeps with a volume or pressure term (a global
 ** coupling) stay serial.
 */
-#define SPLIT_H 3.5  /* > 2 sqrt 3 */
+#define SPLIT_H 3.5 /* > 2 sqrt 3 */
 
 /* what one half writes as it goes, on cache lines of its own */
 typedef struct half_state {
@@ -766,9 +782,9 @@ typedef struct half_state {
   unsigned stamp;
   unsigned char *plan; /* the kinds of this half's attempts, for plan_want */
   long plan_want[TT_NMOVE];
-  tt_signal sided;     /* this half has the sides of its share of the vertices */
-  tt_signal listed;    /* this half has its targets */
-  tt_signal ran;       /* this half has made its attempts */
+  tt_signal sided;  /* this half has the sides of its share of the vertices */
+  tt_signal listed; /* this half has its targets */
+  tt_signal ran;    /* this half has made its attempts */
   char pad[64];
 } half_state;
 
@@ -831,7 +847,7 @@ static void half(tt_split *p, int k) {
     long q0 = share(p->want[j], a, b);
     me->want[j] = k == 0 ? q0 : a + b > 0 ? p->want[j] - q0 : 0;
   }
-  ctx c = me->c;  /* a local copy: nothing the attempts write can alias it */
+  ctx c = me->c; /* a local copy: nothing the attempts write can alias it */
   attempts(s, &c, 1, me->want, plan_for(&me->plan, me->plan_want, me->want));
   tt_signal_raise(&me->ran, p->gen);
   tt_signal_wait(&p->h[1 - k].ran, p->gen);
@@ -849,8 +865,11 @@ void tt_split_free(tt_split *p) {
   tt_team_free(p->team);
   tt_cells_destroy(&p->cells);
   if (p->rng) gsl_rng_free(p->rng);
-  free(p->side); free(p->verts); free(p->edges);
-  free(p->h[0].plan); free(p->h[1].plan);
+  free(p->side);
+  free(p->verts);
+  free(p->edges);
+  free(p->h[0].plan);
+  free(p->h[1].plan);
   free(p);
 }
 
@@ -885,7 +904,10 @@ int tt_split_new(tt_sim *s, tt_split **out) {
     }
     st = tt_team_new(second_half, p, &p->team);
   }
-  if (st != TT_OK) { tt_split_free(p); return st; }
+  if (st != TT_OK) {
+    tt_split_free(p);
+    return st;
+  }
   *out = p;
   return TT_OK;
 }

@@ -18,9 +18,17 @@
 #include "state.h"
 
 /* why a move was refused (>= 0 means accepted: TT_ACCEPT) */
-enum { TT_ACCEPT = 0, TT_REJ_ENERGY, TT_REJ_PINNED, TT_REJ_TETHER,
-       TT_REJ_BEAD, TT_REJ_HINGE, TT_REJ_DEGREE, TT_REJ_EXISTS,
-       TT_REJ_REGION /* split sweep: it would leave its half's side */ };
+enum {
+  TT_ACCEPT = 0,
+  TT_REJ_ENERGY,
+  TT_REJ_PINNED,
+  TT_REJ_TETHER,
+  TT_REJ_BEAD,
+  TT_REJ_HINGE,
+  TT_REJ_DEGREE,
+  TT_REJ_EXISTS,
+  TT_REJ_REGION /* split sweep: it would leave its half's side */
+};
 
 /*
 ** Propose moving vertex v to y / rotating its director by angle ang /

@@ -48,8 +48,7 @@ static void face_centroid(const tt_mesh *m, int f, double x[3]) {
 /* ---------------------------------------------------------------- */
 /* the body frame                                                    */
 
-int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3],
-                double axis[3]) {
+int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3], double axis[3]) {
   if (!s || !in || !origin || !axis) return TT_EINVAL;
   const tt_mesh *m = s->m;
   double c[3] = {0, 0, 0}, a[3] = {0, 0, 0};
@@ -78,8 +77,7 @@ int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3],
   return TT_OK;
 }
 
-int tt_obs_frame_set(tt_obs_frame *f, const double centre[3],
-                     const double axis[3]) {
+int tt_obs_frame_set(tt_obs_frame *f, const double centre[3], const double axis[3]) {
   if (!f || !centre || !axis) return TT_EINVAL;
   double l = sqrt(dot3(axis, axis));
   if (!(l > 0) || !isfinite(l)) return TT_EINVAL;
@@ -88,7 +86,10 @@ int tt_obs_frame_set(tt_obs_frame *f, const double centre[3],
     f->axis[k] = axis[k] / l;
   }
   double r[3] = {1, 0, 0};
-  if (fabs(f->axis[0]) > cos(0.1)) { r[0] = 0; r[1] = 1; }
+  if (fabs(f->axis[0]) > cos(0.1)) {
+    r[0] = 0;
+    r[1] = 1;
+  }
   double p = dot3(r, f->axis);
   for (int k = 0; k < 3; k++) r[k] -= p * f->axis[k];
   double lr = sqrt(dot3(r, r));
@@ -97,8 +98,7 @@ int tt_obs_frame_set(tt_obs_frame *f, const double centre[3],
   return TT_OK;
 }
 
-void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar,
-                   double *azimuth) {
+void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar, double *azimuth) {
   double d[3] = {x[0] - f->centre[0], x[1] - f->centre[1], x[2] - f->centre[2]};
   double z = dot3(d, f->axis), u = dot3(d, f->ref), w = dot3(d, f->ref2);
   double rho = sqrt(u * u + w * w);
@@ -119,8 +119,7 @@ static int dbl_cmp(const void *pa, const void *pb) {
 
 /* distance from each tube's base ring within the tube (lab[v] = tube
 ** index in [0, n) or -1), over one- and two-ring neighbours */
-static void base_distance(const tt_mesh *m, const int *lab, double *dist,
-                          int *heap, int *pos) {
+static void base_distance(const tt_mesh *m, const int *lab, double *dist, int *heap, int *pos) {
   tt_heap q = {heap, pos, 0, dist};
   for (int v = 0; v < m->nv; v++) {
     dist[v] = INFINITY;
@@ -128,17 +127,18 @@ static void base_distance(const tt_mesh *m, const int *lab, double *dist,
     if (lab[v] < 0) continue;
     const int *r = TT_RING(m, v);
     for (int k = 0; k < m->deg[v]; k++)
-      if (lab[m->he_to[r[k]]] != lab[v]) { dist[v] = 0; break; }
+      if (lab[m->he_to[r[k]]] != lab[v]) {
+        dist[v] = 0;
+        break;
+      }
     if (dist[v] == 0) tt_heap_push(&q, v);
   }
   tt_ring_dijkstra(m, lab, dist, &q);
 }
 
-int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
-                 int n, const int *vtube, const tt_obs_frame *f, double reach,
-                 tt_obs_tube *out) {
-  if (!s || n < 0 || (n > 0 && (!t || !vtube || !f || !out)) || !(reach >= 0))
-    return TT_EINVAL;
+int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t, int n, const int *vtube,
+                 const tt_obs_frame *f, double reach, tt_obs_tube *out) {
+  if (!s || n < 0 || (n > 0 && (!t || !vtube || !f || !out)) || !(reach >= 0)) return TT_EINVAL;
   if (n == 0) return TT_OK;
   const tt_mesh *m = s->m;
   const int nv = m->nv;
@@ -149,7 +149,12 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
   double *grad = calloc(3 * (size_t)nv, sizeof(double));
   double *ang = malloc(sizeof(double) * (size_t)nv);
   if (!lab || !heap || !pos || !dist || !grad || !ang) {
-    free(lab); free(heap); free(pos); free(dist); free(grad); free(ang);
+    free(lab);
+    free(heap);
+    free(pos);
+    free(dist);
+    free(grad);
+    free(ang);
     return TT_ENOMEM;
   }
   for (int v = 0; v < nv; v++) lab[v] = vtube[v] >= 0 && vtube[v] < n ? vtube[v] : -1;
@@ -208,7 +213,12 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
   ** face-to-face scatter of the gradient halves) */
   double *sm = malloc(sizeof(double) * 3 * (size_t)nv);
   if (!sm) {
-    free(lab); free(heap); free(pos); free(dist); free(grad); free(ang);
+    free(lab);
+    free(heap);
+    free(pos);
+    free(dist);
+    free(grad);
+    free(ang);
     return TT_ENOMEM;
   }
   for (int v = 0; v < nv; v++) {
@@ -227,7 +237,10 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
     for (int i = 0; i < n; i++) {
       double L = t[i].length, rc = t[i].radius_c1 > 0 ? t[i].radius_c1 : t[i].radius;
       double t1 = fmax(0.3 * L, 1.5 * rc), t2 = L - 1.7 * rc;
-      if (!(t2 > t1)) { t1 = 0; t2 = L - rc; }
+      if (!(t2 > t1)) {
+        t1 = 0;
+        t2 = L - rc;
+      }
       int nb = 0;
       for (int v = 0; v < nv; v++) {
         if (lab[v] != i || !(dist[v] >= t1 && dist[v] <= t2)) continue;
@@ -246,16 +259,20 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
       }
     }
   }
-  free(lab); free(heap); free(pos); free(dist); free(grad); free(ang);
+  free(lab);
+  free(heap);
+  free(pos);
+  free(dist);
+  free(grad);
+  free(ang);
   return TT_OK;
 }
 
 /* ---------------------------------------------------------------- */
 /* charge near a point                                               */
 
-int tt_obs_charge_near(const tt_mesh *m, const signed char *q,
-                       const double x[3], double radius, int *charge2,
-                       int *nfaces) {
+int tt_obs_charge_near(const tt_mesh *m, const signed char *q, const double x[3], double radius,
+                       int *charge2, int *nfaces) {
   if (!m || !q || !x || !charge2 || !(radius >= 0)) return TT_EINVAL;
   int sum = 0, cnt = 0;
   for (int f = 0; f < m->nf; f++) {
@@ -273,7 +290,9 @@ int tt_obs_charge_near(const tt_mesh *m, const signed char *q,
 /* ---------------------------------------------------------------- */
 /* clusters                                                          */
 
-typedef struct { int size, first, id; } ob_cluster;
+typedef struct {
+  int size, first, id;
+} ob_cluster;
 
 static int cluster_cmp(const void *pa, const void *pb) {
   const ob_cluster *a = pa, *b = pb;
@@ -281,8 +300,8 @@ static int cluster_cmp(const void *pa, const void *pb) {
   return (a->first > b->first) - (a->first < b->first);
 }
 
-int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size,
-                    int max, int *n, int *vcl) {
+int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size, int max, int *n,
+                    int *vcl) {
   if (!m || !on || !n || max < 0 || (max > 0 && !size)) return TT_EINVAL;
   const int nv = m->nv;
   int *lab = malloc(sizeof(int) * (size_t)nv);
@@ -290,7 +309,10 @@ int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size,
   ob_cluster *cl = malloc(sizeof(ob_cluster) * (size_t)nv);
   int *rank = malloc(sizeof(int) * (size_t)nv);
   if (!lab || !queue || !cl || !rank) {
-    free(lab); free(queue); free(cl); free(rank);
+    free(lab);
+    free(queue);
+    free(cl);
+    free(rank);
     return TT_ENOMEM;
   }
   for (int v = 0; v < nv; v++) lab[v] = -1;
@@ -305,7 +327,10 @@ int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size,
       const int *r = TT_RING(m, v);
       for (int k = 0; k < m->deg[v]; k++) {
         int u = m->he_to[r[k]];
-        if (on[u] && lab[u] < 0) { lab[u] = nc; queue[tail++] = u; }
+        if (on[u] && lab[u] < 0) {
+          lab[u] = nc;
+          queue[tail++] = u;
+        }
       }
     }
     cl[nc].size = tail;
@@ -321,6 +346,9 @@ int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size,
   if (vcl)
     for (int v = 0; v < nv; v++) vcl[v] = lab[v] >= 0 ? rank[lab[v]] : -1;
   *n = nc;
-  free(lab); free(queue); free(cl); free(rank);
+  free(lab);
+  free(queue);
+  free(cl);
+  free(rank);
   return TT_OK;
 }

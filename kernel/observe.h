@@ -25,8 +25,7 @@
 ** when the set holds no face or its area vectors cancel (a closed or
 ** symmetric set has no direction).
 */
-int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3],
-                double axis[3]);
+int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3], double axis[3]);
 
 /* the frame angles are measured in */
 /* tt_obs_frame: the public header */
@@ -36,13 +35,11 @@ int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3],
 ** made normal to the axis (the y axis when the axis is within 0.1 rad of
 ** x). TT_EINVAL for a zero or non-finite axis.
 */
-int tt_obs_frame_set(tt_obs_frame *f, const double centre[3],
-                     const double axis[3]);
+int tt_obs_frame_set(tt_obs_frame *f, const double centre[3], const double axis[3]);
 
 /* polar angle of x - centre from the axis in [0, pi], azimuth about it in
 ** [0, 2 pi) (0 for a point on the axis) */
-void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar,
-                   double *azimuth);
+void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar, double *azimuth);
 
 /* what tt_obs_tubes adds to a tube */
 /* tt_obs_tube: the public header */
@@ -71,18 +68,16 @@ void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar,
 ** acos |n . axis| (n the director). TT_EINVAL for bad arguments (n < 0,
 ** t or vtube or f NULL with n > 0, reach negative), TT_ENOMEM.
 */
-int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
-                 int n, const int *vtube, const tt_obs_frame *f, double reach,
-                 tt_obs_tube *out);
+int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t, int n, const int *vtube,
+                 const tt_obs_frame *f, double reach, tt_obs_tube *out);
 
 /*
 ** *charge2 = the sum of q over the faces whose centroid is within radius
 ** of x (half-units); *nfaces (may be NULL) their number. TT_EINVAL for a
 ** negative radius.
 */
-int tt_obs_charge_near(const tt_mesh *m, const signed char *q,
-                       const double x[3], double radius, int *charge2,
-                       int *nfaces);
+int tt_obs_charge_near(const tt_mesh *m, const signed char *q, const double x[3], double radius,
+                       int *charge2, int *nfaces);
 
 /*
 ** Connected components (over edges) of the vertices with on[v] nonzero.
@@ -91,7 +86,7 @@ int tt_obs_charge_near(const tt_mesh *m, const signed char *q,
 ** order (ties by lowest vertex), -1 off the set. TT_EINVAL for max < 0
 ** or size NULL with max > 0, TT_ENOMEM.
 */
-int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size,
-                    int max, int *n, int *vcl);
+int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size, int max, int *n,
+                    int *vcl);
 
 #endif

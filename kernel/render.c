@@ -55,9 +55,9 @@ int tt_render_available(void) {
 
 /* viridis (matplotlib), 9 samples at equal steps, interpolated linearly */
 static void viridis(double t, double c[3]) {
-  static const unsigned char v[9][3] = {
-    {68, 1, 84}, {71, 44, 122}, {59, 81, 139}, {44, 113, 142}, {33, 144, 141},
-    {39, 173, 129}, {92, 200, 99}, {170, 220, 50}, {253, 231, 37}};
+  static const unsigned char v[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},
+                                        {44, 113, 142}, {33, 144, 141}, {39, 173, 129},
+                                        {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
   if (!(t >= 0)) t = 0;
   if (t > 1) t = 1;
   double u = t * 8;
@@ -67,8 +67,8 @@ static void viridis(double t, double c[3]) {
   for (int k = 0; k < 3; k++) c[k] = ((1 - f) * v[i][k] + f * v[i + 1][k]) / 255.0;
 }
 
-static const double ACTIVE[3] = {0.98, 0.82, 0.10};    /* yellow */
-static const double INACTIVE[3] = {0.16, 0.36, 0.82};  /* blue */
+static const double ACTIVE[3] = {0.98, 0.82, 0.10};   /* yellow */
+static const double INACTIVE[3] = {0.16, 0.36, 0.82}; /* blue */
 static const double PLAIN[3] = {0.62, 0.68, 0.78};
 
 static void cross(const double a[3], const double b[3], double c[3]) {
@@ -81,20 +81,40 @@ static double dot(const double a[3], const double b[3]) {
 }
 static void normalize(double a[3]) {
   double l = sqrt(dot(a, a));
-  if (l > 0) { a[0] /= l; a[1] /= l; a[2] /= l; }
+  if (l > 0) {
+    a[0] /= l;
+    a[1] /= l;
+    a[2] /= l;
+  }
 }
 
 /* view direction d (into the scene), screen right r and up u */
 static void camera(int view, double d[3], double r[3], double u[3]) {
   double up[3] = {0, 0, 1};
   switch (view) {
-  case TT_VIEW_FRONT: d[0] = 0; d[1] = 1; d[2] = 0; break;
-  case TT_VIEW_SIDE: d[0] = -1; d[1] = 0; d[2] = 0; break;
-  case TT_VIEW_TOP: d[0] = 0; d[1] = 0; d[2] = -1; up[1] = 1; up[2] = 0; break;
-  default: {
-    double az = -M_PI / 4, el = M_PI / 6;
-    d[0] = -cos(el) * cos(az); d[1] = -cos(el) * sin(az); d[2] = -sin(el);
-  }
+    case TT_VIEW_FRONT:
+      d[0] = 0;
+      d[1] = 1;
+      d[2] = 0;
+      break;
+    case TT_VIEW_SIDE:
+      d[0] = -1;
+      d[1] = 0;
+      d[2] = 0;
+      break;
+    case TT_VIEW_TOP:
+      d[0] = 0;
+      d[1] = 0;
+      d[2] = -1;
+      up[1] = 1;
+      up[2] = 0;
+      break;
+    default: {
+      double az = -M_PI / 4, el = M_PI / 6;
+      d[0] = -cos(el) * cos(az);
+      d[1] = -cos(el) * sin(az);
+      d[2] = -sin(el);
+    }
   }
   cross(d, up, r);
   normalize(r);
@@ -102,7 +122,10 @@ static void camera(int view, double d[3], double r[3], double u[3]) {
   normalize(u);
 }
 
-typedef struct fkey { double depth; int f; } fkey;
+typedef struct fkey {
+  double depth;
+  int f;
+} fkey;
 
 static int far_first(const void *pa, const void *pb) {
   const fkey *a = pa, *b = pb;
@@ -149,26 +172,33 @@ static void colour_bar(cairo_t *cr, int W, int H, double lo, double hi, const ch
   }
 }
 
-int tt_render_png(int nv, const double *x, int nf, const int *faces,
-                  const double *scalar, const unsigned char *active,
-                  const tt_render_opts *o, const char *path,
-                  char *msg, size_t msglen) {
+int tt_render_png(int nv, const double *x, int nf, const int *faces, const double *scalar,
+                  const unsigned char *active, const tt_render_opts *o, const char *path, char *msg,
+                  size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   tt_render_opts def;
-  if (!o) { tt_render_defaults(&def); o = &def; }
+  if (!o) {
+    tt_render_defaults(&def);
+    o = &def;
+  }
   if (!path) return tt_msg(msg, msglen, TT_EINVAL, "render: no path");
   if (nv < 1 || nf < 1 || !x || !faces)
-    return tt_msg(msg, msglen, TT_EINVAL, "%s: nothing to draw (%d vertices, %d faces)", path, nv, nf);
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: nothing to draw (%d vertices, %d faces)", path, nv,
+                  nf);
   if (o->width < 16 || o->width > 8192 || o->height < 16 || o->height > 8192)
-    return tt_msg(msg, msglen, TT_EINVAL, "%s: image size %d x %d outside [16, 8192]", path, o->width, o->height);
-  if (o->view < 0 || o->view >= TT_NVIEW) return tt_msg(msg, msglen, TT_EINVAL, "%s: bad view %d", path, o->view);
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: image size %d x %d outside [16, 8192]", path,
+                  o->width, o->height);
+  if (o->view < 0 || o->view >= TT_NVIEW)
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: bad view %d", path, o->view);
   if (!(o->fill >= 0.1 && o->fill <= 1.0))
     return tt_msg(msg, msglen, TT_EINVAL, "%s: fill %g outside [0.1, 1]", path, o->fill);
   for (int i = 0; i < 3 * nv; i++)
-    if (!isfinite(x[i])) return tt_msg(msg, msglen, TT_EINVAL, "%s: vertex %d is not finite", path, i / 3);
+    if (!isfinite(x[i]))
+      return tt_msg(msg, msglen, TT_EINVAL, "%s: vertex %d is not finite", path, i / 3);
   for (int i = 0; i < 3 * nf; i++)
     if (faces[i] < 0 || faces[i] >= nv)
-      return tt_msg(msg, msglen, TT_EINVAL, "%s: face %d refers to vertex %d of %d", path, i / 3, faces[i], nv);
+      return tt_msg(msg, msglen, TT_EINVAL, "%s: face %d refers to vertex %d of %d", path, i / 3,
+                    faces[i], nv);
 
   int W = o->width, H = o->height;
   double d[3], r[3], u[3];
@@ -179,20 +209,31 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
 
   /* scalar range */
   double lo = o->vmin, hi = o->vmax;
-  if (scalar && !(lo < hi)) {  /* the data's range for the end(s) not given */
+  if (scalar && !(lo < hi)) { /* the data's range for the end(s) not given */
     double dlo = INFINITY, dhi = -INFINITY;
     for (int v = 0; v < nv; v++)
-      if (isfinite(scalar[v])) { if (scalar[v] < dlo) dlo = scalar[v]; if (scalar[v] > dhi) dhi = scalar[v]; }
-    if (!(dlo <= dhi)) { dlo = 0; dhi = 1; }
+      if (isfinite(scalar[v])) {
+        if (scalar[v] < dlo) dlo = scalar[v];
+        if (scalar[v] > dhi) dhi = scalar[v];
+      }
+    if (!(dlo <= dhi)) {
+      dlo = 0;
+      dhi = 1;
+    }
     int has_lo = isfinite(lo), has_hi = isfinite(hi);
     if (!has_lo) lo = dlo;
     if (!has_hi) hi = dhi;
-    if (!(lo < hi)) {  /* one end given beyond the data's other end, or no spread */
+    if (!(lo < hi)) { /* one end given beyond the data's other end, or no spread */
       double w = dhi > dlo ? dhi - dlo : 1;
       if (has_lo && !has_hi) hi = lo + w;
       else if (has_hi && !has_lo) lo = hi - w;
-      else if (!has_lo && !has_hi) { lo = dlo - 0.5; hi = dlo + 0.5; }
-      else { lo = dlo; hi = dhi > dlo ? dhi : dlo + 1; }
+      else if (!has_lo && !has_hi) {
+        lo = dlo - 0.5;
+        hi = dlo + 0.5;
+      } else {
+        lo = dlo;
+        hi = dhi > dlo ? dhi : dlo + 1;
+      }
     }
   }
 
@@ -217,11 +258,13 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
   if (!key) return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
   int nk = 0;
   for (int f = 0; f < nf; f++) {
-    const double *a = x + 3 * faces[3 * f], *b = x + 3 * faces[3 * f + 1], *c = x + 3 * faces[3 * f + 2];
-    double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double *a = x + 3 * faces[3 * f], *b = x + 3 * faces[3 * f + 1],
+                 *c = x + 3 * faces[3 * f + 2];
+    double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+           e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     double n[3];
     cross(e1, e2, n);
-    if (dot(n, d) >= 0) continue;  /* turned away: hidden on a closed surface */
+    if (dot(n, d) >= 0) continue; /* turned away: hidden on a closed surface */
     double g[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
     key[nk].depth = dot(g, d);
     key[nk].f = f;
@@ -274,7 +317,8 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
     cairo_set_source_rgb(cr, base[0] * shade, base[1] * shade, base[2] * shade);
     cairo_fill_preserve(cr);
     if (o->edges) {
-      cairo_set_source_rgb(cr, base[0] * shade * 0.55, base[1] * shade * 0.55, base[2] * shade * 0.55);
+      cairo_set_source_rgb(cr, base[0] * shade * 0.55, base[1] * shade * 0.55,
+                           base[2] * shade * 0.55);
       cairo_set_line_width(cr, 0.6);
     } else {
       cairo_set_line_width(cr, 0.5);
@@ -287,7 +331,10 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
 
   size_t pl = strlen(path);
   char *tmp = malloc(pl + 5);
-  if (!tmp) { cairo_surface_destroy(sf); return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path); }
+  if (!tmp) {
+    cairo_surface_destroy(sf);
+    return tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
+  }
   memcpy(tmp, path, pl);
   memcpy(tmp + pl, ".tmp", 5);
   cairo_status_t cs = cairo_surface_write_to_png(sf, tmp);
@@ -295,9 +342,11 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
   int st = TT_OK;
   if (cs != CAIRO_STATUS_SUCCESS) {
     remove(tmp);
-    st = tt_msg(msg, msglen, TT_EIO, "%s: cannot write the PNG: %s", path, cairo_status_to_string(cs));
+    st = tt_msg(msg, msglen, TT_EIO, "%s: cannot write the PNG: %s", path,
+                cairo_status_to_string(cs));
   } else if (rename(tmp, path) != 0) {
-    st = tt_msg(msg, msglen, TT_EIO, "%s: cannot rename the temporary file into place: %s", path, strerror(errno));
+    st = tt_msg(msg, msglen, TT_EIO, "%s: cannot rename the temporary file into place: %s", path,
+                strerror(errno));
     remove(tmp);
   }
   free(tmp);
@@ -306,12 +355,18 @@ int tt_render_png(int nv, const double *x, int nf, const int *faces,
 
 #else
 
-int tt_render_png(int nv, const double *x, int nf, const int *faces,
-                  const double *scalar, const unsigned char *active,
-                  const tt_render_opts *o, const char *path,
-                  char *msg, size_t msglen) {
-  (void)nv; (void)x; (void)nf; (void)faces; (void)scalar; (void)active; (void)o;
-  return tt_msg(msg, msglen, TT_EINVAL, "%s: the kernel was built without cairo", path ? path : "render");
+int tt_render_png(int nv, const double *x, int nf, const int *faces, const double *scalar,
+                  const unsigned char *active, const tt_render_opts *o, const char *path, char *msg,
+                  size_t msglen) {
+  (void)nv;
+  (void)x;
+  (void)nf;
+  (void)faces;
+  (void)scalar;
+  (void)active;
+  (void)o;
+  return tt_msg(msg, msglen, TT_EINVAL, "%s: the kernel was built without cairo",
+                path ? path : "render");
 }
 
 #endif

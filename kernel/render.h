@@ -33,9 +33,8 @@ int tt_render_available(void);
 ** degrees and elevation 30 degrees. White background. Returns TT_OK,
 ** TT_EINVAL (bad sizes or indices), TT_ENOMEM or TT_EIO with a message.
 */
-int tt_render_png(int nv, const double *x, int nf, const int *faces,
-                  const double *scalar, const unsigned char *active,
-                  const tt_render_opts *o, const char *path,
-                  char *msg, size_t msglen);
+int tt_render_png(int nv, const double *x, int nf, const int *faces, const double *scalar,
+                  const unsigned char *active, const tt_render_opts *o, const char *path, char *msg,
+                  size_t msglen);
 
 #endif

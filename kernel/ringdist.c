@@ -7,8 +7,10 @@
 
 static void heap_swap(tt_heap *q, int i, int j) {
   int a = q->h[i], b = q->h[j];
-  q->h[i] = b; q->h[j] = a;
-  q->pos[b] = i; q->pos[a] = j;
+  q->h[i] = b;
+  q->h[j] = a;
+  q->pos[b] = i;
+  q->pos[a] = j;
 }
 
 static void heap_up(tt_heap *q, int i) {
@@ -32,7 +34,10 @@ static void heap_down(tt_heap *q, int i) {
 }
 
 void tt_heap_push(tt_heap *q, int v) {
-  if (q->pos[v] >= 0) { heap_up(q, q->pos[v]); return; }
+  if (q->pos[v] >= 0) {
+    heap_up(q, q->pos[v]);
+    return;
+  }
   q->h[q->n] = v;
   q->pos[v] = q->n++;
   heap_up(q, q->n - 1);
@@ -40,7 +45,7 @@ void tt_heap_push(tt_heap *q, int v) {
 
 int tt_heap_pop(tt_heap *q) {
   int v = q->h[0];
-  q->pos[v] = -2;  /* done */
+  q->pos[v] = -2; /* done */
   if (--q->n > 0) {
     q->h[0] = q->h[q->n];
     q->pos[q->h[0]] = 0;
@@ -67,7 +72,10 @@ void tt_ring_dijkstra(const tt_mesh *m, const int *lab, double *dist, tt_heap *q
         int u = k2 < 0 ? w : m->he_to[TT_RING(m, w)[k2]];
         if (u == v || lab[u] != lab[v] || pos[u] == -2) continue;
         double nd = dist[v] + dist3(m->x + 3 * v, m->x + 3 * u);
-        if (nd < dist[u]) { dist[u] = nd; tt_heap_push(q, u); }
+        if (nd < dist[u]) {
+          dist[u] = nd;
+          tt_heap_push(q, u);
+        }
       }
     }
   }

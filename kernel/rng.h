@@ -13,7 +13,9 @@
 #include <gsl/gsl_rng.h>
 
 /* the layout of GSL's taus2 state (rng/taus.c) */
-typedef struct { unsigned long s1, s2, s3; } tt_taus_state;
+typedef struct {
+  unsigned long s1, s2, s3;
+} tt_taus_state;
 
 #define TT_TAUS_MASK 0xffffffffUL
 #define TT_TAUS(s, a, b, c, d) \
@@ -41,7 +43,8 @@ static inline double tt_rng_uniform(const gsl_rng *r) {
 static inline unsigned long tt_rng_int(const gsl_rng *r, unsigned long n) {
   if (r->type == gsl_rng_taus2) {
     unsigned scale = (unsigned)(TT_TAUS_MASK / n), k;
-    do k = (unsigned)tt_rng_get(r) / scale; while (k >= n);
+    do k = (unsigned)tt_rng_get(r) / scale;
+    while (k >= n);
     return k;
   }
   return gsl_rng_uniform_int(r, n);

@@ -74,7 +74,10 @@ int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info) {
   double *leg = malloc(sizeof *leg * nleg);
   double *cm = malloc(sizeof *cm * (TT_IX(lmax) + 1) * 2);
   if (!w || !d || !leg || !cm) {
-    free(w); free(d); free(leg); free(cm);
+    free(w);
+    free(d);
+    free(leg);
+    free(cm);
     return TT_ENOMEM;
   }
   for (int v = 0; v < nv; v++)
@@ -85,8 +88,7 @@ int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info) {
   for (int f = 0; f < m->nf; f++) {
     int i[3];
     face_vertices(m, f, i);
-    const double *p = d + 3 * TT_IX(i[0]), *q = d + 3 * TT_IX(i[1]),
-                 *r = d + 3 * TT_IX(i[2]);
+    const double *p = d + 3 * TT_IX(i[0]), *q = d + 3 * TT_IX(i[1]), *r = d + 3 * TT_IX(i[2]);
     double qxr[3];
     cross(q, r, qxr);
     double num = dot(p, qxr);
@@ -102,7 +104,10 @@ int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info) {
   if (!(fabs(in.solid - 4 * M_PI) <= 1e-6 * 4 * M_PI)) st = TT_EGEOM;
   if (info) *info = in;
   if (st != TT_OK) {
-    free(w); free(d); free(leg); free(cm);
+    free(w);
+    free(d);
+    free(leg);
+    free(cm);
     return st;
   }
 
@@ -116,7 +121,10 @@ int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info) {
     if (x > 1) x = 1;
     if (x < -1) x = -1;
     int gs = gsl_sf_legendre_array_e(GSL_SF_LEGENDRE_SPHARM, (size_t)lmax, x, 1.0, leg);
-    if (gs != GSL_SUCCESS) { st = TT_EGSL; break; }
+    if (gs != GSL_SUCCESS) {
+      st = TT_EGSL;
+      break;
+    }
     /* cos(m phi), sin(m phi) from cos phi, sin phi */
     double rho = hypot(p[0], p[1]);
     double c1 = rho > 0 ? p[0] / rho : 1, s1 = rho > 0 ? p[1] / rho : 0;
@@ -129,7 +137,7 @@ int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info) {
     }
     double wu = w[v] * u;
     for (int l = 0; l <= lmax; l++) {
-      double *al = a + l * l + l;  /* a_l0 */
+      double *al = a + l * l + l; /* a_l0 */
       al[0] += wu * leg[gsl_sf_legendre_array_index((size_t)l, 0)];
       for (int mm = 1; mm <= l; mm++) {
         double y = TT_SQRT2 * wu * leg[gsl_sf_legendre_array_index((size_t)l, (size_t)mm)];
@@ -138,7 +146,10 @@ int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info) {
       }
     }
   }
-  free(w); free(d); free(leg); free(cm);
+  free(w);
+  free(d);
+  free(leg);
+  free(cm);
   return st;
 }
 

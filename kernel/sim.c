@@ -20,9 +20,22 @@ void tt_sim_free(tt_sim *s) {
   tt_geom_destroy(&s->g);
   tt_cells_destroy(&s->cells);
   if (s->rng) gsl_rng_free(s->rng);
-  free(s->kappa); free(s->kpar); free(s->kperp); free(s->c_par); free(s->c_perp);
-  free(s->dir); free(s->mdir); free(s->pin_dir); free(s->pinned); free(s->label); free(s->eb); free(s->ea); free(s->ell);
-  free(s->emark); free(s->movable); free(s->plan);
+  free(s->kappa);
+  free(s->kpar);
+  free(s->kperp);
+  free(s->c_par);
+  free(s->c_perp);
+  free(s->dir);
+  free(s->mdir);
+  free(s->pin_dir);
+  free(s->pinned);
+  free(s->label);
+  free(s->eb);
+  free(s->ea);
+  free(s->ell);
+  free(s->emark);
+  free(s->movable);
+  free(s->plan);
   free(s);
 }
 
@@ -30,9 +43,15 @@ int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out) {
   *out = NULL;
   if (!m) return TT_EINVAL;
   int st = tt_mesh_check(m, 1, NULL, 0);
-  if (st != TT_OK) { tt_mesh_free(m); return st; }
+  if (st != TT_OK) {
+    tt_mesh_free(m);
+    return st;
+  }
   tt_sim *s = calloc(1, sizeof *s);
-  if (!s) { tt_mesh_free(m); return TT_ENOMEM; }
+  if (!s) {
+    tt_mesh_free(m);
+    return TT_ENOMEM;
+  }
   s->m = m;
   int nv = m->nv;
   s->kappa = malloc(sizeof(double) * (size_t)nv);
@@ -116,19 +135,40 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
     double *ea = calloc(2 * nv, sizeof(double)), *ell = calloc(ne, sizeof(double));
     double *pin = malloc(sizeof(double) * 3 * nv), *md = calloc(3 * nv, sizeof(double));
     if (!dir || !kpar || !kperp || !c_par || !c_perp || !ea || !ell || !pin || !md) {
-      free(dir); free(kpar); free(kperp); free(c_par); free(c_perp); free(ea); free(ell);
-      free(pin); free(md);
+      free(dir);
+      free(kpar);
+      free(kperp);
+      free(c_par);
+      free(c_perp);
+      free(ea);
+      free(ell);
+      free(pin);
+      free(md);
       return TT_ENOMEM;
     }
-    s->dir = dir; s->mdir = md; s->kpar = kpar; s->kperp = kperp; s->c_par = c_par;
-    s->c_perp = c_perp; s->ea = ea; s->ell = ell; s->pin_dir = pin;
+    s->dir = dir;
+    s->mdir = md;
+    s->kpar = kpar;
+    s->kperp = kperp;
+    s->c_par = c_par;
+    s->c_perp = c_perp;
+    s->ea = ea;
+    s->ell = ell;
+    s->pin_dir = pin;
     for (size_t v = 0; v < nv; v++) {
       random_tangent(s, (int)v, s->dir + 3 * v);
       memcpy(pin + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
     }
   } else if (!nem && s->dir) {
-    free(s->dir); free(s->kpar); free(s->kperp); free(s->c_par); free(s->c_perp);
-    free(s->ea); free(s->ell); free(s->pin_dir); free(s->mdir);
+    free(s->dir);
+    free(s->kpar);
+    free(s->kperp);
+    free(s->c_par);
+    free(s->c_perp);
+    free(s->ea);
+    free(s->ell);
+    free(s->pin_dir);
+    free(s->mdir);
     s->dir = s->mdir = s->kpar = s->kperp = s->c_par = s->c_perp = s->ea = s->ell = NULL;
     s->pin_dir = NULL;
   }

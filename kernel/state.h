@@ -27,8 +27,7 @@ typedef struct tt_sim tt_sim;
 typedef struct tt_split tt_split;
 /* the vertex energies (bending, H_par, H_perp) of v[0..n-1], n <=
 ** TT_BATCH, into e[0][i], e[1][i], e[2][i] */
-typedef void (*tt_vertex_energy_fn)(const tt_sim *s, const int *v, int n,
-                                    double e[3][TT_BATCH]);
+typedef void (*tt_vertex_energy_fn)(const tt_sim *s, const int *v, int n, double e[3][TT_BATCH]);
 
 struct tt_sim {
   tt_mesh *m;
@@ -40,41 +39,41 @@ struct tt_sim {
 
   /* per-vertex parameters; the anisotropic ones only with TT_TERM_ANISO */
   double *kappa, *kpar, *kperp, *c_par, *c_perp;
-  double *dir;              /* 3 nv unit tangent directors, or NULL */
-  double *mdir;             /* 3 nv: N_v x n_v with the directors (the second
+  double *dir;           /* 3 nv unit tangent directors, or NULL */
+  double *mdir;          /* 3 nv: N_v x n_v with the directors (the second
                                tangent axis the LL bonds use), kept with
                                every change of a normal or director */
-  double *pin_dir;          /* 3 nv: frozen directions of pinned vertices
+  double *pin_dir;       /* 3 nv: frozen directions of pinned vertices
                                (with directors); a pinned director is the
                                tangent projection of its frozen direction */
-  unsigned char *pinned;    /* nv: no shift, no rotation, no flip */
-  int *label;               /* nv: zone label that travels with the vertex
+  unsigned char *pinned; /* nv: no shift, no rotation, no flip */
+  int *label;            /* nv: zone label that travels with the vertex
                                (starts as the build tag; set from Lua) */
-  double eps_ll;            /* Lebwohl-Lasher coupling */
-  double kv, v0, dp;        /* volume modulus, target volume, pressure */
-  double beta;              /* 1 / temperature (k_B T = 1 / beta) */
+  double eps_ll;         /* Lebwohl-Lasher coupling */
+  double kv, v0, dp;     /* volume modulus, target volume, pressure */
+  double beta;           /* 1 / temperature (k_B T = 1 / beta) */
 
   /* energy caches and running totals */
-  double *eb;               /* nv: bending energy of each vertex */
-  double *ea;               /* 2 nv: H_par and H_perp energies, or NULL */
-  double *ell;              /* ne: LL energy of each bond, or NULL */
-  double e[TT_NENERGY];     /* running totals */
-  double area;              /* running total of the area */
-  double volume;            /* running total of the volume, kept only while
+  double *eb;           /* nv: bending energy of each vertex */
+  double *ea;           /* 2 nv: H_par and H_perp energies, or NULL */
+  double *ell;          /* ne: LL energy of each bond, or NULL */
+  double e[TT_NENERGY]; /* running totals */
+  double area;          /* running total of the area */
+  double volume;        /* running total of the volume, kept only while
                                a volume or pressure term is on: read it with
                                tt_sim_volume */
 
   /* moves */
-  double sigma;             /* shift: half width of the cube (a0) */
-  double sigma_phi;         /* rotation: half width of the angle (rad) */
-  double weight[TT_NMOVE];  /* attempts per sweep: shift, rotate per N, flip per N_L */
+  double sigma;            /* shift: half width of the cube (a0) */
+  double sigma_phi;        /* rotation: half width of the angle (rad) */
+  double weight[TT_NMOVE]; /* attempts per sweep: shift, rotate per N, flip per N_L */
   long long att[TT_NMOVE], acc[TT_NMOVE];
   long long sweeps;
 
   /* scratch */
-  unsigned *emark;          /* ne: stamps for de-duplicating bonds */
+  unsigned *emark; /* ne: stamps for de-duplicating bonds */
   unsigned stamp;
-  int *movable;             /* unpinned vertices */
+  int *movable; /* unpinned vertices */
   int nmovable;
   int movable_stale;        /* pins changed: rebuild movable before a sweep */
   unsigned char *plan;      /* the kinds of a sweep's attempts, in order, or NULL */

@@ -28,9 +28,9 @@ struct tt_team {
   pthread_t th;
   pthread_mutex_t mx;
   pthread_cond_t cv;
-  atomic_ulong go;    /* generation of the latest start (quit: ~0) */
-  atomic_ulong done;  /* generation of the latest finished job */
-  unsigned long gen;  /* the caller's count of starts */
+  atomic_ulong go;   /* generation of the latest start (quit: ~0) */
+  atomic_ulong done; /* generation of the latest finished job */
+  unsigned long gen; /* the caller's count of starts */
 };
 
 #define QUIT (~0UL)
@@ -64,10 +64,19 @@ int tt_team_new(tt_job_fn fn, void *arg, tt_team **out) {
   t->arg = arg;
   atomic_init(&t->go, 0);
   atomic_init(&t->done, 0);
-  if (pthread_mutex_init(&t->mx, NULL)) { free(t); return TT_ENOMEM; }
-  if (pthread_cond_init(&t->cv, NULL)) { pthread_mutex_destroy(&t->mx); free(t); return TT_ENOMEM; }
+  if (pthread_mutex_init(&t->mx, NULL)) {
+    free(t);
+    return TT_ENOMEM;
+  }
+  if (pthread_cond_init(&t->cv, NULL)) {
+    pthread_mutex_destroy(&t->mx);
+    free(t);
+    return TT_ENOMEM;
+  }
   if (pthread_create(&t->th, NULL, loop, t)) {
-    pthread_cond_destroy(&t->cv); pthread_mutex_destroy(&t->mx); free(t);
+    pthread_cond_destroy(&t->cv);
+    pthread_mutex_destroy(&t->mx);
+    free(t);
     return TT_ENOMEM;
   }
   *out = t;
@@ -83,13 +92,12 @@ static void post(tt_team *t, unsigned long g) {
   pthread_mutex_unlock(&t->mx);
 }
 
-void tt_team_start(tt_team *t) {
-  post(t, ++t->gen);
-}
+void tt_team_start(tt_team *t) { post(t, ++t->gen); }
 
 void tt_team_finish(tt_team *t) {
   for (int i = 0; atomic_load_explicit(&t->done, memory_order_acquire) != t->gen; i++)
-    if (i % WAIT_SPINS == WAIT_SPINS - 1) sched_yield(); else relax();
+    if (i % WAIT_SPINS == WAIT_SPINS - 1) sched_yield();
+    else relax();
 }
 
 void tt_team_free(tt_team *t) {
@@ -109,5 +117,6 @@ void tt_signal_raise(tt_signal *f, unsigned long g) {
 
 void tt_signal_wait(tt_signal *f, unsigned long g) {
   for (int i = 0; atomic_load_explicit(&f->gen, memory_order_acquire) < g; i++)
-    if (i % WAIT_SPINS == WAIT_SPINS - 1) sched_yield(); else relax();
+    if (i % WAIT_SPINS == WAIT_SPINS - 1) sched_yield();
+    else relax();
 }

@@ -38,17 +38,16 @@ int tt_vtu_compressed(void);
 ** without directors). Cell array: charge (Float64). Returns TT_OK,
 ** TT_ENOMEM or TT_EIO (msg says which file and why).
 */
-int tt_vtu_write(const tt_sim *s, const unsigned char *active,
-                 const signed char *face_charge2, const char *path, int ascii,
-                 char *msg, size_t msglen);
+int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char *face_charge2,
+                 const char *path, int ascii, char *msg, size_t msglen);
 
 /*
 ** Write the ParaView collection at path listing n frames: files[i] (as
 ** given, normally relative to the .pvd's directory) at timestep times[i]
 ** (the sweep). Atomic like tt_vtu_write.
 */
-int tt_vtu_write_pvd(const char *path, const char *const *files,
-                     const double *times, int n, char *msg, size_t msglen);
+int tt_vtu_write_pvd(const char *path, const char *const *files, const double *times, int n,
+                     char *msg, size_t msglen);
 
 /* One data array of a frame read back, every value converted to double
 ** (exact for every type the writer uses). */

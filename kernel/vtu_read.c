@@ -22,16 +22,16 @@
 #include <zlib.h>
 #endif
 
-#define ZRATIO 1032u       /* deflate never compresses better than this */
+#define ZRATIO 1032u /* deflate never compresses better than this */
 
 /* ---------------------------------------------------------------- */
 /* reader: the XML scanner                                           */
 
 typedef struct tag {
   char name[32];
-  const char *attr, *attr_end;  /* the attribute text */
-  const char *after;            /* first byte after '>' */
-  int close, empty;             /* </name>, <name/> */
+  const char *attr, *attr_end; /* the attribute text */
+  const char *after;           /* first byte after '>' */
+  int close, empty;            /* </name>, <name/> */
 } tag;
 
 static int is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -77,8 +77,9 @@ static int next_tag(const char **pos, const char *end, tag *t) {
   t->attr = p;
   char quote = 0;
   while (p < end && (quote || *p != '>')) {
-    if (quote) { if (*p == quote) quote = 0; }
-    else if (*p == '"' || *p == '\'') quote = *p;
+    if (quote) {
+      if (*p == quote) quote = 0;
+    } else if (*p == '"' || *p == '\'') quote = *p;
     p++;
   }
   if (p >= end) return -1;
@@ -115,12 +116,19 @@ static int get_attr(const tag *t, const char *key, char *out, size_t outlen) {
     for (const char *c = v0; c < v1; c++) {
       char ch = *c;
       if (ch == '&') {
-        static const struct { const char *e; char c; } ents[] = {
-          {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
+        static const struct {
+          const char *e;
+          char c;
+        } ents[] = {
+            {"&amp;", '&'}, {"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&apos;", '\''}};
         size_t i = 0;
         for (; i < 5; i++) {
           size_t el = strlen(ents[i].e);
-          if ((size_t)(v1 - c) >= el && memcmp(c, ents[i].e, el) == 0) { ch = ents[i].c; c += el - 1; break; }
+          if ((size_t)(v1 - c) >= el && memcmp(c, ents[i].e, el) == 0) {
+            ch = ents[i].c;
+            c += el - 1;
+            break;
+          }
         }
         if (i == 5) return -1;
       }
@@ -155,7 +163,7 @@ enum { S_NONE, S_POINTDATA, S_CELLDATA, S_POINTS, S_CELLS };
 typedef struct rarr {
   char name[TT_VTU_NAME_MAX];
   int sect, type, ncomp;
-  size_t count;        /* values expected */
+  size_t count; /* values expected */
   int appended;
   size_t offset;
   double *v;
@@ -163,10 +171,10 @@ typedef struct rarr {
 
 typedef struct reader {
   const char *path;
-  const unsigned char *data;   /* file contents */
+  const unsigned char *data; /* file contents */
   size_t size;
-  size_t app;                  /* start of appended data, or 0 */
-  int hsize;                   /* 4 or 8 */
+  size_t app; /* start of appended data, or 0 */
+  int hsize;  /* 4 or 8 */
   int zlib;
   char *msg;
   size_t msglen;
@@ -209,7 +217,11 @@ static int parse_ascii(reader *r, rarr *a, const char *p, const char *end) {
 }
 
 static uint64_t hword(const reader *r, const unsigned char *p) {
-  if (r->hsize == 4) { uint32_t v; memcpy(&v, p, 4); return v; }
+  if (r->hsize == 4) {
+    uint32_t v;
+    memcpy(&v, p, 4);
+    return v;
+  }
   uint64_t v;
   memcpy(&v, p, 8);
   return v;
@@ -217,7 +229,8 @@ static uint64_t hword(const reader *r, const unsigned char *p) {
 
 /* decode an appended array: raw [size][bytes] or zlib blocks */
 static int parse_appended(reader *r, rarr *a) {
-  if (!r->app) return corrupt(r, "array '%s' is appended but the file has no appended data", a->name);
+  if (!r->app)
+    return corrupt(r, "array '%s' is appended but the file has no appended data", a->name);
   size_t avail = r->size - r->app;
   if (a->offset >= avail)
     return corrupt(r, "array '%s': offset %zu beyond the end of the file", a->name, a->offset);
@@ -232,7 +245,8 @@ static int parse_appended(reader *r, rarr *a) {
     if (avail < hs) return corrupt(r, "array '%s': header truncated", a->name);
     uint64_t n = hword(r, p);
     if (n != want)
-      return corrupt(r, "array '%s' holds %llu bytes, %zu expected", a->name, (unsigned long long)n, want);
+      return corrupt(r, "array '%s' holds %llu bytes, %zu expected", a->name, (unsigned long long)n,
+                     want);
     if (n > avail - hs) return corrupt(r, "array '%s' is truncated", a->name);
     src = p + hs;
   } else {
@@ -240,12 +254,14 @@ static int parse_appended(reader *r, rarr *a) {
     if (avail < 3 * hs) return corrupt(r, "array '%s': compression header truncated", a->name);
     uint64_t nb = hword(r, p), bs = hword(r, p + hs), last = hword(r, p + 2 * hs);
     if (nb > (avail - 3 * hs) / hs)
-      return corrupt(r, "array '%s': block count %llu does not fit the file", a->name, (unsigned long long)nb);
+      return corrupt(r, "array '%s': block count %llu does not fit the file", a->name,
+                     (unsigned long long)nb);
     if (bs == 0 || last > bs || bs > UINT32_MAX || (nb == 0 && want != 0))
       return corrupt(r, "array '%s': bad compression header", a->name);
     uint64_t total = nb ? (nb - 1) * bs + (last ? last : bs) : 0;
     if (total != want)
-      return corrupt(r, "array '%s' holds %llu bytes, %zu expected", a->name, (unsigned long long)total, want);
+      return corrupt(r, "array '%s' holds %llu bytes, %zu expected", a->name,
+                     (unsigned long long)total, want);
     const unsigned char *cs = p + 3 * hs, *blk = cs + nb * hs;
     size_t left = avail - 3 * hs - nb * hs;
     uint64_t csum = 0;
@@ -253,7 +269,8 @@ static int parse_appended(reader *r, rarr *a) {
       uint64_t c = hword(r, cs + k * hs);
       uint64_t ul = k + 1 < nb || !last ? bs : last;
       if (c == 0 || c > left - csum || ul > (uint64_t)ZRATIO * c + 64)
-        return corrupt(r, "array '%s': compressed block %llu has a bad size", a->name, (unsigned long long)k);
+        return corrupt(r, "array '%s': compressed block %llu has a bad size", a->name,
+                       (unsigned long long)k);
       csum += c;
     }
     raw = malloc(want ? want : 1);
@@ -276,7 +293,10 @@ static int parse_appended(reader *r, rarr *a) {
 #endif
   }
   a->v = malloc(sizeof(double) * (a->count ? a->count : 1));
-  if (!a->v) { free(raw); return tt_msg(r->msg, r->msglen, TT_ENOMEM, "%s: out of memory", r->path); }
+  if (!a->v) {
+    free(raw);
+    return tt_msg(r->msg, r->msglen, TT_ENOMEM, "%s: out of memory", r->path);
+  }
   for (size_t i = 0; i < a->count; i++) a->v[i] = get_value(src, a->type, i);
   free(raw);
   return TT_OK;
@@ -346,7 +366,7 @@ static int parse(reader *r, tt_vtu *out, rarr **arrs, int *narr) {
         sect = t.name[0] == 'P' ? (t.name[5] == 'D' ? S_POINTDATA : S_POINTS)
                                 : (t.name[4] == 'D' ? S_CELLDATA : S_CELLS);
     } else if (!strcmp(t.name, "DataArray")) {
-      if (sect == S_NONE) {  /* e.g. FieldData: not ours, skip its content */
+      if (sect == S_NONE) { /* e.g. FieldData: not ours, skip its content */
         if (!t.empty) {
           const char *q = find(t.after, hend, "</DataArray");
           if (!q) return corrupt(r, "unterminated DataArray");
@@ -383,9 +403,11 @@ static int parse(reader *r, tt_vtu *out, rarr **arrs, int *narr) {
         else return corrupt(r, "unknown Cells array '%s'", x->name);
       }
       x->count = tuples * (size_t)x->ncomp;
-      if (get_attr(&t, "format", v, sizeof v) != 1) return corrupt(r, "array '%s' has no format", x->name);
+      if (get_attr(&t, "format", v, sizeof v) != 1)
+        return corrupt(r, "array '%s' has no format", x->name);
       if (!strcmp(v, "appended")) {
-        long long off = int_attr(&t, "offset", -1, (long long)(r->size < LLONG_MAX ? r->size : LLONG_MAX));
+        long long off =
+            int_attr(&t, "offset", -1, (long long)(r->size < LLONG_MAX ? r->size : LLONG_MAX));
         if (off < 0) return corrupt(r, "array '%s': bad offset", x->name);
         x->appended = 1;
         x->offset = (size_t)off;
@@ -401,24 +423,26 @@ static int parse(reader *r, tt_vtu *out, rarr **arrs, int *narr) {
         if ((st = parse_ascii(r, x, t.after, q)) != TT_OK) return st;
         p = q;
       } else {
-        return corrupt(r, "array '%s': format '%s' is not supported (ascii or appended only)", x->name, v);
+        return corrupt(r, "array '%s': format '%s' is not supported (ascii or appended only)",
+                       x->name, v);
       }
     }
   }
   if (st < 0) return corrupt(r, "malformed XML");
   if (!seen_piece) return corrupt(r, "no Piece");
-  size_t e = r->size;  /* a cut file has lost its closing tag */
+  size_t e = r->size; /* a cut file has lost its closing tag */
   while (e > 0 && is_space(text[e - 1])) e--;
   if (e < 10 || memcmp(text + e - 10, "</VTKFile>", 10))
     return corrupt(r, "the file does not end with </VTKFile> (truncated?)");
-  if (hend < text + r->size) {  /* the appended block: <AppendedData encoding="raw"> _ data */
+  if (hend < text + r->size) { /* the appended block: <AppendedData encoding="raw"> _ data */
     const char *q = hend;
     char enc[8];
     if (next_tag(&q, text + r->size, &t) != 1 || get_attr(&t, "encoding", enc, sizeof enc) != 1)
       return corrupt(r, "malformed AppendedData");
     if (strcmp(enc, "raw")) return corrupt(r, "appended data is not raw (base64 is not supported)");
     while (q < text + r->size && is_space(*q)) q++;
-    if (q >= text + r->size || *q != '_') return corrupt(r, "appended data does not start with '_'");
+    if (q >= text + r->size || *q != '_')
+      return corrupt(r, "appended data does not start with '_'");
     r->app = (size_t)(q + 1 - text);
   }
   for (int i = 0; i < *narr; i++)
@@ -440,25 +464,45 @@ int tt_vtu_read(const char *path, tt_vtu **out, char *msg, size_t msglen) {
   rarr *arrs = calloc(TT_VTU_MAX_ARRAYS + 4, sizeof *arrs);
   tt_vtu *f = calloc(1, sizeof *f);
   int narr = 0;
-  if (!arrs || !f) { st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path); goto out; }
+  if (!arrs || !f) {
+    st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
+    goto out;
+  }
   if ((st = parse(&r, f, &arrs, &narr)) != TT_OK) goto out;
   const rarr *pts = NULL, *conn = NULL, *offs = NULL, *types = NULL;
   int ndata = 0;
   for (int i = 0; i < narr; i++) {
     const rarr *x = &arrs[i];
-    if (x->sect == S_POINTS) { if (pts) { st = corrupt(&r, "two Points arrays"); goto out; } pts = x; }
-    else if (x->sect == S_CELLS) {
+    if (x->sect == S_POINTS) {
+      if (pts) {
+        st = corrupt(&r, "two Points arrays");
+        goto out;
+      }
+      pts = x;
+    } else if (x->sect == S_CELLS) {
       if (!strcmp(x->name, "connectivity")) conn = x;
       else if (!strcmp(x->name, "offsets")) offs = x;
       else types = x;
     } else ndata++;
   }
-  if (!pts || !conn || !offs || !types) { st = corrupt(&r, "missing Points or Cells arrays"); goto out; }
-  if (ndata > TT_VTU_MAX_ARRAYS) { st = corrupt(&r, "too many arrays"); goto out; }
+  if (!pts || !conn || !offs || !types) {
+    st = corrupt(&r, "missing Points or Cells arrays");
+    goto out;
+  }
+  if (ndata > TT_VTU_MAX_ARRAYS) {
+    st = corrupt(&r, "too many arrays");
+    goto out;
+  }
   size_t nv = (size_t)f->nv, nf = (size_t)f->nf;
   for (size_t c = 0; c < nf; c++) {
-    if (types->v[c] != 5) { st = corrupt(&r, "cell %zu is not a triangle (type %g)", c, types->v[c]); goto out; }
-    if (offs->v[c] != 3.0 * (double)(c + 1)) { st = corrupt(&r, "cell %zu: bad offset", c); goto out; }
+    if (types->v[c] != 5) {
+      st = corrupt(&r, "cell %zu is not a triangle (type %g)", c, types->v[c]);
+      goto out;
+    }
+    if (offs->v[c] != 3.0 * (double)(c + 1)) {
+      st = corrupt(&r, "cell %zu: bad offset", c);
+      goto out;
+    }
   }
   for (size_t i = 0; i < 3 * nf; i++)
     if (!(conn->v[i] >= 0 && conn->v[i] < (double)nv)) {
@@ -468,7 +512,10 @@ int tt_vtu_read(const char *path, tt_vtu **out, char *msg, size_t msglen) {
   f->x = malloc(sizeof(double) * 3 * nv);
   f->faces = malloc(sizeof(int) * 3 * nf);
   f->array = calloc((size_t)(ndata ? ndata : 1), sizeof *f->array);
-  if (!f->x || !f->faces || !f->array) { st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path); goto out; }
+  if (!f->x || !f->faces || !f->array) {
+    st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
+    goto out;
+  }
   memcpy(f->x, pts->v, sizeof(double) * 3 * nv);
   for (size_t i = 0; i < 3 * nf; i++) f->faces[i] = (int)conn->v[i];
   for (int pass = 0; pass < 2; pass++)
@@ -486,7 +533,10 @@ out:
   for (int i = 0; i < narr; i++) free(arrs[i].v);
   free(arrs);
   free(data);
-  if (st != TT_OK) { tt_vtu_free(f); return st; }
+  if (st != TT_OK) {
+    tt_vtu_free(f);
+    return st;
+  }
   *out = f;
   return TT_OK;
 }

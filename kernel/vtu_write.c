@@ -19,7 +19,7 @@
 #include <zlib.h>
 #endif
 
-#define BLOCK 32768u       /* uncompressed bytes per zlib block (VTK's default) */
+#define BLOCK 32768u /* uncompressed bytes per zlib block (VTK's default) */
 
 int tt_vtu_compressed(void) {
 #ifdef TT_HAVE_ZLIB
@@ -32,19 +32,32 @@ int tt_vtu_compressed(void) {
 /* ---------------------------------------------------------------- */
 /* growing byte buffer                                               */
 
-typedef struct buf { unsigned char *p; size_t n, cap; int bad; } buf;
+typedef struct buf {
+  unsigned char *p;
+  size_t n, cap;
+  int bad;
+} buf;
 
 static int reserve(buf *b, size_t extra) {
   if (b->bad) return 0;
-  if (extra > SIZE_MAX - b->n) { b->bad = 1; return 0; }
+  if (extra > SIZE_MAX - b->n) {
+    b->bad = 1;
+    return 0;
+  }
   if (b->n + extra <= b->cap) return 1;
   size_t cap = b->cap ? b->cap : 4096;
   while (cap < b->n + extra) {
-    if (cap > SIZE_MAX / 2) { cap = b->n + extra; break; }
+    if (cap > SIZE_MAX / 2) {
+      cap = b->n + extra;
+      break;
+    }
     cap *= 2;
   }
   unsigned char *p = realloc(b->p, cap);
-  if (!p) { b->bad = 1; return 0; }
+  if (!p) {
+    b->bad = 1;
+    return 0;
+  }
   b->p = p;
   b->cap = cap;
   return 1;
@@ -62,8 +75,14 @@ static void bprintf(buf *b, const char *fmt, ...) {
   va_start(ap, fmt);
   int k = vsnprintf(tmp, sizeof tmp, fmt, ap);
   va_end(ap);
-  if (k < 0) { b->bad = 1; return; }
-  if ((size_t)k < sizeof tmp) { bput(b, tmp, (size_t)k); return; }
+  if (k < 0) {
+    b->bad = 1;
+    return;
+  }
+  if ((size_t)k < sizeof tmp) {
+    bput(b, tmp, (size_t)k);
+    return;
+  }
   if (!reserve(b, (size_t)k + 1)) return;
   va_start(ap, fmt);
   vsnprintf((char *)b->p + b->n, (size_t)k + 1, fmt, ap);
@@ -75,12 +94,12 @@ static void bprintf(buf *b, const char *fmt, ...) {
 static void bescape(buf *b, const char *s) {
   for (; *s; s++) {
     switch (*s) {
-    case '&': bput(b, "&amp;", 5); break;
-    case '<': bput(b, "&lt;", 4); break;
-    case '>': bput(b, "&gt;", 4); break;
-    case '"': bput(b, "&quot;", 6); break;
-    case '\'': bput(b, "&apos;", 6); break;
-    default: bput(b, s, 1);
+      case '&': bput(b, "&amp;", 5); break;
+      case '<': bput(b, "&lt;", 4); break;
+      case '>': bput(b, "&gt;", 4); break;
+      case '"': bput(b, "&quot;", 6); break;
+      case '\'': bput(b, "&apos;", 6); break;
+      default: bput(b, s, 1);
     }
   }
 }
@@ -91,9 +110,9 @@ static void bescape(buf *b, const char *s) {
 typedef struct warr {
   const char *name;
   int type, ncomp;
-  size_t count;       /* values (tuples * ncomp) */
+  size_t count; /* values (tuples * ncomp) */
   const void *p;
-  size_t offset;      /* in the appended block */
+  size_t offset; /* in the appended block */
 } warr;
 
 static void encode_raw(buf *app, const warr *a) {
@@ -121,7 +140,8 @@ static void encode_zlib(buf *app, const warr *a) {
     uLong bound = compressBound((uLong)bl);
     if (!reserve(app, bound)) return;
     uLongf dl = bound;
-    if (compress2(app->p + app->n, &dl, src + k * BLOCK, (uLong)bl, Z_DEFAULT_COMPRESSION) != Z_OK) {
+    if (compress2(app->p + app->n, &dl, src + k * BLOCK, (uLong)bl, Z_DEFAULT_COMPRESSION) !=
+        Z_OK) {
       app->bad = 1;
       return;
     }
@@ -135,31 +155,48 @@ static void encode_zlib(buf *app, const warr *a) {
 static void xml_array(buf *x, const warr *a, int ascii) {
   bprintf(x, "        <DataArray type=\"%s\" Name=\"%s\"", tname[a->type], a->name);
   if (a->ncomp > 1) bprintf(x, " NumberOfComponents=\"%d\"", a->ncomp);
-  if (!ascii) { bprintf(x, " format=\"appended\" offset=\"%zu\"/>\n", a->offset); return; }
+  if (!ascii) {
+    bprintf(x, " format=\"appended\" offset=\"%zu\"/>\n", a->offset);
+    return;
+  }
   bprintf(x, " format=\"ascii\">\n");
   int per = a->ncomp > 1 ? a->ncomp : 6;
   for (size_t i = 0; i < a->count; i++) {
     if (i % (size_t)per == 0) bput(x, "          ", 10);
     if (a->type == T_F64) bprintf(x, "%.17g", get_value(a->p, a->type, i));
-    else if (a->type == T_I64) { int64_t v; memcpy(&v, (const char *)a->p + 8 * i, 8); bprintf(x, "%lld", (long long)v); }
-    else bprintf(x, "%.0f", get_value(a->p, a->type, i));
+    else if (a->type == T_I64) {
+      int64_t v;
+      memcpy(&v, (const char *)a->p + 8 * i, 8);
+      bprintf(x, "%lld", (long long)v);
+    } else bprintf(x, "%.0f", get_value(a->p, a->type, i));
     bput(x, (i + 1) % (size_t)per == 0 || i + 1 == a->count ? "\n" : " ", 1);
   }
   bprintf(x, "        </DataArray>\n");
 }
 
-enum { A_ACTIVITY, A_ZONE, A_PINNED, A_KAPPA, A_C_PERP, A_H, A_K, A_C1, A_C2,
-       A_DIRECTOR, A_NORMAL, NPOINT_ARRAYS };
+enum {
+  A_ACTIVITY,
+  A_ZONE,
+  A_PINNED,
+  A_KAPPA,
+  A_C_PERP,
+  A_H,
+  A_K,
+  A_C1,
+  A_C2,
+  A_DIRECTOR,
+  A_NORMAL,
+  NPOINT_ARRAYS
+};
 
-int tt_vtu_write(const tt_sim *s, const unsigned char *active,
-                 const signed char *face_charge2, const char *path, int ascii,
-                 char *msg, size_t msglen) {
+int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char *face_charge2,
+                 const char *path, int ascii, char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!s || !path) return tt_msg(msg, msglen, TT_EINVAL, "vtu: no sim or no path");
   const tt_mesh *m = s->m;
   size_t nv = (size_t)m->nv, nf = (size_t)m->nf;
   unsigned char *act = calloc(nv, 1);
-  double *f64 = malloc(sizeof(double) * nv * 12);  /* kappa cperp H K c1 c2 dir[3] normal[3] */
+  double *f64 = malloc(sizeof(double) * nv * 12); /* kappa cperp H K c1 c2 dir[3] normal[3] */
   double *charge = malloc(sizeof(double) * nf);
   int *faces = malloc(sizeof(int) * 3 * nf);
   int64_t *conn = malloc(sizeof(int64_t) * 3 * nf), *offs = malloc(sizeof(int64_t) * nf);
@@ -170,7 +207,8 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active,
     st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
     goto out;
   }
-  if (active) for (size_t v = 0; v < nv; v++) act[v] = active[v] != 0;
+  if (active)
+    for (size_t v = 0; v < nv; v++) act[v] = active[v] != 0;
   double *kap = f64, *c_perp = f64 + nv, *hh = f64 + 2 * nv, *kk = f64 + 3 * nv;
   double *c1 = f64 + 4 * nv, *c2 = f64 + 5 * nv, *dir = f64 + 6 * nv, *nor = f64 + 9 * nv;
   for (size_t v = 0; v < nv; v++) {
@@ -185,20 +223,23 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active,
   for (size_t f = 0; f < nf; f++) charge[f] = face_charge2 ? 0.5 * face_charge2[f] : 0.0;
   tt_mesh_faces(m, faces);
   for (size_t i = 0; i < 3 * nf; i++) conn[i] = faces[i];
-  for (size_t f = 0; f < nf; f++) { offs[f] = 3 * (int64_t)(f + 1); types[f] = 5; }
+  for (size_t f = 0; f < nf; f++) {
+    offs[f] = 3 * (int64_t)(f + 1);
+    types[f] = 5;
+  }
 
   warr pa[NPOINT_ARRAYS] = {
-    {"activity", T_U8, 1, nv, act, 0},
-    {"zone", T_I32, 1, nv, s->label, 0},
-    {"pinned", T_U8, 1, nv, s->pinned, 0},
-    {"kappa", T_F64, 1, nv, kap, 0},
-    {"cperp", T_F64, 1, nv, c_perp, 0},
-    {"H", T_F64, 1, nv, hh, 0},
-    {"K", T_F64, 1, nv, kk, 0},
-    {"c1", T_F64, 1, nv, c1, 0},
-    {"c2", T_F64, 1, nv, c2, 0},
-    {"director", T_F64, 3, 3 * nv, dir, 0},
-    {"normal", T_F64, 3, 3 * nv, nor, 0},
+      {"activity", T_U8, 1, nv, act, 0},
+      {"zone", T_I32, 1, nv, s->label, 0},
+      {"pinned", T_U8, 1, nv, s->pinned, 0},
+      {"kappa", T_F64, 1, nv, kap, 0},
+      {"cperp", T_F64, 1, nv, c_perp, 0},
+      {"H", T_F64, 1, nv, hh, 0},
+      {"K", T_F64, 1, nv, kk, 0},
+      {"c1", T_F64, 1, nv, c1, 0},
+      {"c2", T_F64, 1, nv, c2, 0},
+      {"director", T_F64, 3, 3 * nv, dir, 0},
+      {"normal", T_F64, 3, 3 * nv, nor, 0},
   };
   warr ca = {"charge", T_F64, 1, nf, charge, 0};
   warr pts = {"Points", T_F64, 3, 3 * nv, m->x, 0};
@@ -223,10 +264,13 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active,
     }
 
   bprintf(&x, "<?xml version=\"1.0\"?>\n");
-  bprintf(&x, "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"%s\" header_type=\"UInt64\"",
-          little_endian() ? "LittleEndian" : "BigEndian");
+  bprintf(
+      &x,
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"%s\" header_type=\"UInt64\"",
+      little_endian() ? "LittleEndian" : "BigEndian");
   if (zlib) bprintf(&x, " compressor=\"vtkZLibDataCompressor\"");
-  bprintf(&x, ">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n", nv, nf);
+  bprintf(&x, ">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
+          nv, nf);
   bprintf(&x, "      <PointData Scalars=\"activity\" Vectors=\"director\" Normals=\"normal\">\n");
   for (int i = 0; i < NPOINT_ARRAYS; i++) xml_array(&x, &pa[i], ascii);
   bprintf(&x, "      </PointData>\n      <CellData Scalars=\"charge\">\n");
@@ -242,26 +286,37 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active,
     bprintf(&x, "\n  </AppendedData>\n");
   }
   bprintf(&x, "</VTKFile>\n");
-  if (x.bad || app.bad) st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory (or compression failed)", path);
+  if (x.bad || app.bad)
+    st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory (or compression failed)", path);
   else st = tt_file_commit(path, x.p, x.n, msg, msglen);
 out:
-  free(act); free(f64); free(charge); free(faces); free(conn); free(offs); free(types);
-  free(app.p); free(x.p);
+  free(act);
+  free(f64);
+  free(charge);
+  free(faces);
+  free(conn);
+  free(offs);
+  free(types);
+  free(app.p);
+  free(x.p);
   return st;
 }
 
-int tt_vtu_write_pvd(const char *path, const char *const *files,
-                     const double *times, int n, char *msg, size_t msglen) {
+int tt_vtu_write_pvd(const char *path, const char *const *files, const double *times, int n,
+                     char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!path || n < 0 || (n > 0 && (!files || !times)))
     return tt_msg(msg, msglen, TT_EINVAL, "pvd: bad arguments");
   for (int i = 0; i < n; i++)
     if (!files[i] || !isfinite(times[i]))
       return tt_msg(msg, msglen, TT_EINVAL, "%s: frame %d has no file name or a non-finite time",
-                  path, i);
+                    path, i);
   buf b = {0};
-  bprintf(&b, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"%s\">\n"
-              "  <Collection>\n", little_endian() ? "LittleEndian" : "BigEndian");
+  bprintf(
+      &b,
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"%s\">\n"
+      "  <Collection>\n",
+      little_endian() ? "LittleEndian" : "BigEndian");
   for (int i = 0; i < n; i++) {
     bprintf(&b, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" file=\"", times[i]);
     bescape(&b, files[i]);

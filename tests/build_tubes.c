@@ -16,22 +16,22 @@
 
 #define BUILD_PI 3.14159265358979323846
 
-#define GR_R_MIN 4.0       /* body radius range */
+#define GR_R_MIN 4.0 /* body radius range */
 #define GR_R_MAX 200.0
-#define GR_TR_MIN 1.0      /* least tube radius */
-#define GR_TR_MAX 0.35     /* most tube radius over body radius */
-#define GR_LEN_MAX 1000.0  /* most tube length */
-#define GR_FLARE_H 1.05    /* rise per flare ring */
-#define GR_FLARE_DR 0.5    /* most inward step per flare ring */
-#define GR_NS 720          /* samples along a ring */
-#define GR_GAP_MIN 0.2     /* the rim clears the tube radius by this much */
-#define GR_NMODE 15        /* most Fourier modes kept of the rim's shape
+#define GR_TR_MIN 1.0     /* least tube radius */
+#define GR_TR_MAX 0.35    /* most tube radius over body radius */
+#define GR_LEN_MAX 1000.0 /* most tube length */
+#define GR_FLARE_H 1.05   /* rise per flare ring */
+#define GR_FLARE_DR 0.5   /* most inward step per flare ring */
+#define GR_NS 720         /* samples along a ring */
+#define GR_GAP_MIN 0.2    /* the rim clears the tube radius by this much */
+#define GR_NMODE \
+  15 /* most Fourier modes kept of the rim's shape
                               (a pentagon: modes 0, 5, 10, 15) */
 
 /* icosahedron corners in the order tubes take them: 0, 9, 2 are pairwise
 ** 116.6 degrees apart, 3 is antipodal to 0 */
-static const int gr_corner[TT_GRAFT_K_MAX] = {0, 9, 2, 3, 7, 5, 10, 8, 11,
-                                              6, 1, 4};
+static const int gr_corner[TT_GRAFT_K_MAX] = {0, 9, 2, 3, 7, 5, 10, 8, 11, 6, 1, 4};
 
 void tt_graft_defaults(tt_graft_opts *o) {
   memset(o, 0, sizeof *o);
@@ -58,7 +58,10 @@ static int gr_sphere(double R, tt_mesh **out, double *radius) {
     st = tt_build_icosphere(nu, &m, &r);
     if (st) return st;
     tt_mesh_free(m);
-    if (fabs(r - R) < bd) { bd = fabs(r - R); best = nu; }
+    if (fabs(r - R) < bd) {
+      bd = fabs(r - R);
+      best = nu;
+    }
   }
   return tt_build_icosphere(best, out, radius);
 }
@@ -85,34 +88,33 @@ static void gr_frame(const double a[3], double u[3], double w[3]) {
 ** K equal arc-length steps, the last one the apex.
 */
 typedef struct {
-  double a[3], u[3], w[3];  /* axis and azimuth frame */
-  int d;           /* graph distance of the rim from the corner */
-  int nrim;        /* rim vertices ... */
-  int *rim;        /* ... their icosphere indices, by azimuth ... */
-  double *az, *p, *z;  /* ... their azimuths, distances from the axis
+  double a[3], u[3], w[3];                         /* axis and azimuth frame */
+  int d;                                           /* graph distance of the rim from the corner */
+  int nrim;                                        /* rim vertices ... */
+  int *rim;                                        /* ... their icosphere indices, by azimuth ... */
+  double *az, *p, *z;                              /* ... their azimuths, distances from the axis
                           and heights */
-  double pmean;    /* mean rim distance from the axis */
-  double fc[2][GR_NMODE + 1], fs[2][GR_NMODE + 1];  /* the rim's distance
+  double pmean;                                    /* mean rim distance from the axis */
+  double fc[2][GR_NMODE + 1], fs[2][GR_NMODE + 1]; /* the rim's distance
                                               from the axis and height,
                                               smoothed */
-  int nmode;       /* modes kept (a third of the rim's vertices at most) */
-  double dz;       /* height of the first ring above the smoothed rim */
-  double r;        /* tube radius */
-  double clear;    /* least distance of a rim vertex from the first ring */
-  double gap;      /* the first ring runs this far inside the rim */
-  double zc;       /* height of the cylinder's start along the axis */
-  double r0mean;   /* mean radius of the first ring */
-  double r0min;    /* least radius of the first ring */
-  int nfl;         /* flare rings */
-  double lfl;      /* slant length of the flare along its mean profile */
-  double lcyl;     /* cylinder length */
-  double h;        /* arc-length step of the cylinder and tip rings */
-  int K;           /* cylinder and tip rings 0..K, ring K the apex */
+  int nmode;     /* modes kept (a third of the rim's vertices at most) */
+  double dz;     /* height of the first ring above the smoothed rim */
+  double r;      /* tube radius */
+  double clear;  /* least distance of a rim vertex from the first ring */
+  double gap;    /* the first ring runs this far inside the rim */
+  double zc;     /* height of the cylinder's start along the axis */
+  double r0mean; /* mean radius of the first ring */
+  double r0min;  /* least radius of the first ring */
+  int nfl;       /* flare rings */
+  double lfl;    /* slant length of the flare along its mean profile */
+  double lcyl;   /* cylinder length */
+  double h;      /* arc-length step of the cylinder and tip rings */
+  int K;         /* cylinder and tip rings 0..K, ring K the apex */
 } gr_tube;
 
 /* axial height, distance from the axis and azimuth of x */
-static void gr_cyl(const gr_tube *t, const double *x, double *z, double *p,
-                   double *az) {
+static void gr_cyl(const gr_tube *t, const double *x, double *z, double *p, double *az) {
   *z = x[0] * t->a[0] + x[1] * t->a[1] + x[2] * t->a[2];
   double xu = x[0] * t->u[0] + x[1] * t->u[1] + x[2] * t->u[2];
   double xw = x[0] * t->w[0] + x[1] * t->w[1] + x[2] * t->w[2];
@@ -190,8 +192,7 @@ static double gr_first_dz(const gr_tube *t) {
 
 /* the cylinder and tip profile at arc length s from the cylinder's start
 ** (height zc): radius and height; returns the tag */
-static int gr_point(const gr_tube *t, double zc, double s, double *rho,
-                    double *z) {
+static int gr_point(const gr_tube *t, double zc, double s, double *rho, double *z) {
   if (s <= t->lcyl) {
     *rho = t->r;
     *z = zc + s;
@@ -203,7 +204,10 @@ static int gr_point(const gr_tube *t, double zc, double s, double *rho,
   return TT_TAG_CAP;
 }
 
-typedef struct { double key; int v; } gr_key;
+typedef struct {
+  double key;
+  int v;
+} gr_key;
 
 static int gr_key_cmp(const void *pa, const void *pb) {
   double a = ((const gr_key *)pa)->key, b = ((const gr_key *)pb)->key;
@@ -217,8 +221,8 @@ static int gr_key_cmp(const void *pa, const void *pb) {
 ** keeps every rim vertex t->clear from the first ring. TT_EINVAL when no
 ** ring clears r, TT_ENOMEM.
 */
-static int gr_rim(const tt_mesh *m, int corner, double r, int *dist,
-                  int *queue, gr_key *key, gr_tube *t) {
+static int gr_rim(const tt_mesh *m, int corner, double r, int *dist, int *queue, gr_key *key,
+                  gr_tube *t) {
   const double *xc = m->x + 3 * corner;
   double l = sqrt(xc[0] * xc[0] + xc[1] * xc[1] + xc[2] * xc[2]);
   for (int k = 0; k < 3; k++) t->a[k] = xc[k] / l;
@@ -233,7 +237,10 @@ static int gr_rim(const tt_mesh *m, int corner, double r, int *dist,
       gr_cyl(t, m->x + 3 * queue[j], &z, &p, NULL);
       pmin = fmin(pmin, p);
     }
-    if (d == 0 || pmin < r + GR_GAP_MIN) { i = j; continue; }
+    if (d == 0 || pmin < r + GR_GAP_MIN) {
+      i = j;
+      continue;
+    }
     int n = j - i;
     t->d = d;
     t->nrim = n;
@@ -282,7 +289,10 @@ static int gr_rim(const tt_mesh *m, int corner, double r, int *dist,
 
 static void gr_free_tubes(gr_tube *tb, int k) {
   for (int t = 0; t < k; t++) {
-    free(tb[t].rim); free(tb[t].az); free(tb[t].p); free(tb[t].z);
+    free(tb[t].rim);
+    free(tb[t].az);
+    free(tb[t].p);
+    free(tb[t].z);
   }
 }
 
@@ -290,25 +300,22 @@ static void gr_free_tubes(gr_tube *tb, int k) {
 ** ring into the cylinder's start linearly) */
 static void gr_flare_at(const gr_tube *t, int j, double ang, double *x) {
   double r0, z0, u = (double)j / t->nfl;
-  gr_first(t, fmod(fmod(ang + BUILD_PI, 2 * BUILD_PI) + 2 * BUILD_PI,
-                   2 * BUILD_PI) - BUILD_PI, &r0, &z0);
+  gr_first(t, fmod(fmod(ang + BUILD_PI, 2 * BUILD_PI) + 2 * BUILD_PI, 2 * BUILD_PI) - BUILD_PI, &r0,
+           &z0);
   double rho = r0 + (t->r - r0) * u, z = z0 + (t->zc - z0) * u;
   double cu = rho * cos(ang), cw = rho * sin(ang);
-  for (int c = 0; c < 3; c++)
-    x[c] = z * t->a[c] + cu * t->u[c] + cw * t->w[c];
+  for (int c = 0; c < 3; c++) x[c] = z * t->a[c] + cu * t->u[c] + cw * t->w[c];
 }
 
 /* perimeter of flare ring j sampled from azimuth phase; the cumulative
 ** length at each sample into cum (GR_NS + 1) when not NULL */
-static double gr_flare_perimeter(const gr_tube *t, int j, double phase,
-                                 double *cum) {
+static double gr_flare_perimeter(const gr_tube *t, int j, double phase, double *cum) {
   double prev[3], cur[3], l = 0;
   gr_flare_at(t, j, phase, prev);
   if (cum) cum[0] = 0;
   for (int i = 1; i <= GR_NS; i++) {
     gr_flare_at(t, j, phase + 2 * BUILD_PI * i / GR_NS, cur);
-    l += sqrt((cur[0] - prev[0]) * (cur[0] - prev[0]) +
-              (cur[1] - prev[1]) * (cur[1] - prev[1]) +
+    l += sqrt((cur[0] - prev[0]) * (cur[0] - prev[0]) + (cur[1] - prev[1]) * (cur[1] - prev[1]) +
               (cur[2] - prev[2]) * (cur[2] - prev[2]));
     if (cum) cum[i] = l;
     memcpy(prev, cur, sizeof cur);
@@ -334,8 +341,8 @@ static int gr_ring_size(const gr_tube *t, int j) {
 
 /* positions and tags of ring j (size vertices from x, the first at
 ** azimuth phase; flare rings at equal arc-length steps) */
-static void gr_ring(const gr_tube *t, int j, int size, double phase,
-                    double *x, unsigned char *tag) {
+static void gr_ring(const gr_tube *t, int j, int size, double phase, double *x,
+                    unsigned char *tag) {
   if (j < t->nfl) {
     double cum[GR_NS + 1];
     double l = gr_flare_perimeter(t, j, phase, cum);
@@ -361,8 +368,7 @@ static void gr_ring(const gr_tube *t, int j, int size, double phase,
       tg = gr_point(t, t->zc, (j - t->nfl) * t->h, &rho, &z);
     }
     double cu = rho * cos(ang), cw = rho * sin(ang);
-    for (int c = 0; c < 3; c++)
-      x[3 * i + c] = z * t->a[c] + cu * t->u[c] + cw * t->w[c];
+    for (int c = 0; c < 3; c++) x[3 * i + c] = z * t->a[c] + cu * t->u[c] + cw * t->w[c];
     tag[i] = (unsigned char)tg;
   }
 }
@@ -371,13 +377,16 @@ static void gr_ring(const gr_tube *t, int j, int size, double phase,
 ** One attempt at the graft on the icosphere m0 (radius R) with the given
 ** collar settings: TT_EGEOM when the result fails the invariants.
 */
-static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
-                    double clear, double gap, tt_mesh **out) {
+static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R, double clear, double gap,
+                    tt_mesh **out) {
   const int k = o->k;
   const double r = o->tube_radius, L = o->tube_length;
   gr_tube tb[TT_GRAFT_K_MAX];
   memset(tb, 0, sizeof tb);
-  for (int t = 0; t < k; t++) { tb[t].clear = clear; tb[t].gap = gap; }
+  for (int t = 0; t < k; t++) {
+    tb[t].clear = clear;
+    tb[t].gap = gap;
+  }
   int nv0 = m0->nv, tip[TT_GRAFT_K_MAX];
   int *dist = malloc(sizeof(int) * (size_t)nv0);
   int *queue = malloc(sizeof(int) * (size_t)nv0);
@@ -392,7 +401,10 @@ static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
   /* owner: t on tube t's cut-out and rim, k + t on the ring just outside
   ** its rim (kept body), -1 elsewhere; no vertex may be claimed twice, so
   ** at least one ring of body separates two rims */
-  for (int v = 0; v < nv0; v++) { owner[v] = -1; map[v] = -1; }
+  for (int v = 0; v < nv0; v++) {
+    owner[v] = -1;
+    map[v] = -1;
+  }
   st = TT_OK;
   for (int t = 0; t < k && st == TT_OK; t++) {
     st = gr_rim(m0, gr_corner[t], r, dist, queue, key, &tb[t]);
@@ -418,7 +430,10 @@ static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
   for (int t = 0; t < k; t++) {
     gr_tube *tu = &tb[t];
     tu->lcyl = L - tu->lfl - 0.5 * BUILD_PI * r;
-    if (tu->lcyl < 1) { st = TT_EINVAL; goto done; }
+    if (tu->lcyl < 1) {
+      st = TT_EINVAL;
+      goto done;
+    }
     double sc = tu->lcyl + 0.5 * BUILD_PI * r;
     tu->K = (int)floor(sc / hmin);
     if (tu->K < 2) tu->K = 2;
@@ -429,7 +444,10 @@ static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
   x = malloc(sizeof(double) * 3 * (size_t)nv);
   tag = calloc((size_t)nv, 1);
   f = malloc(sizeof(int) * 3 * (size_t)nf);
-  if (!x || !tag || !f) { st = TT_ENOMEM; goto done; }
+  if (!x || !tag || !f) {
+    st = TT_ENOMEM;
+    goto done;
+  }
   for (int v = 0; v < nv0; v++)
     if (map[v] >= 0) memcpy(x + 3 * map[v], m0->x + 3 * v, sizeof(double) * 3);
   /* the body's faces outside the cut-outs (none spans a hole: a rim is a
@@ -440,7 +458,9 @@ static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
     int a = tt_he_from(m0, h), b = m0->he_to[h], c = m0->he_to[m0->he_next[h]];
     if (map[a] < 0 || map[b] < 0 || map[c] < 0) continue;
     int *q = f + 3 * nfo++;
-    q[0] = map[a]; q[1] = map[b]; q[2] = map[c];
+    q[0] = map[a];
+    q[1] = map[b];
+    q[2] = map[c];
   }
   /* the tubes: rim to first ring, ring to ring, last ring to apex; each
   ** ring half a step of the ring below on */
@@ -489,8 +509,14 @@ static int gr_build(tt_graft_opts *o, const tt_mesh *m0, double R,
   }
 done:
   gr_free_tubes(tb, k);
-  free(dist); free(queue); free(owner); free(map); free(key);
-  free(x); free(tag); free(f);
+  free(dist);
+  free(queue);
+  free(owner);
+  free(map);
+  free(key);
+  free(x);
+  free(tag);
+  free(f);
   return st;
 }
 
@@ -498,16 +524,14 @@ int tt_build_tubes(tt_graft_opts *o, tt_mesh **out) {
   /* collar settings tried in turn: (least rim clearance, first ring's
   ** inset); the first passes over the tested range but for a few corner
   ** cases that the others catch */
-  static const double try[][2] = {{1.08, 0.3}, {1.1, 0.35}, {1.05, 0.25},
+  static const double try[][2] = {{1.08, 0.3},  {1.1, 0.35}, {1.05, 0.25},
                                   {1.05, 0.35}, {1.1, 0.25}, {1.12, 0.4}};
   if (!out) return TT_EINVAL;
   *out = NULL;
   if (!o || !(o->radius >= GR_R_MIN && o->radius <= GR_R_MAX) || o->k < 0 ||
       o->k > TT_GRAFT_K_MAX ||
-      !(o->tube_radius >= GR_TR_MIN &&
-        o->tube_radius <= GR_TR_MAX * o->radius) ||
-      !(o->tube_length >= 0.5 * BUILD_PI * o->tube_radius &&
-        o->tube_length <= GR_LEN_MAX))
+      !(o->tube_radius >= GR_TR_MIN && o->tube_radius <= GR_TR_MAX * o->radius) ||
+      !(o->tube_length >= 0.5 * BUILD_PI * o->tube_radius && o->tube_length <= GR_LEN_MAX))
     return TT_EINVAL;
   tt_mesh *m0;
   double R;

@@ -11,22 +11,22 @@
 /* Options of the sphere with grafted tubes; tt_graft_defaults fills them. */
 #define TT_GRAFT_K_MAX 12
 typedef struct tt_graft_opts {
-  double radius;       /* body sphere radius, a0, in [4, 200] (default 10;
+  double radius;      /* body sphere radius, a0, in [4, 200] (default 10;
                           the nearest icosphere is used: body_radius) */
-  int k;               /* number of tubes, 0 .. TT_GRAFT_K_MAX (default 1) */
-  double tube_radius;  /* r, a0, in [1, 0.35 radius] (default 2.5) */
-  double tube_length;  /* arc length of each tube's profile from its first
+  int k;              /* number of tubes, 0 .. TT_GRAFT_K_MAX (default 1) */
+  double tube_radius; /* r, a0, in [1, 0.35 radius] (default 2.5) */
+  double tube_length; /* arc length of each tube's profile from its first
                           ring to its tip vertex: flare + cylinder + pi r / 2,
                           a0, at most 1000 (default 12) */
   /* outputs, written by tt_build_tubes */
-  double body_radius;              /* radius of the icosphere used */
-  double axis[TT_GRAFT_K_MAX][3];  /* unit axis of each tube */
-  double base[TT_GRAFT_K_MAX][3];  /* centre of the ring where each tube's
+  double body_radius;             /* radius of the icosphere used */
+  double axis[TT_GRAFT_K_MAX][3]; /* unit axis of each tube */
+  double base[TT_GRAFT_K_MAX][3]; /* centre of the ring where each tube's
                                       cylinder starts (end of the flare) */
-  double rim[TT_GRAFT_K_MAX];      /* mean distance from the axis of the
+  double rim[TT_GRAFT_K_MAX];     /* mean distance from the axis of the
                                       body's rim ring each tube stands on */
-  double flare[TT_GRAFT_K_MAX];    /* arc length of each flare */
-  int tip[TT_GRAFT_K_MAX];         /* index of each tube's tip vertex */
+  double flare[TT_GRAFT_K_MAX];   /* arc length of each flare */
+  int tip[TT_GRAFT_K_MAX];        /* index of each tube's tip vertex */
 } tt_graft_opts;
 
 void tt_graft_defaults(tt_graft_opts *o);

@@ -23,7 +23,9 @@ int fx_brute_check(const tt_mesh *m);
 
 /* coefficients set on every vertex by fx_sphere (the nematic ones only
 ** when a nematic term is on) */
-typedef struct fx_coef { double kappa, kpar, kperp, c_perp, eps_ll; } fx_coef;
+typedef struct fx_coef {
+  double kappa, kpar, kperp, c_perp, eps_ll;
+} fx_coef;
 
 /* icosphere of frequency nu with the given terms switched on (random
 ** directors from the sim's generator) and coefficients c on every vertex */
@@ -37,10 +39,12 @@ double fx_energy_drift(const tt_sim *s);
 void fx_canonical_faces(const tt_mesh *m, int *f);
 
 
-
 /* a copy of every array of the state (positions, topology, caches,
 ** directors, energies) for bit-for-bit comparisons */
-typedef struct fx_snap { size_t n; unsigned char *bytes; } fx_snap;
+typedef struct fx_snap {
+  size_t n;
+  unsigned char *bytes;
+} fx_snap;
 int fx_snapshot(const tt_sim *s, fx_snap *out);
 /* byte offset of the first difference from the snapshot, or -1 */
 long fx_snap_diff(const tt_sim *s, const fx_snap *snap);

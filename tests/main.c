@@ -8,7 +8,10 @@
 #include <stdio.h>
 #include <string.h>
 
-typedef struct { const char *name; int (*fn)(void); } entry;
+typedef struct {
+  const char *name;
+  int (*fn)(void);
+} entry;
 
 static const entry tests[] = {
 #define TT_TEST(name) {#name, test_##name},
@@ -28,7 +31,10 @@ int main(int argc, char **argv) {
     failed += r != 0;
     printf("%s %s\n", r ? "FAIL" : "ok  ", tests[i].name);
   }
-  if (!ran) { fprintf(stderr, "no test matched\n"); return 2; }
+  if (!ran) {
+    fprintf(stderr, "no test matched\n");
+    return 2;
+  }
   printf("%d passed, %d failed\n", ran - failed, failed);
   return failed;
 }

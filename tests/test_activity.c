@@ -67,7 +67,10 @@ int test_activity_rates(void) {
   for (int i = 0; i < n && extra < 10; i++) {
     int v = zone[i], near = v == 0;
     for (int k = 0; k < d; k++) near |= v == nb[k];
-    if (!near) { ASSERT_OK(tt_activity_set(a, s, v, 1)); extra++; }
+    if (!near) {
+      ASSERT_OK(tt_activity_set(a, s, v, 1));
+      extra++;
+    }
   }
   ASSERT(a->nplus == 12);
   double mus[3] = {10.0 / n, 0.3, 50.0};
@@ -96,7 +99,7 @@ int test_activity_rates(void) {
   ASSERT(tt_activity_p_on(a, s, nb[4]) == 0.0 && tt_activity_p_off(a, s, nb[4]) == 0.0);
   /* saturated logistic: mu (A - A0) = +-1e4 gives exact 0 and full rates */
   a->n0plus = 0;
-  a->mu = 1e4 / (12.0 - (n - 12.0) + n);  /* mu (A - A0) = 1e4 */
+  a->mu = 1e4 / (12.0 - (n - 12.0) + n); /* mu (A - A0) = 1e4 */
   ASSERT(tt_activity_p_on(a, s, 0) == 0.0);
   ASSERT_REL(tt_activity_p_off(a, s, 0), (n - 12.0) / n * 3.0 / 5.0, 1e-15);
   a->mu = -a->mu;
@@ -133,9 +136,12 @@ int test_activity_mean_field(void) {
     double sum = 0;
     long count = 0;
     for (int step = 0; step < 40000; step++) {
-      if (step % 2000 == 0) tt_sweep(s);  /* the surface moves a little too */
+      if (step % 2000 == 0) tt_sweep(s); /* the surface moves a little too */
       tt_activity_step(a, s);
-      if (step >= 1000) { sum += a->nplus; count++; }
+      if (step >= 1000) {
+        sum += a->nplus;
+        count++;
+      }
     }
     double mean = sum / count;
     printf("N0+ = %.2f, <N+> = %.3f\n", targets[t], mean);
@@ -167,7 +173,7 @@ int test_activity_energy(void) {
   for (int it = 0; it < 400; it++) {
     tt_sweep(s);
     tt_activity_step(a, s);
-    if (it == 200) {  /* a geometric zone re-applied: z > 0 */
+    if (it == 200) { /* a geometric zone re-applied: z > 0 */
       n = 0;
       for (int v = 0; v < nv; v++)
         if (s->m->x[3 * v + 2] > 0) zone[n++] = v;
@@ -195,7 +201,7 @@ int test_activity_energy(void) {
 int test_activity_rejects(void) {
   tt_sim *s;
   tt_activity *a = (tt_activity *)1;
-  ASSERT_OK(nematic_sphere(2, 1, 0, &s));  /* no anisotropic term */
+  ASSERT_OK(nematic_sphere(2, 1, 0, &s)); /* no anisotropic term */
   int zone[3] = {0, 1, 2}, dup[3] = {0, 1, 1}, bad[2] = {0, 100000};
   ASSERT(tt_activity_new(s, zone, 3, &a) == TT_EINVAL && a == NULL);
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO));
@@ -209,7 +215,7 @@ int test_activity_rejects(void) {
   ASSERT(a->n == 3);
   ASSERT_OK(tt_activity_randomize(a, s, 3));
   ASSERT(a->nplus == 3);
-  ASSERT_OK(tt_activity_set_zone(a, s, zone + 1, 2));  /* 0 leaves */
+  ASSERT_OK(tt_activity_set_zone(a, s, zone + 1, 2)); /* 0 leaves */
   ASSERT(a->nplus == 2 && a->state[0] == 0 && s->c_perp[0] == 0.0);
   tt_activity_free(a);
   tt_activity_free(NULL);

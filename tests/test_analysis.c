@@ -87,8 +87,8 @@ static int check_charges(const tt_sim *s, const char *what, int *np, int *nm) {
   }
   free(q);
   if (st || bad || total != 4 || sum != total)
-    fprintf(stderr, "%s: status %d, total %d (sum %d), %d faces out of range\n",
-            what, st, total, sum, bad);
+    fprintf(stderr, "%s: status %d, total %d (sum %d), %d faces out of range\n", what, st, total,
+            sum, bad);
   ASSERT_OK(st);
   ASSERT(bad == 0);
   ASSERT(total == 4 && sum == 4);
@@ -126,8 +126,7 @@ static double corner(const double *x, int v, int a, int b) {
 
 /* Theta_v, the chart angle of neighbour w (-1: none) and the director's
 ** chart angle at v */
-static void chart(const tt_sim *s, int v, int w, double *theta, double *phiw,
-                  double *u) {
+static void chart(const tt_sim *s, int v, int w, double *theta, double *phiw, double *u) {
   const tt_mesh *m = s->m;
   int nb[TT_DEG_MAX], d = tt_mesh_ring(m, v, nb);
   double th[TT_DEG_MAX], tot = 0;
@@ -160,8 +159,11 @@ static void chart(const tt_sim *s, int v, int w, double *theta, double *phiw,
     for (int t = 0; t < 3; t++) n[t] = (w2 ? -1 : 1) * s->dir[3 * v + t];
     double p = signed_angle(e[0], n, N);
     if (p < 0) p += 2 * PI;
-    if (p >= 2 * PI) p = 0;  /* -0 and below: rounds to 2 pi */
-    if (folded) { f[w2] = p; continue; }
+    if (p >= 2 * PI) p = 0; /* -0 and below: rounds to 2 pi */
+    if (folded) {
+      f[w2] = p;
+      continue;
+    }
     double lo = 0;
     for (int k = 0; k < d; k++) {
       if (p >= ang[k] && p < ang[k + 1]) {
@@ -270,7 +272,9 @@ int test_analysis_charge_random(void) {
       pmax = np > pmax ? np : pmax;
     }
     printf("%s N=%d: random fields, up to %d +1/2 faces of %d\n",
-           mesh < 4 ? "icosphere" : mesh < 6 ? "body plan" : "thin tubes",
+           mesh < 4   ? "icosphere"
+           : mesh < 6 ? "body plan"
+                      : "thin tubes",
            s->m->nv, pmax, s->m->nf);
     /* a constant direction, projected, and its negative */
     signed char *q1 = malloc((size_t)s->m->nf), *q2 = malloc((size_t)s->m->nf);
@@ -289,7 +293,8 @@ int test_analysis_charge_random(void) {
       ASSERT(total == 4);
     }
     ASSERT(memcmp(q1, q2, (size_t)s->m->nf) == 0);
-    free(q1); free(q2);
+    free(q1);
+    free(q2);
     tt_sim_free(s);
   }
   gsl_rng_free(rng);
@@ -330,7 +335,9 @@ int test_analysis_charge_sweeps(void) {
       if (check_direct(s)) return 1;
     }
     printf("%s N=%d after %d sweeps: %d +1/2 and %d -1/2 faces\n",
-           mesh == 0 ? "icosphere" : mesh == 1 ? "body plan" : "thin tubes",
+           mesh == 0   ? "icosphere"
+           : mesh == 1 ? "body plan"
+                       : "thin tubes",
            s->m->nv, mesh < 2 ? 1000 : 200, np, nm);
     if (mesh == 0) ASSERT(np + nm <= 12);
     ASSERT(fx_brute_check(s->m) == 0);
@@ -350,8 +357,8 @@ int test_analysis_charge_sweeps(void) {
 */
 int test_analysis_charge_tetra(void) {
   const int f[] = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
-  const double x[] = {0, 0, 0, 1.2, 0, 0, 0.6, 1.0392304845413264, 0,
-                      0.6, 0.34641016151377546, 0.9797958971132712};
+  const double x[] = {
+      0, 0, 0, 1.2, 0, 0, 0.6, 1.0392304845413264, 0, 0.6, 0.34641016151377546, 0.9797958971132712};
   tt_mesh *m;
   ASSERT_OK(tt_mesh_new(4, x, 4, f, &m));
   tt_sim *s;
@@ -402,8 +409,7 @@ static int load_frame(const char *name, tt_sim **s) {
 ** definition computed the long way.
 */
 int test_analysis_charge_frames(void) {
-  static const char *const names[] = {"overexpress_n2000_31k.tt",
-                                      "overexpress_n1000_41k.tt"};
+  static const char *const names[] = {"overexpress_n2000_31k.tt", "overexpress_n1000_41k.tt"};
   gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
   ASSERT(rng);
   gsl_rng_set(rng, 9);
@@ -436,13 +442,13 @@ int test_analysis_charge_rejects(void) {
   int total = 7;
   ASSERT(tt_face_charges(s, q, &total) == TT_EINVAL && total == 7);
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_LL));
-  ASSERT_OK(tt_face_charges(s, q, NULL));  /* total may be NULL */
+  ASSERT_OK(tt_face_charges(s, q, NULL)); /* total may be NULL */
   ASSERT(tt_face_charges(s, NULL, &total) == TT_EINVAL);
   tt_defect d[4];
   int n = -1;
   ASSERT(tt_defects(s, q, 0, d, 4, &n) == TT_EINVAL);
   ASSERT(tt_defects(s, q, 2.5, NULL, 4, &n) == TT_EINVAL);
-  ASSERT_OK(tt_defects(s, q, 2.5, NULL, 0, &n));  /* count only */
+  ASSERT_OK(tt_defects(s, q, 2.5, NULL, 0, &n)); /* count only */
   ASSERT(n >= 1);
   tt_sim_free(s);
   return 0;
@@ -453,8 +459,7 @@ int test_analysis_charge_rejects(void) {
 
 /* the charged clusters (charge2 != 0) within r of p: their count and
 ** total charge */
-static void near(const tt_defect *d, int nd, const double *p, double r,
-                 int *count, int *charge2) {
+static void near(const tt_defect *d, int nd, const double *p, double r, int *count, int *charge2) {
   *count = *charge2 = 0;
   for (int i = 0; i < nd; i++)
     if (d[i].charge2 && dist(d[i].x, p) <= r) {
@@ -474,7 +479,7 @@ static int defects(const tt_sim *s, tt_defect *d, int *nd) {
   ASSERT(*nd <= 256);
   int sum = 0;
   for (int i = 0; i < *nd; i++) sum += d[i].charge2;
-  ASSERT(sum == 4);  /* clusters partition the charged faces */
+  ASSERT(sum == 4); /* clusters partition the charged faces */
   free(q);
   return 0;
 }
@@ -484,14 +489,18 @@ static int defects(const tt_sim *s, tt_defect *d, int *nd) {
 ** centre c, in c's tangent frame e1, e2, n). Directors that project to
 ** nothing (along the normal) fall back to e1.
 */
-typedef void (*field_fn)(const double rel[3], const double e1[3],
-                         const double e2[3], const double n[3], double d[3]);
+typedef void (*field_fn)(const double rel[3], const double e1[3], const double e2[3],
+                         const double n[3], double d[3]);
 
 static int set_field(tt_sim *s, int c, field_fn fn) {
   const double *xc = s->m->x + 3 * c, *nc = s->g.vn + TT_VN * c;
   double e1[3] = {1, 0, 0}, e2[3];
   double p = dot(e1, nc);
-  if (fabs(p) > 0.9) { e1[0] = 0; e1[1] = 1; p = dot(e1, nc); }
+  if (fabs(p) > 0.9) {
+    e1[0] = 0;
+    e1[1] = 1;
+    p = dot(e1, nc);
+  }
   for (int k = 0; k < 3; k++) e1[k] -= p * nc[k];
   double l = sqrt(dot(e1, e1));
   for (int k = 0; k < 3; k++) e1[k] /= l;
@@ -500,8 +509,7 @@ static int set_field(tt_sim *s, int c, field_fn fn) {
     double rel[3], d[3];
     for (int k = 0; k < 3; k++) rel[k] = s->m->x[3 * v + k] - xc[k];
     fn(rel, e1, e2, nc, d);
-    if (v == c || tt_sim_set_director(s, v, d) != TT_OK)
-      ASSERT_OK(tt_sim_set_director(s, v, e1));
+    if (v == c || tt_sim_set_director(s, v, d) != TT_OK) ASSERT_OK(tt_sim_set_director(s, v, e1));
   }
   tt_sim_refresh(s);
   return 0;
@@ -513,23 +521,26 @@ static double polar(const double rel[3], const double e1[3], const double e2[3])
 }
 
 /* aster: towards the centre (the tangent projection of -rel) */
-static void f_aster(const double rel[3], const double e1[3], const double e2[3],
-                    const double n[3], double d[3]) {
-  (void)e1; (void)e2; (void)n;
+static void f_aster(const double rel[3], const double e1[3], const double e2[3], const double n[3],
+                    double d[3]) {
+  (void)e1;
+  (void)e2;
+  (void)n;
   for (int k = 0; k < 3; k++) d[k] = -rel[k];
 }
 
 /* ring: the aster turned by 90 degrees, n_c x rel (azimuthal) */
-static void f_ring(const double rel[3], const double e1[3], const double e2[3],
-                   const double n[3], double d[3]) {
-  (void)e1; (void)e2;
+static void f_ring(const double rel[3], const double e1[3], const double e2[3], const double n[3],
+                   double d[3]) {
+  (void)e1;
+  (void)e2;
   cross(n, rel, d);
 }
 
 /* winding w of the director angle about the centre: angle w theta */
 static double winding;
-static void f_wind(const double rel[3], const double e1[3], const double e2[3],
-                   const double n[3], double d[3]) {
+static void f_wind(const double rel[3], const double e1[3], const double e2[3], const double n[3],
+                   double d[3]) {
   (void)n;
   double a = winding * polar(rel, e1, e2);
   for (int k = 0; k < 3; k++) d[k] = cos(a) * e1[k] + sin(a) * e2[k];
@@ -552,15 +563,19 @@ int test_analysis_defect_constructed(void) {
   ASSERT_OK(tt_build_icosphere(20, &m, &R));
   tt_sim *s;
   ASSERT_OK(nematic_sim(m, 2, &s));
-  int c = 12 + 30 * 19 + 100;  /* an interior lattice point of a face */
+  int c = 12 + 30 * 19 + 100; /* an interior lattice point of a face */
   ASSERT(s->m->deg[c] == 6);
   const double *xc = s->m->x + 3 * c;
   static tt_defect d[256];
   int nd, cnt, q2, cfar, qfar;
-  struct { field_fn fn; double w; int want; const char *name; } cases[] = {
-    {f_aster, 0, 2, "aster"}, {f_ring, 0, 2, "ring"},
-    {f_wind, 1, 2, "theta"}, {f_wind, 0.5, 1, "theta/2"},
-    {f_wind, -0.5, -1, "-theta/2"}, {f_wind, -1, -2, "-theta"}};
+  struct {
+    field_fn fn;
+    double w;
+    int want;
+    const char *name;
+  } cases[] = {{f_aster, 0, 2, "aster"},       {f_ring, 0, 2, "ring"},
+               {f_wind, 1, 2, "theta"},        {f_wind, 0.5, 1, "theta/2"},
+               {f_wind, -0.5, -1, "-theta/2"}, {f_wind, -1, -2, "-theta"}};
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
     winding = cases[i].w;
     if (set_field(s, c, cases[i].fn)) return 1;
@@ -568,8 +583,10 @@ int test_analysis_defect_constructed(void) {
     if (defects(s, d, &nd)) return 1;
     near(d, nd, xc, 2.0, &cnt, &q2);
     near(d, nd, xc, 0.4 * R, &cfar, &qfar);
-    printf("%-8s: %d clusters; within 2 a0 of the centre %d (charge2 %d), "
-           "within 0.4 R %d (charge2 %d)\n", cases[i].name, nd, cnt, q2, cfar, qfar);
+    printf(
+        "%-8s: %d clusters; within 2 a0 of the centre %d (charge2 %d), "
+        "within 0.4 R %d (charge2 %d)\n",
+        cases[i].name, nd, cnt, q2, cfar, qfar);
     ASSERT(cnt == 1 && q2 == cases[i].want);
     ASSERT(cfar == 1 && qfar == cases[i].want);
   }
@@ -586,8 +603,10 @@ int test_analysis_defect_constructed(void) {
     if (defects(s, d, &nd)) return 1;
     near(d, nd, s->m->x + 3 * o.apex, 2.0, &cnt, &q2);
     near(d, nd, s->m->x + 3 * o.apex, 0.5 * o.radius, &cfar, &qfar);
-    printf("body plan head %s: %d clusters, within 2 a0 of the apex %d "
-           "(charge2 %d), within R/2 %d\n", ring ? "ring" : "aster", nd, cnt, q2, cfar);
+    printf(
+        "body plan head %s: %d clusters, within 2 a0 of the apex %d "
+        "(charge2 %d), within R/2 %d\n",
+        ring ? "ring" : "aster", nd, cnt, q2, cfar);
     ASSERT(cnt == 1 && q2 == 2 && cfar == 1);
   }
   tt_sim_free(s);
@@ -628,7 +647,10 @@ int test_analysis_defect_clusters(void) {
     for (int k = 0; k < 3; k++, h = mm->he_next[h])
       for (int j = 0; j < 3; j++) c[j] += mm->x[3 * mm->he_to[h] + j] / 3;
     double dd = dist(c, c0);
-    if (fabs(dd - 10) < bfar) { bfar = fabs(dd - 10); ffar = f; }
+    if (fabs(dd - 10) < bfar) {
+      bfar = fabs(dd - 10);
+      ffar = f;
+    }
   }
   double cf[3] = {0, 0, 0};
   {
@@ -642,9 +664,15 @@ int test_analysis_defect_clusters(void) {
     for (int k = 0; k < 3; k++, h = mm->he_next[h])
       for (int j = 0; j < 3; j++) c[j] += mm->x[3 * mm->he_to[h] + j] / 3;
     double dd = dist(c, cf);
-    if (fabs(dd - 2) < bnear) { bnear = fabs(dd - 2); fnear = f; }
+    if (fabs(dd - 2) < bnear) {
+      bnear = fabs(dd - 2);
+      fnear = f;
+    }
   }
-  q[f0] = 1; q[f1] = 1; q[ffar] = 1; q[fnear] = -1;
+  q[f0] = 1;
+  q[f1] = 1;
+  q[ffar] = 1;
+  q[fnear] = -1;
   tt_defect d[3];
   int n;
   ASSERT_OK(tt_defects(s, q, 2.5, d, 3, &n));
@@ -652,11 +680,11 @@ int test_analysis_defect_clusters(void) {
   int ia = d[0].nfaces == 2 && d[0].charge2 == 2 ? 0 : 1;
   ASSERT(d[ia].charge2 == 2 && d[ia].nfaces == 2);
   for (int j = 0; j < 3; j++) ASSERT_NEAR(d[ia].x[j], 0.5 * (c0[j] + c1[j]), 1e-12);
-  ASSERT(d[1 - ia].charge2 == 0 && d[1 - ia].nfaces == 2);  /* neutral */
+  ASSERT(d[1 - ia].charge2 == 0 && d[1 - ia].nfaces == 2); /* neutral */
   ASSERT_OK(tt_defects(s, q, 1.5, d, 3, &n));
   ASSERT(n == 3);
-  ASSERT_OK(tt_defects(s, q, 1.5, d, 1, &n));  /* out shorter than n */
-  ASSERT(n == 3 && d[0].charge2 == 2);  /* lowest face first */
+  ASSERT_OK(tt_defects(s, q, 1.5, d, 1, &n)); /* out shorter than n */
+  ASSERT(n == 3 && d[0].charge2 == 2);        /* lowest face first */
   memset(q, 0, (size_t)mm->nf);
   ASSERT_OK(tt_defects(s, q, 2.5, d, 3, &n));
   ASSERT(n == 0);
@@ -677,10 +705,12 @@ int test_analysis_defect_clusters(void) {
 ** range or tubes that do not fit, with *out NULL and outputs untouched.
 */
 int test_analysis_build_tubes(void) {
-  static const struct { double R, r, L; int kmax; } cases[] = {
-    {10, 2.5, 15, 3}, {10, 2, 8, 3}, {8, 2.5, 10, 3}, {12, 3, 15, 3},
-    {15, 2.2, 20, 12}, {20, 4, 25, 6}, {30, 2.5, 12, 12}, {14, 4.5, 20, 2},
-    {8, 1.0, 12, 6}, {10, 1.25, 15, 3}, {6, 1.5, 10, 3}};
+  static const struct {
+    double R, r, L;
+    int kmax;
+  } cases[] = {{10, 2.5, 15, 3},  {10, 2, 8, 3},     {8, 2.5, 10, 3},   {12, 3, 15, 3},
+               {15, 2.2, 20, 12}, {20, 4, 25, 6},    {30, 2.5, 12, 12}, {14, 4.5, 20, 2},
+               {8, 1.0, 12, 6},   {10, 1.25, 15, 3}, {6, 1.5, 10, 3}};
   char msg[256];
   int built = 0;
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
@@ -693,8 +723,9 @@ int test_analysis_build_tubes(void) {
       o.k = k;
       tt_mesh *m;
       int st = tt_build_tubes(&o, &m);
-      if (st) fprintf(stderr, "R %g r %g L %g k %d: status %d\n", cases[i].R,
-                      cases[i].r, cases[i].L, k, st);
+      if (st)
+        fprintf(stderr, "R %g r %g L %g k %d: status %d\n", cases[i].R, cases[i].r, cases[i].L, k,
+                st);
       ASSERT_OK(st);
       built++;
       int cst = tt_mesh_check(m, 1, msg, sizeof msg);
@@ -728,10 +759,10 @@ int test_analysis_build_tubes(void) {
     }
   printf("%d graft meshes pass every invariant\n", built);
   /* out of range */
-  static const double bad[][4] = {
-    {3, 1, 2, 6}, {10, -1, 2.5, 12}, {10, 13, 2.5, 12}, {10, 1, 0.9, 12},
-    {10, 1, 3.6, 12}, {10, 1, 2.5, 3}, {10, 1, 2.5, 1001}, {NAN, 1, 2.5, 12},
-    {6, 12, 2, 12} /* twelve tubes of radius 2 on R = 6 do not fit */};
+  static const double
+      bad[][4] = {{3, 1, 2, 6},     {10, -1, 2.5, 12}, {10, 13, 2.5, 12},  {10, 1, 0.9, 12},
+                  {10, 1, 3.6, 12}, {10, 1, 2.5, 3},   {10, 1, 2.5, 1001}, {NAN, 1, 2.5, 12},
+                  {6, 12, 2, 12} /* twelve tubes of radius 2 on R = 6 do not fit */};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     tt_graft_opts o;
     tt_graft_defaults(&o);
@@ -757,8 +788,8 @@ int test_analysis_build_tubes(void) {
 /* tubes                                                             */
 
 /* the tubes of s with reference curvature 1 / r */
-static int find_tubes(const tt_sim *s, double r, const tt_defect *d, int nd,
-                      tt_tube *t, int max, int *n, int *vtube) {
+static int find_tubes(const tt_sim *s, double r, const tt_defect *d, int nd, tt_tube *t, int max,
+                      int *n, int *vtube) {
   tt_tube_opts o;
   tt_tube_defaults(&o);
   o.c_ref = 1 / r;
@@ -771,7 +802,10 @@ static int match(const tt_sim *s, const tt_graft_opts *o, const double *p) {
   double bd = 1e9;
   for (int t = 0; t < o->k; t++) {
     double dd = dist(s->m->x + 3 * o->tip[t], p);
-    if (dd < bd) { bd = dd; best = t; }
+    if (dd < bd) {
+      bd = dd;
+      best = t;
+    }
   }
   return best;
 }
@@ -782,16 +816,15 @@ static int match(const tt_sim *s, const tt_graft_opts *o, const double *p) {
 ** built apex vertex), length within ltol and radius within rtol of the
 ** nominal ones (relative), radius_c1 within c1tol. Prints the numbers.
 */
-static int check_tubes(const tt_sim *s, const tt_graft_opts *o, double ltol,
-                       double rtol, double c1tol, double tip_tol, const char *what) {
+static int check_tubes(const tt_sim *s, const tt_graft_opts *o, double ltol, double rtol,
+                       double c1tol, double tip_tol, const char *what) {
   tt_tube t[TT_GRAFT_K_MAX + 2];
   int n, *vt = malloc(sizeof(int) * (size_t)s->m->nv);
   ASSERT(vt);
   ASSERT_OK(find_tubes(s, o->tube_radius, NULL, 0, t, TT_GRAFT_K_MAX + 2, &n, vt));
   printf("%s, k = %d: %d tubes", what, o->k, n);
   for (int i = 0; i < n && i < TT_GRAFT_K_MAX + 2; i++)
-    printf(" [L %.2f r %.2f (c1: %.2f) N %d]", t[i].length, t[i].radius,
-           t[i].radius_c1, t[i].nv);
+    printf(" [L %.2f r %.2f (c1: %.2f) N %d]", t[i].length, t[i].radius, t[i].radius_c1, t[i].nv);
   printf("\n");
   ASSERT(n == o->k);
   unsigned used = 0;
@@ -861,7 +894,10 @@ int test_analysis_tubes_built(void) {
     if (check_tubes(s, &o, 0.1, 0.1, 0.1, 0.5, "built")) return 1;
     tt_sim_free(s);
     tt_graft_defaults(&o);
-    o.radius = 12; o.tube_radius = 2; o.tube_length = 10; o.k = k;
+    o.radius = 12;
+    o.tube_radius = 2;
+    o.tube_length = 10;
+    o.k = k;
     ASSERT_OK(tt_build_tubes(&o, &m));
     ASSERT_OK(tt_sim_new(m, 1, &s));
     if (check_tubes(s, &o, 0.1, 0.1, 0.1, 0.5, "built, thin")) return 1;
@@ -1016,7 +1052,8 @@ int test_analysis_tubes_dominate(void) {
       int h = s->m->f_he[f], tube = 0;
       for (int c = 0; c < 3; c++, h = s->m->he_next[h])
         tube |= s->m->tag[s->m->he_to[h]] != TT_TAG_NONE;
-      if (tube) at += s->g.fn[TT_FN * f + 3]; else ab += s->g.fn[TT_FN * f + 3];
+      if (tube) at += s->g.fn[TT_FN * f + 3];
+      else ab += s->g.fn[TT_FN * f + 3];
     }
     printf("tube area %.0f, body area %.0f\n", at, ab);
     ASSERT(at > ab);
@@ -1045,8 +1082,7 @@ int test_analysis_tubes_dominate(void) {
 ** 0.72-0.92 of 2 pi; a tip on the flank of a tube would give about 0).
 */
 int test_analysis_tubes_frames(void) {
-  static const char *const names[] = {"overexpress_n1000_41k.tt",
-                                      "overexpress_n2000_31k.tt"};
+  static const char *const names[] = {"overexpress_n1000_41k.tt", "overexpress_n2000_31k.tt"};
   static const int least[] = {5, 9};
   for (int i = 0; i < 2; i++) {
     tt_sim *s;
@@ -1063,9 +1099,9 @@ int test_analysis_tubes_frames(void) {
     for (int k = 0; k < n; k++) {
       int cnt = 0;
       for (int v = 0; v < s->m->nv; v++) cnt += vt[v] == k;
-      printf("  L %5.2f r %.2f (c1: %.2f) N %3d parent %2d tip %+d base %+d\n",
-             t[k].length, t[k].radius, t[k].radius_c1, t[k].nv, t[k].parent,
-             t[k].tip_charge2, t[k].base_charge2);
+      printf("  L %5.2f r %.2f (c1: %.2f) N %3d parent %2d tip %+d base %+d\n", t[k].length,
+             t[k].radius, t[k].radius_c1, t[k].nv, t[k].parent, t[k].tip_charge2,
+             t[k].base_charge2);
       ASSERT(cnt == t[k].nv && vt[t[k].tip_vertex] == k);
       ASSERT(2 * t[k].nv < s->m->nv);
       ASSERT(t[k].radius >= 1 && t[k].radius <= 2.6);
@@ -1148,9 +1184,10 @@ int test_analysis_nematic_shell(void) {
       double c = dot(p[i], p[j]) / sqrt(dot(p[i], p[i]) * dot(p[j], p[j]));
       mean += acos(c > 1 ? 1 : c) * 180 / PI / 6;
     }
-  printf("nematic shell N=%d: 4 +1/2 defects, mean angle %.1f degrees "
-         "(tetrahedron 109.47), LL energy per bond %.3f\n", mm->nv, mean,
-         s->e[TT_E_LL] / mm->ne);
+  printf(
+      "nematic shell N=%d: 4 +1/2 defects, mean angle %.1f degrees "
+      "(tetrahedron 109.47), LL energy per bond %.3f\n",
+      mm->nv, mean, s->e[TT_E_LL] / mm->ne);
   ASSERT(fabs(mean - 109.47) <= 10);
   tt_sim_free(s);
   return 0;
@@ -1166,16 +1203,15 @@ int test_analysis_tubes_rejects(void) {
   tt_tube t[2];
   int n = -1;
   tt_tube_defaults(&o);
-  ASSERT(o.c_ref == 1 && o.seed == 0.6 && o.grow == 0.4 && o.aniso == 0.5 &&
-         o.smooth == 1 && o.min_nv == 20 && o.min_aspect == 1 && o.reach == 2 &&
-         o.branch == 2);
+  ASSERT(o.c_ref == 1 && o.seed == 0.6 && o.grow == 0.4 && o.aniso == 0.5 && o.smooth == 1 &&
+         o.min_nv == 20 && o.min_aspect == 1 && o.reach == 2 && o.branch == 2);
   ASSERT_OK(tt_tubes(s, &o, NULL, 0, NULL, 0, &n, NULL));
   ASSERT(n == 0);
   tt_tube_opts b = o;
   b.c_ref = 0;
   ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
   b = o;
-  b.seed = 0.3;  /* below grow */
+  b.seed = 0.3; /* below grow */
   ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
   b = o;
   b.smooth = -1;

@@ -34,7 +34,7 @@ int test_api_c_perp_owned(void) {
   p.value[TT_PARAM_CPERP] = 0.5;
   ASSERT(tt_sim_set_vertices(s, a, in, &p) == TT_EOWNED);
   ASSERT(tt_sim_param(s, TT_PARAM_KAPPA, 5) == 10 && tt_sim_param(s, TT_PARAM_CPERP, 5) == 0);
-  ASSERT(tt_sim_param(s, TT_PARAM_CPERP, 1) == 1);  /* active: c_perp 1 */
+  ASSERT(tt_sim_param(s, TT_PARAM_CPERP, 1) == 1); /* active: c_perp 1 */
   /* outside the zone it is the sim's */
   in[1] = 0;
   ASSERT_OK(tt_sim_set_vertices(s, a, in, &p));
@@ -79,7 +79,7 @@ int test_api_head_rings(void) {
     for (int v = 0; v < nv; v++) c += dist[v] == k;
     ASSERT(c == (k ? 5 * k : 1));
   }
-  for (int i = 1; i < n; i++) ASSERT(dist[q[i]] >= dist[q[i - 1]]);  /* breadth first */
+  for (int i = 1; i < n; i++) ASSERT(dist[q[i]] >= dist[q[i - 1]]); /* breadth first */
   ASSERT(tt_mesh_rings(tt_sim_mesh(s), 0, nv, dist, q) == nv);
   /* the aster head of two rings: 16 vertices, pinned, each ring director
   ** tangent and along the tangent projection of the link to the apex */
@@ -104,7 +104,7 @@ int test_api_head_rings(void) {
   }
   int npin = 0;
   for (int v = 0; v < nv; v++) npin += tt_sim_pinned(s, v);
-  ASSERT(npin == 16);  /* the head and nothing else */
+  ASSERT(npin == 16); /* the head and nothing else */
   ASSERT(fx_energy_drift(s) < 1e-12);
   /* no pattern without directors, bad apex */
   ASSERT(tt_sim_head(s, -1, 2, TT_HEAD_ASTER, 1, q, &nh, &bad) == TT_EINVAL);

@@ -52,7 +52,10 @@ static int stiffness(int nu, const int *l, const int *m, int n, double *d) {
   int nv = s->m->nv;
   double kappa = s->kappa[0], a = 1e-3;
   double *x0 = malloc(sizeof(double) * 3 * (size_t)nv);
-  if (!x0) { tt_sim_free(s); return TT_ENOMEM; }
+  if (!x0) {
+    tt_sim_free(s);
+    return TT_ENOMEM;
+  }
   memcpy(x0, s->m->x, sizeof(double) * 3 * (size_t)nv);
   double e0 = bend_energy(s);
   for (int k = 0; k < n; k++) {
@@ -79,8 +82,8 @@ int test_bend_modes(void) {
   enum { NM = 6 };
   const int l[NM] = {2, 3, 4, 6, 8, 8}, m[NM] = {0, -3, 2, 5, 0, -8};
   double d16[NM], d32[NM];
-  ASSERT_OK(stiffness(16, l, m, NM, d16));  /* N = 2562 */
-  ASSERT_OK(stiffness(32, l, m, NM, d32));  /* N = 10242 */
+  ASSERT_OK(stiffness(16, l, m, NM, d16)); /* N = 2562 */
+  ASSERT_OK(stiffness(32, l, m, NM, d32)); /* N = 10242 */
   for (int k = 0; k < NM; k++) {
     double s16 = 1 - d16[k], s32 = 1 - d32[k];
     /* softer than the continuum, by under 2% at N = 10242 for l <= 8 */

@@ -14,19 +14,20 @@
 
 #define PI 3.14159265358979323846
 
-static double norm3(const double *p) {
-  return sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-}
+static double norm3(const double *p) { return sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]); }
 
 /* corners of face f and its (unnormalized) normal (b - a) x (c - a) */
-static void face_geom(const tt_mesh *m, int f, const double **a,
-                      const double **b, const double **c, double n[3]) {
+static void face_geom(const tt_mesh *m, int f, const double **a, const double **b, const double **c,
+                      double n[3]) {
   int h = m->f_he[f];
   *a = m->x + 3 * tt_he_from(m, h);
   *b = m->x + 3 * m->he_to[h];
   *c = m->x + 3 * m->he_to[m->he_next[h]];
   double u[3], w[3];
-  for (int k = 0; k < 3; k++) { u[k] = (*b)[k] - (*a)[k]; w[k] = (*c)[k] - (*a)[k]; }
+  for (int k = 0; k < 3; k++) {
+    u[k] = (*b)[k] - (*a)[k];
+    w[k] = (*c)[k] - (*a)[k];
+  }
   n[0] = u[1] * w[2] - u[2] * w[1];
   n[1] = u[2] * w[0] - u[0] * w[2];
   n[2] = u[0] * w[1] - u[1] * w[0];
@@ -39,8 +40,8 @@ static double volume(const tt_mesh *m) {
     const double *a, *b, *c;
     double n[3];
     face_geom(m, f, &a, &b, &c, n);
-    v += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2])
-       + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
   }
   return v / 6;
 }
@@ -95,11 +96,11 @@ int test_build_icosphere_counts(void) {
     ASSERT(faces_outward(m, origin));
     tt_mesh_free(m);
   }
-  tt_mesh dummy, *m = &dummy;  /* must come back NULL */
+  tt_mesh dummy, *m = &dummy; /* must come back NULL */
   ASSERT(tt_build_icosphere(0, &m, NULL) == TT_EINVAL && m == NULL);
   m = &dummy;
   ASSERT(tt_build_icosphere(TT_ICO_NU_MAX + 1, &m, NULL) == TT_EINVAL && m == NULL);
-  ASSERT_OK(tt_build_icosphere(1, &m, NULL));  /* radius may be NULL */
+  ASSERT_OK(tt_build_icosphere(1, &m, NULL)); /* radius may be NULL */
   tt_mesh_free(m);
   return 0;
 }
@@ -108,8 +109,8 @@ int test_build_icosphere_counts(void) {
 ** quarter-circle rim of radius rc (a Pappus-style integral of pi r^2 dz) */
 static double hydra_volume(const tt_hydra_opts *o) {
   double R = o->radius, L = o->length, rc = o->corner, a = R - rc;
-  return PI * R * R * L + 2 * PI * R * R * R / 3
-       + PI * (a * a * rc + PI * a * rc * rc / 2 + 2 * rc * rc * rc / 3);
+  return PI * R * R * L + 2 * PI * R * R * R / 3 +
+         PI * (a * a * rc + PI * a * rc * rc / 2 + 2 * rc * rc * rc / 3);
 }
 
 /*
@@ -123,8 +124,7 @@ static double hydra_volume(const tt_hydra_opts *o) {
 ** vtol of it (measured, for length ratios up to 4: under 4% at n = 200,
 ** under 0.1% at n = 30000; 6.1% at n = 200 with ratio 10, R = 1.9).
 */
-static int hydra_check(int n, double ratio, double vtol, tt_hydra_opts *o,
-                       tt_mesh **out) {
+static int hydra_check(int n, double ratio, double vtol, tt_hydra_opts *o, tt_mesh **out) {
   char msg[256];
   tt_hydra_defaults(o);
   o->n = n;
@@ -150,7 +150,7 @@ static int hydra_check(int n, double ratio, double vtol, tt_hydra_opts *o,
     if (t == TT_TAG_APEX) {
       ASSERT(v == o->apex);
     } else {
-      ASSERT(p[2] < m->x[3 * o->apex + 2]);  /* the apex is the unique top */
+      ASSERT(p[2] < m->x[3 * o->apex + 2]); /* the apex is the unique top */
     }
     if (t == TT_TAG_CYLINDER) {
       ASSERT_NEAR(r, R, eps);
@@ -221,16 +221,14 @@ int test_build_hydra_plan(void) {
 ** beyond (thin bodies, R < 2 at n = 200, lose more to inscription).
 */
 int test_build_hydra_sweep(void) {
-  static const int ns[] = {200, 301, 450, 677, 1013, 1519, 2278, 3417, 5126,
-                           7689, 11533, 17300, 25949, 38924, 50000};
-  static const double ratios[] = {TT_HYDRA_RATIO_MIN, 0.5, 1, 2, 4,
-                                  TT_HYDRA_RATIO_MAX};
+  static const int ns[] = {200,  301,  450,   677,   1013,  1519,  2278, 3417,
+                           5126, 7689, 11533, 17300, 25949, 38924, 50000};
+  static const double ratios[] = {TT_HYDRA_RATIO_MIN, 0.5, 1, 2, 4, TT_HYDRA_RATIO_MAX};
   for (size_t j = 0; j < sizeof ratios / sizeof ratios[0]; j++)
     for (size_t i = 0; i < sizeof ns / sizeof ns[0]; i++) {
       tt_hydra_opts o;
       tt_mesh *m = NULL;
-      int r = hydra_check(ns[i], ratios[j], ratios[j] <= 4 ? 0.05 : 0.08, &o,
-                          &m);
+      int r = hydra_check(ns[i], ratios[j], ratios[j] <= 4 ? 0.05 : 0.08, &o, &m);
       if (r) {
         fprintf(stderr, "n %d, ratio %g\n", ns[i], ratios[j]);
         tt_mesh_free(m);
@@ -246,9 +244,12 @@ int test_build_hydra_sweep(void) {
 /* out-of-domain options fail with TT_EINVAL, leave *out NULL and the
 ** outputs in the options untouched */
 int test_build_hydra_rejects(void) {
-  static const struct { int n; double ratio; } bad[] = {
-    {199, 1.5}, {TT_HYDRA_N_MAX + 1, 1.5}, {-5, 1.5},
-    {3000, 0.2}, {3000, 10.5}, {3000, NAN}, {3000, -1}};
+  static const struct {
+    int n;
+    double ratio;
+  } bad[] = {
+      {199, 1.5}, {TT_HYDRA_N_MAX + 1, 1.5}, {-5, 1.5}, {3000, 0.2}, {3000, 10.5}, {3000, NAN},
+      {3000, -1}};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     tt_hydra_opts o;
     tt_hydra_defaults(&o);

@@ -44,9 +44,14 @@ static long first_bad(const double *p, size_t n) {
   return -1;
 }
 
-#define FINITE(name, p, n) do { long i_ = first_bad((p), (n)); if (i_ >= 0) { \
-  fprintf(stderr, "%s: %s[%ld] = %g is not finite\n", what, name, i_, (p)[i_]); \
-  return 1; } } while (0)
+#define FINITE(name, p, n)                                                          \
+  do {                                                                              \
+    long i_ = first_bad((p), (n));                                                  \
+    if (i_ >= 0) {                                                                  \
+      fprintf(stderr, "%s: %s[%ld] = %g is not finite\n", what, name, i_, (p)[i_]); \
+      return 1;                                                                     \
+    }                                                                               \
+  } while (0)
 
 /* every number of the state is finite; directors are unit tangents */
 static int all_finite(const tt_sim *s, const char *what) {
@@ -74,8 +79,7 @@ static int all_finite(const tt_sim *s, const char *what) {
       double u = fabs(n[0] * n[0] + n[1] * n[1] + n[2] * n[2] - 1);
       double t = fabs(n[0] * N[0] + n[1] * N[1] + n[2] * N[2]);
       if (!(u < 1e-9 && t < 1e-9)) {
-        fprintf(stderr, "%s: director %zu off unit by %.3g, off tangent by %.3g\n",
-                what, v, u, t);
+        fprintf(stderr, "%s: director %zu off unit by %.3g, off tangent by %.3g\n", what, v, u, t);
         return 1;
       }
     }
@@ -88,17 +92,23 @@ static int all_finite(const tt_sim *s, const char *what) {
 static int caches_fresh(const tt_sim *s, const char *what) {
   const tt_mesh *m = s->m;
   tt_geom g;
-  if (tt_geom_init(&g, m) != TT_OK) { fprintf(stderr, "%s: no memory\n", what); return 1; }
-  struct { const char *name; const double *a, *b; size_t n; } rows[3] = {
-    {"face", s->g.fn, g.fn, TT_FN * (size_t)m->nf},
-    {"edge", s->g.ed, g.ed, TT_ED * (size_t)m->ne},
-    {"vertex", s->g.vn, g.vn, TT_VN * (size_t)m->nv}};
+  if (tt_geom_init(&g, m) != TT_OK) {
+    fprintf(stderr, "%s: no memory\n", what);
+    return 1;
+  }
+  struct {
+    const char *name;
+    const double *a, *b;
+    size_t n;
+  } rows[3] = {{"face", s->g.fn, g.fn, TT_FN * (size_t)m->nf},
+               {"edge", s->g.ed, g.ed, TT_ED * (size_t)m->ne},
+               {"vertex", s->g.vn, g.vn, TT_VN * (size_t)m->nv}};
   int bad = 0;
   for (int k = 0; k < 3 && !bad; k++)
     for (size_t i = 0; i < rows[k].n; i++)
       if (!(fabs(rows[k].a[i] - rows[k].b[i]) <= 1e-9 * (1 + fabs(rows[k].b[i])))) {
-        fprintf(stderr, "%s: %s cache entry %zu is %.17g, fresh %.17g\n", what,
-                rows[k].name, i, rows[k].a[i], rows[k].b[i]);
+        fprintf(stderr, "%s: %s cache entry %zu is %.17g, fresh %.17g\n", what, rows[k].name, i,
+                rows[k].a[i], rows[k].b[i]);
         bad = 1;
         break;
       }
@@ -110,8 +120,8 @@ static int caches_fresh(const tt_sim *s, const char *what) {
     double c[3] = {s->eb[v], s->ea ? s->ea[2 * v] : 0, s->ea ? s->ea[2 * v + 1] : 0};
     for (int k = 0; k < 3; k++)
       if (!(fabs(e[k] - c[k]) <= 1e-9 * (1 + fabs(e[k])))) {
-        fprintf(stderr, "%s: vertex %d energy cache %d is %.17g, kernel gives %.17g\n",
-                what, v, k, c[k], e[k]);
+        fprintf(stderr, "%s: vertex %d energy cache %d is %.17g, kernel gives %.17g\n", what, v, k,
+                c[k], e[k]);
         return 1;
       }
   }
@@ -124,12 +134,15 @@ static int caches_fresh(const tt_sim *s, const char *what) {
       }
     }
   double full[TT_NENERGY], scale = 0;
-  if (tt_energy_full(s, full) != TT_OK) { fprintf(stderr, "%s: no memory\n", what); return 1; }
+  if (tt_energy_full(s, full) != TT_OK) {
+    fprintf(stderr, "%s: no memory\n", what);
+    return 1;
+  }
   for (int k = 0; k < TT_NENERGY; k++) scale += fabs(full[k]);
   for (int k = 0; k < TT_NENERGY; k++)
     if (!(fabs(s->e[k] - full[k]) <= 1e-9 * (scale > 0 ? scale : 1))) {
-      fprintf(stderr, "%s: running total %d is %.17g, full recomputation %.17g\n",
-              what, k, s->e[k], full[k]);
+      fprintf(stderr, "%s: running total %d is %.17g, full recomputation %.17g\n", what, k, s->e[k],
+              full[k]);
       return 1;
     }
   double drift = fx_energy_drift(s);
@@ -209,7 +222,10 @@ static int soak(tt_sim *s, tt_activity *a, long n, const char *what, double *acc
     long long t = s->att[k] - att0[k], c = s->acc[k] - acc0[k];
     double r = t ? (double)c / (double)t : -1;
     if (acc_out) acc_out[k] = r;
-    if (!t) { printf(" %s -", move_name[k]); continue; }
+    if (!t) {
+      printf(" %s -", move_name[k]);
+      continue;
+    }
     printf(" %s %.4f", move_name[k], r);
     if (!(isfinite(r) && r >= 0 && r <= 1)) {
       printf("\n");
@@ -234,7 +250,9 @@ static int sphere(int nu, unsigned long seed, double kappa, int full, tt_sim **o
 
 static void set_aniso(tt_sim *s, double kpar, double kperp, double c_perp) {
   for (int v = 0; v < s->m->nv; v++) {
-    s->kpar[v] = kpar; s->kperp[v] = kperp; s->c_perp[v] = c_perp;
+    s->kpar[v] = kpar;
+    s->kperp[v] = kperp;
+    s->c_perp[v] = c_perp;
   }
   tt_sim_refresh(s);
 }
@@ -348,7 +366,7 @@ int test_extreme_activity(void) {
     free(zone);
     a->mu = mu[i & 1];
     a->f_switch = 0.5;
-    int high = i < 2;  /* start all active, target none; else the reverse */
+    int high = i < 2; /* start all active, target none; else the reverse */
     a->n0plus = high ? 0 : nv;
     ASSERT_OK(tt_activity_randomize(a, s, high ? nv - nv / 20 : nv / 20));
     double p = tt_activity_p_on(a, s, 0) + tt_activity_p_off(a, s, 0);
@@ -414,8 +432,8 @@ int test_extreme_cold(void) {
       uphill += de > 0;
       ASSERT(de <= 40.0 / s->beta);
     }
-    printf("  30000 proposals: %ld accepted, %ld of them uphill (each by <= 4e-8)\n",
-           accepted, uphill);
+    printf("  30000 proposals: %ld accepted, %ld of them uphill (each by <= 4e-8)\n", accepted,
+           uphill);
     snprintf(what, sizeof what, "beta 1e9 (%s)", full ? "full" : "Helfrich");
     ASSERT(soak(s, NULL, 50, what, NULL) == 0);
     tt_sim_free(s);

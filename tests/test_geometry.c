@@ -26,7 +26,8 @@ int test_geom_sphere(void) {
   for (int v = 0; v < s->m->nv; v++) {
     double h = 0.5 * tt_geom_2h(&s->g, s->m, v) * R;
     hsum += h;
-    hmin = fmin(hmin, h); hmax = fmax(hmax, h);
+    hmin = fmin(hmin, h);
+    hmax = fmax(hmax, h);
   }
   double hmean = hsum / s->m->nv;
   printf("sphere N=%d R=%.4f: <H R> = %.6f (min %.4f max %.4f), E_bend/(8 pi kappa) = %.6f\n",
@@ -40,7 +41,9 @@ int test_geom_sphere(void) {
     tt_geom_principal(&s->g, s->m, v, &c1, &c2, NULL, NULL, &h, &k);
     ASSERT_NEAR(h, 0.5 * tt_geom_2h(&s->g, s->m, v), 1e-12);
     ASSERT(c1 >= c2);
-    c1s += c1 * R; c2s += c2 * R; ks += k * R * R;
+    c1s += c1 * R;
+    c2s += c2 * R;
+    ks += k * R * R;
   }
   ASSERT_NEAR(c1s / s->m->nv, 1.0, 0.02);
   ASSERT_NEAR(c2s / s->m->nv, 1.0, 0.02);
@@ -91,14 +94,15 @@ int test_geom_cylinder(void) {
     double c1, c2, t1[3];
     tt_geom_principal(&s->g, s->m, v, &c1, &c2, t1, NULL, NULL, NULL);
     double r = hypot(x[0], x[1]);
-    c1s += c1 * r; c2s += fabs(c2) * r;
+    c1s += c1 * r;
+    c2s += fabs(c2) * r;
     /* the first principal direction is azimuthal: no axial component */
     ASSERT(fabs(t1[2]) < 0.2);
     n++;
   }
   ASSERT(n > 50);
-  printf("cylinder R=%.4f, %d vertices: <c1 r> = %.5f, <|c2| r> = %.5f\n",
-         o.radius, n, c1s / n, c2s / n);
+  printf("cylinder R=%.4f, %d vertices: <c1 r> = %.5f, <|c2| r> = %.5f\n", o.radius, n, c1s / n,
+         c2s / n);
   ASSERT_NEAR(c1s / n, 1.0, 0.02);
   ASSERT(c2s / n < 0.05);
   tt_sim_free(s);
@@ -139,7 +143,8 @@ static void perm(int *p, int n, int shuffle, unsigned long *r) {
   for (int i = n - 1; shuffle && i > 0; i--) {
     *r = *r * 6364136223846793005UL + 1442695040888963407UL;
     int j = (int)((*r >> 33) % (unsigned long)(i + 1)), t = p[i];
-    p[i] = p[j]; p[j] = t;
+    p[i] = p[j];
+    p[j] = t;
   }
 }
 
@@ -157,7 +162,7 @@ int test_geom_lanes(void) {
     m->x[i] += 0.1 * ((double)(r >> 11) / 9007199254740992.0 - 0.5);
   }
   tt_geom a, b;
-  ASSERT_OK(tt_geom_init(&a, m));  /* the full update: batches of 16 rows */
+  ASSERT_OK(tt_geom_init(&a, m)); /* the full update: batches of 16 rows */
   ASSERT_OK(tt_geom_init(&b, m));
   /* the three kinds of rows: their counts, widths and arrays in a and b */
   const int count[3] = {m->nf, m->ne, m->nv}, width[3] = {TT_FN, TT_ED, TT_VN};
@@ -184,8 +189,9 @@ int test_geom_lanes(void) {
   printf("rows one at a time and over 4 lanes: the same bits (%d faces, %d edges, %d vertices)\n",
          m->nf, m->ne, m->nv);
 #else
-  printf("no 4-wide lanes in this build: rows one at a time only (%d faces, %d edges, %d vertices)\n",
-         m->nf, m->ne, m->nv);
+  printf(
+      "no 4-wide lanes in this build: rows one at a time only (%d faces, %d edges, %d vertices)\n",
+      m->nf, m->ne, m->nv);
 #endif
   free(idx);
   tt_geom_destroy(&a);

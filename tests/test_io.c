@@ -110,7 +110,11 @@ static int read_bytes(const char *path, unsigned char **d, size_t *n) {
   long k = ftell(f);
   fseek(f, 0, SEEK_SET);
   *d = malloc((size_t)k + 1);
-  if (!*d || fread(*d, 1, (size_t)k, f) != (size_t)k) { fclose(f); free(*d); return 1; }
+  if (!*d || fread(*d, 1, (size_t)k, f) != (size_t)k) {
+    fclose(f);
+    free(*d);
+    return 1;
+  }
   fclose(f);
   *n = (size_t)k;
   return 0;
@@ -125,7 +129,10 @@ static int write_bytes(const char *path, const unsigned char *d, size_t n) {
 
 static uint64_t fnv1a(const void *p, size_t n, uint64_t h) {
   const unsigned char *b = p;
-  for (size_t i = 0; i < n; i++) { h ^= b[i]; h *= 1099511628211ull; }
+  for (size_t i = 0; i < n; i++) {
+    h ^= b[i];
+    h *= 1099511628211ull;
+  }
   return h;
 }
 
@@ -138,10 +145,14 @@ static uint64_t lcg(uint64_t *x) {
 /* ---------------------------------------------------------------- */
 /* whole-state comparison                                            */
 
-#define SAME(what, pa, pb, bytes) do { \
-  const void *pa_ = (pa), *pb_ = (pb); \
-  if ((pa_ == NULL) != (pb_ == NULL) || (pa_ && memcmp(pa_, pb_, (bytes)))) { \
-    fprintf(stderr, "state differs in %s\n", what); return 1; } } while (0)
+#define SAME(what, pa, pb, bytes)                                               \
+  do {                                                                          \
+    const void *pa_ = (pa), *pb_ = (pb);                                        \
+    if ((pa_ == NULL) != (pb_ == NULL) || (pa_ && memcmp(pa_, pb_, (bytes)))) { \
+      fprintf(stderr, "state differs in %s\n", what);                           \
+      return 1;                                                                 \
+    }                                                                           \
+  } while (0)
 
 static int same_sim(const tt_sim *a, const tt_sim *b) {
   ASSERT(a->m->nv == b->m->nv && a->m->nf == b->m->nf && a->m->ne == b->m->ne);
@@ -176,10 +187,10 @@ static int same_sim(const tt_sim *a, const tt_sim *b) {
   SAME("volume", &a->volume, &b->volume, sizeof a->volume);
   SAME("cells", a->cells.bucket, b->cells.bucket, nv * sizeof(unsigned));
   ASSERT(a->terms == b->terms && a->vertex_energy == b->vertex_energy);
-  double pa[] = {a->eps_ll, a->kv, a->v0, a->dp, a->beta, a->sigma, a->sigma_phi,
-                 a->weight[0], a->weight[1], a->weight[2]};
-  double pb[] = {b->eps_ll, b->kv, b->v0, b->dp, b->beta, b->sigma, b->sigma_phi,
-                 b->weight[0], b->weight[1], b->weight[2]};
+  double pa[] = {a->eps_ll, a->kv,        a->v0,        a->dp,        a->beta,
+                 a->sigma,  a->sigma_phi, a->weight[0], a->weight[1], a->weight[2]};
+  double pb[] = {b->eps_ll, b->kv,        b->v0,        b->dp,        b->beta,
+                 b->sigma,  b->sigma_phi, b->weight[0], b->weight[1], b->weight[2]};
   SAME("parameters", pa, pb, sizeof pa);
   SAME("att", a->att, b->att, sizeof a->att);
   SAME("acc", a->acc, b->acc, sizeof a->acc);
@@ -233,8 +244,8 @@ static int check_vtu(const tt_sim *s, const unsigned char *act, const signed cha
   free(faces);
   ASSERT(ok);
   ASSERT(f->narray == 12);
-  static const char *const names[] = {"activity", "zone", "pinned", "kappa", "cperp", "H", "K",
-                                      "c1", "c2", "director", "normal"};
+  static const char *const names[] = {"activity", "zone", "pinned", "kappa",    "cperp", "H",
+                                      "K",        "c1",   "c2",     "director", "normal"};
   for (int i = 0; i < 11; i++) {
     const tt_vtu_array *a = tt_vtu_find(f, names[i], 0);
     ASSERT(a && a->ncomp == (i >= 9 ? 3 : 1) && !a->cell);
@@ -352,8 +363,8 @@ int test_io_vtu_rejects(void) {
     }
     free(d);
   }
-  printf("  vtu: 300 cuts refused, %d of %d damaged files refused (the rest read)\n",
-         refused_flips, flips);
+  printf("  vtu: 300 cuts refused, %d of %d damaged files refused (the rest read)\n", refused_flips,
+         flips);
   /* not ours at all */
   ASSERT(write_bytes(OUT("io_rej_cut.vtu"), (const unsigned char *)"hello", 5) == 0);
   tt_vtu *f = NULL;
@@ -387,7 +398,8 @@ int test_io_vtk_frames(void) {
   char msg[256];
   for (int k = 0; k < NFRAMES; k++) {
     run(s, a, 4);
-    for (int i = 0; i < nf; i++) q2[i] = (signed char)((i + k) % 5 == 0 ? 1 : (i + k) % 9 == 0 ? -1 : 0);
+    for (int i = 0; i < nf; i++)
+      q2[i] = (signed char)((i + k) % 5 == 0 ? 1 : (i + k) % 9 == 0 ? -1 : 0);
     snprintf(names[k], sizeof names[k], "frame_%06lld.vtu", s->sweeps);
     snprintf(paths[k], sizeof paths[k], "%s/%s", dir, names[k]);
     files[k] = names[k];
@@ -581,7 +593,10 @@ static size_t section_at(const unsigned char *d, size_t n, const char *tag, size
     memcpy(&es, d + p + 4, 4);
     memcpy(&cnt, d + p + 8, 8);
     size_t b = (size_t)(es * cnt), pad = (8 - b % 8) % 8;
-    if (!memcmp(d + p, tag, 4)) { if (bytes) *bytes = b; return p + 16; }
+    if (!memcmp(d + p, tag, 4)) {
+      if (bytes) *bytes = b;
+      return p + 16;
+    }
     p += 16 + b + pad;
   }
   return 0;
@@ -639,20 +654,20 @@ int test_io_ckpt_corrupt(void) {
   /* damage behind a valid checksum: the content checks */
   size_t b, o;
   int nv = s->m->nv;
-  memcpy(e, d, n);  /* impossible counts */
+  memcpy(e, d, n); /* impossible counts */
   o = section_at(e, n, "SIMS", &b);
   ASSERT(o);
   int64_t big = 1000000000;
   memcpy(e + o, &big, 8);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "counts") == 0);
-  memcpy(e, d, n);  /* a half-edge pointing outside the mesh */
+  memcpy(e, d, n); /* a half-edge pointing outside the mesh */
   o = section_at(e, n, "HETO", &b);
   int bad = nv + 3;
   memcpy(e + o + 4 * 17, &bad, 4);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "index") == 0);
-  memcpy(e, d, n);  /* a consistent-looking but wrong topology */
+  memcpy(e, d, n); /* a consistent-looking but wrong topology */
   o = section_at(e, n, "HENX", &b);
   int h0, h1;
   memcpy(&h0, e + o, 4);
@@ -661,49 +676,53 @@ int test_io_ckpt_corrupt(void) {
   memcpy(e + o + 4, &h0, 4);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "topology") == 0);
-  memcpy(e, d, n);  /* two vertices on top of each other: geometry fails */
+  memcpy(e, d, n); /* two vertices on top of each other: geometry fails */
   o = section_at(e, n, "POS ", &b);
   memcpy(e + o, e + o + 8 * 3 * 50, 24);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "geometry") == 0);
-  memcpy(e, d, n);  /* a degree out of range */
+  memcpy(e, d, n); /* a degree out of range */
   o = section_at(e, n, "DEG ", &b);
   bad = 12;
   memcpy(e + o + 4 * 5, &bad, 4);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "degree") == 0);
-  memcpy(e, d, n);  /* a section claiming more than the file holds */
+  memcpy(e, d, n); /* a section claiming more than the file holds */
   o = section_at(e, n, "KAPP", &b);
   uint64_t huge = (uint64_t)1 << 60;
   memcpy(e + o - 8, &huge, 8);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "length") == 0);
-  memcpy(e, d, n);  /* payload length in the header */
+  memcpy(e, d, n); /* payload length in the header */
   uint64_t plen = (uint64_t)1 << 40;
   memcpy(e + 24, &plen, 8);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "payload length") == 0);
-  memcpy(e, d, n);  /* another version */
+  memcpy(e, d, n); /* another version */
   uint32_t ver = 2;
   memcpy(e + 8, &ver, 4);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "version") == 0);
-  memcpy(e, d, n);  /* generator state: taus2's third word below its bound */
+  memcpy(e, d, n); /* generator state: taus2's third word below its bound */
   o = section_at(e, n, "RNGS", &b);
   ASSERT(s->rng->type == gsl_rng_taus2 && b == gsl_rng_size(s->rng));
   unsigned long s3 = 3;
   memcpy(e + o + 2 * sizeof(unsigned long), &s3, sizeof s3);
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "rng") == 0);
-  memcpy(e, d, n);  /* activity: a state outside the zone */
+  memcpy(e, d, n); /* activity: a state outside the zone */
   o = section_at(e, n, "ACTT", &b);
   int outside = -1;
-  for (int v = 0; v < nv; v++) if (!a->member[v]) { outside = v; break; }
+  for (int v = 0; v < nv; v++)
+    if (!a->member[v]) {
+      outside = v;
+      break;
+    }
   ASSERT(outside >= 0);
   e[o + (size_t)outside] = 1;
   reseal(e, n);
   ASSERT(expect_corrupt(e, n, "activity") == 0);
-  memcpy(e, d, n);  /* ring out of order */
+  memcpy(e, d, n); /* ring out of order */
   o = section_at(e, n, "RING", &b);
   memcpy(&h0, e + o, 4);
   memcpy(&h1, e + o + 4, 4);
@@ -755,7 +774,10 @@ int test_io_ckpt_corrupt(void) {
 /* pictures                                                          */
 
 #ifdef IO_CAIRO
-typedef struct pic { int w, h; double ink, yellow, blue; } pic;
+typedef struct pic {
+  int w, h;
+  double ink, yellow, blue;
+} pic;
 
 /* fractions of non-white, yellow and blue pixels of a PNG */
 static int look(const char *path, pic *p) {
@@ -786,7 +808,10 @@ static int look(const char *path, pic *p) {
 #endif
 
 int test_io_render(void) {
-  if (!tt_render_available()) { printf("  built without cairo: skipped\n"); return 0; }
+  if (!tt_render_available()) {
+    printf("  built without cairo: skipped\n");
+    return 0;
+  }
 #ifdef IO_CAIRO
   char msg[256];
   /* a sphere, half active */
@@ -808,8 +833,8 @@ int test_io_render(void) {
   ASSERT_OK(st);
   pic p;
   ASSERT(look(p1, &p) == 0);
-  printf("  sphere: %dx%d, %.1f%% covered, %.1f%% yellow, %.1f%% blue\n", p.w, p.h,
-         100 * p.ink, 100 * p.yellow, 100 * p.blue);
+  printf("  sphere: %dx%d, %.1f%% covered, %.1f%% yellow, %.1f%% blue\n", p.w, p.h, 100 * p.ink,
+         100 * p.yellow, 100 * p.blue);
   ASSERT(p.w == 640 && p.h == 480);
   ASSERT(p.ink > 0.2 && p.ink < 0.9);
   ASSERT(p.yellow > 0.03 && p.blue > 0.03);
@@ -845,8 +870,8 @@ int test_io_render(void) {
   const char *p2 = OUT("io_hydra_activity.png");
   ASSERT_OK(tt_render_png(nv, s->m->x, nf, faces, NULL, a->state, &o, p2, msg, sizeof msg));
   ASSERT(look(p2, &p) == 0);
-  printf("  hydra: %dx%d, %.1f%% covered, %.1f%% yellow, %.1f%% blue\n", p.w, p.h,
-         100 * p.ink, 100 * p.yellow, 100 * p.blue);
+  printf("  hydra: %dx%d, %.1f%% covered, %.1f%% yellow, %.1f%% blue\n", p.w, p.h, 100 * p.ink,
+         100 * p.yellow, 100 * p.blue);
   ASSERT(p.w == 600 && p.h == 800 && p.ink > 0.1 && p.ink < 0.9);
   ASSERT(p.yellow > 0.005 && p.blue > 0.05);
   free(faces);
@@ -868,7 +893,7 @@ int test_io_render(void) {
   tt_vtu_free(f);
   tt_activity_free(a);
   tt_sim_free(s);
-  cairo_debug_reset_static_data();  /* cairo's font caches, for the leak checker */
+  cairo_debug_reset_static_data(); /* cairo's font caches, for the leak checker */
 #endif
   return 0;
 }
@@ -876,8 +901,8 @@ int test_io_render(void) {
 /* values behind a valid checksum that no setter accepts (issue 16): each
 ** is refused with a message naming it. Words of SIMS: 6 eps_ll, 7 kv,
 ** 10 beta, 11 sigma, 12 sigma_phi (kernel/checkpoint.c) */
-static int expect_value(const unsigned char *d, size_t n, const char *tag, size_t at,
-                        double x, const char *name) {
+static int expect_value(const unsigned char *d, size_t n, const char *tag, size_t at, double x,
+                        const char *name) {
   unsigned char *e = malloc(n);
   ASSERT(e);
   memcpy(e, d, n);

@@ -71,7 +71,9 @@ int test_moves_invariants_flips(void) {
 int test_moves_energy_running(void) {
   tt_sim *s;
   ASSERT_OK(sphere_sim(8, 3, 20.0, &s));
-  s->kv = 50; s->v0 = 0.9 * tt_geom_volume(s->m); s->dp = 0.01;
+  s->kv = 50;
+  s->v0 = 0.9 * tt_geom_volume(s->m);
+  s->dp = 0.01;
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_VOLUME | TT_TERM_PRESSURE));
   tt_sweeps(s, 10000, NULL);
   double e[TT_NENERGY];
@@ -91,9 +93,11 @@ int test_moves_energy_running(void) {
 int test_moves_reversible(void) {
   tt_sim *s;
   ASSERT_OK(sphere_sim(6, 5, 20.0, &s));
-  s->kv = 10; s->v0 = tt_geom_volume(s->m); s->dp = 0.1;
+  s->kv = 10;
+  s->v0 = tt_geom_volume(s->m);
+  s->dp = 0.1;
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_VOLUME | TT_TERM_PRESSURE));
-  tt_sweeps(s, 200, NULL);  /* a fluctuating start */
+  tt_sweeps(s, 200, NULL); /* a fluctuating start */
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 99);
   int nv = s->m->nv, nf = s->m->nf, rejected = 0, shifts = 0, flips = 0;
@@ -120,7 +124,7 @@ int test_moves_reversible(void) {
       int e = (int)gsl_rng_uniform_int(r, (unsigned long)s->m->ne);
       fx_canonical_faces(s->m, f0);
       if (tt_move_flip(s, e, it % 4 == 1, &d1) == TT_ACCEPT) {
-        ASSERT(tt_move_flip(s, e, 1, &d2) == TT_ACCEPT);  /* flips back */
+        ASSERT(tt_move_flip(s, e, 1, &d2) == TT_ACCEPT); /* flips back */
         ASSERT_NEAR(d1 + d2, 0.0, 1e-12 * (1 + fabs(d1)));
         fx_canonical_faces(s->m, f1);
         ASSERT(memcmp(f0, f1, sizeof(int) * 3 * (size_t)nf) == 0);
@@ -137,7 +141,8 @@ int test_moves_reversible(void) {
          shifts, flips, rejected);
   ASSERT(shifts > 100 && flips > 50 && rejected > 100);
   ASSERT(fx_energy_drift(s) < 1e-9);
-  free(f0); free(f1);
+  free(f0);
+  free(f1);
   gsl_rng_free(r);
   tt_sim_free(s);
   return 0;
@@ -158,7 +163,9 @@ int test_moves_seed(void) {
   ASSERT(memcmp(a->m->he_to, b->m->he_to, sizeof(int) * 2 * (size_t)a->m->ne) == 0);
   ASSERT(a->e[TT_E_BEND] == b->e[TT_E_BEND]);
   ASSERT(memcmp(a->m->x, c->m->x, nx) != 0);
-  tt_sim_free(a); tt_sim_free(b); tt_sim_free(c);
+  tt_sim_free(a);
+  tt_sim_free(b);
+  tt_sim_free(c);
   return 0;
 }
 
@@ -173,8 +180,8 @@ int test_moves_rng(void) {
     ASSERT(a && b);
     gsl_rng_set(a, 12345);
     gsl_rng_set(b, 12345);
-    static const unsigned long ns[] = {1, 2, 3, 7, 1962, 5886, 23526, 1000003, 0x7fffffffUL,
-                                       0xfffffff0UL};
+    static const unsigned long ns[] = {
+        1, 2, 3, 7, 1962, 5886, 23526, 1000003, 0x7fffffffUL, 0xfffffff0UL};
     long same = 0, n = 0;
     for (int i = 0; i < 1000000; i++) {
       unsigned long bound = ns[i % 10];
@@ -275,8 +282,10 @@ int test_moves_cells(void) {
     bad += a != b;
     hits += b;
   }
-  printf("cells: cloud, %d of %d points on overflow lists, 10000 queries (%d clashes), "
-         "%d disagree with brute force\n", over, n, hits, bad);
+  printf(
+      "cells: cloud, %d of %d points on overflow lists, 10000 queries (%d clashes), "
+      "%d disagree with brute force\n",
+      over, n, hits, bad);
   ASSERT(bad == 0 && over > 0 && hits > 1000 && hits < 9000);
   tt_cells_destroy(&c);
   free(x);
@@ -298,7 +307,10 @@ int test_moves_cells(void) {
     for (int i = 0; i < 20000; i++) {
       int w = (int)gsl_rng_uniform_int(r, (unsigned long)n);
       double d[3], l = 0, p[3];
-      for (int k = 0; k < 3; k++) { d[k] = 2 * gsl_rng_uniform(r) - 1; l += d[k] * d[k]; }
+      for (int k = 0; k < 3; k++) {
+        d[k] = 2 * gsl_rng_uniform(r) - 1;
+        l += d[k] * d[k];
+      }
       l = sqrt(l);
       double t = i % 2 ? 1 - 1e-9 : 1 + 1e-9;
       for (int k = 0; k < 3; k++) p[k] = x[3 * w + k] + t * d[k] / l;

@@ -43,7 +43,11 @@ static void set_axial(tt_sim *s, int azimuthal) {
   for (int v = 0; v < s->m->nv; v++) {
     const double *x = s->m->x + 3 * v;
     double d[3] = {0, 0, 1};
-    if (azimuthal) { d[0] = -x[1]; d[1] = x[0]; d[2] = 0; }
+    if (azimuthal) {
+      d[0] = -x[1];
+      d[1] = x[0];
+      d[2] = 0;
+    }
     if (tt_sim_set_director(s, v, d) != TT_OK) {
       double e[3] = {1, 0, 0};
       tt_sim_set_director(s, v, e);
@@ -69,10 +73,12 @@ int test_nem_cylinder(void) {
       if (!middle(s, &o, v)) continue;
       double h2, hp;
       tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * v, &h2, &hp);
-      par += hp * r; perp += (h2 - hp) * r;
+      par += hp * r;
+      perp += (h2 - hp) * r;
       n++;
     }
-    par /= n; perp /= n;
+    par /= n;
+    perp /= n;
     printf("%s director: <H_par r> = %.5f, <H_perp r> = %.5f over %d vertices\n",
            az ? "azimuthal" : "axial", par, perp, n);
     ASSERT(n > 50);
@@ -80,7 +86,11 @@ int test_nem_cylinder(void) {
     ASSERT_NEAR(az ? par : perp, 1.0, 0.03);
   }
   double e[2];
-  for (int v = 0; v < s->m->nv; v++) { s->kperp[v] = 30; s->c_perp[v] = 1.0 / r; s->kappa[v] = 0; }
+  for (int v = 0; v < s->m->nv; v++) {
+    s->kperp[v] = 30;
+    s->c_perp[v] = 1.0 / r;
+    s->kappa[v] = 0;
+  }
   for (int az = 0; az < 2; az++) {
     set_axial(s, az);
     e[az] = 0;
@@ -102,18 +112,22 @@ int test_nem_umbilic(void) {
   ASSERT_OK(tt_build_icosphere(16, &m, &R));
   tt_sim *s;
   ASSERT_OK(tt_sim_new(m, 3, &s));
-  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL));  /* random directors */
+  ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL)); /* random directors */
   double sp = 0, sq = 0, worst = 0;
   for (int v = 0; v < s->m->nv; v++) {
     double h2, hp;
     tt_geom_2h_par(&s->g, s->m, v, s->dir + 3 * v, &h2, &hp);
     ASSERT_NEAR(h2, tt_geom_2h(&s->g, s->m, v), 1e-12);
-    sp += hp * R; sq += (h2 - hp) * R;
+    sp += hp * R;
+    sq += (h2 - hp) * R;
     worst = fmax(worst, fabs(hp - (h2 - hp)) * R);
   }
-  sp /= s->m->nv; sq /= s->m->nv;
-  printf("sphere, random directors: <H_par R> = %.5f <H_perp R> = %.5f, max |H_par - H_perp| R = %.4f\n",
-         sp, sq, worst);
+  sp /= s->m->nv;
+  sq /= s->m->nv;
+  printf(
+      "sphere, random directors: <H_par R> = %.5f <H_perp R> = %.5f, max |H_par - H_perp| R = "
+      "%.4f\n",
+      sp, sq, worst);
   ASSERT_NEAR(sp, 1.0, 0.02);
   ASSERT_NEAR(sq, 1.0, 0.02);
   ASSERT(worst < 0.15);
@@ -123,7 +137,11 @@ int test_nem_umbilic(void) {
   ASSERT_OK(fx_slab(4, &m, &ninner));
   ASSERT_OK(tt_sim_new(m, 3, &s));
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL));
-  for (int v = 0; v < s->m->nv; v++) { s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = 1; }
+  for (int v = 0; v < s->m->nv; v++) {
+    s->kpar[v] = 20;
+    s->kperp[v] = 30;
+    s->c_perp[v] = 1;
+  }
   s->eps_ll = 6;
   tt_sim_refresh(s);
   for (int v = 0; v < s->m->nv; v++) {
@@ -162,7 +180,7 @@ int test_nem_chord_transport(void) {
            az ? "azimuthal" : "axial", n, worst, plain);
     ASSERT(n > 100);
     ASSERT(worst <= 1e-12);
-    if (az) ASSERT(plain > 1e-3);  /* the test can tell the two apart */
+    if (az) ASSERT(plain > 1e-3); /* the test can tell the two apart */
   }
   tt_sim_free(s);
   return 0;
@@ -231,7 +249,9 @@ int test_nem_moves(void) {
   printf("undone by their inverse: %d rotations, %d shifts, %d flips; %d rejections restored\n",
          undone[0], undone[1], undone[2], rejected);
   ASSERT(undone[0] > 100 && undone[1] > 100 && undone[2] > 20 && rejected > 100);
-  free(f0); free(f1); free(d0);
+  free(f0);
+  free(f1);
+  free(d0);
   gsl_rng_free(r);
 
   tt_sweeps(s, 10000, NULL);
@@ -241,9 +261,11 @@ int test_nem_moves(void) {
     worst = fmax(worst, fabs(n[0] * n[0] + n[1] * n[1] + n[2] * n[2] - 1));
     worst = fmax(worst, fabs(n[0] * N[0] + n[1] * N[1] + n[2] * N[2]));
   }
-  printf("after 10^4 sweeps: energy drift %.3g, director off unit/tangent by %.3g; acc shift %.3f rot %.3f flip %.3f\n",
-         drift, worst, (double)s->acc[0] / s->att[0], (double)s->acc[1] / s->att[1],
-         (double)s->acc[2] / s->att[2]);
+  printf(
+      "after 10^4 sweeps: energy drift %.3g, director off unit/tangent by %.3g; acc shift %.3f rot "
+      "%.3f flip %.3f\n",
+      drift, worst, (double)s->acc[0] / s->att[0], (double)s->acc[1] / s->att[1],
+      (double)s->acc[2] / s->att[2]);
   ASSERT(drift < 1e-9);
   ASSERT(worst < 1e-9);
   ASSERT(fx_brute_check(s->m) == 0);
@@ -262,19 +284,29 @@ int test_nem_moves(void) {
 */
 int test_nem_chord_bonds(void) {
   const double L = 1.6, h = L * sqrt(2.0 / 3.0);
-  double x[5][3] = {{0, 0, 0}, {L, 0, 0}, {L / 2, L * sqrt(3.0) / 2, 0},
-                    {L / 2, L * sqrt(3.0) / 6, -h}, {L / 2, L * sqrt(3.0) / 6, 0.5}};
+  double x[5][3] = {{0, 0, 0},
+                    {L, 0, 0},
+                    {L / 2, L * sqrt(3.0) / 2, 0},
+                    {L / 2, L * sqrt(3.0) / 6, -h},
+                    {L / 2, L * sqrt(3.0) / 6, 0.5}};
   int f[6][3] = {{0, 1, 4}, {1, 2, 4}, {2, 0, 4}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}};
   tt_mesh *m;
   ASSERT_OK(tt_mesh_new(5, &x[0][0], 6, &f[0][0], &m));
   int nb[TT_DEG_MAX], d = tt_mesh_ring(m, 0, nb), ib = -1, ic = -1;
-  for (int k = 0; k < d; k++) { if (nb[k] == 1) ib = k; if (nb[k] == 2) ic = k; }
-  ASSERT(d == 4 && ib >= 0 && ic >= 0 && (ib - ic + 4) % 4 == 2);  /* b, c not ring-adjacent */
-  ASSERT(tt_mesh_find_he(m, 1, 2) >= 0);                            /* but joined: a chord */
+  for (int k = 0; k < d; k++) {
+    if (nb[k] == 1) ib = k;
+    if (nb[k] == 2) ic = k;
+  }
+  ASSERT(d == 4 && ib >= 0 && ic >= 0 && (ib - ic + 4) % 4 == 2); /* b, c not ring-adjacent */
+  ASSERT(tt_mesh_find_he(m, 1, 2) >= 0);                          /* but joined: a chord */
   tt_sim *s;
   ASSERT_OK(tt_sim_new(m, 3, &s));
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL));
-  for (int v = 0; v < 5; v++) { s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = 1; }
+  for (int v = 0; v < 5; v++) {
+    s->kpar[v] = 20;
+    s->kperp[v] = 30;
+    s->c_perp[v] = 1;
+  }
   s->eps_ll = 6;
   tt_sim_refresh(s);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
@@ -295,8 +327,8 @@ int test_nem_chord_bonds(void) {
     ASSERT_OK(tt_energy_full(s, e));
     for (int k = 0; k < TT_NENERGY; k++) ASSERT_NEAR(s->e[k], e[k], 1e-12 * (1 + fabs(e[k])));
   }
-  printf("accepted forced shifts per vertex: %d %d %d %d %d\n", shifted[0], shifted[1],
-         shifted[2], shifted[3], shifted[4]);
+  printf("accepted forced shifts per vertex: %d %d %d %d %d\n", shifted[0], shifted[1], shifted[2],
+         shifted[3], shifted[4]);
   for (int v = 0; v < 3; v++) ASSERT(shifted[v] > 100);
   gsl_rng_free(r);
   tt_sim_free(s);

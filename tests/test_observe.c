@@ -41,8 +41,8 @@ static int graft(int k, tt_graft_opts *o, tt_sim **s) {
   return tt_sim_new(m, 1, s);
 }
 
-static int find(const tt_sim *s, double r, const tt_defect *d, int nd, tt_tube *t,
-                int max, int *n, int *vt) {
+static int find(const tt_sim *s, double r, const tt_defect *d, int nd, tt_tube *t, int max, int *n,
+                int *vt) {
   tt_tube_opts o;
   tt_tube_defaults(&o);
   o.c_ref = 1 / r;
@@ -56,7 +56,10 @@ static int built_of(const tt_sim *s, const tt_graft_opts *o, const double *x) {
   for (int t = 0; t < o->k; t++) {
     const double *p = s->m->x + 3 * o->tip[t];
     double d[3] = {p[0] - x[0], p[1] - x[1], p[2] - x[2]};
-    if (dot(d, d) < bd) { bd = dot(d, d); best = t; }
+    if (dot(d, d) < bd) {
+      bd = dot(d, d);
+      best = t;
+    }
   }
   return best;
 }
@@ -92,8 +95,8 @@ int test_observe_axis(void) {
   for (int v = 0; v < nv; v++) in[v] = s->m->tag[v] == TT_TAG_FOOT;
   double o0[3], a0[3];
   ASSERT_OK(tt_obs_axis(s, in, o0, a0));
-  printf("foot axis (%.3g, %.3g, %.12g), origin (%.3g, %.3g, %.4f)\n", a0[0], a0[1], a0[2],
-         o0[0], o0[1], o0[2]);
+  printf("foot axis (%.3g, %.3g, %.12g), origin (%.3g, %.3g, %.4f)\n", a0[0], a0[1], a0[2], o0[0],
+         o0[1], o0[2]);
   ASSERT_NEAR(a0[0], 0, 1e-9);
   ASSERT_NEAR(a0[1], 0, 1e-9);
   ASSERT_NEAR(a0[2], 1, 1e-12);
@@ -105,9 +108,12 @@ int test_observe_axis(void) {
   double R[3][3], c = cos(th), sn = sin(th);
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) R[i][j] = (i == j) * c + (1 - c) * u[i] * u[j];
-  R[0][1] -= sn * u[2]; R[1][0] += sn * u[2];
-  R[0][2] += sn * u[1]; R[2][0] -= sn * u[1];
-  R[1][2] -= sn * u[0]; R[2][1] += sn * u[0];
+  R[0][1] -= sn * u[2];
+  R[1][0] += sn * u[2];
+  R[0][2] += sn * u[1];
+  R[2][0] -= sn * u[1];
+  R[1][2] -= sn * u[0];
+  R[2][1] += sn * u[0];
   for (int v = 0; v < nv; v++) {
     double *x = s->m->x + 3 * v, y[3];
     for (int i = 0; i < 3; i++) y[i] = R[i][0] * x[0] + R[i][1] * x[1] + R[i][2] * x[2] + sh[i];
@@ -176,14 +182,14 @@ int test_observe_tube_angles(void) {
       double pol = acos(fmax(-1, fmin(1, dot(a, f.axis))));
       double az = atan2(dot(a, f.ref2), dot(a, f.ref));
       if (az < 0) az += 2 * M_PI;
-      printf("frame %d tube %d: polar %.4f (built %.4f), azimuth %.4f (built %.4f)\n", pass,
-             i, ob[i].polar, pol, ob[i].azimuth, az);
+      printf("frame %d tube %d: polar %.4f (built %.4f), azimuth %.4f (built %.4f)\n", pass, i,
+             ob[i].polar, pol, ob[i].azimuth, az);
       ASSERT_NEAR(ob[i].polar, pol, 0.02);
       if (pol > 0.1) {
         double daz = fabs(ob[i].azimuth - az);
         ASSERT(fmin(daz, 2 * M_PI - daz) <= 0.02 / sin(pol));
       }
-      ASSERT(isnan(ob[i].dir_angle) && ob[i].nband == 0);  /* no directors */
+      ASSERT(isnan(ob[i].dir_angle) && ob[i].nband == 0); /* no directors */
     }
   }
   free(vt);
@@ -257,7 +263,9 @@ int test_observe_region_charge(void) {
     tt_obs_tube ob;
     ASSERT_OK(tt_obs_tubes(s, q, t, n, vt, &f, 2, &ob));
     printf("%s field: region charge2 %d over %d faces, tip charge2 %d\n",
-           pass == 0 ? "axial" : pass == 1 ? "transverse-body" : "transverse-far",
+           pass == 0   ? "axial"
+           : pass == 1 ? "transverse-body"
+                       : "transverse-far",
            ob.region_charge2, ob.region_faces, t[0].tip_charge2);
     ASSERT(ob.region_charge2 == (pass ? 0 : 2));
     ASSERT(ob.region_faces > t[0].nv);
@@ -300,7 +308,8 @@ int test_observe_dir_angle(void) {
       cross(nrm, a, w);
       double lw = sqrt(dot(w, w));
       for (int k = 0; k < 3; k++) d[k] = cos(al) * a[k] + (lw > 1e-6 ? sin(al) * w[k] / lw : 0);
-      if (v % 2) for (int k = 0; k < 3; k++) d[k] = -d[k];  /* the same nematic */
+      if (v % 2)
+        for (int k = 0; k < 3; k++) d[k] = -d[k]; /* the same nematic */
       if (tt_sim_set_director(s, v, d) != TT_OK) {
         double e[3] = {1, 0, 0};
         ASSERT_OK(tt_sim_set_director(s, v, e));
@@ -313,8 +322,8 @@ int test_observe_dir_angle(void) {
     ASSERT(n == 1);
     tt_obs_tube ob;
     ASSERT_OK(tt_obs_tubes(s, NULL, t, n, vt, &f, 2, &ob));
-    printf("alpha %d deg: median angle %.4f rad (%.4f) over %d vertices\n", deg, ob.dir_angle,
-           al, ob.nband);
+    printf("alpha %d deg: median angle %.4f rad (%.4f) over %d vertices\n", deg, ob.dir_angle, al,
+           ob.nband);
     ASSERT(ob.nband >= 20);
     ASSERT_NEAR(ob.dir_angle, al, 0.03);
   }
@@ -352,9 +361,13 @@ int test_observe_charge_near(void) {
   int total;
   ASSERT_OK(tt_face_charges(s, q, &total));
   double mp[3] = {-p[0], -p[1], -p[2]}, r = sqrt(dot(p, p));
-  double eq[3] = {p[2], 0, -p[0]};  /* normal to p, length r */
+  double eq[3] = {p[2], 0, -p[0]}; /* normal to p, length r */
   double le = sqrt(dot(eq, eq));
-  if (le < 1e-9) { eq[0] = r; eq[2] = 0; le = r; }
+  if (le < 1e-9) {
+    eq[0] = r;
+    eq[2] = 0;
+    le = r;
+  }
   for (int k = 0; k < 3; k++) eq[k] *= r / le;
   int c, nf;
   ASSERT_OK(tt_obs_charge_near(s->m, q, p, 3, &c, &nf));
@@ -407,7 +420,10 @@ int test_observe_clusters(void) {
   int cup = -2, cdown = -2;
   for (int v = 0; v < nv; v++) {
     double z = m->x[3 * v + 2];
-    if (!on[v]) { ASSERT(vcl[v] == -1); continue; }
+    if (!on[v]) {
+      ASSERT(vcl[v] == -1);
+      continue;
+    }
     int *cz = z > 0 ? &cup : &cdown;
     if (*cz == -2) *cz = vcl[v];
     ASSERT(vcl[v] == *cz && size[*cz] == (z > 0 ? up : down));
@@ -435,7 +451,10 @@ int test_observe_clusters(void) {
   for (int v = 0; v < nv; v++) {
     int d = tt_mesh_ring(m, v, nb), free_ = 1;
     for (int k = 0; k < d; k++) free_ &= !on[nb[k]];
-    if (free_) { on[v] = 1; members++; }
+    if (free_) {
+      on[v] = 1;
+      members++;
+    }
   }
   ASSERT_OK(tt_obs_clusters(m, on, size, nv, &n, vcl));
   ASSERT(n == members && members > nv / 5);
@@ -443,7 +462,9 @@ int test_observe_clusters(void) {
   ASSERT_OK(tt_obs_clusters(m, on, NULL, 0, &n, NULL));
   ASSERT(n == members);
   ASSERT(tt_obs_clusters(m, on, NULL, 1, &n, NULL) == TT_EINVAL);
-  free(on); free(size); free(vcl);
+  free(on);
+  free(size);
+  free(vcl);
   tt_mesh_free(m);
   return 0;
 }

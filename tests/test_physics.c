@@ -27,27 +27,32 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NSE 5.0  /* standard errors allowed in every statistical check */
+#define NSE 5.0 /* standard errors allowed in every statistical check */
 
 /* ---------------------------------------------------------------- */
 /* the energy from the definitions                                   */
 
 /* an edge a-b: face f1 holds a->b with opposite vertex k, f2 holds b->a
 ** with opposite vertex l */
-typedef struct ph_edge { int a, b, k, l, f1, f2; } ph_edge;
+typedef struct ph_edge {
+  int a, b, k, l, f1, f2;
+} ph_edge;
 
 typedef struct ph_model {
   int nv, nf, ne;
-  int *f;                         /* 3 nf, counter-clockwise from outside */
+  int *f; /* 3 nf, counter-clockwise from outside */
   ph_edge *e;
-  const double *kappa, *kpar, *kperp, *c_par, *c_perp;  /* the sim's inputs */
+  const double *kappa, *kpar, *kperp, *c_par, *c_perp; /* the sim's inputs */
   double eps, kv, v0, dp;
   unsigned terms;
-  double *fn, *fa;                /* face unit normals, areas */
-  double *N, *A, *S;              /* vertex normals, areas, shape operators (3x3) */
+  double *fn, *fa;   /* face unit normals, areas */
+  double *N, *A, *S; /* vertex normals, areas, shape operators (3x3) */
 } ph_model;
 
-typedef struct { long long key; int a, b, opp, face; } ph_half;
+typedef struct {
+  long long key;
+  int a, b, opp, face;
+} ph_half;
 
 static int half_cmp(const void *p, const void *q) {
   const ph_half *x = p, *y = q;
@@ -56,7 +61,13 @@ static int half_cmp(const void *p, const void *q) {
 }
 
 static void ph_free(ph_model *p) {
-  free(p->f); free(p->e); free(p->fn); free(p->fa); free(p->N); free(p->A); free(p->S);
+  free(p->f);
+  free(p->e);
+  free(p->fn);
+  free(p->fa);
+  free(p->N);
+  free(p->A);
+  free(p->S);
   memset(p, 0, sizeof *p);
 }
 
@@ -65,7 +76,9 @@ static int ph_new(const tt_sim *s, ph_model *p) {
   memset(p, 0, sizeof *p);
   const tt_mesh *m = s->m;
   int nv = m->nv, nf = m->nf;
-  p->nv = nv; p->nf = nf; p->ne = 3 * nf / 2;
+  p->nv = nv;
+  p->nf = nf;
+  p->ne = 3 * nf / 2;
   p->f = malloc(sizeof(int) * 3 * (size_t)nf);
   p->e = malloc(sizeof(ph_edge) * (size_t)p->ne);
   p->fn = malloc(sizeof(double) * 3 * (size_t)nf);
@@ -75,7 +88,9 @@ static int ph_new(const tt_sim *s, ph_model *p) {
   p->S = malloc(sizeof(double) * 9 * (size_t)nv);
   ph_half *h = malloc(sizeof(ph_half) * 3 * (size_t)nf);
   if (!p->f || !p->e || !p->fn || !p->fa || !p->N || !p->A || !p->S || !h) {
-    free(h); ph_free(p); return TT_ENOMEM;
+    free(h);
+    ph_free(p);
+    return TT_ENOMEM;
   }
   tt_mesh_faces(m, p->f);
   for (int f = 0; f < nf; f++)
@@ -86,14 +101,24 @@ static int ph_new(const tt_sim *s, ph_model *p) {
     }
   qsort(h, 3 * (size_t)nf, sizeof *h, half_cmp);
   for (int i = 0; i < p->ne; i++) {
-    const ph_half *x = h + 2 * i, *y = x + 1;  /* a closed surface: pairs */
-    if (x->key != y->key || x->a != y->b) { free(h); ph_free(p); return TT_ETOPO; }
+    const ph_half *x = h + 2 * i, *y = x + 1; /* a closed surface: pairs */
+    if (x->key != y->key || x->a != y->b) {
+      free(h);
+      ph_free(p);
+      return TT_ETOPO;
+    }
     p->e[i] = (ph_edge){x->a, x->b, x->opp, y->opp, x->face, y->face};
   }
   free(h);
-  p->kappa = s->kappa; p->kpar = s->kpar; p->kperp = s->kperp;
-  p->c_par = s->c_par; p->c_perp = s->c_perp;
-  p->eps = s->eps_ll; p->kv = s->kv; p->v0 = s->v0; p->dp = s->dp;
+  p->kappa = s->kappa;
+  p->kpar = s->kpar;
+  p->kperp = s->kperp;
+  p->c_par = s->c_par;
+  p->c_perp = s->c_perp;
+  p->eps = s->eps_ll;
+  p->kv = s->kv;
+  p->v0 = s->v0;
+  p->dp = s->dp;
   p->terms = s->terms;
   return TT_OK;
 }
@@ -103,10 +128,14 @@ static void cross(const double *a, const double *b, double *c) {
   c[1] = a[2] * b[0] - a[0] * b[2];
   c[2] = a[0] * b[1] - a[1] * b[0];
 }
-static double dot(const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double dot(const double *a, const double *b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 static void unit(double *a) {
   double l = sqrt(dot(a, a));
-  a[0] /= l; a[1] /= l; a[2] /= l;
+  a[0] /= l;
+  a[1] /= l;
+  a[2] /= l;
 }
 /* t^T S u for a full 3x3 S */
 static double form(const double *S, const double *t, const double *u) {
@@ -121,8 +150,10 @@ static double form(const double *S, const double *t, const double *u) {
 ** S_v = (1/A_v) sum_e (N_v.N_e) h_e (P_v b_e)(P_v b_e)^T */
 static void ph_geometry(ph_model *p, const double *x) {
   for (int f = 0; f < p->nf; f++) {
-    const double *a = x + 3 * p->f[3 * f], *b = x + 3 * p->f[3 * f + 1], *c = x + 3 * p->f[3 * f + 2];
-    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double *a = x + 3 * p->f[3 * f], *b = x + 3 * p->f[3 * f + 1],
+                 *c = x + 3 * p->f[3 * f + 2];
+    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+           w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     double *n = p->fn + 3 * f;
     cross(u, w, n);
     double l = sqrt(dot(n, n));
@@ -145,7 +176,10 @@ static void ph_geometry(ph_model *p, const double *x) {
     const double *n1 = p->fn + 3 * e->f1, *n2 = p->fn + 3 * e->f2;
     double R[3], D[3], Ne[3], kl[3], be[3];
     for (int k = 0; k < 3; k++) {
-      R[k] = xb[k] - xa[k]; D[k] = n1[k] - n2[k]; Ne[k] = n1[k] + n2[k]; kl[k] = xk[k] - xl[k];
+      R[k] = xb[k] - xa[k];
+      D[k] = n1[k] - n2[k];
+      Ne[k] = n1[k] + n2[k];
+      kl[k] = xk[k] - xl[k];
     }
     double sgn = dot(D, kl) >= 0 ? 1.0 : -1.0;
     double lr = sqrt(dot(R, R)), he = sgn * lr * sqrt(dot(D, D)) / 2;
@@ -187,9 +221,14 @@ static double ph_bond(double eps, const double *xi, const double *xj, const doub
                       const double *Nj, const double *ni, const double *nj) {
   double r[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]}, zi[3], zj[3], ci[3], cj[3];
   double pi = dot(Ni, r), pj = dot(Nj, r);
-  for (int k = 0; k < 3; k++) { zi[k] = r[k] - pi * Ni[k]; zj[k] = r[k] - pj * Nj[k]; }
-  unit(zi); unit(zj);
-  cross(Ni, zi, ci); cross(Nj, zj, cj);
+  for (int k = 0; k < 3; k++) {
+    zi[k] = r[k] - pi * Ni[k];
+    zj[k] = r[k] - pj * Nj[k];
+  }
+  unit(zi);
+  unit(zj);
+  cross(Ni, zi, ci);
+  cross(Nj, zj, cj);
   double c = dot(ni, zi) * dot(nj, zj) + dot(ni, ci) * dot(nj, cj);
   return -eps * c * c;
 }
@@ -213,17 +252,20 @@ static void ph_energy(ph_model *p, const double *x, const double *dir, double ou
   for (int v = 0; v < p->nv; v++) {
     double e[3];
     ph_vertex(p, v, dir ? dir + 3 * v : NULL, e);
-    out[TT_E_BEND] += e[0]; out[TT_E_PAR] += e[1]; out[TT_E_PERP] += e[2];
+    out[TT_E_BEND] += e[0];
+    out[TT_E_PAR] += e[1];
+    out[TT_E_PERP] += e[2];
   }
   if (p->terms & TT_TERM_LL)
     for (int i = 0; i < p->ne; i++) {
       int a = p->e[i].a, b = p->e[i].b;
-      out[TT_E_LL] += ph_bond(p->eps, x + 3 * a, x + 3 * b, p->N + 3 * a, p->N + 3 * b,
-                              dir + 3 * a, dir + 3 * b);
+      out[TT_E_LL] += ph_bond(p->eps, x + 3 * a, x + 3 * b, p->N + 3 * a, p->N + 3 * b, dir + 3 * a,
+                              dir + 3 * b);
     }
   if (p->terms & (TT_TERM_VOLUME | TT_TERM_PRESSURE)) {
     double V = ph_volume(p, x);
-    if (p->terms & TT_TERM_VOLUME) out[TT_E_VOLUME] = p->kv / (2 * p->v0) * (V - p->v0) * (V - p->v0);
+    if (p->terms & TT_TERM_VOLUME)
+      out[TT_E_VOLUME] = p->kv / (2 * p->v0) * (V - p->v0) * (V - p->v0);
     if (p->terms & TT_TERM_PRESSURE) out[TT_E_PRESSURE] = -p->dp * V;
   }
 }
@@ -239,10 +281,17 @@ static double ph_total(ph_model *p, const double *x, const double *dir) {
 /* statistics                                                        */
 
 /* batch means: nb batches of equal length */
-typedef struct batches { int nb, per; long n; double cur, *sum; } batches;
+typedef struct batches {
+  int nb, per;
+  long n;
+  double cur, *sum;
+} batches;
 
 static int batches_new(batches *b, int nb, int per) {
-  b->nb = nb; b->per = per; b->n = 0; b->cur = 0;
+  b->nb = nb;
+  b->per = per;
+  b->n = 0;
+  b->cur = 0;
   b->sum = calloc((size_t)nb, sizeof(double));
   return b->sum ? TT_OK : TT_ENOMEM;
 }
@@ -289,12 +338,19 @@ static int rot_new(rot_setup *r) {
   if (st || (st = tt_sim_new(m, 11, &r->s))) return st;
   tt_sim *s = r->s;
   if ((st = tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL))) return st;
-  r->kpar = 20; r->kperp = 30; r->c_par = 0.15; r->c_perp = 0.5; r->eps = 1.5;
+  r->kpar = 20;
+  r->kperp = 30;
+  r->c_par = 0.15;
+  r->c_perp = 0.5;
+  r->eps = 1.5;
   int nv = s->m->nv, best = -1;
   double zmid = 0.5 * (o.z_foot + o.z_cap);
   for (int v = 0; v < nv; v++) {
-    s->kappa[v] = 10; s->kpar[v] = r->kpar; s->kperp[v] = r->kperp;
-    s->c_par[v] = r->c_par; s->c_perp[v] = r->c_perp;
+    s->kappa[v] = 10;
+    s->kpar[v] = r->kpar;
+    s->kperp[v] = r->kperp;
+    s->c_par[v] = r->c_par;
+    s->c_perp[v] = r->c_perp;
     if (s->m->tag[v] == TT_TAG_CYLINDER &&
         (best < 0 || fabs(s->m->x[3 * v + 2] - zmid) < fabs(s->m->x[3 * best + 2] - zmid)))
       best = v;
@@ -340,9 +396,11 @@ static double rot_energy(const rot_setup *r, double phi) {
   for (int k = 0; k < 3; k++) n[k] = cos(phi) * r->e1[k] + sin(phi) * r->e2[k];
   cross(r->N, n, m);
   double hpar = form(r->S, n, n), hperp = form(r->S, m, m);
-  double e = r->A / 2 * (r->kpar * (hpar - r->c_par) * (hpar - r->c_par) +
-                         r->kperp * (hperp - r->c_perp) * (hperp - r->c_perp));
-  for (int j = 0; j < r->deg; j++) e += ph_bond(r->eps, r->xv, r->xn[j], r->N, r->Nn[j], n, r->dn[j]);
+  double e = r->A / 2 *
+             (r->kpar * (hpar - r->c_par) * (hpar - r->c_par) +
+              r->kperp * (hperp - r->c_perp) * (hperp - r->c_perp));
+  for (int j = 0; j < r->deg; j++)
+    e += ph_bond(r->eps, r->xv, r->xn[j], r->N, r->Nn[j], n, r->dn[j]);
   return e;
 }
 
@@ -368,7 +426,7 @@ int test_phys_rotate_boltzmann(void) {
   ASSERT_OK(rot_new(&r));
   tt_sim *s = r.s;
   int nv = s->m->nv;
-  s->weight[TT_MOVE_ROTATE] = 2.0 / nv;  /* two attempts per sweep */
+  s->weight[TT_MOVE_ROTATE] = 2.0 / nv; /* two attempts per sweep */
   s->beta = 1.0;
   const int K = 4096;
   double z = 0, ze = 0, zc = 0, zs = 0, emin = INFINITY, emax = -INFINITY;
@@ -379,10 +437,13 @@ int test_phys_rotate_boltzmann(void) {
   }
   for (int i = 0; i < K; i++) {
     double phi = 2 * M_PI * i / K, e = rot_energy(&r, phi), w = exp(-s->beta * (e - emin));
-    z += w; ze += w * e; zc += w * cos(2 * phi); zs += w * sin(2 * phi);
+    z += w;
+    ze += w * e;
+    zc += w * cos(2 * phi);
+    zs += w * sin(2 * phi);
   }
   double want_e = ze / z, want_c = zc / z, want_s = zs / z;
-  ASSERT(emax - emin > 2.0);  /* a landscape worth sampling */
+  ASSERT(emax - emin > 2.0); /* a landscape worth sampling */
   double offset = tt_sim_energy(s) - rot_energy(&r, rot_angle(&r));
   const int nb = 50, per = 4000;
   batches be, bc, bs, bw;
@@ -395,7 +456,7 @@ int test_phys_rotate_boltzmann(void) {
   for (long i = 0; i < (long)nb * per; i++) {
     tt_sweep(s);
     double now = rot_angle(&r), d = now - phi;
-    d -= 2 * M_PI * floor((d + M_PI) / (2 * M_PI));  /* at most 1 rad per sweep */
+    d -= 2 * M_PI * floor((d + M_PI) / (2 * M_PI)); /* at most 1 rad per sweep */
     wind += d;
     phi = now;
     double e = rot_energy(&r, phi);
@@ -418,7 +479,10 @@ int test_phys_rotate_boltzmann(void) {
   batches_stat(&bw, &m, &se);
   printf("rotation: winding %.3f rad, standard error %.3f\n", wind, se * nb * per);
   ASSERT_NEAR(wind, 0.0, NSE * se * nb * per);
-  free(be.sum); free(bc.sum); free(bs.sum); free(bw.sum);
+  free(be.sum);
+  free(bc.sum);
+  free(bs.sum);
+  free(bw.sum);
   tt_sim_free(s);
   return 0;
 }
@@ -436,11 +500,14 @@ int test_phys_accept_sweep(void) {
   ASSERT_OK(rot_new(&r));
   tt_sim *s = r.s;
   int nv = s->m->nv, v = r.v;
-  s->weight[TT_MOVE_ROTATE] = 1.0 / nv;  /* one attempt per sweep */
+  s->weight[TT_MOVE_ROTATE] = 1.0 / nv; /* one attempt per sweep */
   double phi0 = 0, emin = INFINITY;
   for (int i = 0; i < 3600; i++) {
     double phi = 2 * M_PI * i / 3600, e = rot_energy(&r, phi);
-    if (e < emin) { emin = e; phi0 = phi; }
+    if (e < emin) {
+      emin = e;
+      phi0 = phi;
+    }
   }
   ASSERT_OK(tt_move_rotate(s, v, phi0 - rot_angle(&r), 1, NULL));
   double e0 = rot_energy(&r, rot_angle(&r)), sg = s->sigma_phi;
@@ -470,8 +537,8 @@ int test_phys_accept_sweep(void) {
       ASSERT_OK(tt_move_rotate(s, v, -atan2(dot(d, m0), dot(d, before)), 1, NULL));
     }
     double sd = sqrt(M * p * (1 - p));
-    printf("sweep acceptance at beta %.1f: %ld of %ld, expected %.1f +- %.1f\n", beta, k, M,
-           M * p, sd);
+    printf("sweep acceptance at beta %.1f: %ld of %ld, expected %.1f +- %.1f\n", beta, k, M, M * p,
+           sd);
     ASSERT(p > 0.1 && p < 0.9);
     ASSERT_NEAR((double)k, M * p, NSE * sd);
   }
@@ -490,7 +557,12 @@ static int icosphere(int nu, double l, tt_mesh **out) {
   int nv = m->nv, nf = m->nf;
   double *x = malloc(sizeof(double) * 3 * (size_t)nv), e = INFINITY;
   int *f = malloc(sizeof(int) * 3 * (size_t)nf);
-  if (!x || !f) { free(x); free(f); tt_mesh_free(m); return TT_ENOMEM; }
+  if (!x || !f) {
+    free(x);
+    free(f);
+    tt_mesh_free(m);
+    return TT_ENOMEM;
+  }
   tt_mesh_faces(m, f);
   for (int i = 0; i < nf; i++)
     for (int c = 0; c < 3; c++) {
@@ -501,7 +573,8 @@ static int icosphere(int nu, double l, tt_mesh **out) {
   for (int i = 0; i < 3 * nv; i++) x[i] = m->x[i] * l / e;
   tt_mesh_free(m);
   st = tt_mesh_new(nv, x, nf, f, out);
-  free(x); free(f);
+  free(x);
+  free(f);
   return st;
 }
 
@@ -512,13 +585,19 @@ static int icosphere(int nu, double l, tt_mesh **out) {
 ** the faces and edges around the ring only; the volume over all faces.
 ** For the shift tests (no directors).
 */
-typedef struct ph_local { int nv, nf, ne, v[TT_DEG_MAX + 1], *f, *e; } ph_local;
+typedef struct ph_local {
+  int nv, nf, ne, v[TT_DEG_MAX + 1], *f, *e;
+} ph_local;
 
 static int ph_local_new(const ph_model *p, int v, ph_local *l) {
   memset(l, 0, sizeof *l);
   l->f = malloc(sizeof(int) * (size_t)p->nf);
   l->e = malloc(sizeof(int) * (size_t)p->ne);
-  if (!l->f || !l->e) { free(l->f); free(l->e); return TT_ENOMEM; }
+  if (!l->f || !l->e) {
+    free(l->f);
+    free(l->e);
+    return TT_ENOMEM;
+  }
   l->v[l->nv++] = v;
   for (int i = 0; i < p->ne; i++) {
     int j = p->e[i].a == v ? p->e[i].b : p->e[i].b == v ? p->e[i].a : -1;
@@ -527,17 +606,26 @@ static int ph_local_new(const ph_model *p, int v, ph_local *l) {
   for (int f = 0; f < p->nf; f++)
     for (int c = 0; c < 3; c++)
       for (int k = 0; k < l->nv; k++)
-        if (p->f[3 * f + c] == l->v[k]) { l->f[l->nf++] = f; c = 3; break; }
+        if (p->f[3 * f + c] == l->v[k]) {
+          l->f[l->nf++] = f;
+          c = 3;
+          break;
+        }
   for (int i = 0; i < p->ne; i++)
     for (int k = 0; k < l->nv; k++)
-      if (p->e[i].a == l->v[k] || p->e[i].b == l->v[k]) { l->e[l->ne++] = i; break; }
+      if (p->e[i].a == l->v[k] || p->e[i].b == l->v[k]) {
+        l->e[l->ne++] = i;
+        break;
+      }
   return TT_OK;
 }
 
 static double ph_local_energy(ph_model *p, const ph_local *l, const double *x) {
   for (int f = 0; f < p->nf; f++) {
-    const double *a = x + 3 * p->f[3 * f], *b = x + 3 * p->f[3 * f + 1], *c = x + 3 * p->f[3 * f + 2];
-    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double *a = x + 3 * p->f[3 * f], *b = x + 3 * p->f[3 * f + 1],
+                 *c = x + 3 * p->f[3 * f + 2];
+    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+           w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     double *n = p->fn + 3 * f;
     cross(u, w, n);
     double len = sqrt(dot(n, n));
@@ -563,7 +651,10 @@ static double ph_local_energy(ph_model *p, const ph_local *l, const double *x) {
     const double *n1 = p->fn + 3 * e->f1, *n2 = p->fn + 3 * e->f2;
     double R[3], D[3], Ne[3], kl[3], be[3];
     for (int k = 0; k < 3; k++) {
-      R[k] = xb[k] - xa[k]; D[k] = n1[k] - n2[k]; Ne[k] = n1[k] + n2[k]; kl[k] = xk[k] - xl[k];
+      R[k] = xb[k] - xa[k];
+      D[k] = n1[k] - n2[k];
+      Ne[k] = n1[k] + n2[k];
+      kl[k] = xk[k] - xl[k];
     }
     double sgn = dot(D, kl) >= 0 ? 1.0 : -1.0;
     double lr = sqrt(dot(R, R)), he = sgn * lr * sqrt(dot(D, D)) / 2;
@@ -617,7 +708,10 @@ static int ph_allowed(ph_model *p, const ph_local *l, const double *x, int v) {
 /* orthonormal t1, t2 completing the unit u */
 static void frame(const double *u, double *t1, double *t2) {
   double a[3] = {1, 0, 0};
-  if (fabs(u[0]) > 0.8) { a[0] = 0; a[1] = 1; }
+  if (fabs(u[0]) > 0.8) {
+    a[0] = 0;
+    a[1] = 1;
+  }
   cross(u, a, t1);
   unit(t1);
   cross(u, t1, t2);
@@ -642,11 +736,13 @@ static void frame(const double *u, double *t1, double *t2) {
 #define SH_VERTEX 40
 #define SH_KAPPA 10.0
 #define SH_DP 0.1
-#define SH_ULO (-0.5)  /* the box: u in [ULO, UHI], t1, t2 in [-TH, TH] */
+#define SH_ULO (-0.5) /* the box: u in [ULO, UHI], t1, t2 in [-TH, TH] */
 #define SH_UHI 0.8
 #define SH_TH 0.4
 #define SH_NQ 60000
-typedef struct shift_q { double m[4], se[4], edge; } shift_q;  /* u, u^2, t^2, E */
+typedef struct shift_q {
+  double m[4], se[4], edge;
+} shift_q; /* u, u^2, t^2, E */
 
 /* Monte Carlo integration of the Boltzmann weight of vertex v over the
 ** box u in [ulo, uhi], t1, t2 in [-th, th] around x0: n uniform points
@@ -654,14 +750,17 @@ typedef struct shift_q { double m[4], se[4], edge; } shift_q;  /* u, u^2, t^2, E
 ** errors (delta method); edge: the largest weight relative to the mean
 ** allowed weight found within 0.02 of a box face (the box must hold the
 ** weight: near zero) */
-static int shift_quad(ph_model *p, const ph_local *l, double *x, int v, const double *x0, const double *u,
-                      const double *t1, const double *t2, double ulo, double uhi, double th,
-                      long n, double beta, double e0, shift_q *q) {
+static int shift_quad(ph_model *p, const ph_local *l, double *x, int v, const double *x0,
+                      const double *u, const double *t1, const double *t2, double ulo, double uhi,
+                      double th, long n, double beta, double e0, shift_q *q) {
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   if (!r) return TT_ENOMEM;
   gsl_rng_set(r, 2024);
   double *w = malloc(sizeof(double) * 5 * (size_t)n);
-  if (!w) { gsl_rng_free(r); return TT_ENOMEM; }
+  if (!w) {
+    gsl_rng_free(r);
+    return TT_ENOMEM;
+  }
   double z = 0, sum[4] = {0, 0, 0, 0}, edge = 0;
   for (long i = 0; i < n; i++) {
     double a = ulo + (uhi - ulo) * gsl_rng_uniform(r);
@@ -669,7 +768,11 @@ static int shift_quad(ph_model *p, const ph_local *l, double *x, int v, const do
     for (int k = 0; k < 3; k++) x[3 * v + k] = x0[k] + a * u[k] + b * t1[k] + c * t2[k];
     double e = ph_local_energy(p, l, x), wt = ph_allowed(p, l, x, v) ? exp(-beta * (e - e0)) : 0;
     double *row = w + 5 * i;
-    row[0] = wt; row[1] = a; row[2] = a * a; row[3] = b * b + c * c; row[4] = e;
+    row[0] = wt;
+    row[1] = a;
+    row[2] = a * a;
+    row[3] = b * b + c * c;
+    row[4] = e;
     z += wt;
     for (int k = 0; k < 4; k++) sum[k] += wt * row[1 + k];
     if (a - ulo < 0.02 || uhi - a < 0.02 || th - fabs(b) < 0.02 || th - fabs(c) < 0.02)
@@ -726,7 +829,8 @@ int test_phys_shift_boltzmann(void) {
   ASSERT_OK(ph_local_new(&p, v, &l));
   double el0 = ph_local_energy(&p, &l, x), offset = e0 - el0;
   shift_q q;
-  ASSERT_OK(shift_quad(&p, &l, x, v, x0, u, t1, t2, SH_ULO, SH_UHI, SH_TH, SH_NQ, s->beta, el0, &q));
+  ASSERT_OK(
+      shift_quad(&p, &l, x, v, x0, u, t1, t2, SH_ULO, SH_UHI, SH_TH, SH_NQ, s->beta, el0, &q));
   printf("shift: box edge weight %.2g of the mean\n", q.edge);
   ASSERT(q.edge < 5e-3);
   const int nb = 40, per = 500;
@@ -756,7 +860,8 @@ int test_phys_shift_boltzmann(void) {
     free(b[k].sum);
   }
   free(x);
-  free(l.f); free(l.e);
+  free(l.f);
+  free(l.e);
   ph_free(&p);
   tt_sim_free(s);
   return 0;
@@ -798,7 +903,7 @@ int test_phys_accept_moves(void) {
     ASSERT_OK(ico_sim(1, flip ? 1.02 : 1.3, 0, &s));
     for (int v = 0; v < 12; v++) s->kappa[v] = flip ? 1.5 : 10;
     tt_sim_refresh(s);
-    gsl_rng_set(s->rng, flip ? 77 : 78);  /* each its own draws */
+    gsl_rng_set(s->rng, flip ? 77 : 78); /* each its own draws */
     ph_model p;
     ASSERT_OK(ph_new(s, &p));
     double x[36], x0[3], y[3], de;
@@ -807,7 +912,7 @@ int test_phys_accept_moves(void) {
     memcpy(y, x0, sizeof y);
     unit(y);
     for (int k = 0; k < 3; k++) y[k] = x0[k] + 0.15 * y[k];
-    int e = 0;  /* the first edge not at vertex 0 */
+    int e = 0; /* the first edge not at vertex 0 */
     while (s->m->he_to[2 * e] == 0 || s->m->he_to[2 * e + 1] == 0) e++;
     double e0 = ph_total(&p, x, NULL), dE;
     ASSERT_NEAR(tt_sim_energy(s), e0, 1e-10 * e0);
@@ -825,9 +930,10 @@ int test_phys_accept_moves(void) {
       ASSERT(tt_move_shift(s, 0, x0, 1, NULL) == TT_ACCEPT);
     }
     ASSERT_NEAR(de, dE, 1e-9 * fabs(dE));
-    int up_to_y = dE > 0;  /* the uphill direction */
-    if (!up_to_y) {        /* start from the moved state */
-      ASSERT(flip ? tt_move_flip(s, e, 1, NULL) == TT_ACCEPT : tt_move_shift(s, 0, y, 1, NULL) == TT_ACCEPT);
+    int up_to_y = dE > 0; /* the uphill direction */
+    if (!up_to_y) {       /* start from the moved state */
+      ASSERT(flip ? tt_move_flip(s, e, 1, NULL) == TT_ACCEPT
+                  : tt_move_shift(s, 0, y, 1, NULL) == TT_ACCEPT);
       dE = -dE;
     }
     printf("%s: uphill dE %.5f\n", flip ? "flip" : "shift", dE);
@@ -876,15 +982,22 @@ int test_phys_cylinder(void) {
   double r = o.radius, kappa = 7, kpar = 20, kperp = 30, c_par = -0.3 / r, c_perp = -0.5 / r;
   int nv = s->m->nv;
   for (int v = 0; v < nv; v++) {
-    s->kappa[v] = kappa; s->kpar[v] = kpar; s->kperp[v] = kperp;
-    s->c_par[v] = c_par; s->c_perp[v] = c_perp;
+    s->kappa[v] = kappa;
+    s->kpar[v] = kpar;
+    s->kperp[v] = kperp;
+    s->c_par[v] = c_par;
+    s->c_perp[v] = c_perp;
   }
   double lo = o.z_foot + 0.25 * o.length, hi = o.z_cap - 0.25 * o.length;
   for (int az = 0; az < 2; az++) {
     for (int v = 0; v < nv; v++) {
       const double *x = s->m->x + 3 * v;
       double d[3] = {0, 0, 1};
-      if (az) { d[0] = -x[1]; d[1] = x[0]; d[2] = 0; }
+      if (az) {
+        d[0] = -x[1];
+        d[1] = x[0];
+        d[2] = 0;
+      }
       if (tt_sim_set_director(s, v, d) != TT_OK) {
         double e1[3] = {1, 0, 0};
         ASSERT_OK(tt_sim_set_director(s, v, e1));
@@ -897,15 +1010,18 @@ int test_phys_cylinder(void) {
       const double *x = s->m->x + 3 * v;
       if (s->m->tag[v] != TT_TAG_CYLINDER || x[2] < lo || x[2] > hi) continue;
       a += s->g.vn[TT_VN * v + 3];
-      eb += s->eb[v]; ep += s->ea[2 * v]; eq += s->ea[2 * v + 1];
+      eb += s->eb[v];
+      ep += s->ea[2 * v];
+      eq += s->ea[2 * v + 1];
       n++;
     }
     ASSERT(n > 200);
     double hpar = az ? 1 / r : 0, hperp = az ? 0 : 1 / r;
     double wb = kappa / 2 / (r * r), wp = kpar / 2 * (hpar - c_par) * (hpar - c_par),
            wq = kperp / 2 * (hperp - c_perp) * (hperp - c_perp);
-    printf("cylinder r %.3f, %s, %d vertices: bend %.6g (%.6g), par %.6g (%.6g), perp %.6g (%.6g)\n",
-           r, az ? "azimuthal" : "axial", n, eb / a, wb, ep / a, wp, eq / a, wq);
+    printf(
+        "cylinder r %.3f, %s, %d vertices: bend %.6g (%.6g), par %.6g (%.6g), perp %.6g (%.6g)\n",
+        r, az ? "azimuthal" : "axial", n, eb / a, wb, ep / a, wp, eq / a, wq);
     ASSERT_REL(eb / a, wb, 0.04);
     ASSERT_REL(ep / a, wp, 0.04);
     ASSERT_REL(eq / a, wq, 0.04);
@@ -928,12 +1044,15 @@ int test_phys_sphere(void) {
   double R;
   ASSERT_OK(tt_build_icosphere(8, &m, &R));
   tt_mesh_free(m);
-  for (int v = 0; v < s->m->nv; v++) { s->c_par[v] = 0.4 / R; s->c_perp[v] = -0.6 / R; }
+  for (int v = 0; v < s->m->nv; v++) {
+    s->c_par[v] = 0.4 / R;
+    s->c_perp[v] = -0.6 / R;
+  }
   tt_sim_refresh(s);
   double A = 4 * M_PI * R * R;
-  printf("sphere R %.3f: bend %.5f (%.5f), par %.5f (%.5f), perp %.5f (%.5f)\n", R,
-         s->e[TT_E_BEND], 8 * M_PI * 3, s->e[TT_E_PAR], A * 10 * pow(0.6 / R, 2),
-         s->e[TT_E_PERP], A * 15 * pow(1.6 / R, 2));
+  printf("sphere R %.3f: bend %.5f (%.5f), par %.5f (%.5f), perp %.5f (%.5f)\n", R, s->e[TT_E_BEND],
+         8 * M_PI * 3, s->e[TT_E_PAR], A * 10 * pow(0.6 / R, 2), s->e[TT_E_PERP],
+         A * 15 * pow(1.6 / R, 2));
   ASSERT_REL(s->e[TT_E_BEND], 8 * M_PI * 3, 0.04);
   ASSERT_REL(s->e[TT_E_PAR], A * 10 * pow(0.6 / R, 2), 0.04);
   ASSERT_REL(s->e[TT_E_PERP], A * 15 * pow(1.6 / R, 2), 0.04);
@@ -959,9 +1078,14 @@ int test_phys_ll_flat(void) {
     int a = s->m->he_to[h ^ 1], b = s->m->he_to[h], flat = 1;
     for (int q = 0; q < 2 * s->m->ne; q++) {
       int t = s->m->he_to[q ^ 1];
-      if (t == a || t == b) flat &= s->m->x[3 * s->m->he_to[q] + 2] == 1.1 && s->m->x[3 * t + 2] == 1.1;
+      if (t == a || t == b)
+        flat &= s->m->x[3 * s->m->he_to[q] + 2] == 1.1 && s->m->x[3 * t + 2] == 1.1;
     }
-    if (flat) { i = a; j = b; e = h >> 1; }
+    if (flat) {
+      i = a;
+      j = b;
+      e = h >> 1;
+    }
   }
   ASSERT(e >= 0);
   for (int k = 0; k <= 12; k++) {
@@ -988,7 +1112,9 @@ int test_phys_volume_pressure(void) {
   ASSERT_OK(ico_sim(1, 1.02, TT_TERM_VOLUME | TT_TERM_PRESSURE, &s));
   double a = 1.02, V = 5 * (3 + sqrt(5.0)) * a * a * a / 12, kv = 7, v0 = 1.2 * V, dp = 0.8;
   for (int v = 0; v < 12; v++) s->kappa[v] = 0;
-  s->kv = kv; s->v0 = v0; s->dp = dp;
+  s->kv = kv;
+  s->v0 = v0;
+  s->dp = dp;
   tt_sim_refresh(s);
   ASSERT_REL(tt_sim_volume(s), V, 1e-12);
   ASSERT_REL(s->e[TT_E_VOLUME], kv / (2 * v0) * (V - v0) * (V - v0), 1e-12);
@@ -1023,7 +1149,8 @@ int test_phys_transport(void) {
   int nv = s->m->nv, v = 20;
   ph_model p;
   ASSERT_OK(ph_new(s, &p));
-  double *N0 = malloc(sizeof(double) * 3 * (size_t)nv), *d0 = malloc(sizeof(double) * 3 * (size_t)nv);
+  double *N0 = malloc(sizeof(double) * 3 * (size_t)nv),
+         *d0 = malloc(sizeof(double) * 3 * (size_t)nv);
   ASSERT(N0 && d0);
   ph_geometry(&p, s->m->x);
   memcpy(N0, p.N, sizeof(double) * 3 * (size_t)nv);
@@ -1041,7 +1168,7 @@ int test_phys_transport(void) {
     double k[3], kn[3], want[3];
     cross(a, b, k);
     double sn = sqrt(dot(k, k)), c = dot(a, b);
-    if (sn < 1e-12) {  /* normal unchanged: the director stays */
+    if (sn < 1e-12) { /* normal unchanged: the director stays */
       for (int q = 0; q < 3; q++) ASSERT_NEAR(s->dir[3 * w + q], n[q], 1e-12);
       continue;
     }
@@ -1055,7 +1182,8 @@ int test_phys_transport(void) {
   ** half the sum of x_i x x_i+1 over its ring, free of its position) */
   printf("transport: %d directors carried (degree %d)\n", moved, s->m->deg[v]);
   ASSERT(moved == s->m->deg[v]);
-  free(N0); free(d0);
+  free(N0);
+  free(d0);
   ph_free(&p);
   tt_sim_free(s);
   return 0;
@@ -1086,7 +1214,10 @@ int test_phys_com_drift(void) {
     double c[3] = {0, 0, 0};
     for (int v = 0; v < nv; v++)
       for (int k = 0; k < 3; k++) c[k] += s->m->x[3 * v + k] / nv;
-    for (int k = 0; k < 3; k++) { d[b][k] = c[k] - c0[k]; c0[k] = c[k]; }
+    for (int k = 0; k < 3; k++) {
+      d[b][k] = c[k] - c0[k];
+      c0[k] = c[k];
+    }
   }
   for (int k = 0; k < 3; k++) {
     double tot = 0, q = 0;
@@ -1142,14 +1273,17 @@ int test_phys_activity_exact(void) {
   tt_mesh_faces(s->m, f);
   for (int i = 0; i < 20; i++)
     for (int c = 0; c < 3; c++) nbm[f[3 * i + c]] |= 1u << f[3 * i + (c + 1) % 3];
-  for (int v = 0; v < AC_N; v++) { zone[v] = v; deg[v] = __builtin_popcount(nbm[v]); }
+  for (int v = 0; v < AC_N; v++) {
+    zone[v] = v;
+    deg[v] = __builtin_popcount(nbm[v]);
+  }
   tt_activity *a;
   ASSERT_OK(tt_activity_new(s, zone, AC_N, &a));
   a->n0plus = 7;
   a->f_switch = 0.25;
   double mu = a->mu, n0 = a->n0plus;
   ASSERT_NEAR(mu, 10.0 / 12, 1e-15);
-  const unsigned S0 = 0x2b5;  /* 6 active: vertices 0, 2, 4, 5, 7, 9 */
+  const unsigned S0 = 0x2b5; /* 6 active: vertices 0, 2, 4, 5, 7, 9 */
   enum { T = 40, TRIES = 3, NCHK = 3 };
   const int chk[NCHK] = {1, 5, 40};
   double *P = calloc(AC_S, sizeof(double)), *Q = calloc(AC_S, sizeof(double));
@@ -1170,25 +1304,35 @@ int test_phys_activity_exact(void) {
           double q = rate[S * AC_N + v] / AC_N;
           Q[S ^ (1u << v)] += P[S] * q;
           stay -= q;
-          if (S >> v & 1) { offT += P[S] * q; if (t == 1) off1 += P[S] * q; }
-          else { onT += P[S] * q; if (t == 1) on1 += P[S] * q; }
+          if (S >> v & 1) {
+            offT += P[S] * q;
+            if (t == 1) off1 += P[S] * q;
+          } else {
+            onT += P[S] * q;
+            if (t == 1) on1 += P[S] * q;
+          }
         }
         Q[S] += P[S] * stay;
       }
-      double *tmp = P; P = Q; Q = tmp;
+      double *tmp = P;
+      P = Q;
+      Q = tmp;
     }
     if (c < NCHK && t == chk[c]) {
       double s1 = 0, s2 = 0;
       for (unsigned S = 0; S < AC_S; S++) {
         int n = __builtin_popcount(S);
-        s1 += P[S] * n; s2 += P[S] * n * n;
+        s1 += P[S] * n;
+        s2 += P[S] * n * n;
       }
       double var = s2 - s1 * s1, q4 = 0;
       for (unsigned S = 0; S < AC_S; S++) {
         double d = __builtin_popcount(S) - s1;
         q4 += P[S] * d * d * d * d;
       }
-      m1[c] = s1; m2[c] = var; m4[c] = q4;
+      m1[c] = s1;
+      m2[c] = var;
+      m4[c] = q4;
       c++;
     }
   }
@@ -1202,19 +1346,33 @@ int test_phys_activity_exact(void) {
     double x1 = 0, y1 = 0;
     for (int t = 1, c = 0; t <= T; t++) {
       tt_activity_step(a, s);
-      if (t == 1) { x1 = (double)(a->on - on0); y1 = (double)(a->off - off0); }
-      if (c < NCHK && t == chk[c]) { sn[c] += a->nplus; sn2[c] += (double)a->nplus * a->nplus; c++; }
+      if (t == 1) {
+        x1 = (double)(a->on - on0);
+        y1 = (double)(a->off - off0);
+      }
+      if (c < NCHK && t == chk[c]) {
+        sn[c] += a->nplus;
+        sn2[c] += (double)a->nplus * a->nplus;
+        c++;
+      }
     }
     double xT = (double)(a->on - on0), yT = (double)(a->off - off0);
-    c_on1 += x1; c_off1 += y1; c_onT += xT; c_offT += yT;
-    q_on1 += x1 * x1; q_off1 += y1 * y1; q_onT += xT * xT; q_offT += yT * yT;
+    c_on1 += x1;
+    c_off1 += y1;
+    c_onT += xT;
+    c_offT += yT;
+    q_on1 += x1 * x1;
+    q_off1 += y1 * y1;
+    q_onT += xT * xT;
+    q_offT += yT * yT;
   }
   ASSERT(a->tries == R * T * TRIES);
   for (int c = 0; c < NCHK; c++) {
     double mean = sn[c] / R, var = sn2[c] / R - mean * mean;
     double se_m = sqrt(m2[c] / R), se_v = sqrt((m4[c] - m2[c] * m2[c]) / R);
-    printf("activity after %d steps: <N+> %.4f (exact %.4f +- %.4f), var %.4f (exact %.4f +- %.4f)\n",
-           chk[c], mean, m1[c], se_m, var, m2[c], se_v);
+    printf(
+        "activity after %d steps: <N+> %.4f (exact %.4f +- %.4f), var %.4f (exact %.4f +- %.4f)\n",
+        chk[c], mean, m1[c], se_m, var, m2[c], se_v);
     ASSERT_NEAR(mean, m1[c], NSE * se_m);
     ASSERT_NEAR(var, m2[c], NSE * se_v);
   }
@@ -1226,7 +1384,9 @@ int test_phys_activity_exact(void) {
     printf("activity switches %s: %.4f per run (exact %.4f +- %.4f)\n", what[k], mean, want[k], se);
     ASSERT_NEAR(mean, want[k], NSE * se);
   }
-  free(P); free(Q); free(rate);
+  free(P);
+  free(Q);
+  free(rate);
   tt_activity_free(a);
   tt_sim_free(s);
   return 0;

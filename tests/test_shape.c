@@ -27,7 +27,7 @@ static double ylm(int l, int m, double x, double y, double z) {
   if (l == 2 && m == 2) return sqrt(15 / (16 * PI)) * (x * x - y * y);
   if (l == 2 && m == -2) return sqrt(15 / (4 * PI)) * x * y;
   if (l == 3 && m == -1) return sqrt(21 / (32 * PI)) * y * (5 * z * z - 1);
-  if (m == 0) {  /* Bonnet: (n + 1) P_n+1 = (2n + 1) z P_n - n P_n-1 */
+  if (m == 0) { /* Bonnet: (n + 1) P_n+1 = (2n + 1) z P_n - n P_n-1 */
     double p0 = 1, p1 = z;
     for (int n = 1; n < l; n++) {
       double p2 = ((2 * n + 1) * z * p1 - n * p0) / (n + 1);
@@ -36,21 +36,22 @@ static double ylm(int l, int m, double x, double y, double z) {
     }
     return sqrt((2 * l + 1) / (4 * PI)) * (l == 0 ? 1 : p1);
   }
-  if (m == l) {  /* sqrt 2 N_ll (2l - 1)!! sin^l t cos(l p) */
+  if (m == l) { /* sqrt 2 N_ll (2l - 1)!! sin^l t cos(l p) */
     double f = 1, df = 1;
     for (int k = 2; k <= 2 * l; k++) f *= k;
     for (int k = 2 * l - 1; k > 1; k -= 2) df *= k;
     double st = sqrt(x * x + y * y);
-    return sqrt(2.0) * sqrt((2 * l + 1) / (4 * PI) / f) * df * pow(st, l) *
-           cos(l * atan2(y, x));
+    return sqrt(2.0) * sqrt((2 * l + 1) / (4 * PI) / f) * df * pow(st, l) * cos(l * atan2(y, x));
   }
   return NAN;
 }
 
 /* the modes put on the surfaces: (l, m, amplitude) */
-static const struct { int l, m; double c; } modes[] = {
-  {2, 0, 0.02}, {2, 2, 0.015}, {2, -2, -0.01}, {3, -1, 0.012},
-  {12, 0, 0.004}, {12, 12, 0.004},
+static const struct {
+  int l, m;
+  double c;
+} modes[] = {
+    {2, 0, 0.02}, {2, 2, 0.015}, {2, -2, -0.01}, {3, -1, 0.012}, {12, 0, 0.004}, {12, 12, 0.004},
 };
 #define NMODES ((int)(sizeof modes / sizeof modes[0]))
 
@@ -73,12 +74,14 @@ static void put_modes(tt_mesh *m, double r0) {
 static void errors(const double *a, double *emode, double *eother) {
   double want[NC];
   memset(want, 0, sizeof want);
-  for (int k = 0; k < NMODES; k++) want[modes[k].l * modes[k].l + modes[k].l + modes[k].m] = modes[k].c;
+  for (int k = 0; k < NMODES; k++)
+    want[modes[k].l * modes[k].l + modes[k].l + modes[k].m] = modes[k].c;
   *emode = *eother = 0;
   for (int i = 4; i < NC; i++) {
     double e = fabs(a[i] - want[i]);
-    if (want[i] != 0) { if (e > *emode) *emode = e; }
-    else if (e > *eother) *eother = e;
+    if (want[i] != 0) {
+      if (e > *emode) *emode = e;
+    } else if (e > *eother) *eother = e;
   }
 }
 
@@ -103,7 +106,7 @@ int test_shape_modes_regular(void) {
   tt_shape_info in;
   ASSERT_OK(tt_shape_modes(m, LMAX, a, &in));
   ASSERT_NEAR(in.solid, 4 * PI, 1e-12);
-  ASSERT_REL(in.radius, r0, 2e-3);  /* flat faces enclose a little less */
+  ASSERT_REL(in.radius, r0, 2e-3); /* flat faces enclose a little less */
   for (int i = 1; i < NC; i++) ASSERT_NEAR(a[i], 0, 1e-5);
   put_modes(m, r0);
   ASSERT_OK(tt_shape_modes(m, LMAX, a, &in));
@@ -208,7 +211,8 @@ int test_shape_modes_fold(void) {
   ASSERT(in.nback > 0);
   ASSERT_NEAR(in.solid, 4 * PI, 1e-9);
   double dmax = 0;
-  for (int i = 0; i < NC; i++) if (fabs(a[i] - a0[i]) > dmax) dmax = fabs(a[i] - a0[i]);
+  for (int i = 0; i < NC; i++)
+    if (fabs(a[i] - a0[i]) > dmax) dmax = fabs(a[i] - a0[i]);
   ASSERT_NEAR(dmax, 0, 1e-4);
   tt_mesh_free(m);
   return 0;

@@ -49,16 +49,20 @@ static void setup_helfrich(tt_sim *s) {
 static void setup_full(tt_sim *s) {
   tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL);
   for (int v = 0; v < s->m->nv; v++) {
-    s->kappa[v] = 10.0; s->kpar[v] = 20.0; s->kperp[v] = 30.0; s->c_perp[v] = 1.0;
+    s->kappa[v] = 10.0;
+    s->kpar[v] = 20.0;
+    s->kperp[v] = 30.0;
+    s->c_perp[v] = 1.0;
   }
   s->eps_ll = 6.0;
   tt_sim_refresh(s);
 }
 
 static const bcase cases[] = {
-  {"helfrich", "kappa 20; sweep = N shifts + N_L flips", setup_helfrich},
-  {"full", "kappa 10, kpar 20, kperp 30, cperp 1, eps_LL 6; sweep = N shifts + N rotations + N_L flips",
-   setup_full},
+    {"helfrich", "kappa 20; sweep = N shifts + N_L flips", setup_helfrich},
+    {"full",
+     "kappa 10, kpar 20, kperp 30, cperp 1, eps_LL 6; sweep = N shifts + N rotations + N_L flips",
+     setup_full},
 };
 
 /* the sweeps an instruction count covers (callgrind --toggle-collect) */
@@ -80,7 +84,7 @@ static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
   c->setup(s);
   int n = s->m->nv;
   bu_tune(s, quick ? 4 : 10, quick ? 20 : 50);
-  tt_sweeps(s, quick ? 20 : 100, NULL);  /* warm up at the tuned steps */
+  tt_sweeps(s, quick ? 20 : 100, NULL); /* warm up at the tuned steps */
   if (count) {
     long k = measured(s, COUNT_SWEEPS(n));
     printf("%-9s N=%-6d threads %d  counted sweeps %ld  vertices %d\n", c->name, n, threads, k, n);
@@ -93,11 +97,12 @@ static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
   bu_time_blocks(s, 5, sweeps, bu_wall, t, a0, t0);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
-  printf("%-9s N=%-6d threads %d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "
-         "acc shift %.3f rot %.3f flip %.3f  sigma %.3f  kernel %4.0f B/vertex  peak RSS %ld KiB\n",
-         c->name, n, threads, t[2], t[0], t[4], bu_rate(s, TT_MOVE_SHIFT, a0, t0),
-         bu_rate(s, TT_MOVE_ROTATE, a0, t0), bu_rate(s, TT_MOVE_FLIP, a0, t0), s->sigma,
-         (double)tt_sim_bytes(s) / n, ru.ru_maxrss);
+  printf(
+      "%-9s N=%-6d threads %d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "
+      "acc shift %.3f rot %.3f flip %.3f  sigma %.3f  kernel %4.0f B/vertex  peak RSS %ld KiB\n",
+      c->name, n, threads, t[2], t[0], t[4], bu_rate(s, TT_MOVE_SHIFT, a0, t0),
+      bu_rate(s, TT_MOVE_ROTATE, a0, t0), bu_rate(s, TT_MOVE_FLIP, a0, t0), s->sigma,
+      (double)tt_sim_bytes(s) / n, ru.ru_maxrss);
   tt_sim_free(s);
   return 0;
 }
@@ -135,8 +140,14 @@ int main(int argc, char **argv) {
   int quick = 0, count = 0, nu = 0, ncase = (int)(sizeof cases / sizeof cases[0]), want = 0,
       bad = 0, threads = 0;
   for (int a = 1; a < argc; a++) {
-    if (strcmp(argv[a], "--quick") == 0) { quick = 1; continue; }
-    if (strcmp(argv[a], "--count") == 0) { count = 1; continue; }
+    if (strcmp(argv[a], "--quick") == 0) {
+      quick = 1;
+      continue;
+    }
+    if (strcmp(argv[a], "--count") == 0) {
+      count = 1;
+      continue;
+    }
     if (strcmp(argv[a], "--nu") == 0) {
       char *end = NULL;
       long k = a + 1 < argc ? strtol(argv[a + 1], &end, 10) : 0;
@@ -166,7 +177,9 @@ int main(int argc, char **argv) {
     }
     want++;
   }
-  printf("# one sweep = N shift attempts + N rotation attempts (with directors) + N_L flip attempts\n");
+  printf(
+      "# one sweep = N shift attempts + N rotation attempts (with directors) + N_L flip "
+      "attempts\n");
   printf("# threads 1: serial sweeps; threads 2: each sweep split in two halves on two threads\n");
   for (int i = 0; i < ncase; i++) {
     int sel = !want;
@@ -179,8 +192,8 @@ int main(int argc, char **argv) {
         bad |= run_alone(&cases[i], nu, t, quick, count);
         continue;
       }
-      bad |= run_alone(&cases[i], 14, t, quick, count);  /* N = 1962 */
-      bad |= run_alone(&cases[i], 28, t, quick, count);  /* N = 7842 */
+      bad |= run_alone(&cases[i], 14, t, quick, count); /* N = 1962 */
+      bad |= run_alone(&cases[i], 28, t, quick, count); /* N = 7842 */
     }
   }
   return bad;

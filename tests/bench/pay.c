@@ -36,7 +36,7 @@ typedef struct pcase {
   /* 0 terms, 1 nematic on with zero coefficients, 2 the paper's values */
   unsigned terms;
   int coeffs;
-  int toggled;        /* nematic terms switched on, then off again */
+  int toggled; /* nematic terms switched on, then off again */
   double w_shift, w_rot, w_flip;
   int activity;
 } pcase;
@@ -44,25 +44,31 @@ typedef struct pcase {
 #define NEM (TT_TERM_ANISO | TT_TERM_LL)
 
 static const pcase cases[] = {
-  {"helfrich", "isotropic bending only (no directors): N shifts + N_L flips", 0, 0, 0, 1, 1, 1, 0},
-  {"helfrich-toggled", "the same after switching the nematic terms on and off again", 0, 0, 1, 1, 1, 1, 0},
-  {"helfrich-noflip", "isotropic only, flips off", 0, 0, 0, 1, 1, 0, 0},
-  {"helfrich-flips", "isotropic only, shifts off (flips alone)", 0, 0, 0, 0, 1, 1, 0},
-  {"helfrich+volume", "isotropic + volume term (K_V 10, V0 = V)", TT_TERM_VOLUME, 0, 0, 1, 1, 1, 0},
-  {"dirs-zero", "directors carried, aniso + LL on with kpar = kperp = eps = 0", NEM, 1, 0, 1, 1, 1, 0},
-  {"dirs-zero-norot", "the same, rotations off", NEM, 1, 0, 1, 0, 1, 0},
-  {"+aniso", "isotropic + anisotropic (kpar 20, kperp 30, cperp 1)", TT_TERM_ANISO, 2, 0, 1, 1, 1, 0},
-  {"+LL", "isotropic + LL (eps 6), no anisotropic term", TT_TERM_LL, 2, 0, 1, 1, 1, 0},
-  {"full", "isotropic + anisotropic + LL (the paper's values)", NEM, 2, 0, 1, 1, 1, 0},
-  {"full-noflip", "full, flips off", NEM, 2, 0, 1, 1, 0, 0},
-  {"full+activity", "full + activity (zone: every vertex, step after every sweep)", NEM, 2, 0, 1, 1, 1, 1},
+    {"helfrich", "isotropic bending only (no directors): N shifts + N_L flips", 0, 0, 0, 1, 1, 1,
+     0},
+    {"helfrich-toggled", "the same after switching the nematic terms on and off again", 0, 0, 1, 1,
+     1, 1, 0},
+    {"helfrich-noflip", "isotropic only, flips off", 0, 0, 0, 1, 1, 0, 0},
+    {"helfrich-flips", "isotropic only, shifts off (flips alone)", 0, 0, 0, 0, 1, 1, 0},
+    {"helfrich+volume", "isotropic + volume term (K_V 10, V0 = V)", TT_TERM_VOLUME, 0, 0, 1, 1, 1,
+     0},
+    {"dirs-zero", "directors carried, aniso + LL on with kpar = kperp = eps = 0", NEM, 1, 0, 1, 1,
+     1, 0},
+    {"dirs-zero-norot", "the same, rotations off", NEM, 1, 0, 1, 0, 1, 0},
+    {"+aniso", "isotropic + anisotropic (kpar 20, kperp 30, cperp 1)", TT_TERM_ANISO, 2, 0, 1, 1, 1,
+     0},
+    {"+LL", "isotropic + LL (eps 6), no anisotropic term", TT_TERM_LL, 2, 0, 1, 1, 1, 0},
+    {"full", "isotropic + anisotropic + LL (the paper's values)", NEM, 2, 0, 1, 1, 1, 0},
+    {"full-noflip", "full, flips off", NEM, 2, 0, 1, 1, 0, 0},
+    {"full+activity", "full + activity (zone: every vertex, step after every sweep)", NEM, 2, 0, 1,
+     1, 1, 1},
 };
 #define NCASE ((int)(sizeof cases / sizeof cases[0]))
 
 typedef struct run {
   tt_sim *s;
   tt_activity *a;
-  double *t;         /* ns per vertex per sweep, one per round */
+  double *t; /* ns per vertex per sweep, one per round */
   long long a0[TT_NMOVE], t0[TT_NMOVE];
 } run;
 
@@ -90,10 +96,17 @@ static int setup(const pcase *c, int nu, unsigned long seed, run *r) {
   if ((st = tt_sim_set_terms(s, c->terms))) return st;
   for (int v = 0; v < s->m->nv; v++) {
     s->kappa[v] = 10;
-    if (s->dir && c->coeffs == 2) { s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = 1; }
+    if (s->dir && c->coeffs == 2) {
+      s->kpar[v] = 20;
+      s->kperp[v] = 30;
+      s->c_perp[v] = 1;
+    }
   }
   if (c->terms & TT_TERM_LL) s->eps_ll = c->coeffs == 2 ? 6 : 0;
-  if (c->terms & TT_TERM_VOLUME) { s->kv = 10; s->v0 = tt_geom_volume(s->m); }
+  if (c->terms & TT_TERM_VOLUME) {
+    s->kv = 10;
+    s->v0 = tt_geom_volume(s->m);
+  }
   tt_sim_refresh(s);
   if (c->activity) {
     int nv = s->m->nv, *zone = malloc(sizeof(int) * (size_t)nv);
@@ -102,7 +115,7 @@ static int setup(const pcase *c, int nu, unsigned long seed, run *r) {
     st = tt_activity_new(s, zone, nv, &r->a);
     free(zone);
     if (st) return st;
-    r->a->n0plus = 0.9 * nv;  /* the paper's N0+/N */
+    r->a->n0plus = 0.9 * nv; /* the paper's N0+/N */
     if ((st = tt_activity_randomize(r->a, s, (int)lround(0.9 * nv)))) return st;
   }
   return TT_OK;
@@ -129,7 +142,10 @@ int main(int argc, char **argv) {
       return 2;
     }
   }
-  if (quick) { nu = nu == 16 ? 8 : nu; rounds = rounds == 15 ? 5 : rounds; }
+  if (quick) {
+    nu = nu == 16 ? 8 : nu;
+    rounds = rounds == 15 ? 5 : rounds;
+  }
   if (nu < 2 || nu > 200 || rounds < 3 || rounds > 1000) {
     fprintf(stderr, "tt_pay: --nu in [2, 200], --rounds in [3, 1000]\n");
     return 2;
@@ -149,7 +165,7 @@ int main(int argc, char **argv) {
   ** until shifts roughen it), then size the block to ~0.1 s of the Helfrich case */
   long warm = quick ? 30 : 100;
   for (int i = 0; i < NCASE; i++) {
-    sweeps(&r[i], warm);  /* every move on */
+    sweeps(&r[i], warm); /* every move on */
     r[i].s->weight[TT_MOVE_SHIFT] = cases[i].w_shift;
     r[i].s->weight[TT_MOVE_ROTATE] = cases[i].w_rot;
     r[i].s->weight[TT_MOVE_FLIP] = cases[i].w_flip;
@@ -179,13 +195,17 @@ int main(int argc, char **argv) {
       fprintf(stderr, "tt_pay: cannot write %s: %s\n", path, strerror(errno));
       return 1;
     }
-    fprintf(csv, "case,N,ns_per_vertex_sweep_median,q25,q75,ratio_median,ratio_q25,ratio_q75,"
-                 "acc_shift,acc_rotate,acc_flip,bytes_per_vertex,directors,rotations_attempted\n");
+    fprintf(csv,
+            "case,N,ns_per_vertex_sweep_median,q25,q75,ratio_median,ratio_q25,ratio_q75,"
+            "acc_shift,acc_rotate,acc_flip,bytes_per_vertex,directors,rotations_attempted\n");
   }
-  printf("N = %d, %d rounds of %ld sweeps per case, interleaved; CPU ns per vertex per sweep; "
-         "ratio: median over rounds of (case / helfrich in the same round), quartiles in brackets\n\n",
-         n, rounds, blk);
-  printf("| case | what | ns/vertex/sweep (q25-q75) | ratio to helfrich (q25-q75) | acc shift / rot / flip | bytes/vertex |\n");
+  printf(
+      "N = %d, %d rounds of %ld sweeps per case, interleaved; CPU ns per vertex per sweep; "
+      "ratio: median over rounds of (case / helfrich in the same round), quartiles in brackets\n\n",
+      n, rounds, blk);
+  printf(
+      "| case | what | ns/vertex/sweep (q25-q75) | ratio to helfrich (q25-q75) | acc shift / rot / "
+      "flip | bytes/vertex |\n");
   printf("| --- | --- | ---: | ---: | ---: | ---: |\n");
   double *ratio = malloc(sizeof(double) * (size_t)rounds);
   if (!ratio) return 1;
@@ -203,14 +223,15 @@ int main(int argc, char **argv) {
            r3 = quantile(ratio, rounds, 0.75);
     double bpv = (double)tt_sim_bytes(s) / n;
     char ar[16];
-    if (isnan(acc[1])) snprintf(ar, sizeof ar, "-"); else snprintf(ar, sizeof ar, "%.2f", acc[1]);
+    if (isnan(acc[1])) snprintf(ar, sizeof ar, "-");
+    else snprintf(ar, sizeof ar, "%.2f", acc[1]);
     printf("| %s | %s | %.0f (%.0f-%.0f) | %.3f (%.3f-%.3f) | %.2f / %s / %.3f | %.0f |\n",
            cases[i].name, cases[i].what, med, q1, q3, rm, r1, r3, isnan(acc[0]) ? 0.0 : acc[0], ar,
            isnan(acc[2]) ? 0.0 : acc[2], bpv);
     if (csv)
-      fprintf(csv, "%s,%d,%.1f,%.1f,%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.0f,%d,%lld\n", cases[i].name, n,
-              med, q1, q3, rm, r1, r3, acc[0], acc[1], acc[2], bpv, s->dir != NULL,
-              s->att[TT_MOVE_ROTATE]);
+      fprintf(csv, "%s,%d,%.1f,%.1f,%.1f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.0f,%d,%lld\n",
+              cases[i].name, n, med, q1, q3, rm, r1, r3, acc[0], acc[1], acc[2], bpv,
+              s->dir != NULL, s->att[TT_MOVE_ROTATE]);
   }
   printf("\nwithout directors: %s; rotations attempted in the Helfrich cases: %lld\n",
          r[0].s->dir || r[1].s->dir ? "directors allocated (BUG)" : "no director arrays allocated",

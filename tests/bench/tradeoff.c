@@ -64,11 +64,12 @@ tau_row tau[MAXROWS];
 slow_row slow[MAXROWS];
 int ngeo, nen, ncost, ntau, nslow;
 
-void add_geo(const char *shape, const char *mesh, const char *qty, int n,
-             const errs *e, double defects, double steiner) {
+void add_geo(const char *shape, const char *mesh, const char *qty, int n, const errs *e,
+             double defects, double steiner) {
   if (ngeo < MAXROWS)
-    geo[ngeo++] = (geo_row){shape, mesh, qty, n, (int)e->n, err_mean(e), err_rms(e),
-                            e->maxabs, err_rms_abs(e), defects, steiner};
+    geo[ngeo++] =
+        (geo_row){shape,     mesh,           qty,     n,      (int)e->n, err_mean(e), err_rms(e),
+                  e->maxabs, err_rms_abs(e), defects, steiner};
 }
 
 void add_en(const char *what, const char *mesh, int n, double value, double exact) {
@@ -92,7 +93,11 @@ void set_full(tt_sim *s, double c_perp) {
   int st = tt_sim_set_terms(s, TT_TERM_ANISO | TT_TERM_LL);
   if (st) die("terms", st);
   for (int v = 0; v < s->m->nv; v++) {
-    s->kappa[v] = 10; s->kpar[v] = 20; s->kperp[v] = 30; s->c_perp[v] = c_perp; s->c_par[v] = 0;
+    s->kappa[v] = 10;
+    s->kpar[v] = 20;
+    s->kperp[v] = 30;
+    s->c_perp[v] = c_perp;
+    s->c_par[v] = 0;
   }
   s->eps_ll = 6;
   tt_sim_refresh(s);
@@ -104,18 +109,24 @@ int degree_defect(const tt_mesh *m, int v) { return m->deg[v] != 6; }
 /* main                                                              */
 
 static int parse_parts(const char *s) {
-  static const struct { const char *name; int bit; } names[] = {
-    {"geom", P_GEOM}, {"energy", P_ENERGY}, {"cost", P_COST}, {"tau", P_TAU}, {"slow", P_SLOW},
-    {"all", P_ALL}};
+  static const struct {
+    const char *name;
+    int bit;
+  } names[] = {{"geom", P_GEOM}, {"energy", P_ENERGY}, {"cost", P_COST},
+               {"tau", P_TAU},   {"slow", P_SLOW},     {"all", P_ALL}};
   int bits = 0;
   char buf[256];
   snprintf(buf, sizeof buf, "%s", s);
   for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
     int found = 0;
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-      if (!strcmp(tok, names[i].name)) { bits |= names[i].bit; found = 1; }
+      if (!strcmp(tok, names[i].name)) {
+        bits |= names[i].bit;
+        found = 1;
+      }
     if (!found) {
-      fprintf(stderr, "tt_tradeoff: unknown part '%s' (parts: geom, energy, cost, tau, slow, all)\n", tok);
+      fprintf(stderr,
+              "tt_tradeoff: unknown part '%s' (parts: geom, energy, cost, tau, slow, all)\n", tok);
       exit(2);
     }
   }
@@ -132,7 +143,8 @@ int main(int argc, char **argv) {
     else if (!strcmp(argv[a], "--out") && a + 1 < argc) c.out = argv[++a];
     else if (!strcmp(argv[a], "--parts") && a + 1 < argc) c.parts = parse_parts(argv[++a]);
     else {
-      fprintf(stderr, "usage: tt_tradeoff [--quick] [--out DIR] [--parts geom,energy,cost,tau,slow]\n");
+      fprintf(stderr,
+              "usage: tt_tradeoff [--quick] [--out DIR] [--parts geom,energy,cost,tau,slow]\n");
       return 2;
     }
   }
@@ -177,4 +189,3 @@ int main(int argc, char **argv) {
   progress("tables in %s", c.out);
   return bad;
 }
-

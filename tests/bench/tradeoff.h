@@ -33,13 +33,13 @@
 typedef struct cfg {
   int quick;
   const char *out;
-  int parts;             /* P_* bits */
-  int nnu;               /* icosphere frequencies (N = 10 nu^2 + 2) */
+  int parts; /* P_* bits */
+  int nnu;   /* icosphere frequencies (N = 10 nu^2 + 2) */
   int nu[8];
-  long eq_sweeps;        /* sweeps at kappa 20 before a thermal mesh is used */
-  int samples;           /* fluctuated snapshots, 10 sweeps apart */
-  int tau_nu;            /* mesh of the autocorrelation study */
-  long tau_eq, tau_burn, tau_n;  /* tau_n: measured sweeps (Helfrich: twice) */
+  long eq_sweeps;               /* sweeps at kappa 20 before a thermal mesh is used */
+  int samples;                  /* fluctuated snapshots, 10 sweeps apart */
+  int tau_nu;                   /* mesh of the autocorrelation study */
+  long tau_eq, tau_burn, tau_n; /* tau_n: measured sweeps (Helfrich: twice) */
   long slow_sweeps;
 } cfg;
 
@@ -53,15 +53,23 @@ _Noreturn void die(const char *what, int st);
 
 /* relative errors d (mean, RMS, largest) and the same errors in 1/a0 (a,
 ** RMS only) */
-typedef struct errs { double sum, sum2, maxabs, abs2; long n; } errs;
+typedef struct errs {
+  double sum, sum2, maxabs, abs2;
+  long n;
+} errs;
 
 static inline void err_add(errs *e, double d, double a) {
-  e->sum += d; e->sum2 += d * d; e->abs2 += a * a; e->n++;
+  e->sum += d;
+  e->sum2 += d * d;
+  e->abs2 += a * a;
+  e->n++;
   if (fabs(d) > e->maxabs) e->maxabs = fabs(d);
 }
 static inline double err_mean(const errs *e) { return e->n ? e->sum / (double)e->n : NAN; }
 static inline double err_rms(const errs *e) { return e->n ? sqrt(e->sum2 / (double)e->n) : NAN; }
-static inline double err_rms_abs(const errs *e) { return e->n ? sqrt(e->abs2 / (double)e->n) : NAN; }
+static inline double err_rms_abs(const errs *e) {
+  return e->n ? sqrt(e->abs2 / (double)e->n) : NAN;
+}
 
 /* ---------------------------------------------------------------- */
 /* result rows                                                       */
@@ -70,11 +78,11 @@ static inline double err_rms_abs(const errs *e) { return e->n ? sqrt(e->abs2 / (
 
 typedef struct geo_row {
   const char *shape, *mesh, *qty;
-  int n, count;           /* mesh vertices, vertices measured */
-  double mean, rms, max;  /* of the relative error */
-  double rms_abs;         /* RMS of the error in 1/a0 */
-  double defects;         /* fraction of measured vertices of degree != 6 */
-  double steiner;         /* fluctuated: sum A_v H_v / Steiner - 1 */
+  int n, count;          /* mesh vertices, vertices measured */
+  double mean, rms, max; /* of the relative error */
+  double rms_abs;        /* RMS of the error in 1/a0 */
+  double defects;        /* fraction of measured vertices of degree != 6 */
+  double steiner;        /* fluctuated: sum A_v H_v / Steiner - 1 */
 } geo_row;
 
 typedef struct en_row {
@@ -86,7 +94,7 @@ typedef struct en_row {
 typedef struct cost_row {
   const char *model;
   int n;
-  double med, lo, hi;     /* ns per vertex per sweep */
+  double med, lo, hi; /* ns per vertex per sweep */
   double acc[TT_NMOVE], sigma, sigma_phi;
 } cost_row;
 

@@ -13,8 +13,7 @@ void time_blocks(tt_sim *s, long blk, const char *model, int add) {
   bu_time_blocks(s, 5, blk, bu_cpu, t, a0, t0);
   if (add && ncost < MAXROWS) {
     cost_row *r = &cost[ncost++];
-    *r = (cost_row){model, n, t[2], t[0], t[4], {0, 0, 0}, s->sigma,
-                    s->dir ? s->sigma_phi : NAN};
+    *r = (cost_row){model, n, t[2], t[0], t[4], {0, 0, 0}, s->sigma, s->dir ? s->sigma_phi : NAN};
     for (int k = 0; k < TT_NMOVE; k++) r->acc[k] = bu_rate(s, k, a0, t0);
   }
 }

@@ -8,7 +8,9 @@
 
 #include <string.h>
 
-typedef struct band { double lo, hi, mlo, mhi; } band;  /* projected, measured z */
+typedef struct band {
+  double lo, hi, mlo, mhi;
+} band; /* projected, measured z */
 
 /* measured vertex: z in [mlo, mhi] and every neighbour in [lo, hi] */
 static int in_middle(const tt_mesh *m, const band *b, int v) {
@@ -31,10 +33,16 @@ static void band_axis(const tt_mesh *m, const band *b, int measured, double ax[2
     for (int v = 0; v < m->nv; v++) {
       double z = m->x[3 * v + 2];
       if (measured ? !in_middle(m, b, v) : (z < b->lo || z > b->hi)) continue;
-      if (pass == 0) { sx += m->x[3 * v]; sy += m->x[3 * v + 1]; k++; }
-      else sr += hypot(m->x[3 * v] - ax[0], m->x[3 * v + 1] - ax[1]);
+      if (pass == 0) {
+        sx += m->x[3 * v];
+        sy += m->x[3 * v + 1];
+        k++;
+      } else sr += hypot(m->x[3 * v] - ax[0], m->x[3 * v + 1] - ax[1]);
     }
-    if (pass == 0) { ax[0] = sx / k; ax[1] = sy / k; }
+    if (pass == 0) {
+      ax[0] = sx / k;
+      ax[1] = sy / k;
+    }
   }
   *r = sr / k;
 }
@@ -44,10 +52,12 @@ static void band_axis(const tt_mesh *m, const band *b, int measured, double ax[2
 ** 2H - H_ax, exact 1/r): H_ax r and H_az r - 1 (errors in 1/a0 alongside);
 ** the tube energies with the axial director (kperp 30, c_perp 0 and
 ** 1/(2r); kpar 20, c_par 0) and the measured area into out[4] */
-typedef struct tube_errs { errs c1, c2, ax, az; } tube_errs;
+typedef struct tube_errs {
+  errs c1, c2, ax, az;
+} tube_errs;
 
-static void tube_measure(const tt_mesh *m, const tt_geom *g, const band *b, double r,
-                         tube_errs *te, double *defects, double out[4]) {
+static void tube_measure(const tt_mesh *m, const tt_geom *g, const band *b, double r, tube_errs *te,
+                         double *defects, double out[4]) {
   long nd = 0, k = 0;
   double area = 0, ep0 = 0, ep1 = 0, epar = 0;
   const double kperp = 30, kpar = 20;
@@ -74,7 +84,10 @@ static void tube_measure(const tt_mesh *m, const tt_geom *g, const band *b, doub
     k++;
   }
   *defects = k ? (double)nd / (double)k : NAN;
-  out[0] = ep0; out[1] = ep1; out[2] = epar; out[3] = area;
+  out[0] = ep0;
+  out[1] = ep1;
+  out[2] = epar;
+  out[3] = area;
 }
 
 static void tube_rows(const char *mesh, int n, const tube_errs *te, double def) {
@@ -88,7 +101,7 @@ static void tube_energy_rows(const char *mesh, int n, double r, const double en4
   add_en("tube perp E, cperp 0", mesh, n, en4[0], 0.5 * 30 / (r * r) * en4[3]);
   add_en("tube perp E, cperp 1/(2r)", mesh, n, en4[1], 0.5 * 30 / (4 * r * r) * en4[3]);
   add_en("tube par E / perp E (exact 0)", mesh, n, en4[2] / en4[0], 1.0);
-  en[nen - 1].rel = en4[2] / en4[0];  /* the ratio itself is the error */
+  en[nen - 1].rel = en4[2] / en4[0]; /* the ratio itself is the error */
 }
 
 void cylinder_part(const cfg *c, int n_want, int parts) {

@@ -11,10 +11,18 @@
 static int all_finite(const tt_sim *s) {
   const tt_mesh *m = s->m;
   size_t nv = (size_t)m->nv, ne = (size_t)m->ne, nf = (size_t)m->nf;
-  struct { const double *p; size_t n; } a[] = {
-    {m->x, 3 * nv}, {s->g.fn, TT_FN * nf}, {s->g.ed, TT_ED * ne}, {s->g.vn, TT_VN * nv},
-    {s->eb, nv}, {s->e, TT_NENERGY}, {s->dir, s->dir ? 3 * nv : 0},
-    {s->ea, s->ea ? 2 * nv : 0}, {s->ell, s->ell ? ne : 0}};
+  struct {
+    const double *p;
+    size_t n;
+  } a[] = {{m->x, 3 * nv},
+           {s->g.fn, TT_FN * nf},
+           {s->g.ed, TT_ED * ne},
+           {s->g.vn, TT_VN * nv},
+           {s->eb, nv},
+           {s->e, TT_NENERGY},
+           {s->dir, s->dir ? 3 * nv : 0},
+           {s->ea, s->ea ? 2 * nv : 0},
+           {s->ell, s->ell ? ne : 0}};
   for (size_t k = 0; k < sizeof a / sizeof a[0]; k++)
     for (size_t i = 0; i < a[k].n; i++)
       if (!isfinite(a[k].p[i])) return 0;
@@ -24,7 +32,8 @@ static int all_finite(const tt_sim *s) {
 void slow_case(const cfg *c, const char *what, int full, int activity) {
   double R;
   tt_sim *s = icosphere_sim(70, 5000 + (unsigned long)(2 * full + activity), &R);
-  if (full) set_full(s, 1.0); else set_kappa(s, 20.0);
+  if (full) set_full(s, 1.0);
+  else set_kappa(s, 20.0);
   tt_activity *a = NULL;
   if (activity) {
     int nv = s->m->nv, *zone = malloc(sizeof(int) * (size_t)nv);
@@ -38,12 +47,16 @@ void slow_case(const cfg *c, const char *what, int full, int activity) {
   const char *res = "ok";
   char msg[256];
   long long a0[TT_NMOVE], t0[TT_NMOVE];
-  memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
+  memcpy(a0, s->acc, sizeof a0);
+  memcpy(t0, s->att, sizeof t0);
   double t1 = bu_cpu();
   for (long i = 0; i < c->slow_sweeps; i++) {
     tt_sweep(s);
     if (a) tt_activity_step(a, s);
-    if ((i + 1) % 25 == 0 && !all_finite(s)) { res = "FAIL: non-finite value"; break; }
+    if ((i + 1) % 25 == 0 && !all_finite(s)) {
+      res = "FAIL: non-finite value";
+      break;
+    }
   }
   double secs = bu_cpu() - t1, drift = fx_energy_drift(s);
   if (strcmp(res, "ok") == 0) {

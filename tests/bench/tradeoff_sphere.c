@@ -23,7 +23,9 @@ static double ellipsoid_h(const double ax[3], const double *p) {
   for (int k = 0; k < 3; k++) {
     d[k] = 1.0 / (ax[k] * ax[k]);
     g[k] = p[k] * d[k];
-    gg += g[k] * g[k]; gdg += g[k] * d[k] * g[k]; tr += d[k];
+    gg += g[k] * g[k];
+    gdg += g[k] * d[k] * g[k];
+    tr += d[k];
   }
   return (gg * tr - gdg) / (2 * gg * sqrt(gg));
 }
@@ -34,7 +36,8 @@ static double steiner(const tt_geom *g, const tt_mesh *m) {
   double t = 0;
   for (int e = 0; e < m->ne; e++) {
     const double *q = g->ed + TT_ED * e;
-    const double *n1 = g->fn + TT_FN * m->he_face[2 * e], *n2 = g->fn + TT_FN * m->he_face[2 * e + 1];
+    const double *n1 = g->fn + TT_FN * m->he_face[2 * e],
+                 *n2 = g->fn + TT_FN * m->he_face[2 * e + 1];
     double cx = n1[1] * n2[2] - n1[2] * n2[1], cy = n1[2] * n2[0] - n1[0] * n2[2],
            cz = n1[0] * n2[1] - n1[1] * n2[0];
     double th = atan2(sqrt(cx * cx + cy * cy + cz * cz), q[7]);
@@ -57,10 +60,11 @@ static const double ELL2_AX[3] = {2.0, 1.5, 1.0};
 ** H - H_exact) of a mesh whose vertices lie on the sphere of radius R (ax
 ** == NULL) or on the ellipsoid with semi-axes R ax, both about the
 ** origin; the bending energy at kappa 1 into *ebend (may be NULL) */
-static void surface_errors(const tt_mesh *m, const tt_geom *g, double R, const double *ax,
-                           errs *e, double *defects, double *ebend) {
+static void surface_errors(const tt_mesh *m, const tt_geom *g, double R, const double *ax, errs *e,
+                           double *defects, double *ebend) {
   double A[3] = {R, R, R};
-  if (ax) for (int k = 0; k < 3; k++) A[k] = R * ax[k];
+  if (ax)
+    for (int k = 0; k < 3; k++) A[k] = R * ax[k];
   long nd = 0;
   double eb = 0;
   for (int v = 0; v < m->nv; v++) {
@@ -121,7 +125,10 @@ void sphere_part(const cfg *c, int nu, int parts) {
   tt_sweeps(s, c->eq_sweeps / 2, NULL);
   long blk = c->eq_sweeps / 10 > 0 ? c->eq_sweeps / 10 : 1;
   time_blocks(s, blk, "Helfrich", parts & P_COST);
-  if (!(parts & (P_GEOM | P_ENERGY))) { tt_sim_free(s); return; }
+  if (!(parts & (P_GEOM | P_ENERGY))) {
+    tt_sim_free(s);
+    return;
+  }
 
   /* fluctuated: H R_V - 1, R_V the radius of the enclosed volume */
   errs ef = {0, 0, 0, 0, 0};
@@ -157,7 +164,10 @@ void sphere_part(const cfg *c, int nu, int parts) {
   rp /= n;
   for (int v = 0; v < n; v++) {
     double *x = mp->x + 3 * v, u[3], l = 0;
-    for (int k = 0; k < 3; k++) { u[k] = x[k] - cc[k]; l += u[k] * u[k]; }
+    for (int k = 0; k < 3; k++) {
+      u[k] = x[k] - cc[k];
+      l += u[k] * u[k];
+    }
     l = sqrt(l);
     for (int k = 0; k < 3; k++) x[k] = rp * u[k] / l;
   }

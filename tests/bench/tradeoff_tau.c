@@ -11,7 +11,7 @@
 typedef struct tau_est {
   double mean, tau, err, tau_bm, drift_z;
   long window;
-  int ok;  /* window found before n / 4 */
+  int ok; /* window found before n / 4 */
 } tau_est;
 
 /*
@@ -32,7 +32,7 @@ static tau_est autocorr(const double *x, long n) {
   double c0 = 0;
   for (long i = 0; i < n; i++) c0 += (x[i] - m) * (x[i] - m);
   c0 /= (double)n;
-  if (!(c0 > 0)) return r;  /* constant series */
+  if (!(c0 > 0)) return r; /* constant series */
   double t = 0.5;
   long M = 0;
   r.ok = 0;
@@ -41,7 +41,11 @@ static tau_est autocorr(const double *x, long n) {
     for (long i = 0; i + lag < n; i++) ct += (x[i] - m) * (x[i + lag] - m);
     ct /= (double)(n - lag);
     t += ct / c0;
-    if ((double)lag >= 6.0 * t) { M = lag; r.ok = 1; break; }
+    if ((double)lag >= 6.0 * t) {
+      M = lag;
+      r.ok = 1;
+      break;
+    }
     M = lag;
   }
   r.tau = t;
@@ -63,7 +67,8 @@ static tau_est autocorr(const double *x, long n) {
   long h = n / 2;
   for (long i = 0; i < h; i++) m1 += x[i];
   for (long i = h; i < 2 * h; i++) m2 += x[i];
-  m1 /= (double)h; m2 /= (double)h;
+  m1 /= (double)h;
+  m2 /= (double)h;
   double se = sqrt(2 * c0 * 2 * (t > 0.5 ? t : 0.5) / (double)h);
   r.drift_z = se > 0 ? (m2 - m1) / se : 0;
   return r;
@@ -72,19 +77,24 @@ static tau_est autocorr(const double *x, long n) {
 /* run burn + n sweeps at the sim's current steps, recording E (and N+
 ** with a) per sweep; add the rows */
 static void tau_point(const cfg *c, tt_sim *s, tt_activity *a, const char *model) {
-  long n = s->dir ? c->tau_n : 2 * c->tau_n;  /* Helfrich sweeps are cheaper */
-  double *xe = malloc(sizeof(double) * (size_t)n), *xp = a ? malloc(sizeof(double) * (size_t)n) : NULL;
+  long n = s->dir ? c->tau_n : 2 * c->tau_n; /* Helfrich sweeps are cheaper */
+  double *xe = malloc(sizeof(double) * (size_t)n),
+         *xp = a ? malloc(sizeof(double) * (size_t)n) : NULL;
   if (!xe || (a && !xp)) die("tau", TT_ENOMEM);
   for (long i = 0; i < c->tau_burn; i++) {
     tt_sweep(s);
     if (a) tt_activity_step(a, s);
   }
   long long a0[TT_NMOVE], t0[TT_NMOVE];
-  memcpy(a0, s->acc, sizeof a0); memcpy(t0, s->att, sizeof t0);
+  memcpy(a0, s->acc, sizeof a0);
+  memcpy(t0, s->att, sizeof t0);
   double t1 = bu_cpu();
   for (long i = 0; i < n; i++) {
     tt_sweep(s);
-    if (a) { tt_activity_step(a, s); xp[i] = a->nplus; }
+    if (a) {
+      tt_activity_step(a, s);
+      xp[i] = a->nplus;
+    }
     xe[i] = tt_sim_energy(s);
   }
   double ts = (bu_cpu() - t1) / (double)n;
@@ -92,11 +102,20 @@ static void tau_point(const cfg *c, tt_sim *s, tt_activity *a, const char *model
     tau_est t = autocorr(o ? xp : xe, n);
     if (ntau >= MAXROWS) break;
     tau_row *r = &tau[ntau++];
-    *r = (tau_row){model, o ? "N+" : "E", s->m->nv, n, s->sigma, s->dir ? s->sigma_phi : NAN,
-                   {0, 0, 0}, ts, t.mean, t.tau, t.err, t.tau_bm, t.drift_z, t.window, t.ok};
+    *r = (tau_row){model,     o ? "N+" : "E",
+                   s->m->nv,  n,
+                   s->sigma,  s->dir ? s->sigma_phi : NAN,
+                   {0, 0, 0}, ts,
+                   t.mean,    t.tau,
+                   t.err,     t.tau_bm,
+                   t.drift_z, t.window,
+                   t.ok};
     for (int k = 0; k < TT_NMOVE; k++) r->acc[k] = bu_rate(s, k, a0, t0);
-    progress("tau %s sigma %.3f sigma_phi %.2f %s: tau %.1f +- %.1f (bm %.1f) sweeps, %.3g ms/sweep, drift_z %.1f",
-             model, s->sigma, s->dir ? s->sigma_phi : 0.0, r->obs, t.tau, t.err, t.tau_bm, ts * 1e3, t.drift_z);
+    progress(
+        "tau %s sigma %.3f sigma_phi %.2f %s: tau %.1f +- %.1f (bm %.1f) sweeps, %.3g ms/sweep, "
+        "drift_z %.1f",
+        model, s->sigma, s->dir ? s->sigma_phi : 0.0, r->obs, t.tau, t.err, t.tau_bm, ts * 1e3,
+        t.drift_z);
   }
   free(xe);
   free(xp);

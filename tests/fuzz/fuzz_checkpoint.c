@@ -66,7 +66,7 @@ static void try_load(const unsigned char *data, size_t size) {
   FUZZ_REQUIRE(tt_checkpoint_load(again, &t, &b, &y, &ny, msg, sizeof msg) == TT_OK,
                "a saved loaded sim does not load again");
   FUZZ_REQUIRE(t->m->nv == s->m->nv && t->sweeps == s->sweeps && ny == nx &&
-               (!nx || memcmp(x, y, nx) == 0) && tt_sim_energy(t) == tt_sim_energy(s),
+                   (!nx || memcmp(x, y, nx) == 0) && tt_sim_energy(t) == tt_sim_energy(s),
                "the second load differs from the first");
   remove(again);
   tt_activity_free(b);

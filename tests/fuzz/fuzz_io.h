@@ -27,12 +27,12 @@ static const char *fuzz_file(const unsigned char *data, size_t size, const char 
 }
 
 /* a finding: print and abort (libFuzzer saves the input) */
-#define FUZZ_REQUIRE(c, what)                                                   \
-  do {                                                                          \
-    if (!(c)) {                                                                 \
-      fprintf(stderr, "fuzz: %s (%s:%d)\n", what, __FILE__, __LINE__);         \
-      abort();                                                                  \
-    }                                                                           \
+#define FUZZ_REQUIRE(c, what)                                          \
+  do {                                                                 \
+    if (!(c)) {                                                        \
+      fprintf(stderr, "fuzz: %s (%s:%d)\n", what, __FILE__, __LINE__); \
+      abort();                                                         \
+    }                                                                  \
   } while (0)
 
 #endif

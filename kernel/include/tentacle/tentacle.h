@@ -36,14 +36,14 @@
 
 enum {
   TT_OK = 0,
-  TT_ENOMEM,    /* allocation failed */
-  TT_EINVAL,    /* argument out of its domain */
-  TT_ETOPO,     /* topology is not a closed orientable 2-manifold */
-  TT_EGEOM,     /* a hard geometric constraint is violated */
-  TT_EIO,       /* reading or writing a file failed */
-  TT_ECORRUPT,  /* data failed a format or checksum test */
-  TT_EGSL,      /* a GSL routine returned an error status */
-  TT_EOWNED,    /* the value belongs to another object (an activity-zone
+  TT_ENOMEM,   /* allocation failed */
+  TT_EINVAL,   /* argument out of its domain */
+  TT_ETOPO,    /* topology is not a closed orientable 2-manifold */
+  TT_EGEOM,    /* a hard geometric constraint is violated */
+  TT_EIO,      /* reading or writing a file failed */
+  TT_ECORRUPT, /* data failed a format or checksum test */
+  TT_EGSL,     /* a GSL routine returned an error status */
+  TT_EOWNED,   /* the value belongs to another object (an activity-zone
                    vertex's c_perp belongs to the activity) */
   TT_NSTATUS
 };
@@ -62,8 +62,7 @@ typedef struct tt_mesh tt_mesh;
 #define TT_DEG_MAX 9
 
 /* build tags: the part of the body plan a vertex was built in */
-enum { TT_TAG_NONE = 0, TT_TAG_APEX, TT_TAG_CAP, TT_TAG_CYLINDER,
-       TT_TAG_FOOT, TT_NTAG };
+enum { TT_TAG_NONE = 0, TT_TAG_APEX, TT_TAG_CAP, TT_TAG_CYLINDER, TT_TAG_FOOT, TT_NTAG };
 
 /* energy terms beyond isotropic bending (always on; kappa may be 0) */
 enum {
@@ -76,15 +75,13 @@ enum {
 #define TT_TERM_NEMATIC (TT_TERM_ANISO | TT_TERM_LL)
 
 /* components of the energy, in k_B T */
-enum { TT_E_BEND, TT_E_PAR, TT_E_PERP, TT_E_LL, TT_E_VOLUME, TT_E_PRESSURE,
-       TT_NENERGY };
+enum { TT_E_BEND, TT_E_PAR, TT_E_PERP, TT_E_LL, TT_E_VOLUME, TT_E_PRESSURE, TT_NENERGY };
 
 /* the kinds of Monte Carlo move */
 enum { TT_MOVE_SHIFT, TT_MOVE_ROTATE, TT_MOVE_FLIP, TT_NMOVE };
 
 /* per-vertex parameters (the anisotropic ones exist with TT_TERM_ANISO) */
-enum { TT_PARAM_KAPPA, TT_PARAM_KPAR, TT_PARAM_KPERP, TT_PARAM_CPAR,
-       TT_PARAM_CPERP, TT_NPARAM };
+enum { TT_PARAM_KAPPA, TT_PARAM_KPAR, TT_PARAM_KPERP, TT_PARAM_CPAR, TT_PARAM_CPERP, TT_NPARAM };
 
 /* ====================================================================== */
 /* builders                                                                */
@@ -104,12 +101,12 @@ typedef struct tt_hydra_opts {
   int n;               /* approximate vertex count (>= 200) */
   double length_ratio; /* cylinder length over radius, L / R (default 1.5) */
   /* outputs, written by tt_build_hydra */
-  double radius;       /* R, in a0 */
-  double length;       /* L, in a0 */
-  double z_cap;        /* z of the cap's base (top of the cylinder) */
-  double z_foot;       /* z of the foot's rim (bottom of the cylinder) */
-  double corner;       /* radius of the rounded rim joining disc and cylinder */
-  int apex;            /* index of the head apex vertex (top of the cap) */
+  double radius; /* R, in a0 */
+  double length; /* L, in a0 */
+  double z_cap;  /* z of the cap's base (top of the cylinder) */
+  double z_foot; /* z of the foot's rim (bottom of the cylinder) */
+  double corner; /* radius of the rounded rim joining disc and cylinder */
+  int apex;      /* index of the head apex vertex (top of the cap) */
 } tt_hydra_opts;
 void tt_hydra_defaults(tt_hydra_opts *o);
 int tt_build_hydra(tt_hydra_opts *o, tt_mesh **out);
@@ -138,9 +135,9 @@ int tt_sim_nv(const tt_sim *s);
 int tt_sim_ne(const tt_sim *s);
 int tt_sim_nf(const tt_sim *s);
 const tt_mesh *tt_sim_mesh(const tt_sim *s);
-const double *tt_sim_positions(const tt_sim *s);  /* 3 nv */
-const double *tt_sim_directors(const tt_sim *s);  /* 3 nv, NULL without */
-const double *tt_sim_frozen(const tt_sim *s);     /* 3 nv frozen directions
+const double *tt_sim_positions(const tt_sim *s); /* 3 nv */
+const double *tt_sim_directors(const tt_sim *s); /* 3 nv, NULL without */
+const double *tt_sim_frozen(const tt_sim *s);    /* 3 nv frozen directions
                                                      of pinned vertices, NULL
                                                      without directors */
 /* the faces as 3 nf vertex indices, counter-clockwise from outside */
@@ -152,8 +149,8 @@ int tt_sim_neighbours(const tt_sim *s, int v, int *nb);
 int tt_sim_check(const tt_sim *s, char *msg, size_t msglen);
 
 /* per-vertex queries (v a valid index) */
-int tt_sim_tag(const tt_sim *s, int v);      /* TT_TAG_* */
-int tt_sim_label(const tt_sim *s, int v);    /* zone label (starts as the tag) */
+int tt_sim_tag(const tt_sim *s, int v);   /* TT_TAG_* */
+int tt_sim_label(const tt_sim *s, int v); /* zone label (starts as the tag) */
 int tt_sim_degree(const tt_sim *s, int v);
 int tt_sim_pinned(const tt_sim *s, int v);
 /* unit vertex normal into n, the vertex area as the result */
@@ -161,11 +158,9 @@ double tt_sim_normal(const tt_sim *s, int v, double n[3]);
 /* mean curvature H (1/a0; a sphere of radius R has 1/R) */
 double tt_sim_mean_curvature(const tt_sim *s, int v);
 /* principal curvatures c1 >= c2, mean H and Gaussian K (any may be NULL) */
-void tt_sim_curvatures(const tt_sim *s, int v, double *c1, double *c2, double *h,
-                       double *k);
+void tt_sim_curvatures(const tt_sim *s, int v, double *c1, double *c2, double *h, double *k);
 /* 2H and H_par (curvature along the tangent unit vector d) at v */
-void tt_sim_curvature_along(const tt_sim *s, int v, const double d[3], double *h2,
-                            double *hpar);
+void tt_sim_curvature_along(const tt_sim *s, int v, const double d[3], double *h2, double *hpar);
 
 /* terms: exactly the set given is on (others off). Turning a nematic term
 ** on makes random tangent directors and zero anisotropic parameters;
@@ -199,14 +194,14 @@ double tt_sim_param(const tt_sim *s, int p, int v);
 int tt_sim_has_param(const tt_sim *s, int p);
 
 /* What tt_sim_set_vertices sets: the bits of has name the values given. */
-#define TT_SET_PARAM(p) (1u << (p))          /* value[p] */
-#define TT_SET_LABEL (1u << TT_NPARAM)       /* label */
-#define TT_SET_C_PERP_ON (1u << (TT_NPARAM + 1))  /* c_perp_on (activity) */
+#define TT_SET_PARAM(p) (1u << (p))              /* value[p] */
+#define TT_SET_LABEL (1u << TT_NPARAM)           /* label */
+#define TT_SET_C_PERP_ON (1u << (TT_NPARAM + 1)) /* c_perp_on (activity) */
 typedef struct tt_vertex_values {
   unsigned has;
-  double value[TT_NPARAM];  /* kappa, kpar, kperp >= 0; cpar, c_perp finite */
+  double value[TT_NPARAM]; /* kappa, kpar, kperp >= 0; cpar, c_perp finite */
   int label;
-  double c_perp_on;         /* the activity's c_perp of an active vertex */
+  double c_perp_on; /* the activity's c_perp of an active vertex */
 } tt_vertex_values;
 /*
 ** Set the values of p on every vertex v with in[v] nonzero (in: nv
@@ -249,16 +244,14 @@ enum { TT_HEAD_ASTER, TT_HEAD_RING, TT_HEAD_NONE };
 ** directors; TT_EGEOM when a director would lie along its normal (*bad
 ** gets the vertex, the sim is unchanged); TT_ENOMEM.
 */
-int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts,
-                int *n, int *bad);
+int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts, int *n, int *bad);
 
 /* the Monte Carlo sweeps: n of them, stopping early when *cancel (may be
 ** NULL) becomes nonzero between sweeps; the number done */
 long tt_sweeps(tt_sim *s, long n, const volatile int *cancel);
 long long tt_sim_sweeps(const tt_sim *s);
 /* move counters since the last reset */
-void tt_sim_counters(const tt_sim *s, long long attempts[TT_NMOVE],
-                     long long accepted[TT_NMOVE]);
+void tt_sim_counters(const tt_sim *s, long long attempts[TT_NMOVE], long long accepted[TT_NMOVE]);
 void tt_sim_reset_counters(tt_sim *s);
 
 /* energy: running totals, total, and everything recomputed from scratch */
@@ -276,7 +269,7 @@ double tt_sim_volume_now(const tt_sim *s);
 typedef struct tt_term {
   const char *name;
   unsigned bit;
-  int nematic;       /* needs directors */
+  int nematic; /* needs directors */
   const char *what;
 } tt_term;
 const tt_term *tt_energy_terms(int *n);
@@ -296,25 +289,24 @@ void tt_activity_free(tt_activity *a);
 void tt_activity_handover(tt_activity *old, tt_sim *s, const tt_activity *next);
 
 typedef struct tt_activity_params {
-  double n0plus;    /* target N0+, in [0, N] (A0 = 2 N0+ - N) */
-  double mu;        /* steepness of the global factor, >= 0 */
-  double f_switch;  /* fraction of the zone tried per sweep, in [0, 1] */
-  int local;        /* 1: include n+/n, n-/n; 0: mean field */
+  double n0plus;   /* target N0+, in [0, N] (A0 = 2 N0+ - N) */
+  double mu;       /* steepness of the global factor, >= 0 */
+  double f_switch; /* fraction of the zone tried per sweep, in [0, 1] */
+  int local;       /* 1: include n+/n, n-/n; 0: mean field */
 } tt_activity_params;
 void tt_activity_get_params(const tt_activity *a, tt_activity_params *p);
 int tt_activity_set_params(tt_activity *a, const tt_activity_params *p);
 
-int tt_activity_size(const tt_activity *a);   /* N */
-int tt_activity_nplus(const tt_activity *a);  /* N+ */
+int tt_activity_size(const tt_activity *a);  /* N */
+int tt_activity_nplus(const tt_activity *a); /* N+ */
 int tt_activity_member(const tt_activity *a, int v);
 int tt_activity_active(const tt_activity *a, int v);
-const unsigned char *tt_activity_states(const tt_activity *a);  /* nv: 1 active */
+const unsigned char *tt_activity_states(const tt_activity *a); /* nv: 1 active */
 /* the c_perp of v when active; setting it updates an active vertex's
 ** c_perp and energy at once */
 double tt_activity_c_perp(const tt_activity *a, int v);
 int tt_activity_set_c_perp(tt_activity *a, tt_sim *s, int v, double c);
-void tt_activity_counters(const tt_activity *a, long long *tries, long long *on,
-                          long long *off);
+void tt_activity_counters(const tt_activity *a, long long *tries, long long *on, long long *off);
 void tt_activity_reset_counters(tt_activity *a);
 
 /* set one zone vertex active (1) or inactive (0) */
@@ -339,99 +331,93 @@ void tt_activity_step(tt_activity *a, tt_sim *s);
 int tt_face_charges(const tt_sim *s, signed char *q, int *total);
 
 typedef struct tt_defect {
-  int charge2;    /* sum of the faces' charges, in half-units */
-  int nfaces;     /* charged faces in the cluster */
-  double x[3];    /* mean of the faces' centroids */
+  int charge2; /* sum of the faces' charges, in half-units */
+  int nfaces;  /* charged faces in the cluster */
+  double x[3]; /* mean of the faces' centroids */
 } tt_defect;
-#define TT_DEFECT_LINK 2.5  /* default linking distance, a0 */
-int tt_defects(const tt_sim *s, const signed char *q, double link,
-               tt_defect *out, int max, int *n);
+#define TT_DEFECT_LINK 2.5 /* default linking distance, a0 */
+int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *out, int max, int *n);
 
 typedef struct tt_tube_opts {
-  double c_ref;       /* reference curvature, 1 / a0: the curvature of the
+  double c_ref;      /* reference curvature, 1 / a0: the curvature of the
                          tubes looked for (e.g. 1 / preferred radius, or
                          c_perp); must be > 0 (default 1) */
-  double seed;        /* a seed has smoothed c1 > seed c_ref ... (0.6) */
-  double aniso;       /* ... and |smoothed c2| < aniso smoothed c1 (0.5) */
-  double grow;        /* a tube grows over smoothed c1 > grow c_ref (0.4) */
-  int smooth;         /* one-ring smoothing passes of the shape operator
+  double seed;       /* a seed has smoothed c1 > seed c_ref ... (0.6) */
+  double aniso;      /* ... and |smoothed c2| < aniso smoothed c1 (0.5) */
+  double grow;       /* a tube grows over smoothed c1 > grow c_ref (0.4) */
+  int smooth;        /* one-ring smoothing passes of the shape operator
                          (1) */
-  int min_nv;         /* least vertices of a tube (20) */
-  double min_aspect;  /* least length / radius of a tube (1) */
-  double reach;       /* defects within reach x radius of the tip (or of
+  int min_nv;        /* least vertices of a tube (20) */
+  double min_aspect; /* least length / radius of a tube (1) */
+  double reach;      /* defects within reach x radius of the tip (or of
                          the base ring's centre) count as the tip's (the
                          base's) charge (2) */
-  double branch;      /* least height of a side branch above its junction,
+  double branch;     /* least height of a side branch above its junction,
                          in units of 1 / c_ref (2) */
 } tt_tube_opts;
 void tt_tube_defaults(tt_tube_opts *o);
 
 typedef struct tt_tube {
-  int nv;             /* vertices */
-  int nbase;          /* vertices of its base ring */
-  double length;      /* largest geodesic distance from the base ring */
-  double radius;      /* circumference / 2 pi along the cylinder */
-  double radius_c1;   /* 1 / mean smoothed c1 along the cylinder */
-  double tip[3];      /* position of the vertex farthest from the base */
-  double base[3];     /* centroid of the base ring */
-  int tip_vertex;     /* its index */
-  int tip_charge2;    /* charge near the tip, half-units */
-  int base_charge2;   /* charge near the base, half-units */
-  int parent;         /* the tube this one branches off (its index in the
+  int nv;           /* vertices */
+  int nbase;        /* vertices of its base ring */
+  double length;    /* largest geodesic distance from the base ring */
+  double radius;    /* circumference / 2 pi along the cylinder */
+  double radius_c1; /* 1 / mean smoothed c1 along the cylinder */
+  double tip[3];    /* position of the vertex farthest from the base */
+  double base[3];   /* centroid of the base ring */
+  int tip_vertex;   /* its index */
+  int tip_charge2;  /* charge near the tip, half-units */
+  int base_charge2; /* charge near the base, half-units */
+  int parent;       /* the tube this one branches off (its index in the
                          output), or -1: it stands on the body (or its
                          parent was dropped) */
 } tt_tube;
-int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d,
-             int nd, tt_tube *out, int max, int *n, int *vtube);
+int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd, tt_tube *out,
+             int max, int *n, int *vtube);
 
 /* ====================================================================== */
 /* observables (docs/model.md section 7)                                   */
 
-int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3],
-                double axis[3]);
+int tt_obs_axis(const tt_sim *s, const unsigned char *in, double origin[3], double axis[3]);
 
 typedef struct tt_obs_frame {
-  double centre[3];  /* where polar angles are measured from */
-  double axis[3];    /* unit: polar angle 0 */
-  double ref[3];     /* unit, normal to axis: azimuth 0 */
-  double ref2[3];    /* axis x ref: azimuth pi / 2 */
+  double centre[3]; /* where polar angles are measured from */
+  double axis[3];   /* unit: polar angle 0 */
+  double ref[3];    /* unit, normal to axis: azimuth 0 */
+  double ref2[3];   /* axis x ref: azimuth pi / 2 */
 } tt_obs_frame;
-int tt_obs_frame_set(tt_obs_frame *f, const double centre[3],
-                     const double axis[3]);
-void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar,
-                   double *azimuth);
+int tt_obs_frame_set(tt_obs_frame *f, const double centre[3], const double axis[3]);
+void tt_obs_angles(const tt_obs_frame *f, const double x[3], double *polar, double *azimuth);
 
 typedef struct tt_obs_tube {
-  double polar;        /* of the base centroid, rad */
-  double azimuth;      /* of the base centroid, rad */
-  int region_charge2;  /* charge of the tube's region, half-units */
-  int region_faces;    /* faces in the region */
-  double dir_angle;    /* median angle between director and local axis,
+  double polar;       /* of the base centroid, rad */
+  double azimuth;     /* of the base centroid, rad */
+  int region_charge2; /* charge of the tube's region, half-units */
+  int region_faces;   /* faces in the region */
+  double dir_angle;   /* median angle between director and local axis,
                           rad in [0, pi/2]; NaN without directors or
                           without a vertex in the band */
-  int nband;           /* vertices the median is taken over */
+  int nband;          /* vertices the median is taken over */
 } tt_obs_tube;
-int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t,
-                 int n, const int *vtube, const tt_obs_frame *f, double reach,
-                 tt_obs_tube *out);
-int tt_obs_charge_near(const tt_mesh *m, const signed char *q,
-                       const double x[3], double radius, int *charge2,
-                       int *nfaces);
-int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size,
-                    int max, int *n, int *vcl);
+int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t, int n, const int *vtube,
+                 const tt_obs_frame *f, double reach, tt_obs_tube *out);
+int tt_obs_charge_near(const tt_mesh *m, const signed char *q, const double x[3], double radius,
+                       int *charge2, int *nfaces);
+int tt_obs_clusters(const tt_mesh *m, const unsigned char *on, int *size, int max, int *n,
+                    int *vcl);
 
 /* ====================================================================== */
 /* shape modes                                                             */
 
-#define TT_SHAPE_LMAX 64  /* largest lmax accepted */
+#define TT_SHAPE_LMAX 64 /* largest lmax accepted */
 typedef struct tt_shape_info {
-  double centre[3];  /* centroid of the enclosed solid (a0) */
-  double radius;     /* R = (3 V / 4 pi)^(1/3), V the enclosed volume */
-  double volume;     /* V (a0^3) */
-  double solid;      /* sum of the faces' signed solid angles seen from
+  double centre[3]; /* centroid of the enclosed solid (a0) */
+  double radius;    /* R = (3 V / 4 pi)^(1/3), V the enclosed volume */
+  double volume;    /* V (a0^3) */
+  double solid;     /* sum of the faces' signed solid angles seen from
                         the centre (4 pi when the surface winds once
                         around it) */
-  int nback;         /* faces seen from inside (negative solid angle) */
+  int nback;        /* faces seen from inside (negative solid angle) */
 } tt_shape_info;
 int tt_shape_modes(const tt_mesh *m, int lmax, double *a, tt_shape_info *info);
 void tt_shape_power(const double *a, int lmax, double *p);
@@ -442,24 +428,23 @@ void tt_shape_power(const double *a, int lmax, double *p);
 /* VTU frames and the PVD collection; files are written atomically and
 ** errors carry a message naming the file */
 int tt_vtu_compressed(void);
-int tt_vtu_write(const tt_sim *s, const unsigned char *active,
-                 const signed char *face_charge2, const char *path, int ascii,
-                 char *msg, size_t msglen);
-int tt_vtu_write_pvd(const char *path, const char *const *files,
-                     const double *times, int n, char *msg, size_t msglen);
+int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char *face_charge2,
+                 const char *path, int ascii, char *msg, size_t msglen);
+int tt_vtu_write_pvd(const char *path, const char *const *files, const double *times, int n,
+                     char *msg, size_t msglen);
 
 /* a frame read back: positions, triangles and every data array */
 #define TT_VTU_NAME_MAX 64
 typedef struct tt_vtu_array {
   char name[TT_VTU_NAME_MAX];
-  int ncomp;    /* components per tuple */
-  int cell;     /* 0: point data (nv tuples), 1: cell data (nf tuples) */
-  double *v;    /* ncomp * (nv or nf) values */
+  int ncomp; /* components per tuple */
+  int cell;  /* 0: point data (nv tuples), 1: cell data (nf tuples) */
+  double *v; /* ncomp * (nv or nf) values */
 } tt_vtu_array;
 typedef struct tt_vtu {
   int nv, nf;
-  double *x;           /* 3 nv positions */
-  int *faces;          /* 3 nf vertex indices */
+  double *x;  /* 3 nv positions */
+  int *faces; /* 3 nf vertex indices */
   int narray;
   tt_vtu_array *array; /* point data first, then cell data, file order */
 } tt_vtu;
@@ -470,30 +455,29 @@ const tt_vtu_array *tt_vtu_find(const tt_vtu *f, const char *name, int cell);
 /* checkpoints: the whole state of s and a (may be NULL) with the host's
 ** bytes extra; load makes a new sim (and activity, NULL if none saved) and
 ** a malloc'ed copy of extra (the caller frees all three) */
-int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
-                       size_t nextra, const char *path, char *msg, size_t msglen);
-int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a,
-                       void **extra, size_t *nextra, char *msg, size_t msglen);
+int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra, size_t nextra,
+                       const char *path, char *msg, size_t msglen);
+int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **extra, size_t *nextra,
+                       char *msg, size_t msglen);
 
 /* PNG pictures of a surface given as plain arrays (cairo) */
 enum { TT_VIEW_FRONT, TT_VIEW_SIDE, TT_VIEW_TOP, TT_VIEW_ISO, TT_NVIEW };
 typedef struct tt_render_opts {
-  int width, height;   /* pixels (default 800 x 800; each in [16, 8192]) */
-  int view;            /* TT_VIEW_* (default TT_VIEW_ISO) */
-  double fill;         /* fraction of the frame the object spans along its
+  int width, height; /* pixels (default 800 x 800; each in [16, 8192]) */
+  int view;          /* TT_VIEW_* (default TT_VIEW_ISO) */
+  double fill;       /* fraction of the frame the object spans along its
                           tighter direction (default 0.8; in [0.1, 1]) */
-  double vmin, vmax;   /* scalar range; an end that is NaN (the default)
+  double vmin, vmax; /* scalar range; an end that is NaN (the default)
                           is the data's; one end given beyond the data's
                           other keeps the data's spread */
-  const char *label;   /* colour bar title (may be NULL) */
-  int edges;           /* nonzero: draw the triangle edges thinly */
+  const char *label; /* colour bar title (may be NULL) */
+  int edges;         /* nonzero: draw the triangle edges thinly */
 } tt_render_opts;
 void tt_render_defaults(tt_render_opts *o);
 int tt_render_view(const char *name);
 int tt_render_available(void);
-int tt_render_png(int nv, const double *x, int nf, const int *faces,
-                  const double *scalar, const unsigned char *active,
-                  const tt_render_opts *o, const char *path,
-                  char *msg, size_t msglen);
+int tt_render_png(int nv, const double *x, int nf, const int *faces, const double *scalar,
+                  const unsigned char *active, const tt_render_opts *o, const char *path, char *msg,
+                  size_t msglen);
 
 #endif
