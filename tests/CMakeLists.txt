@@ -172,3 +172,13 @@ if(tt_fuzzer_ok)
 else()
   message(STATUS "no clang with libFuzzer: the file fuzzing test is not registered")
 endif()
+
+# The C files keep the repository's format (.clang-format, clang-format 14):
+# a file that clang-format would change fails, naming the file and line.
+find_program(TT_CLANG_FORMAT NAMES clang-format-14 clang-format)
+if(TT_CLANG_FORMAT)
+  add_test(NAME c_format
+           COMMAND sh -c "find kernel bindings tests -name '*.[ch]' | sort | xargs '${TT_CLANG_FORMAT}' --dry-run -Werror --style=file"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(c_format PROPERTIES LABELS repo)
+endif()
