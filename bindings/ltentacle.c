@@ -19,7 +19,13 @@
 #include "lsim.h"
 #include "lstage.h"
 
+#include <gsl/gsl_errno.h>
+
 LTT_EXPORT int luaopen_tentacle(lua_State *L) {
+  /* the kernel checks every GSL status; GSL's default handler would abort
+  ** the whole process (the host program switches it off too, and a module
+  ** loaded by any Lua must not leave it on) */
+  gsl_set_error_handler_off();
   static const luaL_Reg *const methods[] = {ltt_sim_methods,      ltt_select_methods,
                                             ltt_head_methods,     ltt_activity_methods,
                                             ltt_stage_methods,    ltt_io_methods,
