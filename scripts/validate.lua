@@ -47,8 +47,8 @@ local L = P.quick and {
   nem_equil = 500, nem_sweeps = 2000, nem_every = 10,
 } or {
   spec_equil = 50000, spec_sweeps = 200000, spec_every = 20,
-  tab_equil = 2000, tab_sweeps = 20000, tab_every = 10,
-  nem_equil = 2000, nem_sweeps = 20000, nem_every = 10,
+  tab_equil = 2000, tab_sweeps = 80000, tab_every = 10,
+  nem_equil = 2000, nem_sweeps = 100000, nem_every = 10,
 }
 local NBLOCKS = 20
 local KV = 1000      -- volume modulus of the spectrum runs: <dV^2> = V0 / KV
@@ -114,6 +114,24 @@ end
 ------------------------------------------------------------------------
 -- 1. the fluctuation spectrum
 
+--[[ D(l): the discrete bending energy's stiffness per mode on the
+icosphere the runs start from, over Helfrich's (tests/bench/bendmodes.c,
+checked by the unit test bend_modes); nil when the program is missing ]]
+local function bend_stiffness(nu)
+  local host = P.host ~= "" and P.host or (here .. "/../build/bindings/tentacle")
+  local prog = (host:match("^(.*)/[^/]*$") or ".") .. "/../tests/tt_bendmodes"
+  local p = io.popen(string.format("'%s' %d %d 2>/dev/null", prog, nu, LMAX))
+  if not p then return nil end
+  local D = {}
+  for line in p:lines() do
+    local l, d = line:match("^(%d+) (%S+)")
+    if l then D[tonumber(l)] = tonumber(d) end
+  end
+  p:close()
+  return D[LMAX] and D or nil
+end
+local STIFF = bend_stiffness(16)
+
 local function spectrum_run(kappa, seed)
   local sim <close> = tentacle.icosphere{nu = 16, seed = seed}
   sim:set_vertex(sim:all(), {kappa = kappa})
@@ -158,6 +176,14 @@ local function spectrum_run(kappa, seed)
     end
   end
   local khi, shi, covhi, chi2hi, dofhi = stats.wls2(a2, b2, y2, s2)
+  -- a diagnostic fit with the mesh's own stiffness D(l) in the bending
+  -- term: kappa D(l) (l-1)(l+2) l(l+1) + sigma R^2 (l-1)(l+2)
+  local kd, sd, covd, chi2d, dofd
+  if STIFF then
+    local a3 = {}
+    for i = 1, #rows do a3[i] = a[i] * STIFF[rows[i].l] end
+    kd, sd, covd, chi2d, dofd = stats.wls2(a3, b, y, sy)
+  end
   for _, r in ipairs(rows) do
     r.fit = 1 / (kfit * (r.l - 1) * (r.l + 2) * r.l * (r.l + 1) + sfit * (r.l - 1) * (r.l + 2))
     r.bare = 1 / (kappa * (r.l - 1) * (r.l + 2) * r.l * (r.l + 1))
@@ -169,7 +195,9 @@ local function spectrum_run(kappa, seed)
           kfit = kfit, kerr = math.sqrt(cov[1][1]), sfit = sfit, serr = math.sqrt(cov[2][2]),
           chi2 = chi2, dof = dof, rel = rel, pass = rel <= 0.10,
           khi = khi, khi_err = math.sqrt(covhi[1][1]), shi = shi, shi_err = math.sqrt(covhi[2][2]),
-          chi2hi = chi2hi, dofhi = dofhi, acc = acc, cpu = cpu}
+          chi2hi = chi2hi, dofhi = dofhi, acc = acc, cpu = cpu,
+          kd = kd, kd_err = covd and math.sqrt(covd[1][1]), sd = sd,
+          sd_err = covd and math.sqrt(covd[2][2]), chi2d = chi2d, dofd = dofd}
 end
 
 local function spectrum_plot(runs, dat, png)
@@ -184,7 +212,7 @@ local function spectrum_plot(runs, dat, png)
   end
   f:close()
   local plots = {}
-  local colours = {"#1f4e9e", "#b2182b"}
+  local colours = {"#1f4e9e", "#b2182b", "#1b7837"}
   for i, r in ipairs(runs) do
     local c = colours[(i - 1) % #colours + 1]
     plots[#plots + 1] = string.format(
@@ -313,7 +341,7 @@ end
 local results = {quick = P.quick, seed = P.seed, lengths = L}
 
 results.spectrum = {}
-for i, kappa in ipairs{10, 20} do
+for i, kappa in ipairs{10, 20, 40} do
   results.spectrum[i] = spectrum_run(kappa, P.seed + i - 1)
 end
 
@@ -420,6 +448,42 @@ if not allpass then
   w("from the input kappa at sigma = 0.")
   w("")
 end
+if STIFF and results.spectrum[1].kd then
+  w("**Where the difference comes from** (diagnostics, not checks). The")
+  w("discrete bending energy itself is softer than Helfrich's at short")
+  w("wavelengths: D(l), the energy of a small Y_lm deformation of the")
+  w("icosphere over kappa/2 a^2 (l-1)l(l+1)(l+2), is %.3f at l = 2 and %.3f at",
+    STIFF[2], STIFF[LMAX])
+  w("l = %d (`build/tests/tt_bendmodes 16 %d`; the unit test `bend_modes` shows", LMAX, LMAX)
+  w("it converging to 1 as 1/N). With D(l) in the bending term the fit gives:")
+  w("")
+  w("| input kappa | fitted kappa with D(l) | deviation | kappa_in - kappa_fit (kT) | sigma R^2 | chi^2 / dof |")
+  w("| ---: | ---: | ---: | ---: | ---: | ---: |")
+  for _, r in ipairs(results.spectrum) do
+    w("| %g | %.2f +- %.2f | %+.1f%% | %.2f | %.1f +- %.1f | %.1f / %d |", r.kappa, r.kd, r.kd_err,
+      100 * (r.kd - r.kappa) / r.kappa, r.kappa - r.kd, r.sd, r.sd_err, r.chi2d, r.dofd)
+  end
+  w("")
+  local lo, hi = math.huge, -math.huge
+  for _, r in ipairs(results.spectrum) do
+    lo = math.min(lo, r.kappa - r.kd); hi = math.max(hi, r.kappa - r.kd)
+  end
+  if not (lo > 0 and hi - lo <= 0.35 * hi) then
+    w("The shortfalls that remain (%.2f to %.2f kT) show no common pattern at", lo, hi)
+    w("this run length.")
+    w("")
+  else
+  w("What remains is a shortfall of about the same number of kT at every")
+  w("kappa (%.2f to %.2f kT), so a relative error that shrinks as 1/kappa: the mark of a", lo, hi)
+  w("fluctuation (entropic) correction to the bending rigidity, which the")
+  w("continuum spectrum does not include, rather than of a wrong energy")
+  w("term or sampler (those would scale with kappa; the sampler's statistics")
+  w("are checked exactly in docs/physics-tests.md). That it is an entropic")
+  w("effect of the triangulated fluid surface, and how it scales with N, is")
+  w("our hypothesis, not shown here.")
+  w("")
+  end
+end
 if plotted then
   w("![measured and fitted spectra](spectrum.png)")
 else
@@ -432,8 +496,9 @@ w("| l |" .. (function()
     t[#t + 1] = string.format(" kappa %g: <\\|u_lm\\|^2> | tau | halves | fit | measured / bare |", r.kappa)
   end
   return table.concat(t)
-end)())
-w("| ---: |" .. string.rep(" ---: | ---: | ---: | ---: | ---: |", #results.spectrum))
+end)() .. (STIFF and " 1 / D(l) |" or ""))
+w("| ---: |" .. string.rep(" ---: | ---: | ---: | ---: | ---: |", #results.spectrum) ..
+  (STIFF and " ---: |" or ""))
 for i = 1, LMAX - 1 do
   local cells = {}
   for _, r in ipairs(results.spectrum) do
@@ -441,12 +506,14 @@ for i = 1, LMAX - 1 do
     cells[#cells + 1] = string.format(" %.3e +- %.1e | %s | %.2f | %.3e | %.3f |", row.P, row.err,
       tau_cell(row), row.halves, row.fit, row.P / row.bare)
   end
-  w("| %d |%s", results.spectrum[1].rows[i].l, table.concat(cells))
+  local l = results.spectrum[1].rows[i].l
+  w("| %d |%s%s", l, table.concat(cells), STIFF and string.format(" %.3f |", 1 / STIFF[l]) or "")
 end
 w("")
 w("\"halves\" is the mean of the second half of the production over the")
 w("first's (1 for a mode in equilibrium, within its noise); \"bare\" is the")
-w("Milner-Safran value at the input kappa with sigma = 0.")
+w("Milner-Safran value at the input kappa with sigma = 0; 1 / D(l) is the")
+w("measured-to-bare ratio the mesh's own stiffness alone would give.")
 w("")
 
 -- helfrich table

@@ -15,6 +15,7 @@ add_executable(tt_tests
 
   test_physics.c
   test_bendmodes.c
+  bendmodes.c
 )
 target_link_libraries(tt_tests PRIVATE tt_kernel_internal)
 
@@ -57,6 +58,10 @@ target_include_directories(tt_tradeoff PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tt_tradeoff PRIVATE tt_kernel_internal)
 add_executable(tt_pay bench/pay.c)
 target_link_libraries(tt_pay PRIVATE tt_kernel_internal)
+# the bending stiffness per spherical harmonic (scripts/validate.lua)
+add_executable(tt_bendmodes bench/bendmodes.c bendmodes.c)
+target_include_directories(tt_bendmodes PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tt_bendmodes PRIVATE tt_kernel_internal)
 
 # Defect charges, tubes and the tube builder (test_analysis.c).
 target_sources(tt_tests PRIVATE test_analysis.c)
