@@ -252,8 +252,10 @@ local function helfrich_run(nu, kappa, seed)
   local sim <close> = tentacle.icosphere{nu = nu, seed = seed}
   sim:set_vertex(sim:all(), {kappa = kappa})
   local N = sim:size()
-  log("helfrich: N = %d, kappa = %g, %d + %d sweeps", N, kappa, L.tab_equil, L.tab_sweeps)
-  local series, acc, cpu = produce(sim, L.tab_equil, L.tab_sweeps, L.tab_every, function(s)
+  -- the softest membranes decorrelate slowest: twice the sweeps below kappa 10
+  local sweeps = kappa < 10 and 2 * L.tab_sweeps or L.tab_sweeps
+  log("helfrich: N = %d, kappa = %g, %d + %d sweeps", N, kappa, L.tab_equil, sweeps)
+  local series, acc, cpu = produce(sim, L.tab_equil, sweeps, L.tab_every, function(s)
     local A, V = s:area(), s:volume()
     local c = s:vertex_curvatures()
     local d = 0
@@ -473,15 +475,15 @@ if STIFF and results.spectrum[1].kd then
     w("this run length.")
     w("")
   else
-  w("What remains is a shortfall of about the same number of kT at every")
-  w("kappa (%.2f to %.2f kT), so a relative error that shrinks as 1/kappa: the mark of a", lo, hi)
-  w("fluctuation (entropic) correction to the bending rigidity, which the")
-  w("continuum spectrum does not include, rather than of a wrong energy")
-  w("term or sampler (those would scale with kappa; the sampler's statistics")
-  w("are checked exactly in docs/physics-tests.md). That it is an entropic")
-  w("effect of the triangulated fluid surface, and how it scales with N, is")
-  w("our hypothesis, not shown here.")
-  w("")
+    w("What remains is a shortfall of about the same number of kT at every")
+    w("kappa (%.2f to %.2f kT), so a relative error that shrinks as 1/kappa: the mark of a", lo, hi)
+    w("fluctuation (entropic) correction to the bending rigidity, which the")
+    w("continuum spectrum does not include, rather than of a wrong energy")
+    w("term or sampler (those would scale with kappa; the sampler's statistics")
+    w("are checked exactly in [physics-tests.md](physics-tests.md)). That it is an entropic")
+    w("effect of the triangulated fluid surface, and how it scales with N, is")
+    w("our hypothesis, not shown here.")
+    w("")
   end
 end
 if plotted then
@@ -527,7 +529,8 @@ w("`protocols/vesicle.lua`) at N = 492, 642, 2562 (icosphere nu = 7, 8, 16)")
 w("and kappa = 5, 10, 20: E_b / (8 pi kappa); the mean vertex area A / N; the")
 w("reduced volume v = 6 sqrt(pi) V / A^1.5; the vertices' mean |c1 - c2|;")
 w("the area-weighted mean curvature <H> = sum A_v H_v / A times sqrt(A / 4pi)")
-w("(1 on a sphere); acceptance ratios. %d + %d sweeps per run.", L.tab_equil, L.tab_sweeps)
+w("(1 on a sphere); acceptance ratios. %d + %d sweeps per run (%d at kappa = 5).", L.tab_equil,
+  L.tab_sweeps, 2 * L.tab_sweeps)
 w("**Target:** relative errors of E_b below 0.3%% (the `rel err` column).")
 w("")
 w("| N | kappa | E_b / 8 pi kappa | rel err | A / N | v | <\\|c1 - c2\\|> | <H> sqrt(A/4pi) | acc shift | acc flip |")
