@@ -1,5 +1,5 @@
 -- aster_spec.lua: a spec on a protocol's outcome (docs/testing.md,
--- example 2): protocols/aster.lua run through the host at a small size,
+-- example 2): the aster protocol run through the host at a small size,
 -- its summary.json and series.csv read back as Lua tables.
 -- Run it: tentacle test tests/examples/aster_spec.lua
 local spec = require "tentacle.spec"
@@ -7,7 +7,7 @@ local spec = require "tentacle.spec"
 describe("the aster protocol at n = 600", function()
   local r
   setup(function()
-    r = spec.run(spec.here() .. "/../../protocols/aster.lua",
+    r = spec.run("aster",  -- the installed protocol; a path works too
                  {n = 600, equilibrate = 50, sweeps = 300, sample_every = 50, seed = 3})
   end)
   teardown(spec.cleanup)
