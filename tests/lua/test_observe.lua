@@ -1,4 +1,4 @@
--- test_observe.lua: the tentacle observables' Lua side (protocols/observe.lua,
+-- test_observe.lua: the tentacle observables' Lua side (tentacle.observe,
 -- sim:observe, sim:body_axis, sim:clusters) against hand-computed answers:
 -- azimuth spacing of constructed angle sets, the defect tracker on a
 -- constructed sequence of defect lists, the births before a new tube, and

@@ -1,10 +1,10 @@
--- test_stats.lua: the time-series statistics of protocols/stats.lua against
+-- test_stats.lua: the time-series statistics of tentacle.stats against
 -- processes whose answers are known in closed form
 require "tentacle.spec"  -- assert.error_contains
 local stats = require "tentacle.stats"
 
 describe("stats", function()
-  it("gives the time-series statistics of protocols/stats.lua", function()
+  it("gives the time-series statistics of tentacle.stats", function()
     -- an AR(1) series x_t = phi x_t-1 + e_t (unit normal e) has variance
     -- 1 / (1 - phi^2) and integrated autocorrelation time (1 + phi) / (2 (1 -
     -- phi)) = 4.5 at phi = 0.8, so the standard error of the mean of n samples
