@@ -145,10 +145,8 @@ static double form(const double *S, const double *t, const double *u) {
   return r;
 }
 
-/* MODEL.md section 2 at positions x: face normals and areas, vertex
-** areas A_v = sum A_f / 3 and normals, and
-** S_v = (1/A_v) sum_e (N_v.N_e) h_e (P_v b_e)(P_v b_e)^T */
-static void ph_geometry(ph_model *p, const double *x) {
+/* the unit normals and areas of every face at positions x */
+static void ph_faces(ph_model *p, const double *x) {
   for (int f = 0; f < p->nf; f++) {
     const double *a = x + 3 * p->f[3 * f], *b = x + 3 * p->f[3 * f + 1],
                  *c = x + 3 * p->f[3 * f + 2];
@@ -160,6 +158,45 @@ static void ph_geometry(ph_model *p, const double *x) {
     p->fa[f] = l / 2;
     for (int k = 0; k < 3; k++) n[k] /= l;
   }
+}
+
+/* edge e's term (N_v.N_e) h_e (P_v b_e)(P_v b_e)^T / A_v added to S_v of
+** its two ends (only of those among only[0..nonly-1] when only is given);
+** face normals and vertex areas and normals current */
+static void ph_edge_shape(ph_model *p, const double *x, const ph_edge *e, const int *only,
+                          int nonly) {
+  const double *xa = x + 3 * e->a, *xb = x + 3 * e->b, *xk = x + 3 * e->k, *xl = x + 3 * e->l;
+  const double *n1 = p->fn + 3 * e->f1, *n2 = p->fn + 3 * e->f2;
+  double R[3], D[3], Ne[3], kl[3], be[3];
+  for (int k = 0; k < 3; k++) {
+    R[k] = xb[k] - xa[k];
+    D[k] = n1[k] - n2[k];
+    Ne[k] = n1[k] + n2[k];
+    kl[k] = xk[k] - xl[k];
+  }
+  double sgn = dot(D, kl) >= 0 ? 1.0 : -1.0;
+  double lr = sqrt(dot(R, R)), he = sgn * lr * sqrt(dot(D, D)) / 2;
+  unit(Ne);
+  double Rh[3] = {R[0] / lr, R[1] / lr, R[2] / lr};
+  cross(Rh, Ne, be);
+  int ends[2] = {e->a, e->b};
+  for (int q = 0; q < 2; q++) {
+    int v = ends[q], in = !only;
+    for (int k = 0; k < nonly && !in; k++) in = only[k] == v;
+    if (!in) continue;
+    const double *Nv = p->N + 3 * v;
+    double nb = dot(Nv, be), pb[3] = {be[0] - nb * Nv[0], be[1] - nb * Nv[1], be[2] - nb * Nv[2]};
+    double w = dot(Nv, Ne) * he / p->A[v];
+    for (int r = 0; r < 3; r++)
+      for (int c = 0; c < 3; c++) p->S[9 * v + 3 * r + c] += w * pb[r] * pb[c];
+  }
+}
+
+/* MODEL.md section 2 at positions x: face normals and areas, vertex
+** areas A_v = sum A_f / 3 and normals, and
+** S_v = (1/A_v) sum_e (N_v.N_e) h_e (P_v b_e)(P_v b_e)^T */
+static void ph_geometry(ph_model *p, const double *x) {
+  ph_faces(p, x);
   memset(p->A, 0, sizeof(double) * (size_t)p->nv);
   memset(p->N, 0, sizeof(double) * 3 * (size_t)p->nv);
   memset(p->S, 0, sizeof(double) * 9 * (size_t)p->nv);
@@ -170,32 +207,7 @@ static void ph_geometry(ph_model *p, const double *x) {
       for (int k = 0; k < 3; k++) p->N[3 * v + k] += p->fa[f] * p->fn[3 * f + k];
     }
   for (int v = 0; v < p->nv; v++) unit(p->N + 3 * v);
-  for (int i = 0; i < p->ne; i++) {
-    const ph_edge *e = p->e + i;
-    const double *xa = x + 3 * e->a, *xb = x + 3 * e->b, *xk = x + 3 * e->k, *xl = x + 3 * e->l;
-    const double *n1 = p->fn + 3 * e->f1, *n2 = p->fn + 3 * e->f2;
-    double R[3], D[3], Ne[3], kl[3], be[3];
-    for (int k = 0; k < 3; k++) {
-      R[k] = xb[k] - xa[k];
-      D[k] = n1[k] - n2[k];
-      Ne[k] = n1[k] + n2[k];
-      kl[k] = xk[k] - xl[k];
-    }
-    double sgn = dot(D, kl) >= 0 ? 1.0 : -1.0;
-    double lr = sqrt(dot(R, R)), he = sgn * lr * sqrt(dot(D, D)) / 2;
-    unit(Ne);
-    double Rh[3] = {R[0] / lr, R[1] / lr, R[2] / lr};
-    cross(Rh, Ne, be);
-    int ends[2] = {e->a, e->b};
-    for (int q = 0; q < 2; q++) {
-      int v = ends[q];
-      const double *Nv = p->N + 3 * v;
-      double nb = dot(Nv, be), pb[3] = {be[0] - nb * Nv[0], be[1] - nb * Nv[1], be[2] - nb * Nv[2]};
-      double w = dot(Nv, Ne) * he / p->A[v];
-      for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) p->S[9 * v + 3 * r + c] += w * pb[r] * pb[c];
-    }
-  }
+  for (int i = 0; i < p->ne; i++) ph_edge_shape(p, x, p->e + i, NULL, 0);
 }
 
 static double trace(const double *S) { return S[0] + S[4] + S[8]; }
@@ -621,17 +633,7 @@ static int ph_local_new(const ph_model *p, int v, ph_local *l) {
 }
 
 static double ph_local_energy(ph_model *p, const ph_local *l, const double *x) {
-  for (int f = 0; f < p->nf; f++) {
-    const double *a = x + 3 * p->f[3 * f], *b = x + 3 * p->f[3 * f + 1],
-                 *c = x + 3 * p->f[3 * f + 2];
-    double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
-           w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    double *n = p->fn + 3 * f;
-    cross(u, w, n);
-    double len = sqrt(dot(n, n));
-    p->fa[f] = len / 2;
-    for (int k = 0; k < 3; k++) n[k] /= len;
-  }
+  ph_faces(p, x);
   for (int k = 0; k < l->nv; k++) {
     int w = l->v[k];
     p->A[w] = 0;
@@ -645,34 +647,7 @@ static double ph_local_energy(ph_model *p, const ph_local *l, const double *x) {
       for (int k = 0; k < 3; k++) p->N[3 * w + k] += p->fa[f] * p->fn[3 * f + k];
     }
   for (int k = 0; k < l->nv; k++) unit(p->N + 3 * l->v[k]);
-  for (int i = 0; i < l->ne; i++) {
-    const ph_edge *e = p->e + l->e[i];
-    const double *xa = x + 3 * e->a, *xb = x + 3 * e->b, *xk = x + 3 * e->k, *xl = x + 3 * e->l;
-    const double *n1 = p->fn + 3 * e->f1, *n2 = p->fn + 3 * e->f2;
-    double R[3], D[3], Ne[3], kl[3], be[3];
-    for (int k = 0; k < 3; k++) {
-      R[k] = xb[k] - xa[k];
-      D[k] = n1[k] - n2[k];
-      Ne[k] = n1[k] + n2[k];
-      kl[k] = xk[k] - xl[k];
-    }
-    double sgn = dot(D, kl) >= 0 ? 1.0 : -1.0;
-    double lr = sqrt(dot(R, R)), he = sgn * lr * sqrt(dot(D, D)) / 2;
-    unit(Ne);
-    double Rh[3] = {R[0] / lr, R[1] / lr, R[2] / lr};
-    cross(Rh, Ne, be);
-    int ends[2] = {e->a, e->b};
-    for (int q = 0; q < 2; q++) {
-      int w = ends[q], in = 0;
-      for (int k = 0; k < l->nv; k++) in |= l->v[k] == w;
-      if (!in) continue;
-      const double *Nv = p->N + 3 * w;
-      double nb = dot(Nv, be), pb[3] = {be[0] - nb * Nv[0], be[1] - nb * Nv[1], be[2] - nb * Nv[2]};
-      double wt = dot(Nv, Ne) * he / p->A[w];
-      for (int r = 0; r < 3; r++)
-        for (int c = 0; c < 3; c++) p->S[9 * w + 3 * r + c] += wt * pb[r] * pb[c];
-    }
-  }
+  for (int i = 0; i < l->ne; i++) ph_edge_shape(p, x, p->e + l->e[i], l->v, l->nv);
   double t = 0;
   for (int k = 0; k < l->nv; k++) {
     double e[3];
