@@ -14,6 +14,7 @@ number on the page is read from the runs' summary.json and series.csv;
 nothing is typed in.
 ]]
 local tentacle = require "tentacle"
+local series = require "tentacle.series"
 
 local opt = {quick = "0", command = "scripts/reproduce", machine = "(not given)"}
 for _, a in ipairs(arg) do
@@ -53,29 +54,13 @@ local function frac(k, n)
   return string.format("%d/%d = %.2f", k, n, k / n)
 end
 
--- CSV with a header row: a list of rows keyed by column (numbers where
--- they parse)
+-- a run's CSV file as rows keyed by column (tentacle.series), nil when
+-- the file is not there
 local function read_csv(path)
   local f = io.open(path, "r")
   if not f then return nil end
-  local header
-  local rows = {}
-  for line in f:lines() do
-    local cells = {}
-    for c in (line .. ","):gmatch("([^,]*),") do cells[#cells + 1] = c end
-    if not header then
-      header = cells
-    else
-      local r = {}
-      for i, h in ipairs(header) do
-        local c = cells[i]
-        r[h] = tonumber(c) or c
-      end
-      rows[#rows + 1] = r
-    end
-  end
   f:close()
-  return rows
+  return series.read(path)
 end
 
 -- the tasks of a sweep directory: {name, dir, params, summary, series}
