@@ -148,13 +148,15 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t, int n,
   double *dist = malloc(sizeof(double) * (size_t)nv);
   double *grad = calloc(3 * (size_t)nv, sizeof(double));
   double *ang = malloc(sizeof(double) * (size_t)nv);
-  if (!lab || !heap || !pos || !dist || !grad || !ang) {
+  double *sm = malloc(sizeof(double) * 3 * (size_t)nv);
+  if (!lab || !heap || !pos || !dist || !grad || !ang || !sm) {
     free(lab);
     free(heap);
     free(pos);
     free(dist);
     free(grad);
     free(ang);
+    free(sm);
     return TT_ENOMEM;
   }
   for (int v = 0; v < nv; v++) lab[v] = vtube[v] >= 0 && vtube[v] < n ? vtube[v] : -1;
@@ -211,16 +213,6 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t, int n,
   }
   /* one pass of one-ring averaging within the tube (the lattice's
   ** face-to-face scatter of the gradient halves) */
-  double *sm = malloc(sizeof(double) * 3 * (size_t)nv);
-  if (!sm) {
-    free(lab);
-    free(heap);
-    free(pos);
-    free(dist);
-    free(grad);
-    free(ang);
-    return TT_ENOMEM;
-  }
   for (int v = 0; v < nv; v++) {
     for (int j = 0; j < 3; j++) sm[3 * v + j] = grad[3 * v + j];
     if (lab[v] < 0) continue;
@@ -231,8 +223,9 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t, int n,
         for (int j = 0; j < 3; j++) sm[3 * v + j] += grad[3 * u + j];
     }
   }
-  free(grad);
+  double *swap = grad; /* the averaged gradient from here on */
   grad = sm;
+  sm = swap;
   if (s->dir) {
     for (int i = 0; i < n; i++) {
       double L = t[i].length, rc = t[i].radius_c1 > 0 ? t[i].radius_c1 : t[i].radius;
@@ -265,6 +258,7 @@ int tt_obs_tubes(const tt_sim *s, const signed char *q, const tt_tube *t, int n,
   free(dist);
   free(grad);
   free(ang);
+  free(sm);
   return TT_OK;
 }
 
