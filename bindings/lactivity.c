@@ -27,10 +27,9 @@ static double opt_n0plus(lua_State *L, int arg, int n, double def) {
 /* the activity's c_perp from option 'c_perp' or its deprecated alias
 ** 'c_on' (def if neither); *has whether one was given */
 static double opt_c_perp(lua_State *L, int arg, double def, int *has) {
-  int hp = ltt_opt_has(L, arg, "c_perp"), ho = ltt_opt_has(L, arg, "c_on");
-  if (hp && ho) luaL_argerror(L, arg, "give 'c_perp' or 'c_on' (its old name), not both");
-  if (has) *has = hp || ho;
-  return ltt_opt_number(L, arg, ho ? "c_on" : "c_perp", def, -HUGE_VAL, HUGE_VAL);
+  const char *k = ltt_opt_alias(L, arg, "c_perp", "c_on");
+  if (has) *has = k != NULL;
+  return k ? ltt_opt_number(L, arg, k, def, -HUGE_VAL, HUGE_VAL) : def;
 }
 
 /*

@@ -31,6 +31,15 @@ int ltt_opt_has(lua_State *L, int arg, const char *k) {
   return t != LUA_TNIL;
 }
 
+const char *ltt_opt_alias(lua_State *L, int arg, const char *name, const char *old) {
+  int hn = ltt_opt_has(L, arg, name), ho = old && ltt_opt_has(L, arg, old);
+  if (hn && ho)
+    luaL_argerror(
+        L, arg,
+        lua_pushfstring(L, "options '%s' and '%s' name the same value: give one", name, old));
+  return hn ? name : ho ? old : NULL;
+}
+
 const char *ltt_push_num(lua_State *L, double x) {
   if (isinf(x)) return lua_pushstring(L, x > 0 ? "inf" : "-inf");
   if (x == floor(x) && fabs(x) < 9007199254740992.0)

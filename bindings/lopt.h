@@ -26,6 +26,9 @@ lua_Integer ltt_opt_integer(lua_State *L, int arg, const char *k, lua_Integer de
 int ltt_opt_boolean(lua_State *L, int arg, const char *k, int def);
 /* 1 if field k is present (not nil) */
 int ltt_opt_has(lua_State *L, int arg, const char *k);
+/* the key an option was given by: name, or old (its older name, may be
+** NULL), or NULL if neither; both at once raises */
+const char *ltt_opt_alias(lua_State *L, int arg, const char *name, const char *old);
 /* field "moves" of the options table at arg into w (kept where absent):
 ** each kind a weight in [0, 100] or a boolean (false = off, true = on
 ** with weight 1 unless it already has one) */

@@ -332,18 +332,6 @@ static const char *const vertex_keys[] = {"kappa",  "kpar",      "kperp", "c_par
                                           "c_perp", "c_perp_on", "label", NULL};
 static const char *const vertex_alias[] = {NULL, NULL, NULL, "cpar", "cperp", "c_on", NULL};
 
-/* the name option i was given by in the options table at arg (its new
-** name, or its old one), NULL if neither; both at once is an error */
-static const char *vertex_key(lua_State *L, int arg, int i) {
-  int hn = ltt_opt_has(L, arg, vertex_keys[i]);
-  int ho = vertex_alias[i] && ltt_opt_has(L, arg, vertex_alias[i]);
-  if (hn && ho)
-    luaL_argerror(L, arg,
-                  lua_pushfstring(L, "options '%s' and '%s' name the same value: give one",
-                                  vertex_keys[i], vertex_alias[i]));
-  return hn ? vertex_keys[i] : ho ? vertex_alias[i] : NULL;
-}
-
 /*
 ** sim:set_vertex(sel, {kappa, kpar, kperp, c_par, c_perp, c_perp_on,
 ** label}): per-vertex values on every selected vertex. kappa, kpar, kperp
@@ -361,7 +349,7 @@ static int sim_set_vertex(lua_State *L) {
   ltt_sel *sel = ltt_sel_check(L, 2, nv);
   ltt_opt_keys(L, 3, keys);
   const char *given[6];
-  for (int i = 0; i < 6; i++) given[i] = vertex_key(L, 3, i);
+  for (int i = 0; i < 6; i++) given[i] = ltt_opt_alias(L, 3, vertex_keys[i], vertex_alias[i]);
   for (int i = 1; i <= 4; i++)
     if (!tt_sim_has_param(s, TT_PARAM_KPAR) && given[i])
       return luaL_argerror(
