@@ -855,10 +855,11 @@ end
 
 --[[ every task's values checked as `tentacle check` does. Parameters are
 checked one by one (type, range, choices), so a task passes when its grid
-point passes with the first seed and its seed passes with the first grid
-point: one check per grid point and one per seed. ]]
+point passes with a good seed and its seed passes with a good grid point:
+one check per grid point and one per seed once a good pair is found (the
+first task's, usually). The failing tasks are counted exactly and the
+first one is named with its own check's message. ]]
 local function check_tasks(new, dir, tasks)
-  local bad, first = 0, nil
   local cache = {}
   local function check(values, seed)
     local args = {}
@@ -873,14 +874,36 @@ local function check_tasks(new, dir, tasks)
     end
     return cache[key].ok, cache[key].err
   end
-  local values0 = {table.unpack(tasks[1].args, 1, #tasks[1].args - 1)}
+  -- the grid points (the task's values without seed=) and the seeds, in
+  -- task order
+  local points, seeds, point_of, by_key, seed_seen = {}, {}, {}, {}, {}
   for _, t in ipairs(tasks) do
-    local values = {table.unpack(t.args, 1, #t.args - 1)}  -- without seed=
-    local ok, err = check(values, tasks[1].seed)
-    if ok then ok, err = check(values0, t.seed) end
+    local values = {table.unpack(t.args, 1, #t.args - 1)}
+    local key = table.concat(values, "\0")
+    if not by_key[key] then by_key[key] = values points[#points + 1] = values end
+    point_of[t] = by_key[key]
+    if not seed_seen[t.seed] then seed_seen[t.seed] = true seeds[#seeds + 1] = t.seed end
+  end
+  -- a good pair: along the first seed, then along the first point, then anywhere
+  local gp, gs
+  local function try(p, s)
+    if not gp and check(p, s) then gp, gs = p, s end
+  end
+  for _, p in ipairs(points) do try(p, seeds[1]) end
+  for _, s in ipairs(seeds) do try(points[1], s) end
+  for _, p in ipairs(points) do for _, s in ipairs(seeds) do try(p, s) end end
+  local bad, first = 0, nil
+  for _, t in ipairs(tasks) do
+    local ok, err = false, nil
+    if gp then
+      ok, err = check(point_of[t], gs)
+      if ok then ok, err = check(gp, t.seed) end
+    end
     if not ok then
       bad = bad + 1
       if not first then
+        local own_ok, own_err = check(point_of[t], t.seed)
+        if not own_ok then err = own_err end
         err = (err:match("^(.-)\nstack traceback:") or err):gsub("^[^\n]-:%d+: ", "")
         local vals = {}
         for _, ax in ipairs(new.spec.axes) do vals[#vals + 1] = ax.name .. "=" .. t.params[ax.name] end
