@@ -217,6 +217,32 @@ local function names(decls, pick)
 end
 
 --[[ tentacle.params (docs/lua-api.md): the body, raising plain messages ]]
+-- the edit distance between a and b (insertions, deletions, substitutions)
+local function edit_distance(a, b)
+  local row = {}
+  for j = 0, #b do row[j] = j end
+  for i = 1, #a do
+    local diag = row[0]
+    row[0] = i
+    for j = 1, #b do
+      local up = row[j]
+      row[j] = math.min(up + 1, row[j - 1] + 1, diag + (a:byte(i) == b:byte(j) and 0 or 1))
+      diag = up
+    end
+  end
+  return row[#b]
+end
+
+-- the declared name nearest to name when it is close (a typo), else nil
+local function nearest(name, decls)
+  local best, dist = nil, 1 + #name // 3
+  for _, d in ipairs(decls) do
+    local e = edit_distance(name, d.name)
+    if e < dist then best, dist = d.name, e end
+  end
+  return best
+end
+
 local function params_body(spec)
   if type(spec) ~= "table" then
     raise("bad argument #1 to 'tentacle.params' (table expected, got %s)",
@@ -326,7 +352,9 @@ local function params_body(spec)
       local name, text = a:sub(1, eq - 1), a:sub(eq + 1)
       local d = byname[name]
       if not d then
-        raise("unknown parameter '%s' (known: %s; and resume=DIR, overwrite=1)", name, names(decls))
+        local near = nearest(name, decls)
+        raise("unknown parameter '%s'%s (known: %s; and resume=DIR, overwrite=1)", name,
+              near and format("; did you mean '%s'?", near) or "", names(decls))
       end
       if resume and not d.runtime then
         raise("parameter '%s' cannot be given with resume=DIR: the run continues with the values " ..

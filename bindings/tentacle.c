@@ -28,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -37,7 +38,7 @@ static void usage(FILE *f) {
   fprintf(
       f,
       "usage: %s run PROTOCOL.lua [name=value ...]   run a protocol\n"
-      "       %s run PROTOCOL.lua resume=DIR             continue a run from DIR/checkpoint.tt\n"
+      "       %s run [PROTOCOL.lua] resume=DIR           continue a run from DIR/checkpoint.tt\n"
       "       %s params PROTOCOL.lua                 list its parameters\n"
       "       %s check PROTOCOL.lua [name=value ...] check the values, run nothing\n"
       "       %s sweep PROTOCOL.lua name=v1,v2 name=a:b:step seeds=1-5 out=DIR\n"
@@ -155,6 +156,115 @@ const char *host_protocol(const char *name, char *buf, size_t n) {
   return name;
 }
 
+/* a fresh Lua state, or NULL after saying why */
+static lua_State *new_state(void) {
+  lua_State *L = luaL_newstate();
+  if (!L) fprintf(stderr, "%s: cannot create a Lua state: not enough memory\n", progname);
+  return L;
+}
+
+/* the edit distance between a and b (insertions, deletions,
+** substitutions), at most 64 characters of each compared */
+static int edit_distance(const char *a, const char *b) {
+  int row[65];
+  int na = (int)strlen(a), nb = (int)strlen(b);
+  if (na > 64) na = 64;
+  if (nb > 64) nb = 64;
+  for (int j = 0; j <= nb; j++) row[j] = j;
+  for (int i = 1; i <= na; i++) {
+    int diag = row[0];
+    row[0] = i;
+    for (int j = 1; j <= nb; j++) {
+      int up = row[j], d = diag + (a[i - 1] != b[j - 1]);
+      if (up + 1 < d) d = up + 1;
+      if (row[j - 1] + 1 < d) d = row[j - 1] + 1;
+      diag = up;
+      row[j] = d;
+    }
+  }
+  return row[nb];
+}
+
+static int cmp_names(const void *a, const void *b) {
+  return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+/* "no such file" for a protocol that is neither a file nor an installed
+** one. A bare name: the installed protocols listed and the nearest
+** named when it is close; a path: the nearest .lua file beside it. */
+static void no_protocol(const char *name) {
+  const char *p = host_prefix(), *slash = strrchr(name, '/');
+  char dir[4096], *names[256];
+  int n = 0;
+  if (slash) snprintf(dir, sizeof dir, "%.*s", (int)(slash - name), name);
+  else snprintf(dir, sizeof dir, "%s/share/tentacle/protocols", p ? p : "");
+  DIR *d = slash || p ? opendir(slash == name ? "/" : dir) : NULL;
+  for (struct dirent *e; d && n < 256 && (e = readdir(d));) {
+    size_t k = strlen(e->d_name);
+    if (k > 4 && !strcmp(e->d_name + k - 4, ".lua") && (names[n] = strdup(e->d_name))) {
+      names[n][k - 4] = '\0';
+      n++;
+    }
+  }
+  if (d) closedir(d);
+  qsort(names, (size_t)n, sizeof *names, cmp_names);
+  char base[256];
+  snprintf(base, sizeof base, "%s", slash ? slash + 1 : name);
+  size_t k = strlen(base);
+  if (k > 4 && !strcmp(base + k - 4, ".lua")) base[k - 4] = '\0';
+  int best = -1, dist = 1 + (int)strlen(base) / 3;
+  for (int i = 0; i < n; i++) {
+    int e = edit_distance(base, names[i]);
+    if (e < dist) best = i, dist = e;
+  }
+  fprintf(stderr, "%s: cannot open %s: no such file%s", progname, name,
+          slash ? "" : ", and no installed protocol of that name");
+  if (best >= 0 && slash) fprintf(stderr, " (did you mean '%s/%s.lua'?)", dir, names[best]);
+  else if (best >= 0) fprintf(stderr, " (did you mean '%s'?)", names[best]);
+  if (n && !slash) {
+    fprintf(stderr, "; the installed protocols (%s):", dir);
+    for (int i = 0; i < n; i++) fprintf(stderr, "%s %s", i ? "," : "", names[i]);
+  }
+  fputc('\n', stderr);
+  for (int i = 0; i < n; i++) free(names[i]);
+}
+
+/* the protocol of the run in dir, from dir/params.json: its file as
+** recorded when it exists, else the installed protocol of its name; into
+** buf (n bytes), or NULL after saying why */
+static const char *resume_protocol(const char *dir, char *buf, size_t n) {
+  lua_State *L = new_state();
+  if (!L) return NULL;
+  luaL_openlibs(L);
+  luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
+  lua_getfield(L, -1, "read_json");
+  lua_pushfstring(L, "%s/params.json", dir);
+  const char *found = NULL;
+  if (lua_pcall(L, 1, 2, 0) != LUA_OK || !lua_istable(L, -2)) {
+    fprintf(stderr, "%s: cannot resume from '%s': %s\n", progname, dir, lua_tostring(L, -1));
+  } else {
+    struct stat st;
+    lua_getfield(L, -2, "file");
+    lua_getfield(L, -3, "protocol");
+    const char *file = lua_tostring(L, -2), *proto = lua_tostring(L, -1);
+    char inst[4096];
+    if (file && stat(file, &st) == 0 && S_ISREG(st.st_mode)) {
+      snprintf(buf, n, "%s", file);
+      found = buf;
+    } else if (proto && host_protocol(proto, inst, sizeof inst) != proto) {
+      snprintf(buf, n, "%s", inst);
+      found = buf;
+    } else {
+      fprintf(stderr,
+              "%s: cannot resume from '%s': its protocol %s (%s) is neither a file here nor "
+              "installed: give it, tentacle run PROTOCOL.lua resume=%s\n",
+              progname, dir, proto ? proto : "?", file ? file : "no file recorded", dir);
+    }
+  }
+  lua_close(L);
+  return found;
+}
+
 /* 0 ok, 1 script error, 130 interrupted. The error message goes to
 ** stderr, or into err (n bytes, truncated) when err is not NULL. */
 int host_run_script(lua_State *L, const char *mode, const char *script, int argc, char **argv,
@@ -253,13 +363,6 @@ static int render_cmd(lua_State *L, int argc, char **argv) {
     return 1;
   }
   return 0;
-}
-
-/* a fresh Lua state, or NULL after saying why */
-static lua_State *new_state(void) {
-  lua_State *L = luaL_newstate();
-  if (!L) fprintf(stderr, "%s: cannot create a Lua state: not enough memory\n", progname);
-  return L;
 }
 
 /* tentacle test DIR|FILE.lua [busted options]: busted (Debian lua-busted)
@@ -370,15 +473,25 @@ int main(int argc, char **argv) {
     usage(stderr);
     return 2;
   }
+  char path[4096];
+  struct stat st;
+  const char *script = host_protocol(argv[2], path, sizeof path);
+  int first = 3; /* the arguments after the protocol */
+  if (run && !strncmp(argv[2], "resume=", 7) && stat(argv[2], &st) != 0) {
+    script = resume_protocol(argv[2] + 7, path, sizeof path); /* tentacle run resume=DIR */
+    if (!script) return 1;
+    first = 2;
+  } else if (stat(script, &st) != 0) {
+    no_protocol(argv[2]);
+    return 1;
+  }
   lua_State *L = new_state();
   if (!L) return 1;
-  char path[4096];
-  const char *script = host_protocol(argv[2], path, sizeof path);
   int status = host_run_script(L,
                                run      ? "run"
                                : params ? "params"
                                         : "check",
-                               script, argc - 3, argv + 3, NULL, 0);
+                               script, argc - first, argv + first, NULL, 0);
   lua_close(L);
   return status;
 }
