@@ -39,7 +39,7 @@ static int fail(lua_State *L, const char *msg) {
 /*
 ** sim:write_vtu(path, {ascii = false}) -> true, or nil and a message.
 ** One frame (kernel/vtu.h): positions, triangles, the point arrays
-** activity, zone, pinned, kappa, cperp, H, K, c1, c2, director, normal,
+** activity, activity_zone, zone, pinned, kappa, cperp, H, K, c1, c2, director, normal,
 ** the cell array charge (each face's charge of the director field,
 ** kernel/analysis.h; 0 without directors). Appended binary
 ** (zlib-compressed when the kernel has zlib) unless ascii. Written
@@ -60,8 +60,7 @@ static int sim_write_vtu(lua_State *L) {
     if (tt_face_charges(u->s, q, NULL) != TT_OK) q = NULL; /* degenerate: zeros written */
   }
   char msg[MSG];
-  int st = tt_vtu_write(u->s, u->act ? tt_activity_states(u->act) : NULL, q, path, ascii, msg,
-                        sizeof msg);
+  int st = tt_vtu_write(u->s, u->act, q, path, ascii, msg, sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;

@@ -5,6 +5,7 @@
 */
 #define _POSIX_C_SOURCE 200809L
 #include "vtu.h"
+#include "activity.h"
 #include "vtu_format.h"
 #include "geometry.h"
 #include "fileio.h"
@@ -176,6 +177,7 @@ static void xml_array(buf *x, const warr *a, int ascii) {
 
 enum {
   A_ACTIVITY,
+  A_ACTIVITY_ZONE,
   A_ZONE,
   A_PINNED,
   A_KAPPA,
@@ -189,13 +191,15 @@ enum {
   NPOINT_ARRAYS
 };
 
-int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char *face_charge2,
+int tt_vtu_write(const tt_sim *s, const tt_activity *a, const signed char *face_charge2,
                  const char *path, int ascii, char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!s || !path) return tt_msg(msg, msglen, TT_EINVAL, "vtu: no sim or no path");
   const tt_mesh *m = s->m;
   size_t nv = (size_t)m->nv, nf = (size_t)m->nf;
-  unsigned char *act = calloc(nv, 1);
+  if (a && (size_t)a->nv != nv)
+    return tt_msg(msg, msglen, TT_EINVAL, "%s: the activity belongs to another sim", path);
+  unsigned char *act = calloc(2 * nv, 1), *member = act ? act + nv : NULL;
   double *f64 = malloc(sizeof(double) * nv * 12); /* kappa cperp H K c1 c2 dir[3] normal[3] */
   double *charge = malloc(sizeof(double) * nf);
   int *faces = malloc(sizeof(int) * 3 * nf);
@@ -207,8 +211,11 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char
     st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
     goto out;
   }
-  if (active)
-    for (size_t v = 0; v < nv; v++) act[v] = active[v] != 0;
+  if (a)
+    for (size_t v = 0; v < nv; v++) {
+      act[v] = a->state[v] != 0;
+      member[v] = a->member[v] != 0;
+    }
   double *kap = f64, *c_perp = f64 + nv, *hh = f64 + 2 * nv, *kk = f64 + 3 * nv;
   double *c1 = f64 + 4 * nv, *c2 = f64 + 5 * nv, *dir = f64 + 6 * nv, *nor = f64 + 9 * nv;
   for (size_t v = 0; v < nv; v++) {
@@ -230,6 +237,7 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char
 
   warr pa[NPOINT_ARRAYS] = {
       {"activity", T_U8, 1, nv, act, 0},
+      {"activity_zone", T_U8, 1, nv, member, 0},
       {"zone", T_I32, 1, nv, s->label, 0},
       {"pinned", T_U8, 1, nv, s->pinned, 0},
       {"kappa", T_F64, 1, nv, kap, 0},

@@ -226,7 +226,7 @@ static int same_activity(const tt_activity *a, const tt_activity *b) {
 /* ---------------------------------------------------------------- */
 /* VTU                                                               */
 
-static int check_vtu(const tt_sim *s, const unsigned char *act, const signed char *q2,
+static int check_vtu(const tt_sim *s, const tt_activity *act, const signed char *q2,
                      const char *path) {
   char msg[256];
   tt_vtu *f;
@@ -243,15 +243,18 @@ static int check_vtu(const tt_sim *s, const unsigned char *act, const signed cha
   ok &= memcmp(f->faces, faces, sizeof(int) * 3 * (size_t)nf) == 0;
   free(faces);
   ASSERT(ok);
-  ASSERT(f->narray == 12);
-  static const char *const names[] = {"activity", "zone", "pinned", "kappa",    "cperp", "H",
-                                      "K",        "c1",   "c2",     "director", "normal"};
-  for (int i = 0; i < 11; i++) {
+  ASSERT(f->narray == 13);
+  static const char *const names[] = {
+      "activity", "activity_zone", "zone",  "pinned", "kappa", "cperp", "H", "K", "c1",
+      "c2",       "director",      "normal"};
+  for (int i = 0; i < 12; i++) {
     const tt_vtu_array *a = tt_vtu_find(f, names[i], 0);
-    ASSERT(a && a->ncomp == (i >= 9 ? 3 : 1) && !a->cell);
+    ASSERT(a && a->ncomp == (i >= 10 ? 3 : 1) && !a->cell);
     ASSERT(strcmp(f->array[i].name, names[i]) == 0);
   }
   const double *ac = tt_vtu_find(f, "activity", 0)->v, *zo = tt_vtu_find(f, "zone", 0)->v;
+  const double *az = tt_vtu_find(f, "activity_zone", 0)->v;
+  int nzone = 0;
   const double *pi = tt_vtu_find(f, "pinned", 0)->v, *ka = tt_vtu_find(f, "kappa", 0)->v;
   const double *cp = tt_vtu_find(f, "cperp", 0)->v, *H = tt_vtu_find(f, "H", 0)->v;
   const double *K = tt_vtu_find(f, "K", 0)->v, *c1 = tt_vtu_find(f, "c1", 0)->v;
@@ -260,7 +263,9 @@ static int check_vtu(const tt_sim *s, const unsigned char *act, const signed cha
   for (int v = 0; v < nv && ok; v++) {
     double h, k, a1, a2;
     tt_geom_principal(&s->g, m, v, &a1, &a2, NULL, NULL, &h, &k);
-    ok &= ac[v] == (act && act[v] ? 1 : 0);
+    ok &= ac[v] == (act && tt_activity_states(act)[v] ? 1 : 0);
+    ok &= az[v] == (act && tt_activity_member(act, v) ? 1 : 0);
+    nzone += az[v] == 1;
     ok &= zo[v] == s->label[v] && pi[v] == s->pinned[v] && ka[v] == s->kappa[v];
     ok &= cp[v] == (s->c_perp ? s->c_perp[v] : 0.0);
     ok &= H[v] == h && K[v] == k && c1[v] == a1 && c2[v] == a2;
@@ -270,6 +275,7 @@ static int check_vtu(const tt_sim *s, const unsigned char *act, const signed cha
     }
     if (!ok) fprintf(stderr, "%s: vertex %d differs\n", path, v);
   }
+  ASSERT(nzone == (act ? tt_activity_size(act) : 0) && nzone < nv);
   const tt_vtu_array *ch = tt_vtu_find(f, "charge", 1);
   ASSERT(ch && ch->ncomp == 1 && ch->cell);
   for (int i = 0; i < nf; i++) ok &= ch->v[i] == (q2 ? 0.5 * q2[i] : 0.0);
@@ -289,10 +295,10 @@ static int vtu_case(int ascii) {
   for (int i = 0; i < nf; i++) q2[i] = (signed char)(i % 7 == 0 ? 1 : i % 11 == 0 ? -1 : 0);
   const char *path = ascii ? OUT("io_ascii.vtu") : OUT("io_binary.vtu");
   char msg[256];
-  int st = tt_vtu_write(s, a->state, q2, path, ascii, msg, sizeof msg);
+  int st = tt_vtu_write(s, a, q2, path, ascii, msg, sizeof msg);
   if (st) fprintf(stderr, "%s\n", msg);
   ASSERT_OK(st);
-  int bad = check_vtu(s, a->state, q2, path);
+  int bad = check_vtu(s, a, q2, path);
   /* the header says what it is */
   unsigned char *d;
   size_t n;
@@ -405,7 +411,7 @@ int test_io_vtk_frames(void) {
     files[k] = names[k];
     times[k] = (double)s->sweeps;
     /* the last frame in ASCII, so VTK reads both encodings */
-    ASSERT_OK(tt_vtu_write(s, a->state, q2, paths[k], k == NFRAMES - 1, msg, sizeof msg));
+    ASSERT_OK(tt_vtu_write(s, a, q2, paths[k], k == NFRAMES - 1, msg, sizeof msg));
     tt_vtu *f;
     ASSERT_OK(tt_vtu_read(paths[k], &f, msg, sizeof msg));
     char side[600];
@@ -876,7 +882,7 @@ int test_io_render(void) {
   ASSERT(p.yellow > 0.005 && p.blue > 0.05);
   free(faces);
   const char *fv = OUT("io_render_frame.vtu");
-  ASSERT_OK(tt_vtu_write(s, a->state, NULL, fv, 0, msg, sizeof msg));
+  ASSERT_OK(tt_vtu_write(s, a, NULL, fv, 0, msg, sizeof msg));
   tt_vtu *f;
   ASSERT_OK(tt_vtu_read(fv, &f, msg, sizeof msg));
   o.label = "H";

@@ -92,7 +92,7 @@ def check_frame(path, sidecar):
         if ids.GetNumberOfIds() != 3 or [ids.GetId(k) for k in range(3)] != [int(v) for v in conn[3 * c:3 * c + 3]]:
             fail("%s: cell %d has the wrong vertices" % (path, c))
     # arrays
-    expect = {"activity": 1, "zone": 1, "pinned": 1, "kappa": 1, "cperp": 1, "H": 1, "K": 1,
+    expect = {"activity": 1, "activity_zone": 1, "zone": 1, "pinned": 1, "kappa": 1, "cperp": 1, "H": 1, "K": 1,
               "c1": 1, "c2": 1, "director": 3, "normal": 3}
     pd, cd = grid.GetPointData(), grid.GetCellData()
     names = [pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays())]

@@ -7,7 +7,7 @@ For each run directory: run.pvd is a VTK collection listing exactly the
 frames/frame_*.vtu files present, each at the timestep of the sweep in
 its name, in increasing order. Every frame opens in
 vtkXMLUnstructuredGridReader without errors, holds triangles only and
-the point arrays activity, zone, pinned, kappa, cperp, H, K, c1, c2 (one
+the point arrays activity, activity_zone, zone, pinned, kappa, cperp, H, K, c1, c2 (one
 component), director, normal (three) and the cell array charge, with
 one tuple per point (cell). A frame with a sidecar FRAME.vtu.txt (the
 values the kernel held, dumped from Lua; format of vtk_readback.py) is
@@ -23,7 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import vtk  # noqa: E402
 import vtk_readback as vr  # noqa: E402
 
-EXPECT = {"activity": 1, "zone": 1, "pinned": 1, "kappa": 1, "cperp": 1, "H": 1, "K": 1,
+EXPECT = {"activity": 1, "activity_zone": 1, "zone": 1, "pinned": 1, "kappa": 1, "cperp": 1, "H": 1, "K": 1,
           "c1": 1, "c2": 1, "director": 3, "normal": 3}
 
 

@@ -138,6 +138,7 @@ describe("rundir", function()
     dump(f, "connectivity", 3, sim:faces(), function(i) return i - 1 end)
     local b01 = function(b) return b and 1 or 0 end
     dump(f, "point:activity", 1, sim:values("active"), b01)
+    dump(f, "point:activity_zone", 1, sim:values("member"), b01)
     dump(f, "point:zone", 1, sim:values("label"))
     dump(f, "point:pinned", 1, sim:values("pinned"), b01)
     dump(f, "point:kappa", 1, sim:values("kappa"))

@@ -657,18 +657,18 @@ void tt_shape_power(const double *a, int lmax, double *p);
 /* 1 when binary output is zlib-compressed (the kernel has zlib), else 0 */
 int tt_vtu_compressed(void);
 /*
-** Write the current state of s to path. active (nv entries, may be NULL:
-** all 0) is the activity state; face_charge2 (nf entries, may be NULL:
+** Write the current state of s to path. a (may be NULL: all 0) gives
+** the activity state and the activity zone; face_charge2 (nf entries, may be NULL:
 ** all 0) is each face's charge in half units (written as charge / 2, so
 ** 0, +-0.5). ascii nonzero writes inline ASCII arrays instead of
-** appended binary. Point arrays: activity (UInt8), zone (Int32, the
-** label), pinned (UInt8), kappa, cperp (the sim's c_perp, 0 without
+** appended binary. Point arrays: activity (UInt8), activity_zone (UInt8:
+** 1 for the activity zone's vertices), zone (Int32, the label), pinned (UInt8), kappa, cperp (the sim's c_perp, 0 without
 ** directors; the array name is part of the file format), H, K, c1, c2
 ** (Float64), director and normal (Float64, 3 components; director 0
 ** without directors). Cell array: charge (Float64). Returns TT_OK,
 ** TT_ENOMEM or TT_EIO (msg says which file and why).
 */
-int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char *face_charge2,
+int tt_vtu_write(const tt_sim *s, const tt_activity *a, const signed char *face_charge2,
                  const char *path, int ascii, char *msg, size_t msglen);
 /*
 ** Write the ParaView collection at path listing n frames: files[i] (as
