@@ -59,7 +59,7 @@ add_subdirectory(tests)
 # P/lib/lua/5.4/tentacle.so         the Lua C module (require "tentacle")
 # P/share/lua/5.4/tentacle/*.lua    the Lua modules (require "tentacle.run", ...)
 # P/share/tentacle/protocols/*.lua  the protocols (tentacle run aster)
-# P/share/doc/tentacle/             docs/
+# P/share/doc/tentacle/             README.md and docs/ (its links hold)
 # The host finds the Lua modules and protocols relative to its own place
 # (P/bin/..), so the prefix can move after installing.
 set(TT_INSTALL_LUA_CMOD lib/lua/5.4)
@@ -75,7 +75,16 @@ install(FILES ${TT_INSTALL_HEADERS} DESTINATION include/tentacle)
 install(TARGETS tentacle_module LIBRARY DESTINATION ${TT_INSTALL_LUA_CMOD})
 install(FILES ${TT_LUA_MODULES} DESTINATION ${TT_INSTALL_LUA_LMOD})
 install(FILES ${TT_PROTOCOLS} DESTINATION share/tentacle/protocols)
-install(DIRECTORY docs/ DESTINATION share/doc/tentacle FILES_MATCHING PATTERN "*.md"
+# the documentation staged in the build tree as installed, so that the
+# built program's --help names pages that exist
+file(GLOB_RECURSE TT_DOCS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/docs
+     ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJECT_SOURCE_DIR}/docs/*.png)
+configure_file(README.md ${TT_STAGE}/share/doc/tentacle/README.md COPYONLY)
+foreach(f ${TT_DOCS})
+  configure_file(docs/${f} ${TT_STAGE}/share/doc/tentacle/docs/${f} COPYONLY)
+endforeach()
+install(FILES README.md DESTINATION share/doc/tentacle)
+install(DIRECTORY docs/ DESTINATION share/doc/tentacle/docs FILES_MATCHING PATTERN "*.md"
         PATTERN "*.png")
 
 # tentacle.pc: the static kernel needs its dependencies on the link line,

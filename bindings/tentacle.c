@@ -46,7 +46,7 @@ static void usage(FILE *f) {
       "                                             a grid x replicas of runs\n"
       "       %s sweep DIR status | merge | run    a sweep's tasks; its results; again\n"
       "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
-      "       %s test DIR|FILE.lua [busted options]  run busted specs (docs/testing.md)\n"
+      "       %s test DIR|FILE.lua [busted options]  run busted specs\n"
       "       %s --help | --version\n"
       "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
       "DIR/params.json with its parameters, seed and version. DIR is locked\n"
@@ -56,12 +56,15 @@ static void usage(FILE *f) {
       "PROTOCOL may also name an installed one (aster, ring, vesicle, ...:\n"
       "PREFIX/share/tentacle/protocols), PREFIX being the directory above\n"
       "the program's (%s).\n"
-      "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
+      "render options: color=activity|H|K|c1|c2|kappa|cperp|charge (activity)\n"
       "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
       "  min= max= (colour range; each end not given is the data's)\n"
-      "sweep: see docs/sweep.md\n",
+      "The documentation is in %s/share/doc/tentacle: README.md, then docs/\n"
+      "(docs/run-directory.md: what a run writes; docs/sweep.md: sweeps;\n"
+      "docs/testing.md: specs; docs/lua-api.md: the Lua API).\n",
       progname, progname, progname, progname, progname, progname, progname, progname, progname,
-      host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
+      host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown",
+      host_prefix() ? host_prefix() : "PREFIX");
 }
 
 /* message handler: the error with a traceback (once), objects with

@@ -2,7 +2,8 @@
 # The installed package, from outside the source tree (ctest install_*):
 #   run.sh BUILD_DIR SOURCE_DIR WORK_DIR host|lua|pkgconfig
 # installs BUILD_DIR into WORK_DIR/prefix (cmake --install), then
-#   host       runs a protocol by name with the installed PREFIX/bin/tentacle
+#   host       checks the pages --help names are installed, runs a protocol
+#              by name with the installed PREFIX/bin/tentacle
 #              from WORK_DIR (not the source tree), and a copied prefix too
 #              (a prefix can move)
 #   lua        requires tentacle and tentacle.run from stock lua5.4 with only
@@ -23,6 +24,15 @@ case $what in
              share/lua/5.4/tentacle/run.lua share/lua/5.4/tentacle/hydra.lua \
              share/tentacle/protocols/aster.lua; do
       [ -e "$p/$f" ] || { echo "not installed: $f" >&2; exit 1; }
+    done
+    # every page --help names is installed where it says
+    "$p/bin/tentacle" --help > help.txt
+    grep -q "documentation is in $p/share/doc/tentacle:" help.txt ||
+      { echo "--help does not name $p/share/doc/tentacle" >&2; exit 1; }
+    pages=$(grep -o -E '(README|docs/[a-z-]+)\.md' help.txt | sort -u)
+    [ "$(echo "$pages" | wc -l)" -ge 5 ] || { echo "--help names too few pages: $pages" >&2; exit 1; }
+    for f in $pages; do
+      [ -f "$p/share/doc/tentacle/$f" ] || { echo "--help names $f, not installed" >&2; exit 1; }
     done
     "$p/bin/tentacle" run aster n=200 sweeps=20 equilibrate=10 sample_every=10 quiet=1 out=run
     grep -q '"complete": true' run/summary.json || { echo "aster: not complete" >&2; exit 1; }
