@@ -645,7 +645,7 @@ local function merge(dir, quiet)
                               #m.tasks - #incomplete)
   local h1, h2 = {}, {}
   for i, a in ipairs(axes) do if vary[i] then h1[#h1 + 1] = a h2[#h2 + 1] = "---" end end
-  h1[#h1 + 1] = "n" h2[#h2 + 1] = "---:"
+  h1[#h1 + 1] = "replicas" h2[#h2 + 1] = "---:"
   for _, c in ipairs(show) do h1[#h1 + 1] = c h2[#h2 + 1] = "---:" end
   md[#md + 1] = "| " .. table.concat(h1, " | ") .. " |"
   md[#md + 1] = "| " .. table.concat(h2, " | ") .. " |"

@@ -161,7 +161,7 @@ describe("sweep", function()
         assert.near(sd / math.sqrt(2), tonumber(r[q[1] .. "_sem"]), 1e-12 * sd, q[1] .. " sem")
       end
     end
-    assert.is_truthy(tspec.read(S .. "/sweep.md"):find("| kappa | n | energy_total |", 1, true),
+    assert.is_truthy(tspec.read(S .. "/sweep.md"):find("| kappa | replicas | energy_total |", 1, true),
       "sweep.md table")
 
     -- 4. the same command again: every task skipped
