@@ -7,7 +7,7 @@ along the link to the apex projected on its tangent plane). The cap
 (kappa = 10, 100x stiffer body) is the activity zone: N0+/N = 0.9 of its
 vertices (outside the head) start active with c_perp = 1, and after every
 sweep f_switch = 0.1 of them are switched with the paper's rates (mu =
-10/N). Active patches should bud into tubes carrying +1 defects at their
+mu_n / N, mu_n = 50). Active patches should bud into tubes carrying +1 defects at their
 tips. Parameters: kperp = 30, kpar = 20, eps_LL = 6 (reading=r2010 for
 the alternative reading of the coefficients).
 
