@@ -134,10 +134,13 @@ add_test(NAME repo_includes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} includes)
 add_test(NAME doc_links
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_repo.sh ${PROJECT_SOURCE_DIR} links)
-# No include cycle among the modules of kernel/ and bindings/
+# No include cycle among the modules of kernel/ and bindings/, and no
+# call cycle among the kernel's, the module's and the host's objects
 # (check_includes.sh).
 add_test(NAME include_cycles
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh ${PROJECT_SOURCE_DIR}
+                 $<TARGET_OBJECTS:tt_kernel> $<TARGET_OBJECTS:tt_lua> $<TARGET_OBJECTS:tentacle>
+         COMMAND_EXPAND_LISTS)
 set_tests_properties(repo_paths readme_length repo_includes doc_links include_cycles
                      PROPERTIES LABELS repo)
 set_tests_properties(repo_paths doc_links PROPERTIES SKIP_RETURN_CODE 77)

@@ -65,7 +65,7 @@ if [[ $what == includes ]]; then
   # quoted includes of every C file outside kernel/ and tests/, checked
   # against the private kernel headers (by name) and the bindings' own
   private=$(cd kernel && ls -- *.h | tr '\n' ' ')
-  own=$(cd bindings && ls -- *.h | tr '\n' ' ')
+  own=$(find bindings -name '*.h' -printf '%f ')
   while IFS= read -r msg; do
     echo "$msg"; bad=1
   done < <(find . -path ./kernel -prune -o -path ./tests -prune -o -path './build*' -prune \
@@ -82,11 +82,11 @@ if [[ $what == includes ]]; then
                else if (file ~ /^bindings\// && !(name in mine))
                  print "includes a header that is neither the public one nor a bindings/ one: " file ": " hit }')
   # the dependency graph of the bindings' parts, checked for a cycle by tsort
-  edges=$(for f in bindings/*.c bindings/*.h; do
+  edges=$(find bindings -name '*.[ch]' | sort | while read -r f; do
     part=$(basename "${f%.*}")
     grep -E '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' "$f" |
       sed -E 's/.*"([^"]*)".*/\1/' | while read -r h; do
-        [[ -f bindings/$h ]] && echo "$part ${h%.h}"
+        [[ -n $(find bindings -name "$h") ]] && echo "$part ${h%.h}"
       done
   done)
   if ! out=$(printf '%s\n' "$edges" | tsort 2>&1 >/dev/null) || [[ -n $out ]]; then
@@ -94,7 +94,7 @@ if [[ $what == includes ]]; then
   fi
   if ((bad)); then exit 1; fi
   echo "bindings/ includes only the public kernel header; no include cycle among its" \
-       "$(ls bindings/*.c | wc -l) sources"
+       "$(find bindings -name '*.c' | wc -l) sources"
   exit 0
 fi
 [[ $what == paths ]] || { echo "check_repo.sh: unknown check '$what'" >&2; exit 2; }

@@ -1,4 +1,4 @@
--- test_json.lua: tentacle.write_json / read_json (bindings/ljson.lua over
+-- test_json.lua: tentacle.write_json / read_json (bindings/module/ljson.lua over
 -- dkjson) give back every number exactly: the same bits and the same Lua
 -- type (integer or float), for chosen hard cases and for random bit
 -- patterns; and a text nested deeper than the limit is refused cleanly.

@@ -1,9 +1,9 @@
--- test_shape.lua: sim:shape_modes and sim:director_curvatures (bindings/lshape.c)
+-- test_shape.lua: sim:shape_modes and sim:director_curvatures (bindings/module/lshape.c)
 require "tentacle.spec"  -- assert.error_contains
 local tentacle = require "tentacle"
 
 describe("shape", function()
-  it("gives shape modes and director curvatures (bindings/lshape.c)", function()
+  it("gives shape modes and director curvatures (bindings/module/lshape.c)", function()
     -- a regular icosphere is a sphere to the quadrature's accuracy: the solid
     -- angles close to 4 pi, R = (3V/4pi)^(1/3) is the builder's radius less the
     -- flat faces' deficit (0.2% at nu = 8), and every mode l >= 1 has power

@@ -1,6 +1,6 @@
 --[[
 sweep.lua: `tentacle sweep` (docs/sweep.md), compiled into the host
-program. Called with the host's helper table (bindings/sweep.c) and the
+program. Called with the host's helper table (bindings/host/sweep.c) and the
 command-line arguments after "sweep":
 
   PROTOCOL.lua name=v1,v2 name=a:b:step ... seeds=1-5 out=DIR

@@ -1,6 +1,6 @@
 --[[
 ljson.lua: tentacle.write_json and tentacle.read_json, compiled into the
-module (bindings/lparams.c loads it). The text is read by dkjson (Debian
+module (bindings/module/lparams.c loads it). The text is read by dkjson (Debian
 lua-dkjson), which also quotes the strings written; the layout and the
 numbers are this file's, because a run's record must come back exactly:
 

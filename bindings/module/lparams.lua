@@ -1,7 +1,7 @@
 --[[
 lparams.lua: protocol parameters and the run record (tentacle.params,
 tentacle.record, tentacle.run_info), compiled into the module
-(bindings/lparams.c loads it). A protocol declares its parameters once
+(bindings/module/lparams.c loads it). A protocol declares its parameters once
 with tentacle.params{...}; the values come from name=value arguments (the
 host's, or stock lua's global `arg`), are type- and range-checked by
 name, and are written with the seed, the version and the protocol file to

@@ -1,12 +1,16 @@
 /*
-** host.h: the host program's parts shared between tentacle.c (run,
-** params, check, render) and sweep.c (tentacle sweep).
+** host.h: what the host program's commands share (host.c): tentacle.c
+** (run, params, check, render, test) and sweep.c (tentacle sweep) both
+** run protocols through it; host.c calls neither.
 */
 #ifndef HOST_H
 #define HOST_H
 
 #include <lua.h>
 #include <stddef.h>
+
+/* the program's name in messages */
+#define HOST_NAME "tentacle"
 
 /* run a protocol script in the fresh state L under mode "run", "params"
 ** or "check" with name=value arguments: 0 ok, 1 script error, 130
@@ -25,7 +29,8 @@ void host_set_paths(lua_State *L);
 ** bytes) when no file name exists and name has no '/' */
 const char *host_protocol(const char *name, char *buf, size_t n);
 
-/* tentacle sweep ARGS...: the exit status */
-int host_sweep(int argc, char **argv);
+/* Lua message handler: the error with a traceback (once), objects with
+** __tostring converted, the "listing done" value passed through */
+int host_msghandler(lua_State *L);
 
 #endif

@@ -1,6 +1,6 @@
 /*
 ** sweep.c: the host side of `tentacle sweep` (docs/sweep.md). The logic
-** (grid, manifest, engines, status, merge, progress) is bindings/sweep.lua,
+** (grid, manifest, engines, status, merge, progress) is bindings/host/sweep.lua,
 ** compiled into the program as a string at build time; this file gives
 ** it what stock Lua lacks: checking and running a protocol in a fresh
 ** state, processes (spawn, wait, signal), sleeping, signal catching and a
@@ -10,6 +10,7 @@
 #define _GNU_SOURCE
 
 #include "host.h"
+#include "sweep.h"
 #include "ltt.h"
 
 #include <errno.h>
