@@ -1,6 +1,6 @@
 /*
 ** lhead.c: pins, directors and the head patterns, bound for Lua: sim:pin,
-** sim:set_directors (a direction, a function or random tangent
+** sim:hold (held directors), sim:set_directors (a direction, a function or random tangent
 ** directions) and sim:head (the kernel's aster and ring patterns,
 ** tt_sim_head).
 */
@@ -26,6 +26,37 @@ static int sim_pin(lua_State *L) {
   for (int v = 0; v < sel->nv; v++)
     if (sel->in[v]) tt_sim_pin(s, v, on);
   return 0;
+}
+
+static const char *const hold_modes[] = {"current", NULL};
+
+/*
+** sim:hold(sel, dir) -> left: hold the directors of the selected vertices
+** along the tangent projection of dir, a direction {dx, dy, dz} or
+** 'current' (each its own director); false releases them. A held vertex
+** shifts and flips, its director follows the projection and takes no
+** rotation (tt_sim_hold). left: the selected vertices whose normal lies
+** along dir, left as they were (empty when every one is held).
+*/
+static int sim_hold(lua_State *L) {
+  tt_sim *s = check_sim(L, 1)->s;
+  int nv = tt_sim_nv(s);
+  ltt_sel *sel = ltt_sel_check(L, 2, nv);
+  if (!tt_sim_directors(s)) return luaL_error(L, "hold needs directors (a nematic term on)");
+  int kind = lua_type(L, 3), off = kind == LUA_TBOOLEAN && !lua_toboolean(L, 3);
+  double c[3];
+  if (kind == LUA_TSTRING) luaL_checkoption(L, 3, NULL, hold_modes);
+  else if (kind == LUA_TTABLE) ltt_check_vec3(L, 3, c);
+  else if (!off) return luaL_typeerror(L, 3, "direction table, 'current' or false");
+  const double *d = tt_sim_directors(s);
+  ltt_sel *left = ltt_sel_push(L, nv);
+  for (int v = 0; v < nv; v++) {
+    if (!sel->in[v]) continue;
+    if (kind == LUA_TSTRING) memcpy(c, d + 3 * v, sizeof c);
+    if (tt_sim_hold(s, v, off ? NULL : c) != TT_OK) left->in[v] = 1;
+  }
+  ltt_sel_recount(left);
+  return 1;
 }
 
 static const char *const dir_modes[] = {"random", NULL};
@@ -144,5 +175,8 @@ static int sim_head(lua_State *L) {
   return 1;
 }
 
-const luaL_Reg ltt_head_methods[] = {
-    {"pin", sim_pin}, {"set_directors", sim_set_directors}, {"head", sim_head}, {NULL, NULL}};
+const luaL_Reg ltt_head_methods[] = {{"pin", sim_pin},
+                                     {"hold", sim_hold},
+                                     {"set_directors", sim_set_directors},
+                                     {"head", sim_head},
+                                     {NULL, NULL}};

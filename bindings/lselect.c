@@ -183,12 +183,21 @@ static int sim_where(lua_State *L) {
 }
 
 /*
-** sim:pinned() -> the pinned vertices; sim:active() -> the active ones
+** sim:pinned() -> the pinned vertices; sim:held() -> those with held
+** directors; sim:active() -> the active ones
 */
 static int sim_pinned(lua_State *L) {
   tt_sim *s = check_sim(L, 1)->s;
   ltt_sel *sel = ltt_sel_push(L, tt_sim_nv(s));
   for (int v = 0; v < sel->nv; v++) sel->in[v] = (unsigned char)tt_sim_pinned(s, v);
+  ltt_sel_recount(sel);
+  return 1;
+}
+
+static int sim_held(lua_State *L) {
+  tt_sim *s = check_sim(L, 1)->s;
+  ltt_sel *sel = ltt_sel_push(L, tt_sim_nv(s));
+  for (int v = 0; v < sel->nv; v++) sel->in[v] = (unsigned char)tt_sim_held(s, v);
   ltt_sel_recount(sel);
   return 1;
 }
@@ -203,8 +212,16 @@ static int sim_active(lua_State *L) {
 }
 
 
-const luaL_Reg ltt_select_methods[] = {
-    {"all", sim_all},       {"none", sim_none},           {"tag", sim_tag},
-    {"label", sim_label},   {"halfspace", sim_halfspace}, {"ball", sim_ball},
-    {"rings", sim_rings},   {"select", sim_select},       {"where", sim_where},
-    {"pinned", sim_pinned}, {"active", sim_active},       {NULL, NULL}};
+const luaL_Reg ltt_select_methods[] = {{"all", sim_all},
+                                       {"none", sim_none},
+                                       {"tag", sim_tag},
+                                       {"label", sim_label},
+                                       {"halfspace", sim_halfspace},
+                                       {"ball", sim_ball},
+                                       {"rings", sim_rings},
+                                       {"select", sim_select},
+                                       {"where", sim_where},
+                                       {"pinned", sim_pinned},
+                                       {"held", sim_held},
+                                       {"active", sim_active},
+                                       {NULL, NULL}};

@@ -40,6 +40,7 @@ int tt_sim_tag(const tt_sim *s, int v) { return s->m->tag[v]; }
 int tt_sim_label(const tt_sim *s, int v) { return s->label[v]; }
 int tt_sim_degree(const tt_sim *s, int v) { return s->m->deg[v]; }
 int tt_sim_pinned(const tt_sim *s, int v) { return s->pinned[v]; }
+int tt_sim_held(const tt_sim *s, int v) { return s->held[v]; }
 
 double tt_sim_normal(const tt_sim *s, int v, double n[3]) {
   const double *r = s->g.vn + TT_VN * TT_IX(v);

@@ -166,6 +166,7 @@ static void sections(outbuf *o, const tt_sim *s, const tt_activity *a, const voi
     emit(o, "ACTC", 8, nv, a->c_perp);
   }
   emit(o, "XTRA", 1, nextra, extra);
+  if (s->dir && memchr(s->held, 1, nv)) emit(o, "HOLD", 1, nv, s->held);
 }
 
 int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra, size_t nextra,
@@ -605,13 +606,13 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   static const char *const known[] = {"SIMS", "POS ", "HETO", "HENX", "HEFC", "VHE ", "FHE ",
                                       "DEG ", "RING", "TAG ", "KAPP", "PIN ", "LABL", "KPAR",
                                       "KPRP", "CPAR", "CPRP", "DIR ", "PDIR", "RNGN", "RNGS",
-                                      "ACTS", "ACTZ", "ACTM", "ACTT", "ACTC", "XTRA"};
+                                      "ACTS", "ACTZ", "ACTM", "ACTT", "ACTC", "XTRA", "HOLD"};
   for (int i = 0; i < l->n; i++) {
     size_t k = 0;
     for (; k < sizeof known / sizeof known[0]; k++)
       if (!memcmp(l->s[i].tag, known[k], 4)) break;
     if (k == sizeof known / sizeof known[0]) return corrupt(l, "unknown section '%s'", l->s[i].tag);
-    if (!hasdir && k >= 13 && k <= 18)
+    if (!hasdir && ((k >= 13 && k <= 18) || k == 27))
       return corrupt(l, "director section '%s' without directors", l->s[i].tag);
     if (!hasact && k >= 21 && k <= 25)
       return corrupt(l, "activity section '%s' without activity", l->s[i].tag);
@@ -631,6 +632,10 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
     return st;
   for (size_t v = 0; v < n; v++)
     if (pin[v] > 1) return corrupt(l, "vertex %zu: pinned flag %d", v, pin[v]);
+  const unsigned char *hold = NULL; /* optional: absent, nothing is held */
+  if (find(l, "HOLD") && (st = need(l, "HOLD", 1, n, &hold))) return st;
+  for (size_t v = 0; hold && v < n; v++)
+    if (hold[v] > 1) return corrupt(l, "vertex %zu: held flag %d", v, hold[v]);
   const unsigned char *kpar = NULL, *kperp = NULL, *c_par = NULL, *c_perp = NULL, *dir = NULL,
                       *pdir = NULL;
   if (hasdir && ((st = need(l, "KPAR", 8, n, &kpar)) || (st = need(l, "KPRP", 8, n, &kperp)) ||
@@ -722,6 +727,7 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
     memcpy(s->c_perp, c_perp, 8 * n);
     memcpy(s->dir, dir, 8 * 3 * n);
     memcpy(s->pin_dir, pdir, 8 * 3 * n);
+    if (hold) memcpy(s->held, hold, n);
   }
   s->eps_ll = word_d(w, W_EPS);
   s->kv = word_d(w, W_KV);

@@ -31,8 +31,10 @@
 ** checkpoint.c), POS_ HETO HENX HEFC VHE_ FHE_ DEG_ RING TAG_ (mesh), KAPP
 ** PIN_ LABL, with directors KPAR KPRP CPAR CPRP DIR_ PDIR, RNGN (generator
 ** name) RNGS (its state bytes), with activity ACTS (scalars) ACTZ ACTM
-** ACTT ACTC, and XTRA (the host's blob, possibly empty). ('_' stands for
-** a space in the tag.)
+** ACTT ACTC, and XTRA (the host's blob, possibly empty), then HOLD (the
+** held-director flags, one byte per vertex) when some director is held: a
+** file without it (every older one) holds none. ('_' stands for a space
+** in the tag.)
 **
 ** Writes are atomic: PATH.tmp is written, flushed, synced and renamed over
 ** PATH, then the directory is synced.

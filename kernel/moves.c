@@ -151,7 +151,7 @@ static void redo_vertices(tt_sim *s, undo *u, const int *v, int n, double de[3])
       memcpy(u->dir + 3 * k, d, sizeof(double) * 3);
       u->ea[2 * k] = s->ea[2 * w];
       u->ea[2 * k + 1] = s->ea[2 * w + 1];
-      if (!s->pinned[w]) transport(d, u->vn + TT_VN * k, s->g.vn + TT_VN * w);
+      if (!(s->pinned[w] | s->held[w])) transport(d, u->vn + TT_VN * k, s->g.vn + TT_VN * w);
       else project(d, s->pin_dir + 3 * w, s->g.vn + TT_VN * w);
       memcpy(u->md + 3 * k, s->mdir + 3 * w, sizeof(double) * 3);
       tt_energy_axis(s->g.vn + TT_VN * w, d, s->mdir + 3 * w);
@@ -425,7 +425,7 @@ int tt_move_shift(tt_sim *s, int v, const double y[3], int force, double *de_out
 
 static int rotate(tt_sim *s, ctx *cx, int v, double ang, int force, double thr, double *de_out) {
   if (!s->dir) return TT_REJ_PINNED;
-  if (s->pinned[v]) return TT_REJ_PINNED;
+  if (s->pinned[v] | s->held[v]) return TT_REJ_PINNED;
   undo u;
   u.nf = u.ne = u.nv = u.nb = 0;
   double *n = s->dir + 3 * v;

@@ -29,6 +29,7 @@ void tt_sim_free(tt_sim *s) {
   free(s->mdir);
   free(s->pin_dir);
   free(s->pinned);
+  free(s->held);
   free(s->label);
   free(s->eb);
   free(s->ea);
@@ -56,13 +57,14 @@ int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out) {
   int nv = m->nv;
   s->kappa = malloc(sizeof(double) * (size_t)nv);
   s->pinned = calloc((size_t)nv, 1);
+  s->held = calloc((size_t)nv, 1);
   s->label = malloc(sizeof(int) * (size_t)nv);
   s->eb = malloc(sizeof(double) * (size_t)nv);
   s->emark = calloc((size_t)m->ne, sizeof(unsigned));
   s->movable = malloc(sizeof(int) * (size_t)nv);
   s->rng = gsl_rng_alloc(gsl_rng_taus2);
-  if (!s->kappa || !s->pinned || !s->label || !s->eb || !s->emark || !s->movable || !s->rng ||
-      tt_geom_init(&s->g, m) != TT_OK || tt_cells_init(&s->cells, nv, m->x) != TT_OK) {
+  if (!s->kappa || !s->pinned || !s->held || !s->label || !s->eb || !s->emark || !s->movable ||
+      !s->rng || tt_geom_init(&s->g, m) != TT_OK || tt_cells_init(&s->cells, nv, m->x) != TT_OK) {
     tt_sim_free(s);
     return TT_ENOMEM;
   }
@@ -87,7 +89,7 @@ size_t tt_sim_bytes(const tt_sim *s) {
   size_t nv = (size_t)s->m->nv, ne = (size_t)s->m->ne, nf = (size_t)s->m->nf;
   size_t b = sizeof *s + tt_mesh_bytes(s->m) + tt_cells_bytes(&s->cells);
   b += sizeof(double) * (TT_FN * nf + TT_ED * ne + TT_VN * nv);
-  b += nv * (2 * sizeof(double) + 1 + 2 * sizeof(int)) + ne * sizeof(unsigned);
+  b += nv * (2 * sizeof(double) + 2 + 2 * sizeof(int)) + ne * sizeof(unsigned);
   if (s->dir) b += nv * sizeof(double) * (3 + 3 + 4 + 2);
   if (s->ell) b += ne * sizeof(double);
   if (s->plan) b += (size_t)(s->plan_want[0] + s->plan_want[1] + s->plan_want[2]);
@@ -171,6 +173,7 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
     free(s->mdir);
     s->dir = s->mdir = s->kpar = s->kperp = s->c_par = s->c_perp = s->ea = s->ell = NULL;
     s->pin_dir = NULL;
+    memset(s->held, 0, (size_t)nv);
   }
   s->terms = terms;
   s->vertex_energy = tt_energy_vertex_fn(terms);
@@ -194,7 +197,50 @@ int tt_sim_set_director(tt_sim *s, int v, const double d[3]) {
   double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   if (!(l > 1e-9)) return TT_EINVAL;
   for (int k = 0; k < 3; k++) s->dir[3 * v + k] = r[k] / l;
-  if (s->pinned[v]) memcpy(s->pin_dir + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
+  if (s->pinned[v] || s->held[v]) memcpy(s->pin_dir + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
+  return TT_OK;
+}
+
+int tt_sim_hold(tt_sim *s, int v, const double p[3]) {
+  if (!s->dir || v < 0 || v >= s->m->nv) return TT_EINVAL;
+  if (!p) {
+    s->held[v] = 0;
+    return TT_OK;
+  }
+  const double *N = s->g.vn + TT_VN * v;
+  double c = p[0] * N[0] + p[1] * N[1] + p[2] * N[2];
+  double t[3] = {p[0] - c * N[0], p[1] - c * N[1], p[2] - c * N[2]};
+  double lt = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+  double l = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  if (!(lt > 1e-6 * l) || !(lt > 1e-12)) return TT_EINVAL; /* as tt_sim_tangent */
+  for (int k = 0; k < 3; k++) {
+    s->pin_dir[3 * v + k] = p[k] / l;
+    s->dir[3 * v + k] = t[k] / lt;
+  }
+  s->held[v] = 1;
+  /* the director snaps to the projection: v's anisotropic energies and
+  ** bonds change, as in a rotation (docs/model.md section 3) */
+  tt_energy_axis(N, s->dir + 3 * v, s->mdir + 3 * v);
+  if (s->terms & TT_TERM_ANISO) {
+    double e[2];
+    tt_energy_aniso(s, v, e);
+    s->e[TT_E_PAR] += e[0] - s->ea[2 * v];
+    s->e[TT_E_PERP] += e[1] - s->ea[2 * v + 1];
+    s->ea[2 * v] = e[0];
+    s->ea[2 * v + 1] = e[1];
+  }
+  if (s->terms & TT_TERM_LL) {
+    const tt_mesh *m = s->m;
+    const int *r = TT_RING(m, v);
+    int b[TT_DEG_MAX], bj[TT_DEG_MAX], d = m->deg[v];
+    double out[TT_DEG_MAX];
+    for (int k = 0; k < d; k++) {
+      b[k] = r[k] >> 1;
+      bj[k] = m->he_to[r[k]];
+    }
+    s->e[TT_E_LL] += tt_energy_bonds_at(s, v, b, bj, d, out);
+    for (int k = 0; k < d; k++) s->ell[b[k]] = out[k];
+  }
   return TT_OK;
 }
 

@@ -47,6 +47,9 @@ struct tt_sim {
                                (with directors); a pinned director is the
                                tangent projection of its frozen direction */
   unsigned char *pinned; /* nv: no shift, no rotation, no flip */
+  unsigned char *held;   /* nv: director held along the tangent projection
+                               of its pin_dir; shifts and flips go on, no
+                               rotation (with directors; else all 0) */
   int *label;            /* nv: zone label that travels with the vertex
                                (starts as the build tag; set from Lua) */
   double eps_ll;         /* Lebwohl-Lasher coupling */

@@ -175,6 +175,7 @@ int tt_sim_tag(const tt_sim *s, int v);   /* TT_TAG_* */
 int tt_sim_label(const tt_sim *s, int v); /* zone label (starts as the tag) */
 int tt_sim_degree(const tt_sim *s, int v);
 int tt_sim_pinned(const tt_sim *s, int v);
+int tt_sim_held(const tt_sim *s, int v); /* director held (tt_sim_hold) */
 /* unit vertex normal into n, the vertex area as the result */
 double tt_sim_normal(const tt_sim *s, int v, double n[3]);
 /* mean curvature H (1/a0; a sphere of radius R has 1/R) */
@@ -246,13 +247,21 @@ int tt_sim_set_vertices(tt_sim *s, tt_activity *a, const unsigned char *in,
 ** connectivity (no flip touches it) and, with directors, its frozen
 ** direction (its current director at the time of pinning). */
 int tt_sim_pin(tt_sim *s, int v, int pinned);
+/* Hold the director of v along the direction p (p NULL: release it). A
+** held director is the unit tangent projection of p after every move that
+** changes v's normal and takes no rotation; v still shifts and its edges
+** flip (a director constraint, not a pin). Holding snaps the director to
+** the projection at once and updates the energy caches and totals
+** locally; releasing leaves the director where it is. TT_EINVAL without
+** directors, for a bad v or for p (nearly) along v's normal. */
+int tt_sim_hold(tt_sim *s, int v, const double p[3]);
 /* The tangent projection of d at v, normalized, into out; TT_EINVAL if d
 ** lies (nearly) along the vertex normal */
 int tt_sim_tangent(const tt_sim *s, int v, const double d[3], double out[3]);
 /* a uniform random tangent direction at v from the sim's generator */
 void tt_sim_random_tangent(tt_sim *s, int v, double out[3]);
 /* Set the director of v to the tangent projection of d (renormalized);
-** for a pinned vertex d also becomes its frozen direction. TT_EINVAL if
+** for a pinned or held vertex d also becomes its frozen direction. TT_EINVAL if
 ** there are no directors or d is along the normal. Call tt_sim_refresh
 ** after setting directors. */
 int tt_sim_set_director(tt_sim *s, int v, const double d[3]);
