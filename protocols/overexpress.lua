@@ -7,7 +7,9 @@ cperp = c_perp for the whole run and no switching happens; with
 switching=true the activity zone becomes every vertex outside the head
 instead of the cap. The body is as soft as the cap by default
 (body_ratio=1) so tubes can grow from the trunk too; body_ratio=100 keeps
-the stiff trunk of the other scenarios.
+the stiff trunk of the other scenarios. The trunk's directors are free
+(trunk_directors=free): the trunk is active here and grows tubes that
+leave the axis.
 
   tentacle run protocols/overexpress.lua [name=value ...]
 ]]
@@ -16,7 +18,7 @@ local hydra = require "tentacle.hydra"
 local P = hydra.declare{
   protocol = "overexpress",
   about = "c_perp on for every vertex including the trunk: tubes all over the body",
-  defaults = {defect = "aster", body_ratio = 1},
+  defaults = {defect = "aster", body_ratio = 1, trunk_directors = "free"},
   extra = {
     {"switching", "boolean", false, "",
      "keep the activity switching on the whole body instead of cperp fixed on"},

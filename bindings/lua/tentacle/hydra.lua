@@ -21,7 +21,13 @@ with the apex on top) and a nearly flat foot (foot). The body (cylinder
 and foot) gets kappa = body_ratio x the cap's kappa so only the cap
 deforms. Directors start axial on the cylinder, radial on the foot (a +1
 aster at the foot pole) and random (or meridional, cap_directors=axial)
-on the cap. The head is the apex and its two rings: pinned, stiff, cperp
+on the cap. With trunk_directors=held (the default; the paper: "the
+nematic field is held parallel to the axis on the cylindrical part") the
+body's directors stay so for the whole run: each body vertex's director
+is the tangent projection of the axis (the flat foot's: of its radial
+start, so the foot's +1 aster stays, as the paper holds it fixed) while
+the vertices shift and flip as before (sim:hold); free lets them rotate
+after the start. The head is the apex and its two rings: pinned, stiff, cperp
 0, directors set by the defect pattern (aster, ring; none leaves the head
 an ordinary cap region). The activity zone is the cap without the head;
 N0+ = fraction x N of its vertices start active, at random, excluding the
@@ -82,6 +88,9 @@ local function shared()
      min = 1},
     {"cap_directors", "string", "random", "", "initial cap directors",
      choices = {"random", "axial"}},
+    {"trunk_directors", "string", "held", "",
+     "body directors held (cylinder along the axis, foot aster) or free after the start",
+     choices = {"held", "free"}},
     {"flips", "boolean", true, "", "link flips on (membrane fluidity)"},
     {"temperature", "number", 1, "kT", "temperature (beta = 1/T)", above = 0},
     {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0, max = 1},
@@ -123,13 +132,30 @@ function hydra.coefficients(P)
 end
 
 -- directors of the body plan: axial on the cylinder and rim, radial on
--- the flat foot (a +1 aster at its pole); meridional on the cap (axial)
-local function body_director(_, x, y, _, _, _, nz)
-  if math.abs(nz) > 0.9 then  -- the flat foot
-    if x * x + y * y < 1e-12 then return 1, 0, 0 end
-    return x, y, 0
+-- the flat foot (a +1 aster at its pole); meridional on the cap (axial).
+-- The flat foot's vertices go into flat.
+local function body_director(flat)
+  return function(i, x, y, _, _, _, nz)
+    if math.abs(nz) > 0.9 then  -- the flat foot
+      flat[#flat + 1] = i
+      if x * x + y * y < 1e-12 then return 1, 0, 0 end
+      return x, y, 0
+    end
+    return 0, 0, 1
   end
-  return 0, 0, 1
+end
+
+local AXIS = {0, 0, 1}
+
+-- trunk_directors=held: the flat foot's directors held as the body plan
+-- set them (its +1 aster), every other body vertex's along the axis
+local function hold_trunk(sim, Z)
+  local left = sim:hold(Z.foot, "current") + sim:hold(Z.body - Z.foot, AXIS)
+  if #left > 0 then
+    tentacle.fatal(string.format("hydra: %d body vertices have normals along the axis " ..
+                                 "outside the flat foot: trunk_directors=held cannot hold " ..
+                                 "them", #left))
+  end
 end
 
 -- the cap vertices by the geometric rule: z >= z_cap
@@ -171,13 +197,17 @@ function hydra.build(P, opts)
   Z.cap = sim:tag("cap", "apex")
   Z.body = sim:tag("cylinder", "foot")
   -- initial directors: the body plan, then the cap's choice
-  sim:set_directors(sim:all(), body_director)
+  local flat = {}
+  sim:set_directors(sim:all(), body_director(flat))
+  Z.foot = sim:select(flat) - Z.cap
   if P.cap_directors == "random" then sim:set_directors(Z.cap, "random") end
   -- the head defect (the pattern pins it unless 'none')
   Z.head = sim:head{apex = Z.apex, pattern = P.defect}
   Z.pinned_head = P.defect ~= "none"
   apply_zones(sim, Z, C)
   Z.C = C
+  Z.trunk_directors = P.trunk_directors
+  if P.trunk_directors == "held" then hold_trunk(sim, Z) end
   Z.active = active
   Z.frame = observe.frame_reference(sim, Z)
   -- activity
@@ -212,13 +242,21 @@ function hydra.build(P, opts)
   return sim, Z
 end
 
--- re-apply the geometric zones: cap = z >= z_cap, body = the rest
+-- re-apply the geometric zones: cap = z >= z_cap, body = the rest; with
+-- held trunk directors, vertices that leave the body are released and
+-- those that join it held along the axis (a vertex whose normal is along
+-- the axis then stays free until the next re-zoning)
 local function rezone(sim, Z)
   local cap = cap_by_place(sim, Z)
   if Z.pinned_head then cap = cap - Z.head end
   Z.cap, Z.body = cap, -cap
   if Z.pinned_head then Z.body = Z.body - Z.head end
   apply_zones(sim, Z, Z.C)
+  if Z.trunk_directors == "held" then
+    local held = sim:held()
+    sim:hold(held * cap, false)
+    sim:hold(Z.body - held, AXIS)
+  end
   if Z.zone and Z.active == "cap" and #cap > 0 then
     sim:activity_zone(cap)
     Z.zone = cap
