@@ -58,6 +58,7 @@ add_subdirectory(tests)
 # P/lib/pkgconfig/tentacle.pc       for pkg-config (relocatable: ${pcfiledir})
 # P/lib/lua/5.4/tentacle.so         the Lua C module (require "tentacle")
 # P/share/lua/5.4/tentacle/*.lua    the Lua modules (require "tentacle.run", ...)
+# P/share/lua/5.4/tentacle/writers/  the run's writers (require "tentacle.writers.frames")
 # P/share/tentacle/protocols/*.lua  the protocols (tentacle run aster)
 # P/share/doc/tentacle/             docs/
 # The host finds the Lua modules and protocols relative to its own place
@@ -74,6 +75,7 @@ install(TARGETS tt_kernel ARCHIVE DESTINATION lib)
 install(FILES ${TT_INSTALL_HEADERS} DESTINATION include/tentacle)
 install(TARGETS tentacle_module LIBRARY DESTINATION ${TT_INSTALL_LUA_CMOD})
 install(FILES ${TT_LUA_MODULES} DESTINATION ${TT_INSTALL_LUA_LMOD})
+install(FILES ${TT_LUA_WRITERS} DESTINATION ${TT_INSTALL_LUA_LMOD}/writers)
 install(FILES ${TT_PROTOCOLS} DESTINATION share/tentacle/protocols)
 install(DIRECTORY docs/ DESTINATION share/doc/tentacle FILES_MATCHING PATTERN "*.md"
         PATTERN "*.png")

@@ -119,7 +119,8 @@ local function measure(summary)
   summary.R_mean, summary.v_mean, summary.samples = stats.mean(R), stats.mean(v), #rows
 end
 
-local r = run.run(sim, P, nil, {
+local r = run.run(sim, {
+  params = P,
   stages = {{name = "equilibrate", sweeps = P.equilibrate, activity = false},
             {name = "measure", sweeps = P.sweeps, activity = false}},
   on_sample = on_sample, summary = measure})

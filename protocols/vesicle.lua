@@ -27,7 +27,7 @@ local sim = tentacle.icosphere{nu = P.nu, seed = P.seed}
 sim:set{temperature = P.temperature}
 sim:set_vertex(sim:all(), {kappa = P.kappa})
 
-local r = run.run(sim, P, nil, {stages = {{name = "run", sweeps = P.sweeps, activity = false}}})
+local r = run.run(sim, {params = P, stages = {{name = "run", sweeps = P.sweeps, activity = false}}})
 print(string.format("vesicle: N = %d, %d sweeps%s, E = %.2f kT (8 pi kappa = %.2f), A = %.1f, V = %.1f",
   sim:size(), r.sweeps, r.interrupted and " (interrupted)" or "", sim:energy().total,
   8 * math.pi * P.kappa, sim:area(), sim:volume()))

@@ -21,6 +21,7 @@ case $what in
   host)
     for f in bin/tentacle lib/lua/5.4/tentacle.so lib/pkgconfig/tentacle.pc \
              share/lua/5.4/tentacle/run.lua share/lua/5.4/tentacle/hydra.lua \
+             share/lua/5.4/tentacle/writers/series.lua share/lua/5.4/tentacle/writers/observe.lua \
              share/tentacle/protocols/aster.lua; do
       [ -e "$p/$f" ] || { echo "not installed: $f" >&2; exit 1; }
     done
@@ -52,6 +53,8 @@ local run = require "tentacle.run"
 local hydra = require "tentacle.hydra"
 assert(package.searchpath("tentacle", package.cpath):find("/lib/lua/5.4/tentacle.so", 1, true))
 assert(package.searchpath("tentacle.run", package.path):find("/share/lua/5.4/tentacle/run.lua", 1, true))
+assert(package.searchpath("tentacle.writers.frames", package.path):find(
+  "/share/lua/5.4/tentacle/writers/frames.lua", 1, true))
 local sim = tentacle.icosphere{nu = 4, seed = 2}
 sim:run{sweeps = 5}
 assert(sim:sweeps() == 5, "5 sweeps")

@@ -40,7 +40,7 @@ describe("tentacle test", function()
     local lua = prefix .. "/share/lua/5.4/tentacle"
     local rc, out = tspec.sh("mkdir -p " .. tspec.quote(prefix .. "/bin") .. " " .. tspec.quote(lua) ..
                              " && cp " .. H .. " " .. tspec.quote(prefix .. "/bin/") ..
-                             " && cp " .. tspec.quote(E.src .. "/bindings/lua/tentacle") .. "/*.lua " ..
+                             " && cp -r " .. tspec.quote(E.src .. "/bindings/lua/tentacle") .. "/. " ..
                              tspec.quote(lua) .. " && cp " .. tspec.quote(E.src .. "/protocols") ..
                              "/*.lua " .. tspec.quote(user))
     assert.are.equal(0, rc, out)

@@ -13,8 +13,9 @@ run driver tentacle.run (require "tentacle.hydra").
       the zone selections (cap, body, head, zone) and the geometry
       (sim:info())
   hydra.run(sim, P, Z [, opts]) -> result: tentacle.run's run.run (the
-      default stages: equilibrate, then grow) with, under zones=geometry,
-      the re-zoning every rezone_every sweeps ahead of opts.hooks
+      default stages: equilibrate, then grow) with the observe writer
+      ahead of the standard ones and, under zones=geometry, the
+      re-zoning every rezone_every sweeps ahead of opts.hooks
 
 Body plan: a short cylinder (tag cylinder) capped by a hemisphere (cap,
 with the apex on top) and a nearly flat foot (foot). The body (cylinder
@@ -226,15 +227,23 @@ local function rezone(sim, Z)
 end
 
 --[[ hydra.run(sim, P, Z [, opts]) -> result: run.run (tentacle.run) with
-zones=geometry's re-zoning every P.rezone_every sweeps, ahead of
-opts.hooks ]]
+the observe writer (tentacle.writers.observe: the body frame and apex of
+Z) ahead of run.standard_writers(P) and zones=geometry's re-zoning every
+P.rezone_every sweeps ahead of opts.hooks; opts as for run.run (params
+and writers are set here unless given) ]]
 function hydra.run(sim, P, Z, opts)
-  if P.zones ~= "geometry" then return run.run(sim, P, Z, opts) end
   local o = {}
   for k, v in pairs(opts or {}) do o[k] = v end
-  o.hooks = {{every = P.rezone_every, fn = function(s) rezone(s, Z) end}}
-  for _, h in ipairs(opts and opts.hooks or {}) do o.hooks[#o.hooks + 1] = h end
-  return run.run(sim, P, Z, o)
+  o.params = o.params or P
+  if not o.writers then
+    o.writers = run.standard_writers(P)
+    table.insert(o.writers, 1, require("tentacle.writers.observe")(P, Z))
+  end
+  if P.zones == "geometry" then
+    o.hooks = {{every = P.rezone_every, fn = function(s) rezone(s, Z) end}}
+    for _, h in ipairs(opts and opts.hooks or {}) do o.hooks[#o.hooks + 1] = h end
+  end
+  return run.run(sim, o)
 end
 
 return hydra

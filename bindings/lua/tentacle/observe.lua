@@ -346,10 +346,11 @@ end
 
 -- the tracking state after the last sample of series.csv, from the
 -- kept rows of the logs: next ids and group, and both trackers' current
-local function continue_logs(out, ev, dl, tl)
+local function continue_logs(out, ev, dl, tl, nrows)
   local series = csv.read(out .. "/series.csv")
   local st = {id = 1, tube = 1, group = 1}
-  local last = series[#series] and series[#series].sweep
+  nrows = math.min(nrows or #series, #series)
+  local last = series[nrows] and series[nrows].sweep
   if not last then return st end
   for _, r in ipairs(ev) do
     if r.role == "tube" then st.tube = math.max(st.tube, r.id + 1)
@@ -392,10 +393,11 @@ end
 run, with three logs in out: events.csv (the trackers' event rows),
 defects.csv (every sample's charged defects with their tracking ids)
 and tubes.csv (every sample's tubes with their ids and observables).
-keep = {events, defects, tubes} row counts continues existing logs (as
-series.writer), the trackers taken up where the last sample of
-series.csv left them, so a resumed run logs what an uninterrupted one
-does. The body frame comes from Z.frame (tentacle.hydra.build), the apex from
+keep = {events, defects, tubes [, series =]} row counts continues
+existing logs (as series.writer), the trackers taken up where the last
+sample of series.csv (its row keep.series when given: the rows the
+checkpoint kept) left them, so a resumed run logs what an uninterrupted
+one does. The body frame comes from Z.frame (tentacle.hydra.build), the apex from
 Z.apex; P holds the settings of observe.params(). ]]
 function observe.context(P, Z, out, keep)
   local paths = {out .. "/events.csv", out .. "/defects.csv", out .. "/tubes.csv"}
@@ -405,7 +407,7 @@ function observe.context(P, Z, out, keep)
   local st = {id = 1, tube = 1, group = 1}
   if keep then
     st = continue_logs(out, csv.read(paths[1]), csv.read(paths[2]),
-                       csv.read(paths[3]))
+                       csv.read(paths[3]), keep.series)
   end
   local ctx = {P = P, Z = Z, log = logs[1], logs = logs, ref = Z and Z.frame or nil,
                defects = observe.tracker{match = P.track_match, group = P.track_group,

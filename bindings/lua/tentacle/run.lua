@@ -1,28 +1,32 @@
 --[[
-run.lua: the run driver every protocol shares (require "tentacle.run").
+run.lua: the run driver every protocol shares (require "tentacle.run"):
+the stage loop and resume; the outputs are writers
+(bindings/lua/tentacle/writers/, one file each).
 
   run.params() -> the declarations every run has (frame_every,
       frame_format, checkpoint_every, checkpoint_seconds, stop_after,
       picture_size, picture_view, and the observables' settings of
       tentacle.observe); a protocol appends them to its own
-  run.run(sim, P [, Z] [, {stages =, hooks =, quiet =, on_sample =,
-      summary =, c_ref =}]) -> result
+  run.run(sim, {params =, out =, stages =, writers =, hooks =, quiet =,
+      on_sample =, summary =, c_ref =}) -> result
       the stages (default: equilibrate with the activity off, then the
-      production run with it on) and the whole run directory: series.csv,
-      frames/ and run.pvd, checkpoint.tt (and resume=DIR), summary.json,
-      final.png, the progress line
+      production run with it on), resume, and the writers (default
+      run.standard_writers(P): series.csv, frames/ and run.pvd,
+      checkpoint.tt, the progress line, summary.json and final.png)
+  run.standard_writers(P) -> the default writers, in order
   run.sample(sim, stage, c_ref [, ctx]) -> one row of run.COLUMNS
       (with ctx, an observe.context, the observables' columns too)
+  run.state_row(sim, stage) -> the row's columns of the sim's state
   run.analyse(sim, c_ref) -> charged defects, tubes, total charge
   run.series(path, columns [, keep]) -> a CSV writer (tentacle.series)
   run.read_series(path) -> the rows of a series.csv
   run.fmt_time(seconds) -> "1h02m", "3m05s", "42s" (progress lines)
 
-P is the table tentacle.params returned; the driver reads P.out,
-P.equilibrate and P.sweeps (the default stages), P.sample_every, P.quiet,
-the run.params() settings and, for the tube detector's curvature, P.c_perp
-when it is positive (opts.c_ref instead when given). Z, when given, is the
-body plan of tentacle.hydra (the observables' body frame and apex).
+P is the table tentacle.params returned; the loop reads P.out,
+P.equilibrate and P.sweeps (the default stages), P.sample_every,
+P.stop_after, P.quiet and, for the tube detector's curvature, P.c_perp
+when it is positive (opts.c_ref instead when given); the writers read
+the run.params() settings.
 ]]
 local tentacle = require "tentacle"
 local observe = require "tentacle.observe"
@@ -56,10 +60,22 @@ function run.analyse(sim, c_ref)
   return defects, tubes, total
 end
 
+-- the columns of the sim's state (energies, activity, acceptance, area,
+-- volume): a row of run.COLUMNS without tubes, defects, charge and the
+-- observables'
+function run.state_row(sim, stage)
+  local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
+  return {sweep = sim:sweeps(), stage = stage, e_bend = e.bend, e_par = e.par,
+          e_perp = e.perp, e_ll = e.ll, e_volume = e.volume, e_pressure = e.pressure,
+          e_total = e.total, nplus = act and act.nplus or 0,
+          fraction = act and act.fraction or 0, A = act and act.A or 0,
+          acc_shift = a.shift, acc_rotate = a.rotate, acc_flip = a.flip,
+          area = sim:area(), volume = sim:volume()}
+end
+
 -- one row of the standard columns; c_ref as for run.analyse; with ctx
 -- (observe.context) also the observables' columns, and ctx logs events
 function run.sample(sim, stage, c_ref, ctx)
-  local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
   local defects, tubes, charge, cols
   if ctx then
     local r
@@ -69,13 +85,8 @@ function run.sample(sim, stage, c_ref, ctx)
   else
     defects, tubes, charge = run.analyse(sim, c_ref)
   end
-  local row = {sweep = sim:sweeps(), stage = stage, e_bend = e.bend, e_par = e.par,
-               e_perp = e.perp, e_ll = e.ll, e_volume = e.volume, e_pressure = e.pressure,
-               e_total = e.total, nplus = act and act.nplus or 0,
-               fraction = act and act.fraction or 0, A = act and act.A or 0,
-               acc_shift = a.shift, acc_rotate = a.rotate, acc_flip = a.flip,
-               area = sim:area(), volume = sim:volume(), tubes = tubes and #tubes,
-               defects = defects and #defects, charge = charge}
+  local row = run.state_row(sim, stage)
+  row.tubes, row.defects, row.charge = tubes and #tubes, defects and #defects, charge
   for k, v in pairs(cols or {}) do row[k] = v end
   return row
 end
@@ -192,44 +203,100 @@ function run.fmt_time(t)
   return string.format("%ds", t)
 end
 
---[[ run.run(sim, P [, Z] [, opts]) -> result. The stages (opts.stages, a
-list of {name, sweeps, activity}; default 'equilibrate' (P.equilibrate
-sweeps, activity off) then 'grow' (P.sweeps, activity on when there is
-one)) with the full run directory in P.out:
+--[[ run.standard_writers(P) -> the writers of every run, in order:
+series, frames, checkpoint, progress and summary (tentacle.writers.*).
+The order is the order of their calls: a writer's sample sees the columns
+the writers before it set, and the summary writer, last, sees the
+others' entries (tentacle.hydra puts the observe writer first). ]]
+function run.standard_writers(P)
+  local list = {}
+  for _, name in ipairs{"series", "frames", "checkpoint", "progress", "summary"} do
+    list[#list + 1] = require("tentacle.writers." .. name)(P)
+  end
+  return list
+end
 
-  series.csv       a row every P.sample_every sweeps of a stage
-  events.csv       the defect and tube events between those samples,
-  defects.csv      each sample's tracked defects, each sample's tubes
-  tubes.csv        (tentacle.observe; docs/observables.md)
-  frames/*.vtu     frames at the start, every P.frame_every sweeps of a
-  run.pvd          stage and at each stage end; the collection by sweep
-  checkpoint.tt    every P.checkpoint_every sweeps of a stage, every
-                   P.checkpoint_seconds, on SIGINT/SIGTERM, after
-                   P.stop_after sweeps of the run, and at the end
-  summary.json     at the end of the invocation
-  final.png        the final surface (activity colours)
+-- a writer's hooks in the stage: its own hook (every or seconds, fn)
+-- and its hooks list
+local function writer_hooks(w, into)
+  if w.fn then into[#into + 1] = {every = w.every, seconds = w.seconds, fn = w.fn} end
+  for _, h in ipairs(w.hooks or {}) do into[#into + 1] = h end
+end
 
-With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by the
-script, is replaced by the checkpoint in P.out (required when P.out is
+-- each writer's function name(...) in order; a false return or a
+-- second value (nil, message) fails the run
+local function each(writers, name, R, ...)
+  for _, w in ipairs(writers) do
+    if w[name] then
+      local ok, err = w[name](...)
+      if ok == nil and err then R.fail(err) end
+    end
+  end
+end
+
+--[[ run.run(sim, opts) -> result. opts: params (P, the table
+tentacle.params returned), out (default P.out), stages (a list of {name,
+sweeps, activity}; default 'equilibrate' (P.equilibrate sweeps, activity
+off) then 'grow' (P.sweeps, activity on when there is one)), writers
+(default run.standard_writers(P)), hooks ({every =, fn = fn(sim, k)} or
+{seconds =, fn =}, in every stage before the writers'), on_sample(row)
+(every series row), summary(summary, sim) (may add to summary.json),
+quiet, c_ref (the tube detector's curvature: default P.c_perp when
+positive, else 1). The loop reads P.sample_every, P.stop_after and
+P.quiet. With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by
+the script, is replaced by the checkpoint in out (required when out is
 DIR, optional in a sub-directory of it: a missing one starts afresh), the
 completed stages are skipped and the current one continues where the
-checkpoint left it; series.csv keeps its rows up to the checkpoint. A
-progress line goes to stderr unless P.quiet. opts.hooks ({every =, fn =
-fn(sim, k)} or {seconds =, fn =}) run in every stage before the run's
-own (frames, checkpoints); opts.on_sample(row) sees every row;
-opts.summary(summary, sim) may add to summary.json.
+checkpoint left it; each writer gets its checkpoint entry back.
+
+A writer is a table of optional fields, called in the order of the list:
+  key, state()           its checkpoint entry: state() (an integer, a
+                         float, a string or a list of integers) is saved
+                         under key (a name; not blob, stage, k, wall,
+                         cpu, sweeps, id_*, nor another writer's) at
+                         each checkpoint
+  every | seconds, fn    a hook of sim:run in every stage (fn(sim, k), k
+  hooks                  the stage's sweeps; false ends the stage); hooks,
+                         a list of more (read at each stage start)
+  open(R)                before the stages (R below; R.saved[key] its
+                         entry when resumed)
+  start(sim)             a fresh run, before the first sweep
+  stage_start(sim, st)   st = {index, name, sweeps, activity, start, upto}
+  sample(sim, row)       every P.sample_every sweeps of a stage: add to the
+                         row or write it
+  stage_done(sim, k)     sim:run returned (k the stage's sweeps reached)
+  stage_end(sim, i)      stage i is complete
+  finish(sim)            the invocation's sweeps are over
+  close(sim, summary)    at the end; may add entries to summary
+A function returning false, or nil and a message, fails the run: no
+output after it, a summary saying so, an error at the end. R: sim, out,
+params, stages, resumed, saved, pos ({stage, k, wall, cpu}: where the run
+stands), stage (the current st), c_ref, quiet, opts, info
+(tentacle.run_info()), last_row, last_checkpoint, failure, fail(msg) ->
+false, blob([k]) -> the checkpoint's blob now (the position, time
+counted, and every writer's entry; k the stage's sweeps), interrupted,
+stopped, sweeps0, clock0, summary (after the summary writer).
 result: {sweeps (this invocation), total (sim:sweeps()), complete,
 interrupted, stopped, seconds (wall, this invocation), summary}. ]]
-function run.run(sim, P, Z, opts)
-  opts = opts or {}
+function run.run(sim, opts)
+  local P = opts.params or {}
   local inv0 = tentacle.clock()
   local wall0, cpu0 = inv0, os.clock()
-  local out = P.out
+  local out = opts.out or P.out
   local ckpt = out .. "/checkpoint.tt"
   local stages = opts.stages or {
     {name = "equilibrate", sweeps = P.equilibrate, activity = false},
     {name = "grow", sweeps = P.sweeps, activity = sim:activity_info() ~= nil},
   }
+  local writers = opts.writers or run.standard_writers(P)
+  local taken = {blob = true, stage = true, k = true, wall = true, cpu = true, sweeps = true}
+  for i, w in ipairs(writers) do
+    if w.key and (taken[w.key] or not w.key:match("^[%a_][%w_]*$") or w.key:sub(1, 3) == "id_") then
+      error(string.format("tentacle.run: writer %d: checkpoint key '%s' is taken or not a name",
+                          i, w.key), 2)
+    end
+    if w.key then taken[w.key] = true end
+  end
   local sweeps_list = {}
   for i, st in ipairs(stages) do sweeps_list[i] = st.sweeps end
 
@@ -296,78 +363,35 @@ function run.run(sim, P, Z, opts)
     end
     -- the sweeps are done but an output after them failed: finish those
   end
-  local sweeps0 = sim:sweeps()
 
-  -- the first failed output (a full disk, an unwritable file) or bad
-  -- energy ends the stage (a callback returning false) and the run: no
-  -- checkpoint after it, a summary saying so, an error at the end
-  local failure
-  local function fail(msg)
-    failure = failure or msg
+  -- the run as its writers see it; the first failed output (a full disk,
+  -- an unwritable file) or bad energy ends the stage (a callback
+  -- returning false) and the run: no checkpoint after it, a summary
+  -- saying so, an error at the end
+  local R = {sim = sim, out = out, params = P, stages = stages, resumed = resumed,
+             saved = resumed and pos or {}, pos = pos, opts = opts, info = info,
+             quiet = P.quiet or opts.quiet, interrupted = false, stopped = false,
+             sweeps0 = sim:sweeps(), clock0 = inv0,
+             c_ref = opts.c_ref or (P.c_perp or 0) > 0 and P.c_perp or 1}
+  function R.fail(msg)
+    R.failure = R.failure or msg
     return false
   end
-  local last_ckpt  -- sweep of the last checkpoint written (this invocation or the one resumed)
-  if resumed then last_ckpt = sim:sweeps() end
-
-  if P.frame_every > 0 then
-    local ok, err = tentacle.mkdir(out .. "/frames")
-    if not ok then error(out .. "/frames: " .. tostring(err), 0) end
-  end
-  local series = run.series(out .. "/series.csv", run.COLUMNS, resumed and pos.rows or nil)
-  local ctx = observe.context(P, Z, out, resumed and pos.obs or nil)
-
-  -- frames and the collection
-  local frame_names, frame_times = {}, {}
-  local function write_pvd()
-    local ok, err = tentacle.write_pvd(out .. "/run.pvd", frame_names, frame_times)
-    if not ok then return fail(err) end
-    return true
-  end
-  local function list_frame(sweep)
-    frame_names[#frame_names + 1] = string.format("frames/frame_%08d.vtu", sweep)
-    frame_times[#frame_times + 1] = sweep
-  end
-  for _, sw in ipairs(pos.frames) do list_frame(sw) end
-  local function frame(s)
-    if P.frame_every == 0 or failure then return not failure end
-    local sw = s:sweeps()
-    if pos.frames[#pos.frames] == sw then return true end
-    local name = string.format("frames/frame_%08d.vtu", sw)
-    local ok, err = s:write_vtu(out .. "/" .. name, {ascii = P.frame_format == "ascii"})
-    if not ok then return fail(err) end
-    pos.frames[#pos.frames + 1] = sw
-    list_frame(sw)
-    return write_pvd()
-  end
-  if resumed and (P.frame_every > 0 or #frame_names > 0) then write_pvd() end
-
-  -- checkpoints
-  local function checkpoint(s)
-    if failure then return false end
-    pos.rows = series.rows
-    pos.obs = ctx:rows()
+  function R.blob(k)
+    if k then pos.k = k end
+    for _, w in ipairs(writers) do
+      if w.key and w.state then pos[w.key] = w.state() end
+    end
     pos.wall = pos.wall + (tentacle.clock() - wall0)
     pos.cpu = pos.cpu + (os.clock() - cpu0)
     wall0, cpu0 = tentacle.clock(), os.clock()
-    local ok, err = s:checkpoint(ckpt, encode_position(pos))
-    if not ok then return fail(err) end
-    last_ckpt = s:sweeps()
-    return true
+    return encode_position(pos)
   end
+  for _, w in ipairs(writers) do if w.open then w.open(R) end end
 
-  -- progress
-  local quiet = P.quiet or opts.quiet
-  local tty = tentacle.isatty()
-  local last_row
-
-  local c_ref = opts.c_ref or (P.c_perp or 0) > 0 and P.c_perp or 1
   local total_run, before = 0, {}
   for i, st in ipairs(stages) do before[i] = total_run; total_run = total_run + st.sweeps end
-  local interrupted, stopped = false, false
-  if not resumed then
-    frame(sim)
-    checkpoint(sim)  -- a kill from the first sweep on can be resumed
-  end
+  if not resumed then each(writers, "start", R, sim) end  -- a kill from the first sweep on can be resumed
 
   for i = pos.stage, #stages do
     local st = stages[i]
@@ -377,155 +401,70 @@ function run.run(sim, P, Z, opts)
     if P.stop_after and P.stop_after > 0 then
       upto = math.max(start, math.min(st.sweeps, P.stop_after - before[i]))
     end
+    R.stage = {index = i, name = st.name, sweeps = st.sweeps, activity = st.activity,
+               start = start, upto = upto}
+    each(writers, "stage_start", R, sim, R.stage)
     local hooks = {}
     for _, h in ipairs(opts.hooks or {}) do hooks[#hooks + 1] = h end
-    if P.frame_every > 0 then hooks[#hooks + 1] = {every = P.frame_every, fn = frame} end
-    if P.checkpoint_every > 0 then
-      hooks[#hooks + 1] = {every = P.checkpoint_every, fn = function(s, k)
-        pos.k = k
-        return checkpoint(s)
-      end}
-    end
-    if P.checkpoint_seconds > 0 then
-      hooks[#hooks + 1] = {seconds = P.checkpoint_seconds, fn = function(s, k)
-        pos.k = k
-        return checkpoint(s)
-      end}
-    end
-    local t_stage, k_stage = tentacle.clock(), start
-    local function progress(s, k, final)
-      local dt = tentacle.clock() - t_stage
-      local rate = dt > 0 and (k - k_stage) / dt or 0
-      local act = s:activity_info()
-      local line = string.format("%-11s %9d / %d sweeps  %7.1f sweeps/s  ETA %-7s  N+ %d",
-        st.name, k, st.sweeps, rate, rate > 0 and run.fmt_time((st.sweeps - k) / rate) or "?",
-        act and act.nplus or 0)
-      if last_row and last_row.tubes then line = line .. string.format("  tubes %d", last_row.tubes) end
-      if tty then
-        io.stderr:write("\r", line, "\27[K", final and "\n" or "")
-      else
-        io.stderr:write(line, "\n")
-      end
-      io.stderr:flush()
-    end
-    if not quiet and upto > start then
-      if tty then
-        hooks[#hooks + 1] = {seconds = 0.5, fn = function(s, k) progress(s, k) end}
-      else
-        local step = math.max(1, -(-st.sweeps // 10))
-        hooks[#hooks + 1] = {every = step, fn = function(s, k) if k < st.sweeps then progress(s, k) end end}
-      end
-    end
+    for _, w in ipairs(writers) do writer_hooks(w, hooks) end
     local k, intr = start, false
-    if failure then break end
+    if R.failure then break end
     if upto > start then
       k, intr = sim:run{
         sweeps = upto, start = start, activity = st.activity, hooks = hooks,
         every = P.sample_every,
         sample = function(s)
-          if failure then return false end
+          if R.failure then return false end
           local e_bad = energy_problem(s)
-          if e_bad then return fail(e_bad) end
-          local row = run.sample(s, st.name, c_ref, ctx)
+          if e_bad then return R.fail(e_bad) end
+          local row = {}
+          for _, w in ipairs(writers) do
+            if w.sample then
+              local ok, err = w.sample(s, row)
+              if ok == false or (ok == nil and err) then return R.fail(err or "a writer failed") end
+            end
+          end
           if opts.on_sample then opts.on_sample(row) end
-          local ok, err = series:try_row(row)
-          if not ok then return fail(err) end
-          last_row = row
+          R.last_row = row
         end}
+      each(writers, "stage_done", R, sim, k)
     end
-    if not quiet and upto > start then progress(sim, k, true) end
     pos.k = k
-    if failure then break end
-    if intr then interrupted = true break end
-    if k < st.sweeps then stopped = true break end
-    frame(sim)  -- the end of the stage
+    if R.failure then break end
+    if intr then R.interrupted = true break end
+    if k < st.sweeps then R.stopped = true break end
     pos.stage, pos.k = i + 1, 0
-    if i < #stages then checkpoint(sim) end  -- (the last one comes below)
+    each(writers, "stage_end", R, sim, i)
   end
-  if not interrupted and not stopped and not failure then pos.stage, pos.k = #stages + 1, 0 end
-  checkpoint(sim)
-  local closed, close_err = series:try_close()
-  if not closed then fail(close_err) end
-  ctx:close()
+  if not R.interrupted and not R.stopped and not R.failure then pos.stage, pos.k = #stages + 1, 0 end
+  each(writers, "finish", R, sim)
+  local summary = {}
+  each(writers, "close", R, sim, summary)
 
-  -- the summary and the picture
-  local wall = pos.wall  -- every invocation's, this one included (checkpoint added it)
-  local done = sim:sweeps() - sweeps0
-  local seconds = tentacle.clock() - inv0
-  local e, a, act = sim:energy(), sim:acceptance(), sim:activity_info()
-  local summary = {
-    protocol = info and info.protocol or "?", version = tentacle.version,
-    complete = pos.stage > #stages and not failure, interrupted = interrupted, stopped = stopped,
-    failed = failure, last_checkpoint = last_ckpt,
-    sweeps = sim:sweeps(), stage = pos.stage <= #stages and stages[pos.stage].name or nil,
-    stage_sweep = pos.stage <= #stages and pos.k or nil,
-    energy = e, acceptance = {shift = a.shift, rotate = a.rotate, flip = a.flip},
-    area = sim:area(), volume = sim:volume(),
-    activity = act and {nplus = act.nplus, n = act.n, fraction = act.fraction, A = act.A,
-                        target = act.n0plus} or nil,
-    wall_seconds = wall, cpu_seconds = pos.cpu,
-    sweeps_per_second = seconds > 0 and done / seconds or 0,
-    invocation = {sweeps = done, wall_seconds = seconds, resumed = resumed},
-    frames = #pos.frames, series_rows = series.rows,
-  }
-  local defects, tubes, charge = run.analyse(sim, c_ref)
-  if defects then
-    -- lists even when empty (written [] rather than {})
-    summary.defects = setmetatable({}, {__json = "array"})
-    summary.tubes = setmetatable({}, {__json = "array"})
-    summary.total_charge = charge
-    for i, d in ipairs(defects) do
-      summary.defects[i] = {charge = d.charge, faces = d.nfaces, position = d.x}
-    end
-    for i, t in ipairs(tubes) do
-      summary.tubes[i] = {length = t.length, radius = t.radius, radius_c1 = t.radius_c1,
-                          vertices = t.nv, tip = t.tip, base = t.base,
-                          tip_charge = t.tip_charge, base_charge = t.base_charge,
-                          parent = t.parent}
-    end
-    summary.tube_c_ref = c_ref
-  end
-  summary.observables = observe.summary(ctx, sim, c_ref, out)
-  if opts.summary then opts.summary(summary, sim) end
-  -- the picture and the record first: a summary saying complete is the
-  -- last thing a run writes
-  if not failure and tentacle.render_available then
-    local ok, err = sim:render(out .. "/final.png", {color = "activity",
-                                                     width = P.picture_size or 800,
-                                                     height = P.picture_size or 800,
-                                                     view = P.picture_view or "front"})
-    if not ok then fail(err) end
-  end
-  if not failure then
-    local ok, err = pcall(tentacle.record, {sweeps_done = sim:sweeps(), interrupted = interrupted,
-                                            wall_seconds = wall, cpu_seconds = pos.cpu})
-    if not ok then fail(tostring(err)) end
-  end
-  summary.complete = pos.stage > #stages and not failure
-  summary.failed = failure
-  local ok, err = tentacle.write_json(out .. "/summary.json", summary)
-  if failure then
+  local done = sim:sweeps() - R.sweeps0
+  if R.failure then
     -- the run stops here with the reason, what is valid and what to do
     local advice
-    if last_ckpt then
+    if R.last_checkpoint then
       advice = string.format("the last checkpoint (sweep %d) in %s is valid: fix the cause " ..
-                             "(free disk space) and continue with resume=%s", last_ckpt, out, out)
+                             "(free disk space) and continue with resume=%s", R.last_checkpoint,
+                             out, out)
     else
       advice = "no checkpoint was written: fix the cause and start again with overwrite=1"
     end
-    pcall(tentacle.record, {sweeps_done = sim:sweeps(), interrupted = interrupted,
-                            failed = failure})
-    tentacle.fatal("tentacle.run: the run stopped: " .. failure .. "; " .. advice ..
-          (ok and "" or "; summary.json not written either: " .. tostring(err)))
+    pcall(tentacle.record, {sweeps_done = sim:sweeps(), interrupted = R.interrupted,
+                            failed = R.failure})
+    tentacle.fatal("tentacle.run: the run stopped: " .. R.failure .. "; " .. advice ..
+                   (R.failure_note or ""))
   end
-  if not ok then tentacle.fatal(err) end
-  if interrupted and info and not info.host then
+  if R.interrupted and info and not info.host then
     -- stock lua5.4 has no host to exit 130 after an interrupted run
     io.stderr:write(out .. ": interrupted; outputs finished\n")
     os.exit(130, true)
   end
-  return result{sweeps = done, interrupted = interrupted, stopped = stopped,
-                complete = pos.stage > #stages, seconds = seconds, summary = summary}
+  return result{sweeps = done, interrupted = R.interrupted, stopped = R.stopped,
+                complete = pos.stage > #stages, seconds = tentacle.clock() - inv0,
+                summary = R.summary}
 end
 
 return run
