@@ -215,7 +215,9 @@ static const char *resume_protocol(const char *dir, char *buf, size_t n) {
   lua_pushfstring(L, "%s/params.json", dir);
   const char *found = NULL;
   if (lua_pcall(L, 1, 2, 0) != LUA_OK || !lua_istable(L, -2)) {
-    fprintf(stderr, "%s: cannot resume from '%s': %s\n", progname, dir, lua_tostring(L, -1));
+    const char *why = lua_tostring(L, -1);
+    fprintf(stderr, "%s: cannot resume from '%s': %s\n", progname, dir,
+            why ? why : "its params.json does not hold a JSON object");
   } else {
     struct stat st;
     lua_getfield(L, -2, "file");
