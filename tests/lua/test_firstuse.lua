@@ -57,6 +57,10 @@ describe("first use", function()
     assert.is_truthy(out:find("cannot resume from '" .. dir .. "': its protocol mine " ..
                               "(mine.lua) is neither a file here nor installed", 1,
                               true), out)
+    os.execute("mkdir -p '" .. tmp .. "/number' && echo 5 > '" .. tmp .. "/number/params.json'")
+    rc, out = tspec.sh(H .. " run resume=" .. tmp .. "/number")
+    assert.are.equal(1, rc, out)
+    assert.is_truthy(out:find("its params.json does not hold a JSON object", 1, true), out)
     rc, out = tspec.sh(H .. " run resume=" .. tmp .. "/none")
     assert.are.equal(1, rc, out)
     assert.is_truthy(out:find("cannot resume from '" .. tmp .. "/none': " .. tmp ..
