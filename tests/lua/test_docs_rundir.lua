@@ -4,8 +4,8 @@
 -- write, the columns of the CSV logs and of series.csv are the files'
 -- headers, its summary.json table names every key (and the fields of
 -- every object) the summaries hold and none they do not, and its frames
--- table names every array of a frame. The runs: overexpress (directors,
--- an activity, a tube at n = 300 within 1000 sweeps), vesicle (no
+-- table names every array of a frame. The runs: overexpress (a hydra
+-- protocol: directors, an activity, a tube at n = 300 in 1000 sweeps), vesicle (no
 -- directors), a vesicle stopped by stop_after (stage, stage_sweep) and
 -- one whose frame cannot be written (failed).
 local tspec = require "tentacle.spec"
@@ -77,7 +77,7 @@ describe("docs/run-directory.md", function()
   local small = " sample_every=50 frame_every=50 picture_size=32 quiet=1"
   local runs = {
     hydra = {args = "overexpress n=300 equilibrate=0 sweeps=1000 sample_every=100 " ..
-                    "frame_every=500 picture_size=32 quiet=1", directors = true},
+                    "frame_every=500 picture_size=32 quiet=1", hydra = true},
     vesicle = {args = "vesicle nu=4 sweeps=100" .. small},
     stopped = {args = "vesicle nu=4 sweeps=100 stop_after=50" .. small},
     failed = {args = "vesicle nu=4 sweeps=100" .. small, status = 1,
@@ -102,14 +102,14 @@ describe("docs/run-directory.md", function()
       local matched = {}
       for _, row in ipairs(rows) do
         local file, by = ticked(row[1])[1], row[2]
-        assert.is_truthy(by == "every run" or by == "with directors",
-                         file .. ": 'written by' is 'every run' or 'with directors', not " .. by)
+        assert.is_truthy(by == "every run" or by == "hydra protocols",
+                         file .. ": 'written by' is 'every run' or 'hydra protocols', not " .. by)
         local pat = "^" .. file:gsub("[%.%-]", "%%%0"):gsub("NNNNNNNN", ("%%d"):rep(8)) .. "$"
         local n = 0
         for _, f in ipairs(files) do
           if f:find(pat) then n, matched[f] = n + 1, true end
         end
-        local expect = by == "every run" or r.directors
+        local expect = by == "every run" or r.hydra
         if file == "final.png" and not tentacle.render_available then expect = false end
         if expect then
           assert.is_true(n > 0, name .. " run: the table names " .. file .. ", not written")
