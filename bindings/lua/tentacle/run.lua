@@ -8,7 +8,8 @@ the stage loop and resume; the outputs are writers
       picture_size, picture_view, and the observables' settings of
       tentacle.observe); a protocol appends them to its own
   run.run(sim, {params =, out =, stages =, writers =, hooks =, quiet =,
-      on_sample =, summary =, c_ref =}) -> result
+      on_sample =, summary =, on_stage_start =, on_stage_end =, state =,
+      c_ref =}) -> result
       the stages (default: equilibrate with the activity off, then the
       production run with it on), resume, and the writers (default
       run.standard_writers(P): series.csv, frames/ and run.pvd,
@@ -144,8 +145,8 @@ end
 local function decode_position(blob, path)
   local pos = {}
   for k, v in blob:gmatch("([%w_]+) ([^\n]*)\n") do
-    if k:sub(1, 3) == "id_" then
-      pos[k] = v  -- the run's identity: compared as text
+    if k:sub(1, 3) == "id_" or k:sub(1, 6) == "state_" then
+      pos[k] = v  -- the run's identity, opts.state's entries: kept as text
     elseif v:sub(1, 1) == "[" then
       local t = {}
       for x in v:gmatch("%-?%d+") do t[#t + 1] = math.tointeger(tonumber(x)) end
@@ -158,6 +159,51 @@ local function decode_position(blob, path)
     error(path .. ": the checkpoint does not hold a position of this run helper", 0)
   end
   return pos
+end
+
+-- opts.state, the protocol's table kept in the checkpoint, as the blob's
+-- state_<name> entries: a type letter and the value (b1, b0, i42,
+-- f0.5, finf, sabc)
+local function encode_state(S, pos)
+  for k in pairs(pos) do
+    if k:sub(1, 6) == "state_" then pos[k] = nil end
+  end
+  for k, v in pairs(S) do
+    if type(k) ~= "string" or not k:match("^[%w_]+$") then
+      error("tentacle.run: opts.state: key " .. tostring(k) .. " is not a name", 0)
+    end
+    local text
+    if type(v) == "boolean" then text = v and "b1" or "b0"
+    elseif math.type(v) == "integer" then text = string.format("i%d", v)
+    elseif math.type(v) == "float" then
+      text = v ~= v and "fnan" or v == math.huge and "finf" or v == -math.huge and "f-inf" or
+             string.format("f%.17g", v)
+    elseif type(v) == "string" and not v:find("\n") then text = "s" .. v
+    else
+      error(string.format("tentacle.run: opts.state.%s: a boolean, number or one-line string " ..
+                          "expected, got %s", k, type(v)), 0)
+    end
+    pos["state_" .. k] = text
+  end
+end
+
+-- the checkpoint's state_ entries back into S (which becomes exactly the
+-- table the checkpoint kept)
+local function decode_state(pos, S)
+  for k in pairs(S) do S[k] = nil end
+  for k, text in pairs(pos) do
+    if k:sub(1, 6) == "state_" then
+      local t, v = text:sub(1, 1), text:sub(2)
+      local x
+      if t == "b" then x = v == "1"
+      elseif t == "i" then x = math.tointeger(tonumber(v))
+      elseif t == "f" then
+        x = v == "nan" and 0 / 0 or v == "inf" and math.huge or v == "-inf" and -math.huge or
+            tonumber(v) + 0.0
+      elseif t == "s" then x = v end
+      S[k:sub(7)] = x
+    end
+  end
 end
 
 -- the identity of the run (tentacle.run_info().identity: the protocol and
@@ -241,8 +287,15 @@ off) then 'grow' (P.sweeps, activity on when there is one)), writers
 (default run.standard_writers(P)), hooks ({every =, fn = fn(sim, k)} or
 {seconds =, fn =}, in every stage before the writers'), on_sample(row)
 (every series row), summary(summary, sim) (may add to summary.json),
-quiet, c_ref (the tube detector's curvature: default P.c_perp when
-positive, else 1). The loop reads P.sample_every, P.stop_after and
+on_stage_start(sim, st) (a stage begins at its sweep 0, before its
+first sweep; not when a resumed run continues it: what it did to the sim
+is in the checkpoint), on_stage_end(sim, st) (a stage is complete, after
+its last frame and before the checkpoint that passes to the next one),
+state (a table of the protocol's own: string keys, booleans, numbers or
+one-line strings; kept in every checkpoint and, on resume=, filled back
+in place with what the checkpoint kept before anything runs, so a
+hook's flags survive), quiet, c_ref (the tube detector's curvature:
+default P.c_perp when positive, else 1). The loop reads P.sample_every, P.stop_after and
 P.quiet. With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by
 the script, is replaced by the checkpoint in out (required when out is
 DIR, optional in a sub-directory of it: a missing one starts afresh), the
@@ -253,8 +306,8 @@ A writer is a table of optional fields, called in the order of the list:
   key, state()           its checkpoint entry: state() (an integer, a
                          float, a string or a list of integers) is saved
                          under key (a name; not blob, stage, k, wall,
-                         cpu, sweeps, id_*, nor another writer's) at
-                         each checkpoint
+                         cpu, sweeps, started, id_*, state_*, nor
+                         another writer's) at each checkpoint
   every | seconds, fn    a hook of sim:run in every stage (fn(sim, k), k
   hooks                  the stage's sweeps; false ends the stage); hooks,
                          a list of more (read at each stage start)
@@ -265,7 +318,8 @@ A writer is a table of optional fields, called in the order of the list:
   sample(sim, row)       every P.sample_every sweeps of a stage: add to the
                          row or write it
   stage_done(sim, k)     sim:run returned (k the stage's sweeps reached)
-  stage_end(sim, i)      stage i is complete
+  stage_end(sim, i)      stage i is complete (before opts.on_stage_end)
+  after_stage(sim, i)    stage i is complete, its on_stage_end done
   finish(sim)            the invocation's sweeps are over
   close(sim, summary)    at the end; may add entries to summary
 A function returning false, or nil and a message, fails the run: no
@@ -289,9 +343,11 @@ function run.run(sim, opts)
     {name = "grow", sweeps = P.sweeps, activity = sim:activity_info() ~= nil},
   }
   local writers = opts.writers or run.standard_writers(P)
-  local taken = {blob = true, stage = true, k = true, wall = true, cpu = true, sweeps = true}
+  local taken = {blob = true, stage = true, k = true, wall = true, cpu = true, sweeps = true,
+                 started = true}
   for i, w in ipairs(writers) do
-    if w.key and (taken[w.key] or not w.key:match("^[%a_][%w_]*$") or w.key:sub(1, 3) == "id_") then
+    if w.key and (taken[w.key] or not w.key:match("^[%a_][%w_]*$") or w.key:sub(1, 3) == "id_" or
+                  w.key:sub(1, 6) == "state_") then
       error(string.format("tentacle.run: writer %d: checkpoint key '%s' is taken or not a name",
                           i, w.key), 2)
     end
@@ -379,6 +435,7 @@ function run.run(sim, opts)
   end
   function R.blob(k)
     if k then pos.k = k end
+    if opts.state then encode_state(opts.state, pos) end
     for _, w in ipairs(writers) do
       if w.key and w.state then pos[w.key] = w.state() end
     end
@@ -387,6 +444,7 @@ function run.run(sim, opts)
     wall0, cpu0 = tentacle.clock(), os.clock()
     return encode_position(pos)
   end
+  if resumed and opts.state then decode_state(pos, opts.state) end
   for _, w in ipairs(writers) do if w.open then w.open(R) end end
 
   local total_run, before = 0, {}
@@ -403,6 +461,12 @@ function run.run(sim, opts)
     end
     R.stage = {index = i, name = st.name, sweeps = st.sweeps, activity = st.activity,
                start = start, upto = upto}
+    -- on_stage_start once per stage: pos.started, in the checkpoints,
+    -- says the stage's has run (a run stopped before its first sweep)
+    if opts.on_stage_start then
+      if start == 0 and pos.started ~= i then opts.on_stage_start(sim, R.stage) end
+      pos.started = i
+    end
     each(writers, "stage_start", R, sim, R.stage)
     local hooks = {}
     for _, h in ipairs(opts.hooks or {}) do hooks[#hooks + 1] = h end
@@ -433,8 +497,10 @@ function run.run(sim, opts)
     if R.failure then break end
     if intr then R.interrupted = true break end
     if k < st.sweeps then R.stopped = true break end
-    pos.stage, pos.k = i + 1, 0
     each(writers, "stage_end", R, sim, i)
+    if opts.on_stage_end then opts.on_stage_end(sim, R.stage) end
+    pos.stage, pos.k = i + 1, 0
+    each(writers, "after_stage", R, sim, i)
   end
   if not R.interrupted and not R.stopped and not R.failure then pos.stage, pos.k = #stages + 1, 0 end
   each(writers, "finish", R, sim)

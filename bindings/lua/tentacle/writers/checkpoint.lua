@@ -26,7 +26,7 @@ return function(P)
     if run.resumed then R.last_checkpoint = run.sim:sweeps() end
   end
   w.start = save
-  function w.stage_end(s, i) if i < #R.stages then return save(s) end end
+  function w.after_stage(s, i) if i < #R.stages then return save(s) end end
   if P.checkpoint_every > 0 then w.hooks[#w.hooks + 1] = {every = P.checkpoint_every, fn = save} end
   if P.checkpoint_seconds > 0 then
     w.hooks[#w.hooks + 1] = {seconds = P.checkpoint_seconds, fn = save}
