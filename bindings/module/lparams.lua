@@ -19,6 +19,7 @@ local type, tostring, tonumber, ipairs, pairs = type, tostring, tonumber, ipairs
 
 local record_t    -- the run record (params.json), once declared
 local identity_t  -- the run's identity (run_info().identity)
+local more_t      -- the sweeps its extensions add to the last stage (run_info().more)
 
 local TYPES = {number = true, integer = true, string = true, boolean = true}
 
@@ -267,8 +268,15 @@ local function params_body(spec)
   local values = {}
   for _, d in ipairs(decls) do values[d.name] = d.default end
   local args = get_args()
-  local resume, overwrite
+  local resume, overwrite, more
   for _, a in ipairs(args) do
+    if a:sub(1, 5) == "more=" then
+      if more then raise("argument 'more' given twice") end
+      more = parse_value(a:sub(6), "integer")
+      if not more or more < 1 then
+        raise("argument 'more': a number of sweeps >= 1 expected, got '%s'", a:sub(6))
+      end
+    end
     if a:sub(1, 7) == "resume=" then
       if resume then raise("argument 'resume' given twice") end
       resume = a:sub(8)
@@ -284,6 +292,10 @@ local function params_body(spec)
   end
   if resume and overwrite == true then
     raise("overwrite=1 cannot be combined with resume=DIR (a resume continues the run in DIR)")
+  end
+  if more and not resume then
+    raise("more=K extends a run: give it with resume=DIR (more=K continues DIR's last stage " ..
+          "for K more sweeps)")
   end
   local old  -- the resumed run's params.json
   if resume then
@@ -318,27 +330,53 @@ local function params_body(spec)
     end
     values.out = resume
   end
+  -- the sweeps the resumed run's extensions added (params.json extended)
+  local extended, total_more = {}, 0
+  if resume and type(old.extended) == "table" then
+    for i, e in ipairs(old.extended) do
+      extended[i] = e
+      total_more = total_more + (math.tointeger(type(e) == "table" and e.more) or 0)
+    end
+  end
   local given = {}
   for _, a in ipairs(args) do
     local eq = a:find("=", 1, true)
     if not eq or eq == 1 then raise("argument '%s': expected name=value", a) end
-    if a:sub(1, 7) ~= "resume=" and a:sub(1, 10) ~= "overwrite=" then
+    if a:sub(1, 7) ~= "resume=" and a:sub(1, 10) ~= "overwrite=" and a:sub(1, 5) ~= "more=" then
       local name, text = a:sub(1, eq - 1), a:sub(eq + 1)
       local d = byname[name]
       if not d then
-        raise("unknown parameter '%s' (known: %s; and resume=DIR, overwrite=1)", name, names(decls))
+        raise("unknown parameter '%s' (known: %s; and resume=DIR, more=K, overwrite=1)", name,
+              names(decls))
       end
-      if resume and not d.runtime then
+      if resume and name == "sweeps" and d.type == "integer" then
+        -- sweeps= on a resume: the run's schedule made longer (an extension)
+        local v = parse_value(text, d.type)
+        local have = values.sweeps + total_more
+        if v == nil then raise("parameter 'sweeps': integer expected, got '%s'", text) end
+        if more then raise("give more=K or sweeps=N with resume=DIR, not both") end
+        if v < have then
+          raise("parameter 'sweeps': %d is fewer than the %d the run in %s has; a resume " ..
+                "cannot shorten a run", v, have, resume)
+        end
+        if v > have then more = v - have end
+      elseif resume and not d.runtime then
         raise("parameter '%s' cannot be given with resume=DIR: the run continues with the values " ..
               "in %s/params.json (only %s may be given)", name, resume,
               names(decls, function(x) return x.runtime end))
       end
       if given[name] then raise("parameter '%s' given twice", name) end
-      local v = parse_value(text, d.type)
-      if v == nil then raise("parameter '%s': %s expected, got '%s'", name, d.type, text) end
-      values[name] = check_range(d, v, name, "")
+      if not (resume and name == "sweeps" and d.type == "integer") then
+        local v = parse_value(text, d.type)
+        if v == nil then raise("parameter '%s': %s expected, got '%s'", name, d.type, text) end
+        values[name] = check_range(d, v, name, "")
+      end
       given[name] = true
     end
+  end
+  if more then
+    extended[#extended + 1] = {at = os.date("!%Y-%m-%dT%H:%M:%SZ"), more = more}
+    total_more = total_more + more
   end
 
   -- `tentacle check`: every value is checked; stop before anything is written
@@ -373,6 +411,7 @@ local function params_body(spec)
     local resumed = type(old.resumed) == "table" and old.resumed or {}
     resumed[rawlen(resumed) + 1] = {at = when, args = args}
     r.resumed, r.resume = resumed, resume
+    if #extended > 0 then r.extended = extended end
   else
     r.args, r.started = args, when
   end
@@ -382,7 +421,7 @@ local function params_body(spec)
                         description = d.doc}
   end
   r.derived = {}
-  identity_t, record_t = id, r
+  identity_t, record_t, more_t = id, r, total_more
   write_record()
   return values
 end
@@ -427,8 +466,9 @@ local function record(t)
 end
 
 --[[ tentacle.run_info() -> {protocol, file, version, seed, out, started,
-resume, identity, host} of the run declared by tentacle.params, or nil
-before it ]]
+resume, identity, more, host} of the run declared by tentacle.params, or
+nil before it; more: the sweeps the run's extensions (resume=DIR more=K,
+params.json's extended) add to its last stage ]]
 local function run_info()
   if not record_t then return nil end
   local info = {}
@@ -437,6 +477,7 @@ local function run_info()
   end
   info.identity = {}
   for k, v in pairs(identity_t) do info.identity[k] = v end
+  info.more = more_t
   local host = C.host()
   info.host = host ~= nil and host.mode ~= nil
   return info

@@ -300,7 +300,12 @@ P.quiet. With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by
 the script, is replaced by the checkpoint in out (required when out is
 DIR, optional in a sub-directory of it: a missing one starts afresh), the
 completed stages are skipped and the current one continues where the
-checkpoint left it; each writer gets its checkpoint entry back.
+checkpoint left it; each writer gets its checkpoint entry back. An
+extended run (resume=DIR more=K, or sweeps= larger than recorded:
+tentacle.run_info().more) has its last stage longer by the extensions,
+and a finished one continues it, as a run given the longer schedule from
+the start would (its frame at the old end, off the frame_every grid,
+removed; on_stage_end of the last stage runs again at the new end).
 
 A writer is a table of optional fields, called in the order of the list:
   key, state()           its checkpoint entry: state() (an integer, a
@@ -325,7 +330,8 @@ A writer is a table of optional fields, called in the order of the list:
 A function returning false, or nil and a message, fails the run: no
 output after it, a summary saying so, an error at the end. R: sim, out,
 params, stages, resumed, saved, pos ({stage, k, wall, cpu}: where the run
-stands), stage (the current st), c_ref, quiet, opts, info
+stands), extended_from (a finished run extended: the old length of its
+last stage), stage (the current st), c_ref, quiet, opts, info
 (tentacle.run_info()), last_row, last_checkpoint, failure, fail(msg) ->
 false, blob([k]) -> the checkpoint's blob now (the position, time
 counted, and every writer's entry; k the stage's sweeps), interrupted,
@@ -342,6 +348,17 @@ function run.run(sim, opts)
     {name = "equilibrate", sweeps = P.equilibrate, activity = false},
     {name = "grow", sweeps = P.sweeps, activity = sim:activity_info() ~= nil},
   }
+  local info = tentacle.run_info()
+  local more = info and info.more or 0
+  if more > 0 then  -- an extended run: its last stage is longer by more
+    local copy = {}
+    for i, st in ipairs(stages) do copy[i] = st end
+    local last = {}
+    for k, v in pairs(copy[#copy]) do last[k] = v end
+    last.sweeps = last.sweeps + more
+    copy[#copy] = last
+    stages = copy
+  end
   local writers = opts.writers or run.standard_writers(P)
   local taken = {blob = true, stage = true, k = true, wall = true, cpu = true, sweeps = true,
                  started = true}
@@ -359,10 +376,9 @@ function run.run(sim, opts)
   -- where the run stands: fresh, or the checkpoint's position
   local pos = {blob = BLOB_VERSION, stage = 1, k = 0, rows = 0, frames = {}, wall = 0.0,
                cpu = 0.0, sweeps = sweeps_list}
-  local info = tentacle.run_info()
   local id = identity(P, info)
   for k, v in pairs(id) do pos[k] = v end
-  local resumed = false
+  local resumed, extended_from = false, nil
   if info and info.resume then
     local f = io.open(ckpt, "rb")
     if f then
@@ -377,11 +393,18 @@ function run.run(sim, opts)
               #stages, 0)
       end
       for i = 1, #stages do
-        if pos.sweeps[i] ~= stages[i].sweeps then
+        local have, want = pos.sweeps[i], stages[i].sweeps
+        if have ~= want and not (i == #stages and more > 0 and have < want) then
           error(string.format("%s: stage %d of the checkpoint's run has %d sweeps, this one %d",
-                              ckpt, i, pos.sweeps[i], stages[i].sweeps), 0)
+                              ckpt, i, have, want), 0)
         end
       end
+      if pos.stage > #stages and pos.sweeps[#stages] < stages[#stages].sweeps then
+        -- a finished run extended: its last stage continues
+        pos.stage, pos.k = #stages, pos.sweeps[#stages]
+        extended_from = pos.k
+      end
+      pos.sweeps = sweeps_list
       resumed = true
     elseif out == info.resume then
       tentacle.fatal("cannot resume: " .. ckpt .. " does not exist (the run ended before its first " ..
@@ -427,7 +450,7 @@ function run.run(sim, opts)
   local R = {sim = sim, out = out, params = P, stages = stages, resumed = resumed,
              saved = resumed and pos or {}, pos = pos, opts = opts, info = info,
              quiet = P.quiet or opts.quiet, interrupted = false, stopped = false,
-             sweeps0 = sim:sweeps(), clock0 = inv0,
+             sweeps0 = sim:sweeps(), clock0 = inv0, extended_from = extended_from,
              c_ref = opts.c_ref or (P.c_perp or 0) > 0 and P.c_perp or 1}
   function R.fail(msg)
     R.failure = R.failure or msg

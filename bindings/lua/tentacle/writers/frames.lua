@@ -5,7 +5,9 @@ writers/frames.lua: the frames of a run (require "tentacle.writers.frames").
       P.frame_every sweeps of a stage and at each stage end, and run.pvd,
       the collection by sweep (rewritten after each frame); P.frame_format
       the encoding. Its checkpoint entry "frames" lists the sweeps written,
-      so a resumed run's collection names the frames before it.
+      so a resumed run's collection names the frames before it (a
+      finished run extended drops its stage-end frame when the longer
+      schedule has none there).
 ]]
 local tentacle = require "tentacle"
 
@@ -41,10 +43,16 @@ return function(P)
       local ok, err = tentacle.mkdir(out .. "/frames")
       if not ok then error(out .. "/frames: " .. tostring(err), 0) end
     end
-    for _, sw in ipairs(run.saved.frames or {}) do
-      sweeps[#sweeps + 1] = sw
-      list(sw)
+    for _, sw in ipairs(run.saved.frames or {}) do sweeps[#sweeps + 1] = sw end
+    local from = run.extended_from
+    if from and P.frame_every > 0 and from % P.frame_every ~= 0 and
+       sweeps[#sweeps] == run.sim:sweeps() then
+      -- a finished run extended: its stage-end frame is not one the longer
+      -- run writes
+      os.remove(out .. "/" .. string.format("frames/frame_%08d.vtu", sweeps[#sweeps]))
+      sweeps[#sweeps] = nil
     end
+    for _, sw in ipairs(sweeps) do list(sw) end
     if run.resumed and (P.frame_every > 0 or #names > 0) then write_pvd() end
   end
   w.start = frame
