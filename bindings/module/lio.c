@@ -2,7 +2,8 @@
 ** lio.c: what a run leaves behind, bound for Lua: VTU frames and the PVD
 ** collection (kernel/vtu.h), checkpoints with the host's blob
 ** (kernel/checkpoint.h), PNG pictures (kernel/render.h), plus the wall
-** clock and the terminal test the progress line needs. Files are
+** clock and the terminal test the progress line needs and the free disk
+** space the run's estimate compares with. Files are
 ** expected runtime failures: these return nil and the kernel's message;
 ** bad arguments raise. Scratch arrays live in GC-owned userdata, so a
 ** raise leaks nothing.
@@ -14,10 +15,12 @@
 #include "lopt.h"
 #include "lsim.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/statvfs.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -361,17 +364,31 @@ static int l_isatty(lua_State *L) {
   return 1;
 }
 
+/*
+** tentacle.disk_free(path) -> the bytes an unprivileged user may still
+** write in the file system holding path (statvfs), or nil and a message
+*/
+static int l_disk_free(lua_State *L) {
+  const char *path = luaL_checkstring(L, 1);
+  struct statvfs v;
+  if (statvfs(path, &v) != 0) {
+    char msg[MSG];
+    snprintf(msg, sizeof msg, "%s: %s", path, strerror(errno));
+    return fail(L, msg);
+  }
+  lua_pushnumber(L, (double)v.f_bavail * (double)v.f_frsize);
+  return 1;
+}
+
 const luaL_Reg ltt_io_methods[] = {{"write_vtu", sim_write_vtu},
                                    {"checkpoint", sim_checkpoint},
                                    {"restore", sim_restore},
                                    {"render", sim_render},
                                    {NULL, NULL}};
 
-static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd},
-                                 {"render_vtu", l_render_vtu},
-                                 {"clock", l_clock},
-                                 {"isatty", l_isatty},
-                                 {NULL, NULL}};
+static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd}, {"render_vtu", l_render_vtu},
+                                 {"clock", l_clock},         {"isatty", l_isatty},
+                                 {"disk_free", l_disk_free}, {NULL, NULL}};
 
 void ltt_io_open(lua_State *L) {
   luaL_setfuncs(L, funcs, 0);

@@ -198,7 +198,7 @@ describe("resume", function()
     -- 4. what resume refuses
     rc, out = tspec.sh(H .. " run " .. proto .. " resume=" .. tmp .. "/full n=300")
     assert.is_truthy(rc == 1 and out:find("parameter 'n' cannot be given with resume=DIR", 1, true) and
-         out:find("(only checkpoint_seconds, stop_after, quiet may be given)", 1,
+         out:find("(only checkpoint_seconds, stop_after, force, quiet may be given)", 1,
            true), "a parameter with resume\n" .. out)
     rc, out = tspec.sh(H .. " run " .. proto .. " resume=" .. tmp .. "/nowhere")
     assert.is_truthy(rc == 1 and out:find("cannot resume from '" .. tmp .. "/nowhere'", 1, true),

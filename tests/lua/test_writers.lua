@@ -87,12 +87,14 @@ describe("writers", function()
     local rw = require "tentacle.run"
     local P = {frame_every = 10, checkpoint_every = 10, checkpoint_seconds = 0, quiet = true}
     local list = rw.standard_writers(P)
-    assert.are.equal(5, #list)
+    assert.are.equal(6, #list)
     assert.are.equal("rows", list[1].key, "series first")
     assert.are.equal("frames", list[2].key, "then frames")
     assert.are.equal(10, list[3].hooks[1].every, "then the checkpoints")
-    assert.is_nil(list[5].fn, "the summary has no hook")
-    assert.is_function(list[5].close, "the summary closes")
+    assert.are.equal(1, list[4].seconds, "then the estimate")
+    assert.is_function(list[5].stage_done, "then the progress line")
+    assert.is_nil(list[6].fn, "the summary has no hook")
+    assert.is_function(list[6].close, "the summary closes")
   end)
 
   it("leaves no tube or defect logs without the observe writer", function()

@@ -4,7 +4,7 @@ the stage loop and resume; the outputs are writers
 (bindings/lua/tentacle/writers/, one file each).
 
   run.params() -> the declarations every run has (frame_every,
-      frame_format, checkpoint_every, checkpoint_seconds, stop_after,
+      frame_format, checkpoint_every, checkpoint_seconds, stop_after, force,
       picture_size, picture_view, and the observables' settings of
       tentacle.observe); a protocol appends them to its own
   run.run(sim, {params =, out =, stages =, writers =, hooks =, quiet =,
@@ -109,6 +109,8 @@ function run.params()
     {"stop_after", "integer", 0, "sweeps",
      "end this invocation after this many sweeps of the run, with a checkpoint (0: run to the end)",
      min = 0, runtime = true},
+    {"force", "boolean", false, "",
+     "run even when the estimated disk use of the run exceeds the free disk", runtime = true},
     {"picture_size", "integer", 800, "px", "width and height of final.png", min = 16, max = 8192},
     {"picture_view", "string", "front", "", "viewpoint of final.png (front: along +y, z up)",
      choices = {"front", "side", "top", "iso"}},
@@ -250,13 +252,14 @@ function run.fmt_time(t)
 end
 
 --[[ run.standard_writers(P) -> the writers of every run, in order:
-series, frames, checkpoint, progress and summary (tentacle.writers.*).
+series, frames, checkpoint, estimate (the disk and time the run will
+take, checked at its start), progress and summary (tentacle.writers.*).
 The order is the order of their calls: a writer's sample sees the columns
 the writers before it set, and the summary writer, last, sees the
 others' entries (tentacle.hydra puts the observe writer first). ]]
 function run.standard_writers(P)
   local list = {}
-  for _, name in ipairs{"series", "frames", "checkpoint", "progress", "summary"} do
+  for _, name in ipairs{"series", "frames", "checkpoint", "estimate", "progress", "summary"} do
     list[#list + 1] = require("tentacle.writers." .. name)(P)
   end
   return list
