@@ -298,8 +298,8 @@ state (a table of the protocol's own: string keys, booleans, numbers or
 one-line strings; kept in every checkpoint and, on resume=, filled back
 in place with what the checkpoint kept before anything runs, so a
 hook's flags survive), quiet, c_ref (the tube detector's curvature:
-default P.c_perp when positive, else 1). The loop reads P.sample_every, P.stop_after and
-P.quiet. With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by
+default P.c_perp when positive, else 1). The loop reads P.sample_every,
+P.stop_after and P.quiet. With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by
 the script, is replaced by the checkpoint in out (required when out is
 DIR, optional in a sub-directory of it: a missing one starts afresh), the
 completed stages are skipped and the current one continues where the
@@ -312,7 +312,7 @@ removed; on_stage_end of the last stage runs again at the new end).
 
 A writer is a table of optional fields, called in the order of the list:
   key, state()           its checkpoint entry: state() (an integer, a
-                         float, a string or a list of integers) is saved
+                         float or a list of integers) is saved
                          under key (a name; not blob, stage, k, wall,
                          cpu, sweeps, started, id_*, state_*, nor
                          another writer's) at each checkpoint
