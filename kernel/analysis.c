@@ -209,12 +209,26 @@ static void face_centroid(const tt_mesh *m, int f, double c[3]) {
   for (int k = 0; k < 3; k++) c[k] = (a[k] + b[k] + d[k]) / 3;
 }
 
-int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *out, int max,
-               int *n) {
-  if (!s || !q || !n || !(link > 0) || max < 0 || (max > 0 && !out)) return TT_EINVAL;
-  const tt_mesh *m = s->m;
+typedef struct {
+  const double *x;
+  const int *faces;
+} an_faces;
+
+static void mesh_centroid(const void *ctx, int f, double c[3]) { face_centroid(ctx, f, c); }
+
+static void array_centroid(const void *ctx, int f, double c[3]) {
+  const an_faces *a = ctx;
+  const int *t = a->faces + 3 * f;
+  for (int k = 0; k < 3; k++)
+    c[k] = (a->x[3 * t[0] + k] + a->x[3 * t[1] + k] + a->x[3 * t[2] + k]) / 3;
+}
+
+/* the clusters of the nf faces' charges q, each face's centroid from
+** centroid(ctx, f, c) */
+static int defects(int nf, const signed char *q, void (*centroid)(const void *, int, double *),
+                   const void *ctx, double link, tt_defect *out, int max, int *n) {
   int nc = 0;
-  for (int f = 0; f < m->nf; f++) nc += q[f] != 0;
+  for (int f = 0; f < nf; f++) nc += q[f] != 0;
   *n = 0;
   if (nc == 0) return TT_OK;
   int *face = malloc(sizeof(int) * (size_t)nc);
@@ -231,11 +245,11 @@ int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *ou
     return TT_ENOMEM;
   }
   nc = 0;
-  for (int f = 0; f < m->nf; f++)
+  for (int f = 0; f < nf; f++)
     if (q[f]) {
       face[nc] = f;
       par[nc] = nc;
-      face_centroid(m, f, c + 3 * nc);
+      centroid(ctx, f, c + 3 * nc);
       key[nc].x = c[3 * nc];
       key[nc].i = nc;
       nc++;
@@ -284,6 +298,22 @@ int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *ou
   free(c);
   free(key);
   return TT_OK;
+}
+
+int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *out, int max,
+               int *n) {
+  if (!s || !q || !n || !(link > 0) || max < 0 || (max > 0 && !out)) return TT_EINVAL;
+  return defects(s->m->nf, q, mesh_centroid, s->m, link, out, max, n);
+}
+
+int tt_defects_faces(int nv, const double *x, int nf, const int *faces, const signed char *q,
+                     double link, tt_defect *out, int max, int *n) {
+  if (nv < 1 || !x || nf < 0 || !faces || !q || !n || !(link > 0) || max < 0 || (max > 0 && !out))
+    return TT_EINVAL;
+  for (int i = 0; i < 3 * nf; i++)
+    if (faces[i] < 0 || faces[i] >= nv) return TT_EINVAL;
+  an_faces a = {x, faces};
+  return defects(nf, q, array_centroid, &a, link, out, max, n);
 }
 
 /* ---------------------------------------------------------------- */

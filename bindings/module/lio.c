@@ -178,12 +178,30 @@ static const char *const color_names[] = {"activity", "H",     "K",      "c1", "
                                           "kappa",    "cperp", "charge", NULL};
 enum { C_ACTIVITY, C_H, C_K, C_C1, C_C2, C_KAPPA, C_CPERP, C_CHARGE };
 
-/* the options table at arg into o and *color */
-static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
-  static const char *const keys[] = {"color", "view", "width", "height", "fill",
-                                     "edges", "min",  "max",   NULL};
+/* what a picture shows besides the colours */
+typedef struct render_req {
+  int color;     /* C_* */
+  int defects;   /* markers at the charge clusters */
+  int directors; /* director lines */
+  double link;   /* the clusters' linking distance, a0 */
+} render_req;
+
+/* the colour bar's title for each colouring, with its units */
+static const char *const color_labels[] = {
+    NULL,           "H (1/a0)",         "K (1/a0^2)",           "c1 (1/a0)",
+    "c2 (1/a0)",    "kappa (kT)",       "c_perp (1/a0)",        "charge per vertex (units of +1)"};
+
+/* the options table at arg into o and *q; a caption string stays on
+** the stack (o->caption points into it) */
+static void render_opts(lua_State *L, int arg, tt_render_opts *o, render_req *q) {
+  static const char *const keys[] = {"color",   "view",   "width",     "height",    "fill",
+                                     "edges",   "min",    "max",       "zoom",      "span",
+                                     "center",  "caption", "defects",  "directors", "link",
+                                     "spacing", "legend", NULL};
   tt_render_defaults(o);
-  *color = C_ACTIVITY;
+  q->color = C_ACTIVITY;
+  q->defects = q->directors = 0;
+  q->link = TT_DEFECT_LINK;
   if (lua_isnoneornil(L, arg)) return;
   ltt_opt_keys(L, arg, keys);
   lua_getfield(L, arg, "color");
@@ -198,7 +216,7 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
                                     "invalid color '%s' (activity, H, K, c1, c2, "
                                     "kappa, cperp, charge)",
                                     c ? c : luaL_typename(L, -1)));
-    *color = k;
+    q->color = k;
   }
   lua_pop(L, 1);
   lua_getfield(L, arg, "view");
@@ -222,90 +240,177 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, int *color) {
     luaL_argerror(L, arg,
                   lua_pushfstring(L, "option 'min' (%s) must be below 'max' (%s)",
                                   ltt_push_num(L, o->vmin), ltt_push_num(L, o->vmax)));
+  o->zoom = ltt_opt_number(L, arg, "zoom", 1.0, 0.05, 100);
+  o->span = ltt_opt_pos(L, arg, "span", NAN, HUGE_VAL);
+  lua_getfield(L, arg, "center");
+  if (!lua_isnil(L, -1)) {
+    if (!lua_istable(L, -1) || luaL_len(L, -1) != 3)
+      luaL_argerror(L, arg, "option 'center': a table of three numbers {x, y, z} expected");
+    for (int k = 0; k < 3; k++) {
+      lua_rawgeti(L, -1, k + 1);
+      int isnum;
+      o->center[k] = lua_tonumberx(L, -1, &isnum);
+      if (!isnum || !isfinite(o->center[k]))
+        luaL_argerror(L, arg, "option 'center': a table of three finite numbers expected");
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
+  lua_getfield(L, arg, "caption");
+  if (!lua_isnil(L, -1)) {
+    if (lua_type(L, -1) != LUA_TSTRING)
+      luaL_argerror(L, arg, "option 'caption': a string expected");
+    o->caption = lua_tostring(L, -1); /* left on the stack */
+  } else {
+    lua_pop(L, 1);
+  }
+  q->defects = ltt_opt_boolean(L, arg, "defects", 0);
+  q->directors = ltt_opt_boolean(L, arg, "directors", 0);
+  q->link = ltt_opt_pos(L, arg, "link", TT_DEFECT_LINK, HUGE_VAL);
+  o->dir_spacing = ltt_opt_number(L, arg, "spacing", o->dir_spacing, 2, 1000);
+  o->legend = ltt_opt_boolean(L, arg, "legend", 0);
+}
+
+/* markers from nd clusters d (scratch) into o */
+static void marks_of(lua_State *L, const tt_defect *d, int nd, tt_render_opts *o) {
+  tt_render_mark *m = scratch(L, sizeof *m * (size_t)nd);
+  for (int i = 0; i < nd; i++) {
+    memcpy(m[i].x, d[i].x, sizeof m[i].x);
+    m[i].charge2 = d[i].charge2;
+  }
+  o->marks = m;
+  o->nmarks = nd;
+}
+
+/* the clusters of face charges q2 (half-units) on the arrays, as
+** markers; 0 or a status */
+static int frame_marks(lua_State *L, int nv, const double *x, int nf, const int *faces,
+                       const signed char *q2, double link, tt_render_opts *o) {
+  int nd;
+  int st = tt_defects_faces(nv, x, nf, faces, q2, link, NULL, 0, &nd);
+  if (st != TT_OK) return st;
+  tt_defect *d = scratch(L, sizeof *d * (size_t)nd);
+  st = tt_defects_faces(nv, x, nf, faces, q2, link, d, nd, &nd);
+  if (st == TT_OK) marks_of(L, d, nd, o);
+  return st;
 }
 
 /*
 ** sim:render(path, {color = 'activity', view = 'iso', width = 800,
-** height = 800, fill = 0.8, edges = false, min =, max =}) -> true, or nil
-** and a message. A PNG of the surface (kernel/render.h): coloured by
-** activity (yellow active, blue inactive; uniform without an activity)
-** or by a per-vertex scalar (H, K, c1, c2, kappa, cperp; charge: a third
-** of the charge of each face around the vertex, kernel/analysis.h, in
-** units, which shows the defects; needs directors) through viridis with a
-** colour bar over [min, max] (default: the data's range).
+** height = 800, fill = 0.8, edges = false, min =, max =, zoom = 1,
+** span =, center = {x, y, z}, caption =, defects = false, directors =
+** false, link = 2.5, spacing = 16, legend = false}) -> true, or nil and a
+** message. A PNG of the surface (kernel/render.h): coloured by activity
+** (yellow active, blue inactive; uniform without an activity) or by a
+** per-vertex scalar (H, K, c1, c2, kappa, cperp; charge: a third of the
+** charge of each face around the vertex, kernel/analysis.h, in units of
+** +1, which shows the defects; needs directors) through viridis with a
+** colour bar over [min, max] (default: the data's range), titled with
+** its units. defects: a marker at each cluster of charged faces (link
+** apart, tt_defects); directors: director lines; both need directors.
 */
 static int sim_render(lua_State *L) {
   ltt_sim *u = ltt_sim_check(L, 1);
   const char *path = luaL_checkstring(L, 2);
   tt_render_opts o;
-  int color;
-  render_opts(L, 3, &o, &color);
+  render_req q;
+  render_opts(L, 3, &o, &q);
   tt_sim *s = u->s;
   int nv = tt_sim_nv(s), nf = tt_sim_nf(s);
   int *faces = scratch(L, sizeof(int) * 3 * (size_t)nf);
   tt_sim_faces(s, faces);
-  double *scalar = NULL;
-  if (color == C_CHARGE) {
-    if (!tt_sim_directors(s))
-      return luaL_argerror(L, 3, "option 'color': 'charge' needs directors");
-    signed char *q = scratch(L, (size_t)nf);
-    int st = tt_face_charges(s, q, NULL);
+  if ((q.color == C_CHARGE || q.defects || q.directors) && !tt_sim_directors(s))
+    return luaL_argerror(L, 3,
+                         q.color == C_CHARGE ? "option 'color': 'charge' needs directors"
+                         : q.defects         ? "option 'defects' needs directors"
+                                             : "option 'directors' needs directors");
+  signed char *q2 = NULL;
+  if (q.color == C_CHARGE || q.defects) {
+    q2 = scratch(L, (size_t)nf);
+    int st = tt_face_charges(s, q2, NULL);
     if (st != TT_OK) return luaL_error(L, "render: charges: %s", tt_strerror(st));
+  }
+  if (q.defects) {
+    int nd, st = tt_defects(s, q2, q.link, NULL, 0, &nd);
+    tt_defect *d = scratch(L, sizeof *d * (size_t)(nd ? nd : 1));
+    if (st == TT_OK) st = tt_defects(s, q2, q.link, d, nd, &nd);
+    if (st != TT_OK) return luaL_error(L, "render: defects: %s", tt_strerror(st));
+    marks_of(L, d, nd, &o);
+  }
+  if (q.directors) o.dirs = tt_sim_directors(s);
+  double *scalar = NULL;
+  if (q.color == C_CHARGE) {
     scalar = scratch(L, sizeof(double) * (size_t)nv);
     for (int v = 0; v < nv; v++) scalar[v] = 0;
     for (int f = 0; f < nf; f++)
-      for (int c = 0; c < 3; c++) scalar[faces[3 * f + c]] += q[f] / 6.0;
-    o.label = "charge";
-  } else if (color != C_ACTIVITY) {
+      for (int c = 0; c < 3; c++) scalar[faces[3 * f + c]] += q2[f] / 6.0;
+  } else if (q.color != C_ACTIVITY) {
     scalar = scratch(L, sizeof(double) * (size_t)nv);
     for (int v = 0; v < nv; v++) {
       double c1, c2, h, k;
-      if (color == C_KAPPA) {
+      if (q.color == C_KAPPA) {
         scalar[v] = tt_sim_param(s, TT_PARAM_KAPPA, v);
         continue;
       }
-      if (color == C_CPERP) {
+      if (q.color == C_CPERP) {
         scalar[v] = tt_sim_has_param(s, TT_PARAM_CPERP) ? tt_sim_param(s, TT_PARAM_CPERP, v) : 0.0;
         continue;
       }
       tt_sim_curvatures(s, v, &c1, &c2, &h, &k);
-      scalar[v] = color == C_H ? h : color == C_K ? k : color == C_C1 ? c1 : c2;
+      scalar[v] = q.color == C_H ? h : q.color == C_K ? k : q.color == C_C1 ? c1 : c2;
     }
-    o.label = color_names[color];
   }
+  o.label = color_labels[q.color];
   char msg[MSG];
   int st = tt_render_png(nv, tt_sim_positions(s), nf, faces, scalar,
-                         color == C_ACTIVITY && u->act ? tt_activity_states(u->act) : NULL, &o,
+                         q.color == C_ACTIVITY && u->act ? tt_activity_states(u->act) : NULL, &o,
                          path, msg, sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;
 }
 
+/* the frame's array name, or a message pushed; NULL if absent */
+static const tt_vtu_array *frame_array(const tt_vtu *f, const char *name, int cell, int ncomp) {
+  const tt_vtu_array *a = tt_vtu_find(f, name, cell);
+  return a && a->ncomp == ncomp ? a : NULL;
+}
+
 /*
 ** tentacle.render_vtu(frame, path, opts) -> true, or nil and a message.
 ** The same picture from a .vtu frame (read with the kernel's reader; the
 ** colour arrays are the frame's: activity, H, K, c1, c2, kappa, cperp,
-** and for charge its cell array, a third of each face's to its vertices).
+** and for charge its cell array, a third of each face's to its vertices;
+** defects cluster the cell charges, directors draw the director array).
 */
 static int l_render_vtu(lua_State *L) {
   const char *frame = luaL_checkstring(L, 1);
   const char *path = luaL_checkstring(L, 2);
   tt_render_opts o;
-  int color;
-  render_opts(L, 3, &o, &color);
+  render_req q;
+  render_opts(L, 3, &o, &q);
   char msg[MSG];
   tt_vtu *f;
   if (tt_vtu_read(frame, &f, msg, sizeof msg) != TT_OK) return fail(L, msg);
-  const tt_vtu_array *a = tt_vtu_find(f, color_names[color], color == C_CHARGE);
+  const tt_vtu_array *a = frame_array(f, color_names[q.color], q.color == C_CHARGE, 1);
+  const tt_vtu_array *qa = q.defects ? frame_array(f, "charge", 1, 1) : NULL;
+  const tt_vtu_array *da = q.directors ? frame_array(f, "director", 0, 3) : NULL;
   unsigned char *act = NULL;
   double *spread = NULL;
   int st = TT_OK;
-  if (!a || a->ncomp != 1) {
-    snprintf(msg, sizeof msg, "%s: no %s array '%s'", frame, color == C_CHARGE ? "cell" : "point",
-             color_names[color]);
+  if (!a) {
+    snprintf(msg, sizeof msg, "%s: no %s array '%s'", frame, q.color == C_CHARGE ? "cell" : "point",
+             color_names[q.color]);
     st = TT_ECORRUPT;
-  } else if (color == C_CHARGE) {
+  } else if (q.defects && !qa) {
+    snprintf(msg, sizeof msg, "%s: defects: no cell array 'charge' (a run without directors)",
+             frame);
+    st = TT_ECORRUPT;
+  } else if (q.directors && !da) {
+    snprintf(msg, sizeof msg, "%s: directors: no point array 'director' (a run without them)",
+             frame);
+    st = TT_ECORRUPT;
+  } else if (q.color == C_CHARGE) {
     /* a third of each face's charge to each of its vertices */
     spread = calloc((size_t)f->nv, sizeof *spread);
     if (!spread) {
@@ -314,22 +419,27 @@ static int l_render_vtu(lua_State *L) {
     }
     for (int t = 0; spread && t < f->nf; t++)
       for (int c = 0; c < 3; c++) spread[f->faces[3 * t + c]] += a->v[t] / 3;
-    o.label = "charge";
-  } else if (color == C_ACTIVITY) {
+  } else if (q.color == C_ACTIVITY) {
     act = malloc((size_t)f->nv);
     if (!act) {
       st = TT_ENOMEM;
       snprintf(msg, sizeof msg, "%s: out of memory", frame);
     }
     for (int v = 0; act && v < f->nv; v++) act[v] = a->v[v] != 0;
-  } else {
-    o.label = color_names[color];
   }
+  if (st == TT_OK && qa) {
+    signed char *q2 = scratch(L, (size_t)(f->nf ? f->nf : 1));
+    for (int t = 0; t < f->nf; t++) q2[t] = (signed char)lround(2 * qa->v[t]);
+    st = frame_marks(L, f->nv, f->x, f->nf, f->faces, q2, q.link, &o);
+    if (st != TT_OK) snprintf(msg, sizeof msg, "%s: defects: %s", frame, tt_strerror(st));
+  }
+  if (da) o.dirs = da->v;
+  o.label = color_labels[q.color];
   if (st == TT_OK)
     st = tt_render_png(f->nv, f->x, f->nf, f->faces,
-                       color == C_ACTIVITY ? NULL
-                       : spread            ? spread
-                                           : a->v,
+                       q.color == C_ACTIVITY ? NULL
+                       : spread              ? spread
+                                             : a->v,
                        act, &o, path, msg, sizeof msg);
   free(act);
   free(spread);
@@ -337,6 +447,32 @@ static int l_render_vtu(lua_State *L) {
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;
+}
+
+/*
+** tentacle.render_fit(frame, {view =, width =, height =, fill =}) ->
+** {x, y, z}, span: the camera that fits the frame (tt_render_fit), to
+** give several pictures one camera (center = and span = of render_vtu).
+*/
+static int l_render_fit(lua_State *L) {
+  const char *frame = luaL_checkstring(L, 1);
+  tt_render_opts o;
+  render_req q;
+  render_opts(L, 2, &o, &q);
+  char msg[MSG];
+  tt_vtu *f;
+  if (tt_vtu_read(frame, &f, msg, sizeof msg) != TT_OK) return fail(L, msg);
+  double c[3], span;
+  int st = tt_render_fit(f->nv, f->x, &o, c, &span);
+  tt_vtu_free(f);
+  if (st != TT_OK) return fail(L, lua_pushfstring(L, "%s: %s", frame, tt_strerror(st)));
+  lua_createtable(L, 3, 0);
+  for (int k = 0; k < 3; k++) {
+    lua_pushnumber(L, c[k]);
+    lua_rawseti(L, -2, k + 1);
+  }
+  lua_pushnumber(L, span);
+  return 2;
 }
 
 /* ====================================================================== */
@@ -369,6 +505,7 @@ const luaL_Reg ltt_io_methods[] = {{"write_vtu", sim_write_vtu},
 
 static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd},
                                  {"render_vtu", l_render_vtu},
+                                 {"render_fit", l_render_fit},
                                  {"clock", l_clock},
                                  {"isatty", l_isatty},
                                  {NULL, NULL}};

@@ -422,6 +422,10 @@ typedef struct tt_defect {
 ** TT_EINVAL unless link > 0 and max >= 0, TT_ENOMEM.
 */
 int tt_defects(const tt_sim *s, const signed char *q, double link, tt_defect *out, int max, int *n);
+/* the same clustering on plain arrays (a frame read back): nv vertices
+** x, nf faces (3 nf indices) with charges q in half-units */
+int tt_defects_faces(int nv, const double *x, int nf, const int *faces, const signed char *q,
+                     double link, tt_defect *out, int max, int *n);
 
 typedef struct tt_tube_opts {
   double c_ref;      /* reference curvature, 1 / a0: the curvature of the
@@ -729,6 +733,15 @@ int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **ext
 
 /* PNG pictures of a surface given as plain arrays (cairo) */
 enum { TT_VIEW_FRONT, TT_VIEW_SIDE, TT_VIEW_TOP, TT_VIEW_ISO, TT_NVIEW };
+/* a defect marker: the glyph and colour follow the charge (+1 red disc,
+** +1/2 magenta triangle, -1/2 cyan inverted triangle, -1 black square,
+** any other charge a grey disc), each with a white rim; drawn over the
+** surface when the vertex nearest to it faces the viewer */
+typedef struct tt_render_mark {
+  double x[3]; /* position */
+  int charge2; /* charge in half-units (2 is +1) */
+} tt_render_mark;
+
 typedef struct tt_render_opts {
   int width, height; /* pixels (default 800 x 800; each in [16, 8192]) */
   int view;          /* TT_VIEW_* (default TT_VIEW_ISO) */
@@ -737,14 +750,36 @@ typedef struct tt_render_opts {
   double vmin, vmax; /* scalar range; an end that is NaN (the default)
                           is the data's; one end given beyond the data's
                           other keeps the data's spread */
-  const char *label; /* colour bar title (may be NULL) */
+  const char *label; /* colour bar title, units included (may be NULL) */
   int edges;         /* nonzero: draw the triangle edges thinly */
+  /* the camera: by default it fits the object (fill); span > 0 fixes the
+  ** world length (a0) across the picture's room instead, center (all
+  ** three finite) the world point at its middle, so that pictures of one
+  ** run line up; zoom (default 1, in [0.05, 100]) magnifies either */
+  double span;
+  double center[3];
+  double zoom;
+  const char *caption;         /* text at the top left, lines split at '\n' */
+  const tt_render_mark *marks; /* nmarks defect markers (may be NULL) */
+  int nmarks;
+  const double *dirs;          /* 3 nv directors drawn as short lines at the
+                                  vertices facing the viewer, at most one per
+                                  dir_spacing pixels (may be NULL) */
+  double dir_spacing;          /* pixels (default 16; >= 2) */
+  int legend;                  /* nonzero with activity colours: a key of
+                                  the two colours */
 } tt_render_opts;
 void tt_render_defaults(tt_render_opts *o);
 /* the view called name ("front", "side", "top", "iso"), or -1 */
 int tt_render_view(const char *name);
 /* 1 if the kernel was built with cairo (else tt_render_png fails) */
 int tt_render_available(void);
+/* the camera that would fit nv vertices x in view: the world point at
+** the picture's middle (center) and the world length across its room
+** (*span) for o's size, view, fill and colour bar; tt_render_png with
+** these as o->center and o->span draws the same picture */
+int tt_render_fit(int nv, const double *x, const tt_render_opts *o, double center[3],
+                  double *span);
 /*
 ** Draw nv vertices x (3 nv) and nf triangles faces (3 nf indices,
 ** counter-clockwise from outside) to a PNG at path. Colours: by scalar
