@@ -47,6 +47,8 @@ static void usage(FILE *f) {
       "                                             a grid x replicas of runs\n"
       "       %s sweep DIR status | merge | run    a sweep's tasks; its results; again\n"
       "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
+      "       %s movie RUN_DIR [out=FILE.mp4|.gif|DIR] [name=value ...]   all frames\n"
+      "       %s plot RUN_DIR|SWEEP_DIR [out=FILE.png|svg]   the series against sweeps\n"
       "       %s test DIR|FILE.lua [busted options]  run busted specs (docs/testing.md)\n"
       "       %s --help | --version\n"
       "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
@@ -57,73 +59,50 @@ static void usage(FILE *f) {
       "PROTOCOL may also name an installed one (aster, ring, vesicle, ...:\n"
       "PREFIX/share/tentacle/protocols), PREFIX being the directory above\n"
       "the program's (%s).\n"
-      "render options: color=activity|H|K|c1|c2|kappa|cperp (activity)\n"
+      "render options: color=activity|H|K|c1|c2|kappa|cperp|charge (activity:\n"
+      "  yellow active, blue inactive; H, c1, c2 in 1/a0, K in 1/a0^2, kappa in kT,\n"
+      "  cperp (c_perp) in 1/a0, charge per vertex in units of +1)\n"
       "  view=front|side|top|iso (iso) width=800 height=800 fill=0.8 edges=0|1\n"
       "  min= max= (colour range; each end not given is the data's)\n"
+      "  defects=0|1 (1 when the frame has charges: +1 red disc, +1/2 magenta\n"
+      "  triangle, -1/2 cyan inverted triangle, -1 black square) link=2.5 (a0)\n"
+      "  directors=0|1 (0) spacing=16 (pixels between director lines)\n"
+      "  caption=TEXT|none (a run's frame: protocol, sweep, N+/N, tubes, charge)\n"
+      "  zoom=1 center=x,y,z span= (a0 across the picture: a fixed camera)\n"
+      "movie options: out=RUN_DIR/movie.mp4 (.gif, or a directory for PNGs)\n"
+      "  color= view=side defects= directors= fps=8 size=720 zoom= center= span=\n"
       "sweep: see docs/sweep.md\n",
       progname, progname, progname, progname, progname, progname, progname, progname, progname,
-      host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
+      progname, progname, host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
 }
 
-/* tentacle render FRAME.vtu OUT.png [name=value ...]: 0 ok, 1 failed,
-** 2 bad arguments. The options go to tentacle.render_vtu as a table. */
-static int render_cmd(lua_State *L, int argc, char **argv) {
-  static const char *const names[] = {"color", "view", "width", "height", "fill",
-                                      "edges", "min",  "max",   NULL};
+/* tentacle render | movie | plot ARGS...: the command of the package's
+** module tentacle.pictures (bindings/lua/tentacle/pictures.lua), which
+** returns the exit status: 0 ok, 1 failed, 2 bad arguments */
+static int lua_cmd(lua_State *L, const char *cmd, int argc, char **argv) {
   luaL_openlibs(L);
   luaL_requiref(L, "tentacle", luaopen_tentacle, 0);
-  lua_getfield(L, -1, "render_vtu");
-  lua_pushstring(L, argv[0]);
-  lua_pushstring(L, argv[1]);
-  lua_newtable(L);
-  for (int i = 2; i < argc; i++) {
-    const char *a = argv[i], *eq = strchr(a, '=');
-    if (!eq || eq == a) {
-      fprintf(stderr, "%s: render: argument '%s': expected name=value\n", progname, a);
-      return 2;
-    }
-    size_t n = (size_t)(eq - a);
-    int k = -1;
-    for (int j = 0; names[j]; j++)
-      if (strlen(names[j]) == n && !strncmp(a, names[j], n)) k = j;
-    if (k < 0) {
-      fprintf(stderr,
-              "%s: render: unknown option '%.*s' (options: color, view, width, height, "
-              "fill, edges, min, max)\n",
-              progname, (int)n, a);
-      return 2;
-    }
-    const char *v = eq + 1;
-    if (k <= 1) {
-      lua_pushstring(L, v);
-    } else if (k == 5) {
-      if (strcmp(v, "0") && strcmp(v, "1") && strcmp(v, "true") && strcmp(v, "false")) {
-        fprintf(stderr, "%s: render: option 'edges': 0 or 1 expected, got '%s'\n", progname, v);
-        return 2;
-      }
-      lua_pushboolean(L, !strcmp(v, "1") || !strcmp(v, "true"));
-    } else if (!lua_stringtonumber(L, v)) {
-      fprintf(stderr, "%s: render: option '%s': number expected, got '%s'\n", progname, names[k],
-              v);
-      return 2;
-    }
-    lua_setfield(L, -2, names[k]);
-  }
+  lua_pop(L, 1);
+  host_set_paths(L);
   lua_pushcfunction(L, host_msghandler);
-  lua_insert(L, -5);
-  if (lua_pcall(L, 3, 2, -5) != LUA_OK) {
-    /* a bad option value: "bad argument #3 to '?' (option 'width' must be ...)" */
-    const char *m = lua_tostring(L, -1), *p = m ? strchr(m, '(') : NULL;
-    const char *e = p ? strchr(p, '\n') : NULL;
-    fprintf(stderr, "%s: render: %.*s\n", progname, p ? (int)((e ? e : p + strlen(p)) - p - 2) : 0,
-            p ? p + 1 : "");
-    return 2;
-  }
-  if (!lua_toboolean(L, -2)) {
-    fprintf(stderr, "%s: render: %s\n", progname, lua_tostring(L, -1));
+  int h = lua_gettop(L);
+  lua_getglobal(L, "require");
+  lua_pushliteral(L, "tentacle.pictures");
+  if (lua_pcall(L, 1, 1, h) != LUA_OK) {
+    fprintf(stderr, "%s: %s: %s\n", progname, cmd, lua_tostring(L, -1));
     return 1;
   }
-  return 0;
+  lua_getfield(L, -1, cmd);
+  lua_createtable(L, argc, 0);
+  for (int i = 0; i < argc; i++) {
+    lua_pushstring(L, argv[i]);
+    lua_rawseti(L, -2, i + 1);
+  }
+  if (lua_pcall(L, 1, 1, h) != LUA_OK) {
+    fprintf(stderr, "%s: %s: %s\n", progname, cmd, lua_tostring(L, -1));
+    return 1;
+  }
+  return (int)lua_tointeger(L, -1);
 }
 
 /* a fresh Lua state, or NULL after saying why */
@@ -204,16 +183,12 @@ int main(int argc, char **argv) {
     printf("tentacle %s (%s)\n", TT_VERSION, LUA_RELEASE);
     return 0;
   }
-  if (!strcmp(cmd, "render")) {
-    if (argc < 4) {
-      fprintf(stderr, "%s: render: wrong number of arguments\n", progname);
-      usage(stderr);
-      return 2;
-    }
+  if (!strcmp(cmd, "render") || !strcmp(cmd, "movie") || !strcmp(cmd, "plot")) {
     lua_State *L = new_state();
     if (!L) return 1;
-    int status = render_cmd(L, argc - 2, argv + 2);
+    int status = lua_cmd(L, cmd, argc - 2, argv + 2);
     lua_close(L);
+    if (status == 2) usage(stderr);
     return status;
   }
   if (!strcmp(cmd, "sweep")) {

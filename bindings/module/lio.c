@@ -271,15 +271,18 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, render_req *q)
   o->legend = ltt_opt_boolean(L, arg, "legend", 0);
 }
 
-/* markers from nd clusters d (scratch) into o */
+/* markers from the charged ones of nd clusters d (scratch) into o: a
+** neutral cluster (a +1/2, -1/2 pair) has none */
 static void marks_of(lua_State *L, const tt_defect *d, int nd, tt_render_opts *o) {
-  tt_render_mark *m = scratch(L, sizeof *m * (size_t)nd);
-  for (int i = 0; i < nd; i++) {
-    memcpy(m[i].x, d[i].x, sizeof m[i].x);
-    m[i].charge2 = d[i].charge2;
-  }
+  tt_render_mark *m = scratch(L, sizeof *m * (size_t)(nd ? nd : 1));
+  int k = 0;
+  for (int i = 0; i < nd; i++)
+    if (d[i].charge2) {
+      memcpy(m[k].x, d[i].x, sizeof m[k].x);
+      m[k++].charge2 = d[i].charge2;
+    }
   o->marks = m;
-  o->nmarks = nd;
+  o->nmarks = k;
 }
 
 /* the clusters of face charges q2 (half-units) on the arrays, as
@@ -289,7 +292,7 @@ static int frame_marks(lua_State *L, int nv, const double *x, int nf, const int 
   int nd;
   int st = tt_defects_faces(nv, x, nf, faces, q2, link, NULL, 0, &nd);
   if (st != TT_OK) return st;
-  tt_defect *d = scratch(L, sizeof *d * (size_t)nd);
+  tt_defect *d = scratch(L, sizeof *d * (size_t)(nd ? nd : 1));
   st = tt_defects_faces(nv, x, nf, faces, q2, link, d, nd, &nd);
   if (st == TT_OK) marks_of(L, d, nd, o);
   return st;
