@@ -158,8 +158,8 @@ static void place_of(int nv, const double *x, const tt_render_opts *o, int bar, 
   vbox q;
   box(nv, x, p, &q);
   double room = room_of(o, bar);
-  p->scale = o->zoom *
-             (o->span > 0 ? (room < o->height ? room : o->height) / o->span : fit_scale(o, bar, &q));
+  p->scale = o->zoom * (o->span > 0 ? (room < o->height ? room : o->height) / o->span
+                                    : fit_scale(o, bar, &q));
   if (isfinite(o->center[0]) && isfinite(o->center[1]) && isfinite(o->center[2])) {
     p->cx = dot(o->center, p->r);
     p->cy = dot(o->center, p->u);
@@ -308,8 +308,8 @@ static void legend(cairo_t *cr, int W, int H) {
 /* the glyph of one defect: +1 red disc, +1/2 magenta triangle, -1/2 cyan
 ** inverted triangle, -1 black square, other charges a grey ring; each
 ** with a white rim so that it shows on any colour */
-static void marker(cairo_t *cr, const tt_render_mark *m, int nv, const double *x,
-                   const double *vn, const place *p, int H) {
+static void marker(cairo_t *cr, const tt_render_mark *m, int nv, const double *x, const double *vn,
+                   const place *p, int H) {
   int near = 0;
   double best = INFINITY;
   for (int v = 0; v < nv; v++) {
@@ -344,8 +344,7 @@ static void marker(cairo_t *cr, const tt_render_mark *m, int nv, const double *x
       rgb[0] = rgb[1] = rgb[2] = 0.0;
       cairo_rectangle(cr, px - 0.85 * R, py - 0.85 * R, 1.7 * R, 1.7 * R);
       break;
-    default:
-      cairo_arc(cr, px, py, 0.8 * R, 0, 2 * M_PI);
+    default: cairo_arc(cr, px, py, 0.8 * R, 0, 2 * M_PI);
   }
   cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
   cairo_fill_preserve(cr);

@@ -188,16 +188,15 @@ typedef struct render_req {
 
 /* the colour bar's title for each colouring, with its units */
 static const char *const color_labels[] = {
-    NULL,           "H (1/a0)",         "K (1/a0^2)",           "c1 (1/a0)",
-    "c2 (1/a0)",    "kappa (kT)",       "c_perp (1/a0)",        "charge per vertex (units of +1)"};
+    NULL,        "H (1/a0)",   "K (1/a0^2)",    "c1 (1/a0)",
+    "c2 (1/a0)", "kappa (kT)", "c_perp (1/a0)", "charge per vertex (units of +1)"};
 
 /* the options table at arg into o and *q; a caption string stays on
 ** the stack (o->caption points into it) */
 static void render_opts(lua_State *L, int arg, tt_render_opts *o, render_req *q) {
-  static const char *const keys[] = {"color",   "view",   "width",     "height",    "fill",
-                                     "edges",   "min",    "max",       "zoom",      "span",
-                                     "center",  "caption", "defects",  "directors", "link",
-                                     "spacing", "legend", NULL};
+  static const char *const keys[] = {
+      "color", "view",   "width",   "height",  "fill",      "edges", "min",     "max",    "zoom",
+      "span",  "center", "caption", "defects", "directors", "link",  "spacing", "legend", NULL};
   tt_render_defaults(o);
   q->color = C_ACTIVITY;
   q->defects = q->directors = 0;
@@ -506,12 +505,9 @@ const luaL_Reg ltt_io_methods[] = {{"write_vtu", sim_write_vtu},
                                    {"render", sim_render},
                                    {NULL, NULL}};
 
-static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd},
-                                 {"render_vtu", l_render_vtu},
-                                 {"render_fit", l_render_fit},
-                                 {"clock", l_clock},
-                                 {"isatty", l_isatty},
-                                 {NULL, NULL}};
+static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd},   {"render_vtu", l_render_vtu},
+                                 {"render_fit", l_render_fit}, {"clock", l_clock},
+                                 {"isatty", l_isatty},         {NULL, NULL}};
 
 void ltt_io_open(lua_State *L) {
   luaL_setfuncs(L, funcs, 0);

@@ -771,11 +771,11 @@ typedef struct tt_render_opts {
   const char *caption;         /* text at the top left, lines split at '\n' */
   const tt_render_mark *marks; /* nmarks defect markers (may be NULL) */
   int nmarks;
-  const double *dirs;          /* 3 nv directors drawn as short lines at the
+  const double *dirs; /* 3 nv directors drawn as short lines at the
                                   vertices facing the viewer, at most one per
                                   dir_spacing pixels (may be NULL) */
-  double dir_spacing;          /* pixels (default 16; >= 2) */
-  int legend;                  /* nonzero with activity colours: a key of
+  double dir_spacing; /* pixels (default 16; >= 2) */
+  int legend;         /* nonzero with activity colours: a key of
                                   the two colours */
 } tt_render_opts;
 void tt_render_defaults(tt_render_opts *o);
@@ -787,8 +787,7 @@ int tt_render_available(void);
 ** the picture's middle (center) and the world length across its room
 ** (*span) for o's size, view, fill and colour bar; tt_render_png with
 ** these as o->center and o->span draws the same picture */
-int tt_render_fit(int nv, const double *x, const tt_render_opts *o, double center[3],
-                  double *span);
+int tt_render_fit(int nv, const double *x, const tt_render_opts *o, double center[3], double *span);
 /*
 ** Draw nv vertices x (3 nv) and nf triangles faces (3 nf indices,
 ** counter-clockwise from outside) to a PNG at path. Colours: by scalar
