@@ -90,4 +90,58 @@ describe("pictures", function()
     rc, out = tspec.sh(H .. " movie " .. tspec.quote(E.tmp .. "/no-such-run"))
     assert.is_truthy(rc == 1 and out:find("no frames", 1, true), out)
   end)
+
+  it("plots a run and a sweep's mean and spread over replicas", function()
+    local H = tspec.quote(tspec.host)
+    local sw = E.tmp .. "/pictures-sweep"
+    os.execute("rm -rf " .. tspec.quote(sw))
+    local rc, out = tspec.sh(H .. " sweep aster n=300 equilibrate=100 sweeps=200 sample_every=50" ..
+                             " defect=aster,none seeds=1-3 quiet=1 out=" .. tspec.quote(sw))
+    assert.are.equal(0, rc, out)
+    local D = assert(pictures.plot_data(sw))
+    assert.are.equal(2, #D.groups, "two grid points")
+    assert.are.equal("defect=aster", D.groups[1].name)
+    assert.are.equal(1, #D.stages, "one stage boundary")
+    assert.are.equal(100, D.stages[1].sweep, "after the equilibration's last row")
+    -- the mean and sample sd of N+/N at sweep 250 over the three replicas,
+    -- from their series.csv files
+    local series = require "tentacle.series"
+    for gi, defect in ipairs{"aster", "none"} do
+      local xs = {}
+      for seed = 1, 3 do
+        local name = string.format("%d_defect-%s_seed-%d", (gi - 1) * 3 + seed - 1, defect, seed)
+        for _, r in ipairs(series.read(sw .. "/" .. name .. "/series.csv")) do
+          if r.sweep == 250 then xs[#xs + 1] = r.fraction end
+        end
+      end
+      assert.are.equal(3, #xs, "three replicas at sweep 250")
+      local m = (xs[1] + xs[2] + xs[3]) / 3
+      local sd = math.sqrt(((xs[1] - m) ^ 2 + (xs[2] - m) ^ 2 + (xs[3] - m) ^ 2) / 2)
+      local row
+      for _, r in ipairs(D.groups[gi].rows) do if r.sweep == 250 then row = r end end
+      assert.is_truthy(math.abs(row.fraction[1] - m) < 1e-12, "mean " .. defect)
+      assert.is_truthy(math.abs(row.fraction[2] - sd) < 1e-12, "sd " .. defect)
+      assert.are.equal(3, row.fraction[3], "count")
+    end
+    local have_gnuplot = tspec.sh("command -v gnuplot") == 0
+    if not have_gnuplot then
+      print("skip: gnuplot not installed (Debian package gnuplot-nox): no picture check")
+      return
+    end
+    rc, out = tspec.sh(H .. " plot " .. tspec.quote(sw) .. " out=" .. tspec.quote(sw .. "/p.png"))
+    assert.are.equal(0, rc, out)
+    rc, out = tspec.sh("/usr/bin/python3 '" .. E.src .. "/tests/png_stats.py' " ..
+                       tspec.quote(sw .. "/p.png"))
+    assert.are.equal(0, rc, out)
+    local w, h = out:match("(%d+) (%d+)")
+    -- five panels (tubes, N+/N, apex charge, energy, acceptance) of 220 px
+    assert.are.equal(900, tonumber(w), out)
+    assert.are.equal(5 * 220 + 40, tonumber(h), out)
+    rc, out = tspec.sh(H .. " plot " .. tspec.quote(sw .. "/0_defect-aster_seed-1") .. " out=" ..
+                       tspec.quote(sw .. "/p.svg"))
+    assert.are.equal(0, rc, out)
+    assert.is_truthy((tspec.read(sw .. "/p.svg") or ""):find("<svg", 1, true), "an SVG")
+    rc, out = tspec.sh(H .. " plot " .. tspec.quote(sw) .. " out=x.pdf")
+    assert.is_truthy(rc == 2 and out:find(".png or .svg", 1, true), out)
+  end)
 end)

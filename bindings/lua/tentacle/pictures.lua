@@ -281,4 +281,204 @@ function M.movie(args)
   return 0
 end
 
+--[[ the panels of a plot: a title and the series columns drawn in it
+(each panel drawn when one of its columns has a number) ]]
+M.panels = {
+  {title = "tubes", columns = {"tubes"}},
+  {title = "N+/N", columns = {"fraction"}},
+  {title = "apex charge (units of +1)", columns = {"apex_charge"}},
+  {title = "energy (kT)", columns = {"e_bend", "e_par", "e_perp", "e_ll", "e_volume",
+                                      "e_pressure", "e_total"}},
+  {title = "acceptance", columns = {"acc_shift", "acc_rotate", "acc_flip"}},
+}
+
+local function mean_sd(xs)
+  local n, s = #xs, 0
+  for _, x in ipairs(xs) do s = s + x end
+  local m = s / n
+  if n < 2 then return m, 0 end
+  local v = 0
+  for _, x in ipairs(xs) do v = v + (x - m) ^ 2 end
+  return m, math.sqrt(v / (n - 1))
+end
+
+--[[ M.plot_data(dir) -> {groups = {{name =, rows = {{sweep =, [col] =
+{mean, sd, n}}, ...}}, ...}, stages = {{name =, sweep =}, ...}}: a run
+directory's series.csv (one group, sd 0), or for a sweep directory
+(sweep.json) each grid point's replicas (named by the axes with more
+than one value) aligned by sweep: the mean and
+the sample standard deviation over the replicas that have that row.
+Stage boundaries: the last sweep sampled in each stage but the last. ]]
+function M.plot_data(dir)
+  local runs = {}
+  local manifest = exists(dir .. "/sweep.json") and tentacle.read_json(dir .. "/sweep.json")
+  if manifest then
+    local order = {}
+    -- a grid point is named by the axes that take more than one value
+    local axes = {}
+    for _, a in ipairs(manifest.spec and manifest.spec.axes or {}) do
+      if #a.values > 1 then axes[#axes + 1] = a.name end
+    end
+    for _, t in ipairs(manifest.tasks or {}) do
+      local keys = {}
+      for _, k in ipairs(axes) do keys[#keys + 1] = k .. "=" .. tostring((t.params or {})[k]) end
+      local g = #keys > 0 and table.concat(keys, " ") or "all"
+      if not runs[g] then runs[g] = {} order[#order + 1] = g end
+      local path = dir .. "/" .. t.name .. "/series.csv"
+      if exists(path) then table.insert(runs[g], series.read(path)) end
+    end
+    runs.order = order
+  else
+    if not exists(dir .. "/series.csv") then
+      return nil, dir .. ": no series.csv (not a run directory) and no sweep.json"
+    end
+    runs = {order = {"run"}, run = {series.read(dir .. "/series.csv")}}
+  end
+  local data = {groups = {}, stages = {}}
+  local columns = {}
+  for _, p in ipairs(M.panels) do
+    for _, c in ipairs(p.columns) do columns[#columns + 1] = c end
+  end
+  for _, g in ipairs(runs.order) do
+    local by, sweeps = {}, {}
+    for _, rows in ipairs(runs[g]) do
+      for _, r in ipairs(rows) do
+        if type(r.sweep) == "number" then
+          if not by[r.sweep] then by[r.sweep] = {} sweeps[#sweeps + 1] = r.sweep end
+          table.insert(by[r.sweep], r)
+        end
+      end
+    end
+    table.sort(sweeps)
+    local out = {}
+    for _, sw in ipairs(sweeps) do
+      local row = {sweep = sw}
+      for _, c in ipairs(columns) do
+        local xs = {}
+        for _, r in ipairs(by[sw]) do
+          if type(r[c]) == "number" then xs[#xs + 1] = r[c] end
+        end
+        if #xs > 0 then
+          local m, sd = mean_sd(xs)
+          row[c] = {m, sd, #xs}
+        end
+      end
+      out[#out + 1] = row
+    end
+    data.groups[#data.groups + 1] = {name = g, rows = out, replicas = #runs[g]}
+  end
+  -- the stages from the first run's rows
+  local first = runs[runs.order[1]] and runs[runs.order[1]][1] or {}
+  for i = 2, #first do
+    if first[i].stage ~= first[i - 1].stage then
+      data.stages[#data.stages + 1] = {name = first[i].stage, sweep = first[i - 1].sweep}
+    end
+  end
+  return data
+end
+
+--[[ tentacle plot RUN_DIR|SWEEP_DIR [out=FILE.png|svg]: one panel per
+series (tubes, N+/N, apex charge, energy per term, acceptance) against
+sweeps, stage boundaries dashed; a sweep directory draws each grid
+point's mean with a band of one standard deviation over its replicas ]]
+function M.plot(args)
+  local dir = args[1]
+  if not dir then say("plot", "wrong number of arguments (RUN_DIR|SWEEP_DIR [out=FILE])") return 2 end
+  local o, err = parse({table.unpack(args, 2)}, {out = "string", width = "number"})
+  if not o then say("plot", "%s", err) return 2 end
+  local out = o.out or (dir .. "/plot.png")
+  local term = out:match("%.svg$") and "svg" or out:match("%.png$") and "png"
+  if not term then say("plot", "out=%s: a .png or .svg file expected", out) return 2 end
+  local data, derr = M.plot_data(dir)
+  if not data then say("plot", "%s", derr) return 1 end
+  if not which("gnuplot") then say("plot", "gnuplot not found (Debian package gnuplot-nox)") return 1 end
+  local work = out .. ".d"
+  os.execute("rm -rf " .. q(work) .. " && mkdir -p " .. q(work))
+  local shown = {}
+  for _, p in ipairs(M.panels) do
+    local cols = {}
+    for _, c in ipairs(p.columns) do
+      for _, g in ipairs(data.groups) do
+        for _, r in ipairs(g.rows) do
+          if r[c] and (c ~= "e_volume" and c ~= "e_pressure" or r[c][1] ~= 0) then
+            cols[c] = true
+          end
+        end
+      end
+    end
+    local list = {}
+    for _, c in ipairs(p.columns) do if cols[c] then list[#list + 1] = c end end
+    if #list > 0 then shown[#shown + 1] = {title = p.title, columns = list} end
+  end
+  if #shown == 0 then say("plot", "%s: no series to plot", dir) return 1 end
+  -- one data file per group: sweep, then mean and sd of each column
+  local all = {}
+  for _, p in ipairs(shown) do for _, c in ipairs(p.columns) do all[#all + 1] = c end end
+  for gi, g in ipairs(data.groups) do
+    local f = assert(io.open(string.format("%s/g%d.dat", work, gi), "w"))
+    for _, r in ipairs(g.rows) do
+      local t = {string.format("%.17g", r.sweep)}
+      for _, c in ipairs(all) do
+        t[#t + 1] = r[c] and string.format("%.17g %.17g", r[c][1], r[c][2]) or "? ?"
+      end
+      f:write(table.concat(t, " "), "\n")
+    end
+    f:close()
+  end
+  local W = o.width or 900
+  local gp = {}
+  local function w(...) gp[#gp + 1] = string.format(...) end
+  if term == "png" then
+    w("set terminal pngcairo noenhanced size %d,%d font 'sans,10'", W, 220 * #shown + 40)
+  else
+    w("set terminal svg noenhanced size %d,%d font 'sans,10'", W, 220 * #shown + 40)
+  end
+  w("set output %s", q(out))
+  w("set datafile missing '?'")
+  w("set multiplot layout %d,1 title %s", #shown, q(dir:match("([^/]+)/*$") or dir))
+  w("set key outside right top")
+  w("set grid")
+  w("set lmargin at screen 0.1")
+  w("set rmargin at screen 0.78")
+  w("set style fill transparent solid 0.2 noborder")
+  for _, st in ipairs(data.stages) do
+    w("set arrow from %.17g, graph 0 to %.17g, graph 1 nohead dt 2 lc rgb '#555555'", st.sweep,
+      st.sweep)
+  end
+  for pi, p in ipairs(shown) do
+    w("set ylabel %s", q(p.title))
+    if pi == #shown then w("set xlabel 'sweep'") else w("unset xlabel") end
+    local plots = {}
+    for ci, c in ipairs(p.columns) do
+      local k
+      for j, a in ipairs(all) do if a == c then k = j end end
+      local m, sd = 2 * k, 2 * k + 1
+      for gi, g in ipairs(data.groups) do
+        local file = string.format("'%s/g%d.dat'", work, gi)
+        local name = #data.groups > 1 and (g.name .. " " .. c) or c
+        local lc = (gi - 1) * #p.columns + ci
+        if g.replicas > 1 then
+          plots[#plots + 1] = string.format("%s using 1:($%d-$%d):($%d+$%d) with filledcurves " ..
+                                            "lc %d notitle", file, m, sd, m, sd, lc)
+        end
+        plots[#plots + 1] = string.format("%s using 1:%d with lines lw 1.5 lc %d title %s", file,
+                                          m, lc, q(name))
+      end
+    end
+    w("plot %s", table.concat(plots, ", "))
+  end
+  w("unset multiplot")
+  local script = work .. "/plot.gp"
+  local f = assert(io.open(script, "w"))
+  f:write(table.concat(gp, "\n"), "\n")
+  f:close()
+  if not os.execute("gnuplot " .. q(script)) then
+    say("plot", "gnuplot failed on %s", script)
+    return 1
+  end
+  os.execute("rm -rf " .. q(work))
+  io.stdout:write(string.format("%s: %d panels, %d group(s)\n", out, #shown, #data.groups))
+  return 0
+end
+
 return M
