@@ -90,6 +90,21 @@ local function frame_sweep(frame)
   return tonumber(frame:match("frame_(%d+)%.vtu$"))
 end
 
+--[[ M.caption_text{protocol =, sweep =, fraction =, tubes =, charge =} ->
+"PROTOCOL  sweep S\nN+/N F  tubes T  total charge C", each part left out
+when its value is missing ]]
+function M.caption_text(t)
+  local head = string.format("%s  sweep %s", t.protocol or "run", t.sweep or "?")
+  local parts = {}
+  if type(t.fraction) == "number" then parts[#parts + 1] = string.format("N+/N %.2f", t.fraction) end
+  if type(t.tubes) == "number" then parts[#parts + 1] = "tubes " .. t.tubes end
+  if type(t.charge) == "number" then
+    parts[#parts + 1] = string.format("total charge %+g", t.charge)
+  end
+  if #parts == 0 then return head end
+  return head .. "\n" .. table.concat(parts, "  ")
+end
+
 --[[ M.caption(frame) -> the caption of a run's frame: protocol and sweep,
 N+/N, tubes and total charge from the run's series.csv row of that sweep
 (the last row before it when there is none); nil for a frame outside a
@@ -99,25 +114,16 @@ function M.caption(frame)
   local params = exists(dir .. "/params.json") and tentacle.read_json(dir .. "/params.json")
   if not params then return nil end
   local sweep = frame_sweep(frame)
-  local row
+  local row = {}
   if exists(dir .. "/series.csv") then
     local ok, rows = pcall(series.read, dir .. "/series.csv")
     for _, r in ipairs(ok and rows or {}) do
       if type(r.sweep) == "number" and (sweep == nil or r.sweep <= sweep) then row = r end
     end
-    if sweep == nil and row then sweep = row.sweep end
+    if sweep == nil then sweep = row.sweep end
   end
-  local head = string.format("%s  sweep %s", params.protocol or "run", sweep or "?")
-  local parts = {}
-  if row and type(row.fraction) == "number" then
-    parts[#parts + 1] = string.format("N+/N %.2f", row.fraction)
-  end
-  if row and type(row.tubes) == "number" then parts[#parts + 1] = "tubes " .. row.tubes end
-  if row and type(row.charge) == "number" then
-    parts[#parts + 1] = string.format("total charge %+g", row.charge)
-  end
-  if #parts == 0 then return head end
-  return head .. "\n" .. table.concat(parts, "  ")
+  return M.caption_text{protocol = params.protocol, sweep = sweep, fraction = row.fraction,
+                        tubes = row.tubes, charge = row.charge}
 end
 
 -- whether a frame carries directors and charges (the first bytes' names)

@@ -8,7 +8,8 @@ complete is the last thing a run writes).
       stopped, failed, sweeps, stage, energy, acceptance, area, volume,
       activity, times, the charged defects and tubes now), the entries
       the writers before it and opts.summary(summary, sim) of run.run
-      added (theirs win), final.png (P.picture_size, P.picture_view) and
+      added (theirs win), final.png (P.picture_size, P.picture_view; its
+      defects marked, captioned as tentacle.pictures.caption_text) and
       tentacle.record's entries of params.json.
 ]]
 local tentacle = require "tentacle"
@@ -59,10 +60,17 @@ return function(P)
     -- the picture and the record first: a summary saying complete is the
     -- last thing a run writes
     if not R.failure and tentacle.render_available then
+      local caption = require("tentacle.pictures").caption_text{
+        protocol = summary.protocol, sweep = summary.sweeps,
+        fraction = summary.activity and summary.activity.fraction,
+        tubes = summary.tubes and #summary.tubes, charge = summary.total_charge}
       local ok, err = sim:render(R.out .. "/final.png", {color = "activity",
                                                          width = P.picture_size or 800,
                                                          height = P.picture_size or 800,
-                                                         view = P.picture_view or "front"})
+                                                         view = P.picture_view or "front",
+                                                         defects = summary.defects ~= nil,
+                                                         legend = summary.activity ~= nil,
+                                                         caption = caption})
       if not ok then R.fail(err) end
     end
     if not R.failure then
