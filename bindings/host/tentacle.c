@@ -49,6 +49,7 @@ static void usage(FILE *f) {
       "       %s render FRAME.vtu OUT.png [name=value ...]   draw a frame as PNG\n"
       "       %s movie RUN_DIR [out=FILE.mp4|.gif|DIR] [name=value ...]   all frames\n"
       "       %s plot RUN_DIR|SWEEP_DIR [out=FILE.png|svg]   the series against sweeps\n"
+      "       %s report RUN_DIR|SWEEP_DIR [out=FILE.html]    one page: pictures, plots, tables\n"
       "       %s test DIR|FILE.lua [busted options]  run busted specs (docs/testing.md)\n"
       "       %s --help | --version\n"
       "Outputs go to out=DIR (default out/<protocol name>); every run writes\n"
@@ -73,10 +74,11 @@ static void usage(FILE *f) {
       "  color= view=side defects= directors= fps=8 size=720 zoom= center= span=\n"
       "sweep: see docs/sweep.md\n",
       progname, progname, progname, progname, progname, progname, progname, progname, progname,
-      progname, progname, host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
+      progname, progname, progname,
+      host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
 }
 
-/* tentacle render | movie | plot ARGS...: the command of the package's
+/* tentacle render | movie | plot | report ARGS...: the command of the package's
 ** module tentacle.pictures (bindings/lua/tentacle/pictures.lua), which
 ** returns the exit status: 0 ok, 1 failed, 2 bad arguments */
 static int lua_cmd(lua_State *L, const char *cmd, int argc, char **argv) {
@@ -183,7 +185,8 @@ int main(int argc, char **argv) {
     printf("tentacle %s (%s)\n", TT_VERSION, LUA_RELEASE);
     return 0;
   }
-  if (!strcmp(cmd, "render") || !strcmp(cmd, "movie") || !strcmp(cmd, "plot")) {
+  if (!strcmp(cmd, "render") || !strcmp(cmd, "movie") || !strcmp(cmd, "plot") ||
+      !strcmp(cmd, "report")) {
     lua_State *L = new_state();
     if (!L) return 1;
     int status = lua_cmd(L, cmd, argc - 2, argv + 2);

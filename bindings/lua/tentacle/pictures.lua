@@ -4,6 +4,7 @@ pictures.lua: the host's commands that look at a run (docs/pictures.md).
   tentacle render FRAME.vtu OUT.png [name=value ...]   one picture
   tentacle movie RUN_DIR [name=value ...]              every frame, encoded
   tentacle plot RUN_DIR|SWEEP_DIR [out=FILE.png|svg]   the series, gnuplot
+  tentacle report RUN_DIR|SWEEP_DIR [out=FILE.html]    one page of it all
 
 Each command is M.<name>(args) -> exit status (0 ok, 1 failed, 2 bad
 arguments), messages on stderr. The library calls are M.caption(frame),
@@ -390,7 +391,7 @@ point's mean with a band of one standard deviation over its replicas ]]
 function M.plot(args)
   local dir = args[1]
   if not dir then say("plot", "wrong number of arguments (RUN_DIR|SWEEP_DIR [out=FILE])") return 2 end
-  local o, err = parse({table.unpack(args, 2)}, {out = "string", width = "number"})
+  local o, err = parse({table.unpack(args, 2)}, {out = "string", width = "number", quiet = "bool"})
   if not o then say("plot", "%s", err) return 2 end
   local out = o.out or (dir .. "/plot.png")
   local term = out:match("%.svg$") and "svg" or out:match("%.png$") and "png"
@@ -483,7 +484,215 @@ function M.plot(args)
     return 1
   end
   os.execute("rm -rf " .. q(work))
-  io.stdout:write(string.format("%s: %d panels, %d group(s)\n", out, #shown, #data.groups))
+  if not o.quiet then
+    io.stdout:write(string.format("%s: %d panels, %d group(s)\n", out, #shown, #data.groups))
+  end
+  return 0
+end
+
+-- base64 of a string (RFC 4648, with padding)
+local B64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/"
+local function base64(data)
+  local out = {}
+  for i = 1, #data, 3 do
+    local a, b, c = data:byte(i, i + 2)
+    local n = a * 65536 + (b or 0) * 256 + (c or 0)
+    local k = {n // 262144 % 64, n // 4096 % 64, n // 64 % 64, n % 64}
+    out[#out + 1] = B64:sub(k[1] + 1, k[1] + 1) .. B64:sub(k[2] + 1, k[2] + 1) ..
+                    (b and B64:sub(k[3] + 1, k[3] + 1) or "=") ..
+                    (c and B64:sub(k[4] + 1, k[4] + 1) or "=")
+  end
+  return table.concat(out)
+end
+M.base64 = base64
+
+local function slurp(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local d = f:read("a")
+  f:close()
+  return d
+end
+
+local function esc(s)
+  return (tostring(s):gsub("&", "&amp;"):gsub("<", "&lt;"):gsub(">", "&gt;"):gsub('"', "&quot;"))
+end
+
+-- an <img> with the PNG or SVG file inlined (a data: URI), or nil
+local function img(path, alt, cls)
+  local d = slurp(path)
+  if not d then return nil end
+  local mime = path:match("%.svg$") and "image/svg+xml" or "image/png"
+  return string.format('<img class="%s" alt="%s" src="data:%s;base64,%s">', cls or "pic", esc(alt),
+                       mime, base64(d))
+end
+
+-- a number shown with 4 significant digits, its exact value in data-value
+local function cell(key, v)
+  if type(v) == "number" then
+    local shown = math.type(v) == "integer" and tostring(v) or string.format("%.4g", v)
+    return string.format('<td data-key="%s" data-value="%.17g">%s</td>', key, v, shown)
+  end
+  return string.format('<td data-key="%s" data-value="%s">%s</td>', key, esc(tostring(v)),
+                       esc(tostring(v)))
+end
+
+local STYLE = [[
+body { font-family: sans-serif; margin: 2em auto; max-width: 1100px; color: #222; }
+table { border-collapse: collapse; margin: 0.5em 0 1.5em; }
+td, th { border: 1px solid #ccc; padding: 0.2em 0.6em; text-align: right; }
+th { background: #f0f0f0; }
+td:first-child, th:first-child { text-align: left; }
+img.pic { max-width: 48%; margin: 0.5%; border: 1px solid #ddd; }
+img.plot { max-width: 100%; }
+img.thumb { width: 220px; margin: 4px; border: 1px solid #ddd; }
+.fig { display: inline-block; text-align: center; font-size: 0.85em; }
+pre { background: #f7f7f7; padding: 0.5em; overflow-x: auto; font-size: 0.85em; }
+]]
+
+-- the rows of a CSV file as an HTML table (at most max rows), or nil
+local function csv_table(path, max, id)
+  local f = io.open(path, "r")
+  if not f then return nil end
+  local out, n, total = {string.format('<table id="%s">', id)}, 0, 0
+  for line in f:lines() do
+    local cells = {}
+    for v in (line .. ","):gmatch("([^,]*),") do cells[#cells + 1] = esc(v) end
+    if n == 0 then
+      out[#out + 1] = "<tr><th>" .. table.concat(cells, "</th><th>") .. "</th></tr>"
+    else
+      total = total + 1
+      if total <= max then out[#out + 1] = "<tr><td>" .. table.concat(cells, "</td><td>") .. "</td></tr>" end
+    end
+    n = n + 1
+  end
+  f:close()
+  out[#out + 1] = "</table>"
+  if total > max then
+    out[#out + 1] = string.format("<p>%d of %d rows shown; all in %s.</p>", max, total,
+                                  esc(path:match("[^/]+$")))
+  end
+  return table.concat(out, "\n")
+end
+
+-- the summary keys a report's table shows, in order
+M.report_keys = {"protocol", "complete", "sweeps", "fraction", "tubes", "total_charge",
+                 "e_total", "sweeps_per_second", "wall_seconds"}
+
+local function summary_values(S)
+  return {protocol = S.protocol, complete = S.complete, sweeps = S.sweeps,
+          fraction = S.activity and S.activity.fraction, tubes = S.tubes and #S.tubes,
+          total_charge = S.total_charge, e_total = S.energy and S.energy.total,
+          sweeps_per_second = S.sweeps_per_second, wall_seconds = S.wall_seconds}
+end
+
+local function run_report(dir, H, work)
+  local S = tentacle.read_json(dir .. "/summary.json")
+  if not S then return nil, dir .. ": no summary.json (not a run directory, or not finished)" end
+  local w = function(...) H[#H + 1] = string.format(...) end
+  w("<h1>%s</h1>", esc((S.protocol or "run") .. ": " .. dir))
+  w("<h2>Summary</h2>")
+  w('<table id="summary">')
+  local vals = summary_values(S)
+  for _, k in ipairs(M.report_keys) do
+    if vals[k] ~= nil then w("<tr><th>%s</th>%s</tr>", k, cell(k, vals[k])) end
+  end
+  w("</table>")
+  w("<h2>Pictures</h2>")
+  local frames = M.frames(dir)
+  local figs = {}
+  local fin = img(dir .. "/final.png", "final.png")
+  if fin then figs[#figs + 1] = fin end
+  if frames then
+    local last = frames[#frames]
+    local views = {{"side", "activity"}, {"top", "H"}}
+    for i, v in ipairs(views) do
+      local png = string.format("%s/view%d.png", work, i)
+      local ok = tentacle.render_vtu(last, png, picture(last, {view = v[1], color = v[2],
+                                                                width = 600, height = 600}))
+      if ok then figs[#figs + 1] = img(png, v[1] .. " view, " .. v[2]) end
+    end
+  end
+  for _, f in ipairs(figs) do w("%s", f) end
+  if exists(dir .. "/movie.mp4") then
+    w("<h2>Movie</h2>")
+    w('<video id="movie" controls width="600" src="movie.mp4"></video>')
+  end
+  if M.plot({dir, "out=" .. work .. "/plot.png", "quiet=1"}) == 0 then
+    w("<h2>Series</h2>")
+    w("%s", img(work .. "/plot.png", "series against sweeps", "plot"))
+  end
+  if S.tubes then
+    w("<h2>Tubes</h2>")
+    w('<table id="tubes"><tr><th>tube</th><th>length (a0)</th><th>radius (a0)</th>' ..
+      "<th>tip charge</th><th>base charge</th><th>vertices</th></tr>")
+    for i, t in ipairs(S.tubes) do
+      w("<tr><td>%d</td>%s%s%s%s%s</tr>", i, cell("length", t.length), cell("radius", t.radius),
+        cell("tip_charge", t.tip_charge), cell("base_charge", t.base_charge),
+        cell("vertices", t.vertices))
+    end
+    w("</table>")
+  end
+  local log = csv_table(dir .. "/events.csv", 300, "events")
+  if log then
+    w("<h2>Defect log (events.csv)</h2>")
+    w("%s", log)
+  end
+  return S
+end
+
+local function sweep_report(dir, H, work)
+  local w = function(...) H[#H + 1] = string.format(...) end
+  local manifest = tentacle.read_json(dir .. "/sweep.json")
+  w("<h1>sweep: %s</h1>", esc(dir))
+  w("<p>protocol %s, %d tasks</p>", esc(manifest.protocol and manifest.protocol.name or "?"),
+    #(manifest.tasks or {}))
+  local agg = csv_table(dir .. "/aggregate.csv", 1000, "aggregate")
+  if agg then w("<h2>Per grid point (aggregate.csv)</h2>\n%s", agg) end
+  local res = csv_table(dir .. "/results.csv", 1000, "results")
+  if res then w("<h2>Per task (results.csv)</h2>\n%s", res) end
+  if M.plot({dir, "out=" .. work .. "/plot.png", "quiet=1"}) == 0 then
+    w("<h2>Series: mean and one standard deviation over replicas</h2>")
+    w("%s", img(work .. "/plot.png", "series against sweeps", "plot"))
+  end
+  w("<h2>Final pictures</h2>")
+  for _, t in ipairs(manifest.tasks or {}) do
+    local pic = img(dir .. "/" .. t.name .. "/final.png", t.name, "thumb")
+    if pic then w('<div class="fig">%s<br>%s</div>', pic, esc(t.name)) end
+  end
+  return manifest
+end
+
+--[[ tentacle report RUN_DIR|SWEEP_DIR [out=FILE.html]: one HTML page
+(default DIR/report.html) with every picture and plot inlined, so that
+it opens from disk anywhere; a run's movie.mp4, when there, is linked
+beside it ]]
+function M.report(args)
+  local dir = args[1]
+  if not dir then say("report", "wrong number of arguments (RUN_DIR|SWEEP_DIR [out=FILE.html])") return 2 end
+  local o, err = parse({table.unpack(args, 2)}, {out = "string"})
+  if not o then say("report", "%s", err) return 2 end
+  local out = o.out or (dir .. "/report.html")
+  local work = out .. ".d"
+  os.execute("rm -rf " .. q(work) .. " && mkdir -p " .. q(work))
+  local H = {"<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+             "<title>tentacle report: " .. esc(dir) .. "</title>",
+             "<style>" .. STYLE .. "</style></head><body>"}
+  local ok, rerr
+  if exists(dir .. "/sweep.json") then ok, rerr = sweep_report(dir, H, work)
+  else ok, rerr = run_report(dir, H, work) end
+  os.execute("rm -rf " .. q(work))
+  if not ok then say("report", "%s", rerr) return 1 end
+  H[#H + 1] = string.format("<p><small>tentacle %s</small></p></body></html>",
+                            esc(tentacle.version or ""))
+  local tmp = out .. ".tmp"
+  local f = io.open(tmp, "w")
+  if not f then say("report", "%s: cannot write", out) return 1 end
+  f:write(table.concat(H, "\n"), "\n")
+  f:close()
+  local moved, merr = os.rename(tmp, out)
+  if not moved then say("report", "%s: %s", out, merr) return 1 end
+  io.stdout:write(out .. "\n")
   return 0
 end
 
