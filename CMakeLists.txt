@@ -60,6 +60,7 @@ add_subdirectory(tests)
 # P/share/lua/5.4/tentacle/*.lua    the Lua modules (require "tentacle.run", ...)
 # P/share/lua/5.4/tentacle/writers/  the run's writers (require "tentacle.writers.frames")
 # P/share/tentacle/protocols/*.lua  the protocols (tentacle run aster)
+# P/share/tentacle/tentacle-paraview.py  a run in ParaView (pvpython)
 # P/share/doc/tentacle/             docs/
 # The host finds the Lua modules and protocols relative to its own place
 # (P/bin/..), so the prefix can move after installing.
@@ -77,6 +78,7 @@ install(TARGETS tentacle_module LIBRARY DESTINATION ${TT_INSTALL_LUA_CMOD})
 install(FILES ${TT_LUA_MODULES} DESTINATION ${TT_INSTALL_LUA_LMOD})
 install(FILES ${TT_LUA_WRITERS} DESTINATION ${TT_INSTALL_LUA_LMOD}/writers)
 install(FILES ${TT_PROTOCOLS} DESTINATION share/tentacle/protocols)
+install(FILES bindings/paraview/tentacle-paraview.py DESTINATION share/tentacle)
 install(DIRECTORY docs/ DESTINATION share/doc/tentacle FILES_MATCHING PATTERN "*.md"
         PATTERN "*.png")
 

@@ -41,6 +41,10 @@ foreach(f ${TT_PROTOCOLS})
   configure_file(${f} ${TT_STAGE}/share/tentacle/protocols/${n} COPYONLY)
 endforeach()
 
+# the ParaView script (docs/pictures.md), beside the protocols
+configure_file(paraview/tentacle-paraview.py ${TT_STAGE}/share/tentacle/tentacle-paraview.py
+               COPYONLY)
+
 set(TT_BINDINGS_OUT ${CMAKE_CURRENT_BINARY_DIR})
 add_subdirectory(module)
 add_subdirectory(host)

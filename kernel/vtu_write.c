@@ -302,15 +302,15 @@ out:
   return st;
 }
 
-int tt_vtu_write_pvd(const char *path, const char *const *files, const double *times, int n,
-                     char *msg, size_t msglen) {
+int tt_vtu_write_pvd(const char *path, const char *const *files, const double *times,
+                     const int *parts, int n, char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!path || n < 0 || (n > 0 && (!files || !times)))
     return tt_msg(msg, msglen, TT_EINVAL, "pvd: bad arguments");
   for (int i = 0; i < n; i++)
-    if (!files[i] || !isfinite(times[i]))
-      return tt_msg(msg, msglen, TT_EINVAL, "%s: frame %d has no file name or a non-finite time",
-                    path, i);
+    if (!files[i] || !isfinite(times[i]) || (parts && parts[i] < 0))
+      return tt_msg(msg, msglen, TT_EINVAL,
+                    "%s: frame %d has no file name, a non-finite time or a negative part", path, i);
   buf b = {0};
   bprintf(
       &b,
@@ -318,7 +318,8 @@ int tt_vtu_write_pvd(const char *path, const char *const *files, const double *t
       "  <Collection>\n",
       little_endian() ? "LittleEndian" : "BigEndian");
   for (int i = 0; i < n; i++) {
-    bprintf(&b, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"0\" file=\"", times[i]);
+    bprintf(&b, "    <DataSet timestep=\"%.17g\" group=\"\" part=\"%d\" file=\"", times[i],
+            parts ? parts[i] : 0);
     bescape(&b, files[i]);
     bprintf(&b, "\"/>\n");
   }

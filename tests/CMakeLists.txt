@@ -194,3 +194,14 @@ if(TT_CLANG_FORMAT)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(c_format PROPERTIES LABELS repo)
 endif()
+
+# The ParaView script on a small run, offscreen (pvpython under xvfb-run,
+# which Debian's ParaView needs): skipped with a message when either is
+# missing (Debian packages paraview, python3-paraview, xvfb).
+find_program(TT_PVPYTHON NAMES pvpython)
+find_program(TT_XVFB_RUN NAMES xvfb-run)
+add_test(NAME paraview_script
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh $<TARGET_FILE:tentacle>
+                 ${TT_STAGE}/share/tentacle/tentacle-paraview.py ${CMAKE_CURRENT_BINARY_DIR}/paraview-tmp
+                 "${TT_PVPYTHON}" "${TT_XVFB_RUN}")
+set_tests_properties(paraview_script PROPERTIES LABELS lua SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -430,7 +430,7 @@ int test_io_vtk_frames(void) {
   }
   char pvd[512];
   snprintf(pvd, sizeof pvd, "%s/frames.pvd", dir);
-  ASSERT_OK(tt_vtu_write_pvd(pvd, files, times, NFRAMES, msg, sizeof msg));
+  ASSERT_OK(tt_vtu_write_pvd(pvd, files, times, NULL, NFRAMES, msg, sizeof msg));
   unsigned char *d;
   size_t n;
   ASSERT(read_bytes(pvd, &d, &n) == 0);

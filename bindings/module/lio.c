@@ -68,19 +68,25 @@ static int sim_write_vtu(lua_State *L) {
 }
 
 /*
-** tentacle.write_pvd(path, files, times) -> true, or nil and a message.
-** The ParaView collection listing files[i] (paths relative to the .pvd)
-** at timestep times[i]; the lists must be of the same length.
+** tentacle.write_pvd(path, files, times [, parts]) -> true, or nil and a
+** message. The ParaView collection listing files[i] (paths relative to
+** the .pvd) at timestep times[i], in part parts[i] (default 0: one
+** block); the lists must be of the same length.
 */
 static int l_write_pvd(lua_State *L) {
   const char *path = luaL_checkstring(L, 1);
   luaL_checktype(L, 2, LUA_TTABLE);
   luaL_checktype(L, 3, LUA_TTABLE);
+  int has_parts = !lua_isnoneornil(L, 4);
+  if (has_parts) luaL_checktype(L, 4, LUA_TTABLE);
   lua_Integer n = (lua_Integer)lua_rawlen(L, 2);
   luaL_argcheck(L, (lua_Integer)lua_rawlen(L, 3) == n, 3, "as many times as files expected");
+  luaL_argcheck(L, !has_parts || (lua_Integer)lua_rawlen(L, 4) == n, 4,
+                "as many parts as files expected");
   luaL_argcheck(L, n <= 10000000, 2, "too many frames");
   const char **files = scratch(L, sizeof *files * (size_t)n);
   double *times = scratch(L, sizeof *times * (size_t)n);
+  int *parts = has_parts ? scratch(L, sizeof *parts * (size_t)n) : NULL;
   for (lua_Integer i = 0; i < n; i++) {
     if (lua_rawgeti(L, 2, i + 1) != LUA_TSTRING)
       return luaL_argerror(L, 2, lua_pushfstring(L, "file %I is not a string", i + 1));
@@ -90,9 +96,20 @@ static int l_write_pvd(lua_State *L) {
       return luaL_argerror(L, 3, lua_pushfstring(L, "time %I is not a number", i + 1));
     times[i] = lua_tonumber(L, -1);
     lua_pop(L, 1);
+    if (parts) {
+      int isint;
+      lua_rawgeti(L, 4, i + 1);
+      lua_Integer k = lua_tointegerx(L, -1, &isint);
+      if (!isint || k < 0 || k > 1000)
+        return luaL_argerror(L, 4,
+                             lua_pushfstring(L, "part %I is not an integer in [0, 1000]", i + 1));
+      parts[i] = (int)k;
+      lua_pop(L, 1);
+    }
   }
   char msg[MSG];
-  if (tt_vtu_write_pvd(path, files, times, (int)n, msg, sizeof msg) != TT_OK) return fail(L, msg);
+  if (tt_vtu_write_pvd(path, files, times, parts, (int)n, msg, sizeof msg) != TT_OK)
+    return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;
 }

@@ -686,10 +686,11 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char
 /*
 ** Write the ParaView collection at path listing n frames: files[i] (as
 ** given, normally relative to the .pvd's directory) at timestep times[i]
-** (the sweep). Atomic like tt_vtu_write.
+** (the sweep), in part parts[i] (NULL: all in part 0; ParaView shows
+** each part as its own block over time). Atomic like tt_vtu_write.
 */
-int tt_vtu_write_pvd(const char *path, const char *const *files, const double *times, int n,
-                     char *msg, size_t msglen);
+int tt_vtu_write_pvd(const char *path, const char *const *files, const double *times,
+                     const int *parts, int n, char *msg, size_t msglen);
 
 /* a frame read back: positions, triangles and every data array */
 #define TT_VTU_NAME_MAX 64
