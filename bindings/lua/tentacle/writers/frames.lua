@@ -12,7 +12,7 @@ writers/frames.lua: the frames of a run (require "tentacle.writers.frames").
       run's collection names the frames before it.
 ]]
 local tentacle = require "tentacle"
-local run = require "tentacle.run"
+local analyse = require("tentacle.run").analyse
 
 --[[ the points of a frame's defects and tubes as VTK PolyData (ASCII),
 atomically: each point a vertex cell ]]
@@ -68,7 +68,7 @@ end
 --[[ the defects and tube ends of the sim now, as points; nil without
 directors ]]
 local function points(sim, c_ref)
-  local defects, tubes = run.analyse(sim, c_ref)
+  local defects, tubes = analyse(sim, c_ref)
   if not defects then return nil end
   local pts = {}
   for _, d in ipairs(defects) do pts[#pts + 1] = {x = d.x, charge = d.charge, kind = 0, tube = 0} end
