@@ -16,8 +16,17 @@ rm -rf "$tmp" && mkdir -p "$tmp"
 "$host" run aster n=500 equilibrate=200 sweeps=300 frame_every=100 seed=2 quiet=1 \
   out="$tmp/run" >/dev/null
 ls "$tmp"/run/frames/defects_*.vtp >/dev/null
-timeout 300 "$xvfb" -a "$pvpython" --force-offscreen-rendering "$script" "$tmp/run" \
-  --png "$tmp/pv.png" --size 320 >"$tmp/pv.log" 2>&1 || { cat "$tmp/pv.log"; exit 1; }
+# xvfb-run's server is sometimes not there yet when ParaView connects
+# ("bad X server connection"): that, and only that, is tried again
+for try in 1 2 3; do
+  if timeout 300 "$xvfb" -a -s "-screen 0 1280x1024x24" "$pvpython" --force-offscreen-rendering \
+       "$script" "$tmp/run" --png "$tmp/pv.png" --size 320 >"$tmp/pv.log" 2>&1; then
+    break
+  fi
+  grep -q "bad X server connection" "$tmp/pv.log" && ((try < 3)) || { cat "$tmp/pv.log"; exit 1; }
+  echo "paraview_script: no X server yet (try $try), again"
+  sleep 2
+done
 read -r w h ink yellow blue < <(python3 "$here/png_stats.py" "$tmp/pv.png")
 echo "pv.png: $w x $h, ink $ink, yellow $yellow, blue $blue"
 [[ $w == 320 && $h == 320 ]] || { echo "size $w x $h, expected 320 x 320"; exit 1; }

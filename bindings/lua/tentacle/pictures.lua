@@ -168,13 +168,15 @@ function M.render(args)
   return 0
 end
 
---[[ M.frames(run_dir) -> the run's frame files in time order (run.pvd's
-list, else frames/*.vtu sorted), or nil and a message ]]
+--[[ M.frames(run_dir) -> the run's surface frames (.vtu) in time order
+(run.pvd's list, else frames/*.vtu sorted), or nil and a message ]]
 function M.frames(dir)
   local list = {}
   local f = io.open(dir .. "/run.pvd", "r")
   if f then
-    for file in f:read("a"):gmatch('file="([^"]+)"') do list[#list + 1] = dir .. "/" .. file end
+    for file in f:read("a"):gmatch('file="([^"]+)"') do
+      if file:match("%.vtu$") then list[#list + 1] = dir .. "/" .. file end
+    end
     f:close()
   else
     local p = io.popen("ls " .. q(dir .. "/frames") .. " 2>/dev/null")
