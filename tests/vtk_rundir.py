@@ -4,8 +4,11 @@
     vtk_rundir.py RUNDIR [RUNDIR ...]
 
 For each run directory: run.pvd is a VTK collection listing exactly the
-frames/frame_*.vtu files present, each at the timestep of the sweep in
-its name, in increasing order. Every frame opens in
+frames/frame_*.vtu files present in part 0, each at the timestep of the
+sweep in its name, in increasing order, and in part 1 exactly the
+frames/defects_*.vtp present (runs with directors), each at its frame's
+timestep, read by vtkXMLPolyDataReader with one vertex cell per point and
+the point arrays charge, kind (0, 1 or 2) and tube. Every frame opens in
 vtkXMLUnstructuredGridReader without errors, holds triangles only and
 the point arrays activity, zone, pinned, kappa, cperp, H, K, c1, c2 (one
 component), director, normal (three) and the cell array charge, with
@@ -57,6 +60,26 @@ def check_structure(path):
     return nv, nf
 
 
+def check_points(path):
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    if r.GetErrorCode() != 0:
+        vr.fail("%s: VTK reports error %d" % (path, r.GetErrorCode()))
+    pd = r.GetOutput()
+    n = pd.GetNumberOfPoints()
+    if pd.GetNumberOfVerts() != n:
+        vr.fail("%s: %d vertex cells for %d points" % (path, pd.GetNumberOfVerts(), n))
+    for name in ("charge", "kind", "tube"):
+        a = pd.GetPointData().GetArray(name)
+        if a is None or a.GetNumberOfTuples() != n:
+            vr.fail("%s: no point array %s of %d values" % (path, name, n))
+    kinds = pd.GetPointData().GetArray("kind")
+    for i in range(n):
+        if kinds.GetValue(i) not in (0, 1, 2):
+            vr.fail("%s: point %d has kind %d" % (path, i, kinds.GetValue(i)))
+
+
 def check_run(d):
     pvd = os.path.join(d, "run.pvd")
     if not os.path.exists(pvd):
@@ -64,12 +87,25 @@ def check_run(d):
     root = ET.parse(pvd).getroot()
     if root.tag != "VTKFile" or root.get("type") != "Collection":
         vr.fail("%s is not a VTK collection" % pvd)
-    sets = root.findall("./Collection/DataSet")
+    every = root.findall("./Collection/DataSet")
+    sets = [s for s in every if s.get("part", "0") == "0"]
+    points = [s for s in every if s.get("part") == "1"]
+    if len(sets) + len(points) != len(every):
+        vr.fail("%s: parts other than 0 and 1" % pvd)
     listed = [s.get("file") for s in sets]
     fdir = os.path.join(d, "frames")
     present = sorted("frames/" + f for f in os.listdir(fdir) if f.endswith(".vtu"))
     if sorted(listed) != present or not present:
         vr.fail("%s lists %s, the directory holds %s" % (pvd, listed, present))
+    vtps = sorted("frames/" + f for f in os.listdir(fdir) if f.endswith(".vtp"))
+    if sorted(s.get("file") for s in points) != vtps:
+        vr.fail("%s lists %s in part 1, the directory holds %s"
+                % (pvd, [s.get("file") for s in points], vtps))
+    for s in points:
+        name, t = s.get("file"), float(s.get("timestep"))
+        if int(name[len("frames/defects_"):-len(".vtp")]) != int(t):
+            vr.fail("%s is listed at timestep %g" % (name, t))
+        check_points(os.path.join(d, name))
     times = [float(s.get("timestep")) for s in sets]
     if times != sorted(times) or len(set(times)) != len(times):
         vr.fail("%s: timesteps %s are not increasing" % (pvd, times))
@@ -82,8 +118,9 @@ def check_run(d):
         if os.path.exists(path + ".txt"):
             vr.check_frame(path, path + ".txt")
             compared += 1
-    print("vtk_rundir: %s: %d frames listed and read by VTK %s, %d compared value by value"
-          % (d, len(sets), vtk.vtkVersion.GetVTKVersion(), compared))
+    print("vtk_rundir: %s: %d frames and %d defect files listed and read by VTK %s, "
+          "%d compared value by value"
+          % (d, len(sets), len(points), vtk.vtkVersion.GetVTKVersion(), compared))
 
 
 def main():

@@ -541,9 +541,12 @@ const luaL_Reg ltt_io_methods[] = {{"write_vtu", sim_write_vtu},
                                    {"render", sim_render},
                                    {NULL, NULL}};
 
-static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd},   {"render_vtu", l_render_vtu},
-                                 {"render_fit", l_render_fit}, {"clock", l_clock},
-                                 {"isatty", l_isatty},         {"disk_free", l_disk_free},
+static const luaL_Reg funcs[] = {{"write_pvd", l_write_pvd},
+                                 {"render_vtu", l_render_vtu},
+                                 {"render_fit", l_render_fit},
+                                 {"clock", l_clock},
+                                 {"isatty", l_isatty},
+                                 {"disk_free", l_disk_free},
                                  {NULL, NULL}};
 
 void ltt_io_open(lua_State *L) {

@@ -62,20 +62,30 @@ describe("rundir", function()
     assert.are.equal(sim:activity_info().nplus, last.nplus, "last row's N+")
     assert.are.equal(sim:area(), last.area, "last row's area")
 
-    -- frames: the start, every 50 sweeps of a stage, each stage end
+    -- frames: the start, every 50 sweeps of a stage, each stage end; each
+    -- frame's surface in part 0 and its defect points in part 1
     local want = {0, 40, 90, 140, 190, 200}
     local pvd = tspec.read(dir .. "/run.pvd")
     local listed = {}
-    for t, f in pvd:gmatch('timestep="([%d.]+)"[^>]-file="([^"]+)"') do
-      listed[#listed + 1] = {tonumber(t), f}
+    for t, p, f in pvd:gmatch('timestep="([%d.]+)"[^>]-part="(%d+)"[^>]-file="([^"]+)"') do
+      listed[#listed + 1] = {tonumber(t), tonumber(p), f}
     end
-    assert.are.equal(#want, #listed, "frames listed")
+    assert.are.equal(2 * #want, #listed, "frames listed")
     for i, sw in ipairs(want) do
       local name = string.format("frames/frame_%08d.vtu", sw)
-      assert.are.equal(sw, listed[i][1], "timestep " .. i)
-      assert.are.equal(name, listed[i][2], "file " .. i)
+      local vtp = string.format("frames/defects_%08d.vtp", sw)
+      assert.are.same({sw, 0, name}, listed[2 * i - 1], "surface " .. i)
+      assert.are.same({sw, 1, vtp}, listed[2 * i], "defects " .. i)
       assert.is_truthy(tspec.read(dir .. "/" .. name), name .. " exists")
+      assert.is_truthy(tspec.read(dir .. "/" .. vtp):find('<VTKFile type="PolyData"', 1, true),
+                       vtp .. " is PolyData")
     end
+    -- the last frame's points: the charged defects the summary lists, then
+    -- each tube's tip and base
+    local last_vtp = tspec.read(dir .. "/frames/defects_00000200.vtp")
+    local npts = tonumber(last_vtp:match('NumberOfPoints="(%d+)"'))
+    local S = assert(tentacle.read_json(dir .. "/summary.json"))
+    assert.are.equal(#S.defects + 2 * #S.tubes, npts, "points = defects + 2 x tubes")
     assert.is_truthy(tspec.read(dir .. "/frames/frame_00000200.vtu"):find('format="appended"', 1, true) or
          tspec.read(dir .. "/frames/frame_00000200.vtu"):find("AppendedData", 1,
            true), "binary frames")
