@@ -22,11 +22,14 @@ case $what in
     for f in bin/tentacle lib/lua/5.4/tentacle.so lib/pkgconfig/tentacle.pc \
              share/lua/5.4/tentacle/run.lua share/lua/5.4/tentacle/hydra.lua \
              share/lua/5.4/tentacle/writers/series.lua share/lua/5.4/tentacle/writers/observe.lua \
+             share/lua/5.4/tentacle/pictures.lua share/tentacle/tentacle-paraview.py \
              share/tentacle/protocols/aster.lua; do
       [ -e "$p/$f" ] || { echo "not installed: $f" >&2; exit 1; }
     done
     "$p/bin/tentacle" run aster n=200 sweeps=20 equilibrate=10 sample_every=10 quiet=1 out=run
     grep -q '"complete": true' run/summary.json || { echo "aster: not complete" >&2; exit 1; }
+    "$p/bin/tentacle" plot run out=run/plot.svg >/dev/null 2>&1 ||
+      { command -v gnuplot >/dev/null && { echo "plot failed" >&2; exit 1; }; }
     rows=$(($(wc -l < run/series.csv) - 1))
     [ "$rows" = 3 ] || { echo "aster: $rows rows in series.csv, expected 3" >&2; exit 1; }
     # require takes the search path only, not the script's directory
