@@ -53,7 +53,7 @@ static int check_zone(const int *zone, int n, int nv, unsigned char *mark) {
   return TT_OK;
 }
 
-int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out) {
+int tt_activity_new(const tt_sim *s, const int *zone, int n, tt_activity **out) {
   *out = NULL;
   if (!s || !(s->terms & TT_TERM_ANISO) || !s->c_perp || !s->ea) return TT_EINVAL;
   int nv = s->m->nv;
@@ -80,24 +80,48 @@ int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out) {
   a->mu = 10.0 / n;
   a->f_switch = 0.1;
   a->local = 1;
-  for (int i = 0; i < n; i++) set_c_perp(s, zone[i], 0.0);
   *out = a;
   return TT_OK;
 }
 
-int tt_activity_set(tt_activity *a, tt_sim *s, int v, int active) {
-  if (v < 0 || v >= a->nv || !a->member[v]) return TT_EINVAL;
+/* zone vertex v of a (s's activity) active or inactive */
+static void set_state(tt_activity *a, tt_sim *s, int v, int active) {
   unsigned char want = active != 0;
   if (a->state[v] != want) {
     a->state[v] = want;
     a->nplus += want ? 1 : -1;
   }
   set_c_perp(s, v, want ? a->c_perp[v] : 0.0);
+}
+
+int tt_sim_set_activity(tt_sim *s, tt_activity *a) {
+  if (a && (a->nv != s->m->nv || !(s->terms & TT_TERM_ANISO))) {
+    tt_activity_free(a);
+    return TT_EINVAL;
+  }
+  if (a)
+    for (int i = 0; i < a->n; i++) set_c_perp(s, a->zone[i], 0.0);
+  tt_activity *old = s->act;
+  if (old) /* the old zone's vertices outside the new one become inactive */
+    for (int i = 0; i < old->n; i++) {
+      int v = old->zone[i];
+      if (!a || !a->member[v]) set_state(old, s, v, 0);
+    }
+  tt_activity_free(old);
+  s->act = a;
   return TT_OK;
 }
 
-int tt_activity_randomize(tt_activity *a, tt_sim *s, int k) {
-  if (k < 0 || k > a->n) return TT_EINVAL;
+int tt_activity_set(tt_sim *s, int v, int active) {
+  tt_activity *a = s->act;
+  if (!a || v < 0 || v >= a->nv || !a->member[v]) return TT_EINVAL;
+  set_state(a, s, v, active);
+  return TT_OK;
+}
+
+int tt_activity_randomize(tt_sim *s, int k) {
+  tt_activity *a = s->act;
+  if (!a || k < 0 || k > a->n) return TT_EINVAL;
   int *pick = malloc(sizeof(int) * (size_t)a->n);
   if (!pick) return TT_ENOMEM;
   memcpy(pick, a->zone, sizeof(int) * (size_t)a->n);
@@ -108,12 +132,14 @@ int tt_activity_randomize(tt_activity *a, tt_sim *s, int k) {
     pick[i] = pick[j];
     pick[j] = t;
   }
-  for (int i = 0; i < a->n; i++) tt_activity_set(a, s, pick[i], i < k);
+  for (int i = 0; i < a->n; i++) set_state(a, s, pick[i], i < k);
   free(pick);
   return TT_OK;
 }
 
-int tt_activity_set_zone(tt_activity *a, tt_sim *s, const int *zone, int n) {
+int tt_activity_set_zone(tt_sim *s, const int *zone, int n) {
+  tt_activity *a = s->act;
+  if (!a) return TT_EINVAL;
   unsigned char *mark = calloc((size_t)a->nv, 1);
   int *z = malloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
   if (!mark || !z) {
@@ -164,8 +190,8 @@ static double drive(const tt_activity *a) {
   return a->mu * (A - A0);
 }
 
-double tt_activity_p_on(const tt_activity *a, const tt_sim *s, int v) {
-  if (v < 0 || v >= a->nv || !a->member[v]) return 0.0;
+/* P(-+) and P(+-) of zone vertex v of a */
+static double p_on(const tt_activity *a, const tt_sim *s, int v) {
   double p = (double)a->nplus / a->n * tt_activity_logistic(drive(a));
   if (a->local) {
     int np, nn;
@@ -175,8 +201,7 @@ double tt_activity_p_on(const tt_activity *a, const tt_sim *s, int v) {
   return p;
 }
 
-double tt_activity_p_off(const tt_activity *a, const tt_sim *s, int v) {
-  if (v < 0 || v >= a->nv || !a->member[v]) return 0.0;
+static double p_off(const tt_activity *a, const tt_sim *s, int v) {
   double p = (double)(a->n - a->nplus) / a->n * tt_activity_logistic(-drive(a));
   if (a->local) {
     int np, nn;
@@ -186,16 +211,28 @@ double tt_activity_p_off(const tt_activity *a, const tt_sim *s, int v) {
   return p;
 }
 
-void tt_activity_step(tt_activity *a, tt_sim *s) {
+double tt_activity_p_on(const tt_sim *s, int v) {
+  const tt_activity *a = s->act;
+  return a && v >= 0 && v < a->nv && a->member[v] ? p_on(a, s, v) : 0.0;
+}
+
+double tt_activity_p_off(const tt_sim *s, int v) {
+  const tt_activity *a = s->act;
+  return a && v >= 0 && v < a->nv && a->member[v] ? p_off(a, s, v) : 0.0;
+}
+
+void tt_activity_step(tt_sim *s) {
+  tt_activity *a = s->act;
+  if (!a) return;
   double q = a->f_switch * a->n;
   long tries = q > 0 ? (long)(q + 0.5) : 0;
   for (long i = 0; i < tries; i++) {
     int v = a->zone[gsl_rng_uniform_int(s->rng, (unsigned long)a->n)];
     int on = a->state[v];
-    double p = on ? tt_activity_p_off(a, s, v) : tt_activity_p_on(a, s, v);
+    double p = on ? p_off(a, s, v) : p_on(a, s, v);
     a->tries++;
     if (gsl_rng_uniform(s->rng) < p) {
-      tt_activity_set(a, s, v, !on);
+      set_state(a, s, v, !on);
       if (on) a->off++;
       else a->on++;
     }

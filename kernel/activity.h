@@ -11,12 +11,13 @@
 ** can be active), n- = n - n+. With local = 0 the factor n+/n (n-/n) is
 ** left out: the mean-field limit. The rates ignore energy on purpose.
 ** Switching sets c_perp and updates the vertex's energy and the running
-** totals exactly. Needs the anisotropic term (TT_TERM_ANISO).
+** totals exactly. Needs the anisotropic term (TT_TERM_ANISO). The sim owns
+** its activity (tt_sim->act) and frees it with itself.
 */
 #ifndef TT_ACTIVITY_H
 #define TT_ACTIVITY_H
 
-#include "sim.h"
+#include "state.h"
 
 typedef struct tt_activity {
   int nv;                   /* vertices of the mesh */
@@ -33,12 +34,13 @@ typedef struct tt_activity {
   long long tries, on, off; /* counters */
 } tt_activity;
 
-/* make exactly k zone vertices active, chosen uniformly at random from the
-** zone with the sim's generator, the rest inactive */
-int tt_activity_randomize(tt_activity *a, tt_sim *s, int k);
+/* make exactly k zone vertices of s's activity active, chosen uniformly
+** at random from the zone with the sim's generator, the rest inactive */
+int tt_activity_randomize(tt_sim *s, int k);
 
 /* declared in the public header: tt_activity_logistic, tt_activity_new,
-** tt_activity_free, tt_activity_set, tt_activity_set_zone,
-** tt_activity_p_on, tt_activity_p_off, tt_activity_step */
+** tt_activity_free, tt_sim_set_activity, tt_activity_set,
+** tt_activity_set_zone, tt_activity_p_on, tt_activity_p_off,
+** tt_activity_step */
 
 #endif

@@ -144,15 +144,14 @@ double tt_sim_param(const tt_sim *s, int p, int v) {
   return a ? a[v] : NAN;
 }
 
-int tt_sim_set_vertices(tt_sim *s, tt_activity *a, const unsigned char *in,
-                        const tt_vertex_values *p) {
+int tt_sim_set_vertices(tt_sim *s, const unsigned char *in, const tt_vertex_values *p) {
   const unsigned all = TT_SET_PARAM(TT_NPARAM) - 1u;
   const unsigned known = all | TT_SET_LABEL | TT_SET_C_PERP_ON;
   const unsigned aniso = all & ~TT_SET_PARAM(TT_PARAM_KAPPA);
   int nv = s->m->nv;
+  const tt_activity *a = s->act;
   if (!in || !p || (p->has & ~known)) return TT_EINVAL;
   if ((p->has & aniso) && !s->kpar) return TT_EINVAL;
-  if (a && a->nv != nv) return TT_EINVAL;
   for (int i = 0; i < TT_NPARAM; i++) {
     if (!(p->has & TT_SET_PARAM(i))) continue;
     double x = p->value[i];
@@ -171,7 +170,7 @@ int tt_sim_set_vertices(tt_sim *s, tt_activity *a, const unsigned char *in,
     for (int i = 0; i < TT_NPARAM; i++)
       if (p->has & TT_SET_PARAM(i)) arr[i][v] = p->value[i];
     if (p->has & TT_SET_LABEL) s->label[v] = p->label;
-    if (p->has & TT_SET_C_PERP_ON) tt_activity_set_c_perp(a, s, v, p->c_perp_on);
+    if (p->has & TT_SET_C_PERP_ON) tt_activity_set_c_perp(s, v, p->c_perp_on);
   }
   tt_sim_refresh(s);
   return TT_OK;
@@ -202,14 +201,17 @@ void tt_sim_random_tangent(tt_sim *s, int v, double out[3]) {
 /* ---------------------------------------------------------------- */
 /* activity                                                          */
 
-void tt_activity_get_params(const tt_activity *a, tt_activity_params *p) {
-  p->n0plus = a->n0plus;
-  p->mu = a->mu;
-  p->f_switch = a->f_switch;
-  p->local = a->local;
+void tt_activity_get_params(const tt_sim *s, tt_activity_params *p) {
+  const tt_activity *a = s->act;
+  p->n0plus = a ? a->n0plus : 0;
+  p->mu = a ? a->mu : 0;
+  p->f_switch = a ? a->f_switch : 0;
+  p->local = a ? a->local : 0;
 }
 
-int tt_activity_set_params(tt_activity *a, const tt_activity_params *p) {
+int tt_activity_set_params(tt_sim *s, const tt_activity_params *p) {
+  tt_activity *a = s->act;
+  if (!a) return TT_EINVAL;
   if (!(p->n0plus >= 0 && p->n0plus <= a->n) || !(p->mu >= 0) || !isfinite(p->mu) ||
       !(p->f_switch >= 0 && p->f_switch <= 1) || (p->local != 0 && p->local != 1))
     return TT_EINVAL;
@@ -220,37 +222,35 @@ int tt_activity_set_params(tt_activity *a, const tt_activity_params *p) {
   return TT_OK;
 }
 
-int tt_activity_size(const tt_activity *a) { return a->n; }
-int tt_activity_nplus(const tt_activity *a) { return a->nplus; }
-int tt_activity_member(const tt_activity *a, int v) { return a->member[v]; }
-int tt_activity_active(const tt_activity *a, int v) { return a->state[v]; }
-const unsigned char *tt_activity_states(const tt_activity *a) { return a->state; }
-double tt_activity_c_perp(const tt_activity *a, int v) { return a->c_perp[v]; }
+int tt_activity_size(const tt_sim *s) { return s->act ? s->act->n : 0; }
+int tt_activity_nplus(const tt_sim *s) { return s->act ? s->act->nplus : 0; }
+int tt_activity_member(const tt_sim *s, int v) { return s->act ? s->act->member[v] : 0; }
+int tt_activity_active(const tt_sim *s, int v) { return s->act ? s->act->state[v] : 0; }
+const unsigned char *tt_activity_states(const tt_sim *s) { return s->act ? s->act->state : NULL; }
+double tt_activity_c_perp(const tt_sim *s, int v) { return s->act ? s->act->c_perp[v] : 0; }
 
-int tt_activity_set_c_perp(tt_activity *a, tt_sim *s, int v, double c) {
-  if (v < 0 || v >= a->nv || !isfinite(c)) return TT_EINVAL;
+int tt_activity_set_c_perp(tt_sim *s, int v, double c) {
+  tt_activity *a = s->act;
+  if (!a || v < 0 || v >= a->nv || !isfinite(c)) return TT_EINVAL;
   a->c_perp[v] = c;
-  if (a->state[v]) tt_activity_set(a, s, v, 1);
+  if (a->state[v]) tt_activity_set(s, v, 1);
   return TT_OK;
 }
 
-void tt_activity_counters(const tt_activity *a, long long *tries, long long *on, long long *off) {
-  *tries = a->tries;
-  *on = a->on;
-  *off = a->off;
+void tt_activity_counters(const tt_sim *s, long long *tries, long long *on, long long *off) {
+  const tt_activity *a = s->act;
+  *tries = a ? a->tries : 0;
+  *on = a ? a->on : 0;
+  *off = a ? a->off : 0;
 }
 
-void tt_activity_reset_counters(tt_activity *a) { a->tries = a->on = a->off = 0; }
-
-void tt_activity_handover(tt_activity *old, tt_sim *s, const tt_activity *next) {
-  for (int i = 0; i < old->n; i++) {
-    int v = old->zone[i];
-    if (!next->member[v]) tt_activity_set(old, s, v, 0);
-  }
+void tt_activity_reset_counters(tt_sim *s) {
+  if (s->act) s->act->tries = s->act->on = s->act->off = 0;
 }
 
-int tt_activity_activate(tt_activity *a, tt_sim *s, int *pool, int npool, int k) {
-  if (npool < 0 || k < 0 || k > npool) return TT_EINVAL;
+int tt_activity_activate(tt_sim *s, int *pool, int npool, int k) {
+  tt_activity *a = s->act;
+  if (!a || npool < 0 || k < 0 || k > npool) return TT_EINVAL;
   for (int i = 0; i < npool; i++)
     if (pool[i] < 0 || pool[i] >= a->nv || !a->member[pool[i]]) return TT_EINVAL;
   for (int i = 0; i < k; i++) { /* partial Fisher-Yates: a uniform k-subset */
@@ -258,7 +258,7 @@ int tt_activity_activate(tt_activity *a, tt_sim *s, int *pool, int npool, int k)
     int t = pool[i];
     pool[i] = pool[j];
     pool[j] = t;
-    tt_activity_set(a, s, pool[i], 1);
+    tt_activity_set(s, pool[i], 1);
   }
   return TT_OK;
 }

@@ -129,10 +129,10 @@ static void put_i(uint64_t *w, int k, long long v) {
 }
 static void put_d(uint64_t *w, int k, double v) { memcpy(&w[k], &v, 8); }
 
-static void sections(outbuf *o, const tt_sim *s, const tt_activity *a, const void *extra,
-                     size_t nextra, const uint64_t *w, const uint64_t *aw, const int *ring,
-                     const void *rng) {
+static void sections(outbuf *o, const tt_sim *s, const void *extra, size_t nextra,
+                     const uint64_t *w, const uint64_t *aw, const int *ring, const void *rng) {
   const tt_mesh *m = s->m;
+  const tt_activity *a = s->act;
   size_t nv = (size_t)m->nv, nf = (size_t)m->nf, ne = (size_t)m->ne;
   emit(o, "SIMS", 8, W_NWORDS, w);
   emit(o, "POS ", 8, 3 * nv, m->x);
@@ -168,14 +168,12 @@ static void sections(outbuf *o, const tt_sim *s, const tt_activity *a, const voi
   emit(o, "XTRA", 1, nextra, extra);
 }
 
-int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra, size_t nextra,
-                       const char *path, char *msg, size_t msglen) {
+int tt_checkpoint_save(const tt_sim *s, const void *extra, size_t nextra, const char *path,
+                       char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!s || !path || (nextra && !extra))
     return tt_msg(msg, msglen, TT_EINVAL, "checkpoint: bad arguments");
-  if (a && (a->nv != s->m->nv || a->n < 0 || a->n > a->nv || !a->zone))
-    return tt_msg(msg, msglen, TT_EINVAL, "%s: the activity object does not belong to this sim",
-                  path);
+  const tt_activity *a = s->act;
   uint64_t w[W_NWORDS], aw[A_NWORDS];
   memset(w, 0, sizeof w);
   memset(aw, 0, sizeof aw);
@@ -236,7 +234,7 @@ int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
     memcpy(rng, &clean, sizeof clean);
   }
   outbuf o = {NULL, 0, 0};
-  sections(&o, s, a, extra, nextra, w, aw, ring, rng);
+  sections(&o, s, extra, nextra, w, aw, ring, rng);
   size_t payload = o.n;
   unsigned char *file = malloc(TT_CKPT_HEADER + payload);
   if (!file) {
@@ -247,7 +245,7 @@ int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra,
   o.p = file + TT_CKPT_HEADER;
   o.n = 0;
   o.nsect = 0;
-  sections(&o, s, a, extra, nextra, w, aw, ring, rng);
+  sections(&o, s, extra, nextra, w, aw, ring, rng);
   free(ring);
   free(rng);
   uint32_t version = TT_CKPT_VERSION, bom = BOM, zero = 0;
@@ -450,7 +448,8 @@ static int check_indices(loader *l, int nv, int nf, int ne, const unsigned char 
   return TT_OK;
 }
 
-static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
+/* the stored activity, given to s (which the caller frees on error) */
+static int load_activity(loader *l, tt_sim *s) {
   const unsigned char *w = NULL, *zone = NULL, *member = NULL, *state = NULL, *con = NULL;
   int st;
   size_t nv = (size_t)s->m->nv;
@@ -518,8 +517,7 @@ static int load_activity(loader *l, tt_sim *s, tt_activity **out) {
   a->tries = word_i(w, A_TRIES);
   a->on = word_i(w, A_ON);
   a->off = word_i(w, A_OFF);
-  *out = a;
-  return TT_OK;
+  return tt_sim_set_activity(s, a);
 }
 
 /* the stored values a fresh sim could not have: non-finite or out of the
@@ -573,7 +571,7 @@ static int check_values(loader *l, const unsigned char *w, size_t n, const unsig
   return TT_OK;
 }
 
-static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size_t *nextra) {
+static int build(loader *l, tt_sim **out, void **extra, size_t *nextra) {
   const unsigned char *w = NULL;
   int st;
   if ((st = need(l, "SIMS", 8, W_NWORDS, &w)) != TT_OK) return st;
@@ -587,9 +585,6 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   if (hasdir != ((terms & TT_TERM_NEMATIC) != 0))
     return corrupt(l, "director flag %lld does not match the terms", (long long)hasdir);
   if (hasact != 0 && hasact != 1) return corrupt(l, "bad activity flag");
-  if (hasact && !aout)
-    return tt_msg(l->msg, l->msglen, TT_EINVAL,
-                  "%s: the checkpoint holds activity but the caller takes none", l->path);
   double sig = word_d(w, W_SIGMA), sigphi = word_d(w, W_SIGPHI);
   if (!isfinite(sig) || sig < 0 || !isfinite(sigphi) || sigphi < 0)
     return corrupt(l, "bad move steps (%g, %g)", sig, sigphi);
@@ -691,13 +686,11 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
     return tt_msg(l->msg, l->msglen, st, "%s: cannot switch the terms on: %s", l->path,
                   tt_strerror(st));
   }
-  tt_activity *a = NULL;
-  if (hasact && (st = load_activity(l, s, &a)) != TT_OK) {
+  if (hasact && (st = load_activity(l, s)) != TT_OK) {
     tt_sim_free(s);
     return st;
   }
   if ((st = load_rng(l, s)) != TT_OK) {
-    tt_activity_free(a);
     tt_sim_free(s);
     return st;
   }
@@ -705,7 +698,6 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   if (xs->count && extra) {
     blob = malloc((size_t)xs->count);
     if (!blob) {
-      tt_activity_free(a);
       tt_sim_free(s);
       return tt_msg(l->msg, l->msglen, TT_ENOMEM, "%s: out of memory", l->path);
     }
@@ -745,7 +737,6 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   s->area = word_d(w, W_AREA);
   s->volume = word_d(w, W_VOLUME);
   *out = s;
-  if (aout) *aout = a;
   if (extra) {
     *extra = blob;
     *nextra = blob ? (size_t)xs->count : 0;
@@ -753,11 +744,10 @@ static int build(loader *l, tt_sim **out, tt_activity **aout, void **extra, size
   return TT_OK;
 }
 
-int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **extra, size_t *nextra,
-                       char *msg, size_t msglen) {
+int tt_checkpoint_load(const char *path, tt_sim **s, void **extra, size_t *nextra, char *msg,
+                       size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (s) *s = NULL;
-  if (a) *a = NULL;
   if (extra) *extra = NULL;
   if (nextra) *nextra = 0;
   if (!path || !s || (!extra) != (!nextra))
@@ -775,7 +765,7 @@ int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **ext
   l->msg = msg;
   l->msglen = msglen;
   st = parse_file(l, d, size);
-  if (st == TT_OK) st = build(l, s, a, extra, nextra);
+  if (st == TT_OK) st = build(l, s, extra, nextra);
   free(l);
   free(d);
   return st;

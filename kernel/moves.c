@@ -988,12 +988,3 @@ void tt_sweep(tt_sim *s) {
   }
   s->sweeps++;
 }
-
-long tt_sweeps(tt_sim *s, long n, const volatile int *cancel) {
-  long i = 0;
-  for (; i < n; i++) {
-    if (cancel && *cancel) break;
-    tt_sweep(s);
-  }
-  return i;
-}

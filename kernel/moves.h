@@ -51,6 +51,4 @@ tt_cells *tt_split_cells(tt_split *p);
 ** halves running at once with two threads: see moves.c) */
 void tt_sweep(tt_sim *s);
 
-/* declared in the public header: tt_sweeps */
-
 #endif

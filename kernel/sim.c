@@ -1,9 +1,11 @@
 /*
 ** sim.c: life cycle of the simulation state, term switching (directors
 ** and anisotropic arrays exist only while a nematic term is on), pinning
-** and director setting.
+** and director setting, and the model's step: a sweep, then the
+** activity's switching round.
 */
 #include "sim.h"
+#include "activity.h"
 #include "energy.h"
 #include "moves.h"
 #include "status.h"
@@ -15,6 +17,7 @@
 
 void tt_sim_free(tt_sim *s) {
   if (!s) return;
+  tt_activity_free(s->act);
   tt_split_free(s->split);
   tt_mesh_free(s->m);
   tt_geom_destroy(&s->g);
@@ -108,6 +111,16 @@ int tt_sim_set_threads(tt_sim *s, int threads) {
 
 int tt_sim_threads(const tt_sim *s) { return s->split ? 2 : 1; }
 
+long tt_sim_run(tt_sim *s, long n, unsigned flags, const volatile int *cancel) {
+  long i = 0;
+  for (; i < n; i++) {
+    if (cancel && *cancel) break;
+    tt_sweep(s);
+    if (!(flags & TT_RUN_NO_SWITCH)) tt_activity_step(s);
+  }
+  return i;
+}
+
 /* a random unit vector in the tangent plane of v */
 static void random_tangent(tt_sim *s, int v, double d[3]) {
   const double *n = s->g.vn + TT_VN * v;
@@ -126,6 +139,7 @@ static void random_tangent(tt_sim *s, int v, double d[3]) {
 
 int tt_sim_set_terms(tt_sim *s, unsigned terms) {
   if (terms & ~TT_TERM_ALL) return TT_EINVAL;
+  if (s->act && !(terms & TT_TERM_ANISO)) return TT_EINVAL; /* the activity needs it */
   size_t nv = (size_t)s->m->nv, ne = (size_t)s->m->ne;
   int nem = (terms & TT_TERM_NEMATIC) != 0;
   if (nem && !s->dir) {

@@ -2,7 +2,8 @@
 ** state.h: the simulation state. A tt_sim owns a mesh, its geometry
 ** caches, the hashed cell list, the random generator, the per-vertex
 ** parameters, the directors (only when a nematic term is on), the energy
-** caches with their running totals, and the move settings and counters.
+** caches with their running totals, the move settings and counters, and
+** the activity if it has one.
 ** This header is the bottom layer the energy (energy.h) and the moves
 ** (moves.h) build on; the life cycle and the setters, which need both,
 ** are one layer up in sim.h. state.c keeps what the state knows of itself
@@ -52,6 +53,7 @@ struct tt_sim {
   double eps_ll;         /* Lebwohl-Lasher coupling */
   double kv, v0, dp;     /* volume modulus, target volume, pressure */
   double beta;           /* 1 / temperature (k_B T = 1 / beta) */
+  tt_activity *act;      /* the switching (activity.h), owned, or NULL */
 
   /* energy caches and running totals */
   double *eb;           /* nv: bending energy of each vertex */

@@ -6,6 +6,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "vtu.h"
 #include "vtu_format.h"
+#include "activity.h"
 #include "geometry.h"
 #include "fileio.h"
 #include "status.h"
@@ -189,8 +190,8 @@ enum {
   NPOINT_ARRAYS
 };
 
-int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char *face_charge2,
-                 const char *path, int ascii, char *msg, size_t msglen) {
+int tt_vtu_write(const tt_sim *s, const signed char *face_charge2, const char *path, int ascii,
+                 char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!s || !path) return tt_msg(msg, msglen, TT_EINVAL, "vtu: no sim or no path");
   const tt_mesh *m = s->m;
@@ -207,8 +208,8 @@ int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char
     st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
     goto out;
   }
-  if (active)
-    for (size_t v = 0; v < nv; v++) act[v] = active[v] != 0;
+  if (s->act)
+    for (size_t v = 0; v < nv; v++) act[v] = s->act->state[v] != 0;
   double *kap = f64, *c_perp = f64 + nv, *hh = f64 + 2 * nv, *kk = f64 + 3 * nv;
   double *c1 = f64 + 4 * nv, *c2 = f64 + 5 * nv, *dir = f64 + 6 * nv, *nor = f64 + 9 * nv;
   for (size_t v = 0; v < nv; v++) {

@@ -330,7 +330,7 @@ int test_analysis_charge_sweeps(void) {
     paper_params(s, 10);
     int np = 0, nm = 0;
     for (int block = 0; block < (mesh < 2 ? 10 : 2); block++) {
-      tt_sweeps(s, 100, NULL);
+      tt_sim_run(s, 100, 0, NULL);
       if (check_charges(s, "after sweeps", &np, &nm)) return 1;
       if (check_direct(s)) return 1;
     }
@@ -390,11 +390,9 @@ int test_analysis_charge_tetra(void) {
 static int load_frame(const char *name, tt_sim **s) {
   char path[1024], msg[256];
   snprintf(path, sizeof path, "%s/%s", TT_TEST_DATA_DIR, name);
-  tt_activity *a = NULL;
-  int st = tt_checkpoint_load(path, s, &a, NULL, NULL, msg, sizeof msg);
+  int st = tt_checkpoint_load(path, s, NULL, NULL, msg, sizeof msg);
   if (st) fprintf(stderr, "%s: %s\n", path, msg);
   ASSERT_OK(st);
-  tt_activity_free(a);
   return 0;
 }
 
@@ -954,7 +952,7 @@ int test_analysis_tubes_thermal(void) {
     tt_sim *s;
     ASSERT_OK(graft_sim(k, 100 + k, &o, &s));
     if (stabilize(s, &o)) return 1;
-    tt_sweeps(s, 200, NULL);
+    tt_sim_run(s, 200, 0, NULL);
     ASSERT(fx_energy_drift(s) < 1e-8);
     if (check_tubes(s, &o, 0.1, 0.1, 0.1, 2.0, "200 sweeps")) return 1;
     tt_sim_free(s);
@@ -965,7 +963,7 @@ int test_analysis_tubes_thermal(void) {
   ASSERT_OK(tt_sim_new(m, 7, &s));
   for (int v = 0; v < s->m->nv; v++) s->kappa[v] = 20;
   tt_sim_refresh(s);
-  tt_sweeps(s, 200, NULL);
+  tt_sim_run(s, 200, 0, NULL);
   tt_tube t[4];
   int n;
   ASSERT_OK(find_tubes(s, 2.5, NULL, 0, t, 4, &n, NULL));
@@ -1160,7 +1158,7 @@ int test_analysis_nematic_shell(void) {
   for (int k = 0; k < steps; k++) {
     s->beta = 0.5 * pow(20 / 0.5, (double)k / (steps - 1));
     tt_sim_refresh(s);
-    tt_sweeps(s, 5000 / steps, NULL);
+    tt_sim_run(s, 5000 / steps, 0, NULL);
   }
   ASSERT(memcmp(x0, mm->x, sizeof(double) * 3 * (size_t)mm->nv) == 0);
   ASSERT(memcmp(he0, mm->he_to, sizeof(int) * 2 * (size_t)mm->ne) == 0);

@@ -20,24 +20,29 @@ int test_api_c_perp_owned(void) {
   tt_sim *s;
   ASSERT_OK(fx_sphere(4, 7, TT_TERM_ANISO, (fx_coef){10, 20, 30, 0, 0}, &s));
   int nv = tt_sim_nv(s), zone[3] = {0, 1, 2};
-  tt_activity *a;
-  ASSERT_OK(tt_activity_new(s, zone, 3, &a));
-  ASSERT_OK(tt_activity_set(a, s, 1, 1));
   unsigned char *in = calloc((size_t)nv, 1);
   ASSERT(in);
+  tt_vertex_values p;
+  memset(&p, 0, sizeof p);
+  p.has = TT_SET_C_PERP_ON; /* without an activity: refused */
+  in[1] = 1;
+  ASSERT(tt_sim_set_vertices(s, in, &p) == TT_EINVAL);
+  tt_activity *a;
+  ASSERT_OK(tt_activity_new(s, zone, 3, &a));
+  ASSERT_OK(tt_sim_set_activity(s, a));
+  ASSERT_OK(tt_activity_set(s, 1, 1));
   /* c_perp (and kappa) on vertices 1 (in the zone) and 5 (not): refused */
   in[1] = in[5] = 1;
-  tt_vertex_values p;
   memset(&p, 0, sizeof p);
   p.has = TT_SET_PARAM(TT_PARAM_KAPPA) | TT_SET_PARAM(TT_PARAM_CPERP);
   p.value[TT_PARAM_KAPPA] = 3;
   p.value[TT_PARAM_CPERP] = 0.5;
-  ASSERT(tt_sim_set_vertices(s, a, in, &p) == TT_EOWNED);
+  ASSERT(tt_sim_set_vertices(s, in, &p) == TT_EOWNED);
   ASSERT(tt_sim_param(s, TT_PARAM_KAPPA, 5) == 10 && tt_sim_param(s, TT_PARAM_CPERP, 5) == 0);
   ASSERT(tt_sim_param(s, TT_PARAM_CPERP, 1) == 1); /* active: c_perp 1 */
   /* outside the zone it is the sim's */
   in[1] = 0;
-  ASSERT_OK(tt_sim_set_vertices(s, a, in, &p));
+  ASSERT_OK(tt_sim_set_vertices(s, in, &p));
   ASSERT(tt_sim_param(s, TT_PARAM_KAPPA, 5) == 3 && tt_sim_param(s, TT_PARAM_CPERP, 5) == 0.5);
   /* the activity's c_perp: the active vertex takes it at once, an
   ** inactive one keeps 0 */
@@ -46,20 +51,18 @@ int test_api_c_perp_owned(void) {
   memset(&p, 0, sizeof p);
   p.has = TT_SET_C_PERP_ON;
   p.c_perp_on = 2.5;
-  ASSERT_OK(tt_sim_set_vertices(s, a, in, &p));
+  ASSERT_OK(tt_sim_set_vertices(s, in, &p));
   ASSERT(tt_sim_param(s, TT_PARAM_CPERP, 1) == 2.5 && tt_sim_param(s, TT_PARAM_CPERP, 2) == 0);
-  ASSERT(tt_activity_c_perp(a, 2) == 2.5);
-  ASSERT_OK(tt_activity_set(a, s, 2, 1));
+  ASSERT(tt_activity_c_perp(s, 2) == 2.5);
+  ASSERT_OK(tt_activity_set(s, 2, 1));
   ASSERT(tt_sim_param(s, TT_PARAM_CPERP, 2) == 2.5);
   /* the running energy equals a full recomputation (rounding only) */
   ASSERT(fx_energy_drift(s) < 1e-12);
-  /* c_perp_on without an activity, negative kappa: refused */
-  ASSERT(tt_sim_set_vertices(s, NULL, in, &p) == TT_EINVAL);
+  /* negative kappa: refused */
   p.has = TT_SET_PARAM(TT_PARAM_KAPPA);
   p.value[TT_PARAM_KAPPA] = -1;
-  ASSERT(tt_sim_set_vertices(s, a, in, &p) == TT_EINVAL);
+  ASSERT(tt_sim_set_vertices(s, in, &p) == TT_EINVAL);
   free(in);
-  tt_activity_free(a);
   tt_sim_free(s);
   return 0;
 }

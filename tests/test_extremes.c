@@ -208,8 +208,7 @@ static int soak(tt_sim *s, tt_activity *a, long n, const char *what, double *acc
   memcpy(acc0, s->acc, sizeof acc0);
   if (state_ok(s, a, what, 0)) return 1;
   for (long i = 1; i <= n; i++) {
-    tt_sweep(s);
-    if (a) tt_activity_step(a, s);
+    tt_sim_run(s, 1, 0, NULL); /* a sweep, then a with its switching round */
     if (i % 50 == 0 || i == n) {
       if (state_ok(s, a, what, i == n)) {
         fprintf(stderr, "%s: failed after %ld sweeps\n", what, i);
@@ -363,13 +362,14 @@ int test_extreme_activity(void) {
     for (int v = 0; v < nv; v++) zone[v] = v;
     tt_activity *a;
     ASSERT_OK(tt_activity_new(s, zone, nv, &a));
+    ASSERT_OK(tt_sim_set_activity(s, a));
     free(zone);
     a->mu = mu[i & 1];
     a->f_switch = 0.5;
     int high = i < 2; /* start all active, target none; else the reverse */
     a->n0plus = high ? 0 : nv;
-    ASSERT_OK(tt_activity_randomize(a, s, high ? nv - nv / 20 : nv / 20));
-    double p = tt_activity_p_on(a, s, 0) + tt_activity_p_off(a, s, 0);
+    ASSERT_OK(tt_activity_randomize(s, high ? nv - nv / 20 : nv / 20));
+    double p = tt_activity_p_on(s, 0) + tt_activity_p_off(s, 0);
     ASSERT(isfinite(p) && p >= 0 && p <= 2);
     snprintf(what, sizeof what, "mu %g, N+ %d, N0+ %g", a->mu, a->nplus, a->n0plus);
     ASSERT(soak(s, a, 300, what, NULL) == 0);
@@ -377,7 +377,6 @@ int test_extreme_activity(void) {
       /* saturated: only switches towards the target happen */
       ASSERT(high ? a->on == 0 : a->off == 0);
     }
-    tt_activity_free(a);
     tt_sim_free(s);
   }
   return 0;
@@ -398,7 +397,7 @@ int test_extreme_cold(void) {
     tt_sim *s;
     char what[64];
     ASSERT_OK(sphere(5, 61 + full, 10.0, full, &s));
-    tt_sweeps(s, 100, NULL);
+    tt_sim_run(s, 100, 0, NULL);
     s->beta = 1e9;
     double e0 = tt_sim_energy(s), prev = e0, worst = 0;
     for (int i = 0; i < 200; i++) {
@@ -478,11 +477,11 @@ int test_extreme_icosahedron(void) {
   for (int v = 0; v < 12; v++) zone[v] = v;
   tt_activity *a;
   ASSERT_OK(tt_activity_new(s, zone, 12, &a));
+  ASSERT_OK(tt_sim_set_activity(s, a));
   a->n0plus = 9;
   a->f_switch = 1.0;
-  ASSERT_OK(tt_activity_randomize(a, s, 6));
+  ASSERT_OK(tt_activity_randomize(s, 6));
   ASSERT(soak(s, a, 500, "icosahedron (full, activity)", NULL) == 0);
-  tt_activity_free(a);
   tt_sim_free(s);
   return 0;
 }

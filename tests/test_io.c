@@ -89,19 +89,15 @@ static int hydra_sim(unsigned long seed, int n, tt_sim **out, tt_activity **act)
     int st = tt_activity_new(s, zone, nz, act);
     free(zone);
     ASSERT_OK(st);
+    ASSERT_OK(tt_sim_set_activity(s, *act));
     (*act)->n0plus = 0.8 * nz;
-    ASSERT_OK(tt_activity_randomize(*act, s, nz / 2));
+    ASSERT_OK(tt_activity_randomize(s, nz / 2));
   }
   *out = s;
   return 0;
 }
 
-static void run(tt_sim *s, tt_activity *a, int n) {
-  for (int i = 0; i < n; i++) {
-    tt_sweep(s);
-    if (a) tt_activity_step(a, s);
-  }
-}
+static void run(tt_sim *s, int n) { tt_sim_run(s, n, 0, NULL); }
 
 static int read_bytes(const char *path, unsigned char **d, size_t *n) {
   FILE *f = fopen(path, "rb");
@@ -282,14 +278,14 @@ static int vtu_case(int ascii) {
   tt_sim *s;
   tt_activity *a;
   ASSERT(hydra_sim(11, 400, &s, &a) == 0);
-  run(s, a, 5);
+  run(s, 5);
   int nf = s->m->nf;
   signed char *q2 = malloc((size_t)nf);
   ASSERT(q2);
   for (int i = 0; i < nf; i++) q2[i] = (signed char)(i % 7 == 0 ? 1 : i % 11 == 0 ? -1 : 0);
   const char *path = ascii ? OUT("io_ascii.vtu") : OUT("io_binary.vtu");
   char msg[256];
-  int st = tt_vtu_write(s, a->state, q2, path, ascii, msg, sizeof msg);
+  int st = tt_vtu_write(s, q2, path, ascii, msg, sizeof msg);
   if (st) fprintf(stderr, "%s\n", msg);
   ASSERT_OK(st);
   int bad = check_vtu(s, a->state, q2, path);
@@ -308,12 +304,11 @@ static int vtu_case(int ascii) {
   tt_mesh *m;
   ASSERT_OK(tt_build_icosphere(3, &m, NULL));
   ASSERT_OK(tt_sim_new(m, 3, &p));
-  run(p, NULL, 3);
-  ASSERT_OK(tt_vtu_write(p, NULL, NULL, path, ascii, msg, sizeof msg));
+  run(p, 3);
+  ASSERT_OK(tt_vtu_write(p, NULL, path, ascii, msg, sizeof msg));
   bad |= check_vtu(p, NULL, NULL, path);
   tt_sim_free(p);
   free(q2);
-  tt_activity_free(a);
   tt_sim_free(s);
   return bad;
 }
@@ -334,7 +329,7 @@ int test_io_vtu_rejects(void) {
   uint64_t seed = 12345;
   int refused_flips = 0, flips = 0;
   for (int k = 0; k < 2; k++) {
-    ASSERT_OK(tt_vtu_write(s, NULL, NULL, files[k], k == 0, msg, sizeof msg));
+    ASSERT_OK(tt_vtu_write(s, NULL, files[k], k == 0, msg, sizeof msg));
     unsigned char *d;
     size_t n;
     ASSERT(read_bytes(files[k], &d, &n) == 0);
@@ -397,7 +392,7 @@ int test_io_vtk_frames(void) {
   double times[NFRAMES];
   char msg[256];
   for (int k = 0; k < NFRAMES; k++) {
-    run(s, a, 4);
+    run(s, 4);
     for (int i = 0; i < nf; i++)
       q2[i] = (signed char)((i + k) % 5 == 0 ? 1 : (i + k) % 9 == 0 ? -1 : 0);
     snprintf(names[k], sizeof names[k], "frame_%06lld.vtu", s->sweeps);
@@ -405,7 +400,7 @@ int test_io_vtk_frames(void) {
     files[k] = names[k];
     times[k] = (double)s->sweeps;
     /* the last frame in ASCII, so VTK reads both encodings */
-    ASSERT_OK(tt_vtu_write(s, a->state, q2, paths[k], k == NFRAMES - 1, msg, sizeof msg));
+    ASSERT_OK(tt_vtu_write(s, q2, paths[k], k == NFRAMES - 1, msg, sizeof msg));
     tt_vtu *f;
     ASSERT_OK(tt_vtu_read(paths[k], &f, msg, sizeof msg));
     char side[600];
@@ -438,7 +433,6 @@ int test_io_vtk_frames(void) {
   for (int k = 0; k < NFRAMES; k++) ASSERT(strstr((char *)d, names[k]));
   free(d);
   free(q2);
-  tt_activity_free(a);
   tt_sim_free(s);
   return 0;
 }
@@ -452,7 +446,7 @@ int test_io_ckpt_caches(void) {
   tt_sim *s;
   tt_activity *a;
   ASSERT(hydra_sim(5, 400, &s, &a) == 0);
-  run(s, a, 30);
+  run(s, 30);
   fx_snap snap;
   ASSERT_OK(fx_snapshot(s, &snap));
   double e[TT_NENERGY], area = s->area, vol = s->volume;
@@ -468,7 +462,6 @@ int test_io_ckpt_caches(void) {
   printf("  running totals %s a fresh sum in the last bits (saved and restored as is)\n",
          differ ? "differ from" : "equal");
   fx_snap_free(&snap);
-  tt_activity_free(a);
   tt_sim_free(s);
   return 0;
 }
@@ -477,21 +470,22 @@ int test_io_ckpt_roundtrip(void) {
   tt_sim *s, *t;
   tt_activity *a, *b;
   ASSERT(hydra_sim(7, 400, &s, &a) == 0);
-  run(s, a, 20);
+  run(s, 20);
   const char extra[] = "stage 2, sweep 17";
   const char *path = OUT("io_roundtrip.ckpt");
   char msg[256];
-  int st = tt_checkpoint_save(s, a, extra, sizeof extra, path, msg, sizeof msg);
+  int st = tt_checkpoint_save(s, extra, sizeof extra, path, msg, sizeof msg);
   if (st) fprintf(stderr, "%s\n", msg);
   ASSERT_OK(st);
   void *x;
   size_t nx;
-  st = tt_checkpoint_load(path, &t, &b, &x, &nx, msg, sizeof msg);
+  st = tt_checkpoint_load(path, &t, &x, &nx, msg, sizeof msg);
   if (st) fprintf(stderr, "%s\n", msg);
   ASSERT_OK(st);
   ASSERT(nx == sizeof extra && memcmp(x, extra, nx) == 0);
   free(x);
   ASSERT(same_sim(s, t) == 0);
+  b = t->act;
   ASSERT(same_activity(a, b) == 0);
   fx_snap snap;
   ASSERT_OK(fx_snapshot(s, &snap));
@@ -499,8 +493,8 @@ int test_io_ckpt_roundtrip(void) {
   fx_snap_free(&snap);
   ASSERT(tt_mesh_check(t->m, 1, msg, sizeof msg) == TT_OK);
   /* both go on the same way */
-  run(s, a, 50);
-  run(t, b, 50);
+  run(s, 50);
+  run(t, 50);
   ASSERT(memcmp(s->m->x, t->m->x, sizeof(double) * 3 * (size_t)s->m->nv) == 0);
   ASSERT(same_sim(s, t) == 0);
   ASSERT(same_activity(a, b) == 0);
@@ -510,31 +504,25 @@ int test_io_ckpt_roundtrip(void) {
   tt_mesh *m;
   ASSERT_OK(tt_build_icosphere(3, &m, NULL));
   ASSERT_OK(tt_sim_new(m, 9, &p));
-  run(p, NULL, 10);
-  ASSERT_OK(tt_checkpoint_save(p, NULL, NULL, 0, path, msg, sizeof msg));
-  tt_activity *none;
-  ASSERT_OK(tt_checkpoint_load(path, &q, &none, &x, &nx, msg, sizeof msg));
-  ASSERT(none == NULL && x == NULL && nx == 0 && q->dir == NULL);
+  run(p, 10);
+  ASSERT_OK(tt_checkpoint_save(p, NULL, 0, path, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_load(path, &q, &x, &nx, msg, sizeof msg));
+  ASSERT(q->act == NULL && x == NULL && nx == 0 && q->dir == NULL);
   ASSERT(same_sim(p, q) == 0);
-  run(p, NULL, 20);
-  run(q, NULL, 20);
+  run(p, 20);
+  run(q, 20);
   ASSERT(same_sim(p, q) == 0);
   tt_sim_free(p);
   tt_sim_free(q);
-  /* a file with activity refused by a caller that takes none */
-  ASSERT_OK(tt_checkpoint_save(s, a, NULL, 0, path, msg, sizeof msg));
-  ASSERT(tt_checkpoint_load(path, &q, NULL, NULL, NULL, msg, sizeof msg) == TT_EINVAL && !q);
-  tt_activity_free(a);
-  tt_activity_free(b);
   tt_sim_free(s);
   tt_sim_free(t);
   return 0;
 }
 
 /* hash of a checkpoint file of s (every stored array) */
-static int state_hash(const tt_sim *s, const tt_activity *a, const char *path, uint64_t *h) {
+static int state_hash(const tt_sim *s, const char *path, uint64_t *h) {
   char msg[256];
-  ASSERT_OK(tt_checkpoint_save(s, a, NULL, 0, path, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_save(s, NULL, 0, path, msg, sizeof msg));
   unsigned char *d;
   size_t n;
   ASSERT(read_bytes(path, &d, &n) == 0);
@@ -550,20 +538,20 @@ int test_io_ckpt_resume(void) {
   tt_activity *a1, *a2, *a3;
   ASSERT(hydra_sim(99, 400, &s1, &a1) == 0);
   ASSERT(hydra_sim(99, 400, &s2, &a2) == 0);
-  run(s1, a1, 2 * S);
-  run(s2, a2, S);
+  run(s1, 2 * S);
+  run(s2, S);
   char msg[256];
   const char *path = OUT("io_resume.ckpt");
   long long host = 1234567;
-  ASSERT_OK(tt_checkpoint_save(s2, a2, &host, sizeof host, path, msg, sizeof msg));
-  tt_activity_free(a2);
+  ASSERT_OK(tt_checkpoint_save(s2, &host, sizeof host, path, msg, sizeof msg));
   tt_sim_free(s2);
   void *x;
   size_t nx;
-  ASSERT_OK(tt_checkpoint_load(path, &s3, &a3, &x, &nx, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_load(path, &s3, &x, &nx, msg, sizeof msg));
   ASSERT(nx == sizeof host && memcmp(x, &host, nx) == 0);
   free(x);
-  run(s3, a3, S);
+  a3 = s3->act;
+  run(s3, S);
   ASSERT(s1->sweeps == 2 * S && s3->sweeps == 2 * S);
   ASSERT(same_sim(s1, s3) == 0);
   ASSERT(same_activity(a1, a3) == 0);
@@ -572,13 +560,11 @@ int test_io_ckpt_resume(void) {
   ASSERT(fx_snap_diff(s3, &snap) < 0);
   fx_snap_free(&snap);
   uint64_t h1, h3;
-  ASSERT(state_hash(s1, a1, OUT("io_hash1.ckpt"), &h1) == 0);
-  ASSERT(state_hash(s3, a3, OUT("io_hash2.ckpt"), &h3) == 0);
+  ASSERT(state_hash(s1, OUT("io_hash1.ckpt"), &h1) == 0);
+  ASSERT(state_hash(s3, OUT("io_hash2.ckpt"), &h3) == 0);
   ASSERT(h1 == h3);
   printf("  resumed run identical after %d + %d sweeps: state hash %016llx, E = %.17g\n", S, S,
          (unsigned long long)h1, tt_sim_energy(s3));
-  tt_activity_free(a1);
-  tt_activity_free(a3);
   tt_sim_free(s1);
   tt_sim_free(s3);
   return 0;
@@ -614,14 +600,13 @@ static int expect_corrupt(const unsigned char *d, size_t n, const char *what) {
   const char *path = OUT("io_bad.ckpt");
   ASSERT(write_bytes(path, d, n) == 0);
   tt_sim *s = (tt_sim *)1;
-  tt_activity *a = (tt_activity *)1;
   void *x = (void *)1;
   size_t nx = 1;
   char msg[256] = "";
-  int st = tt_checkpoint_load(path, &s, &a, &x, &nx, msg, sizeof msg);
+  int st = tt_checkpoint_load(path, &s, &x, &nx, msg, sizeof msg);
   if (st != TT_ECORRUPT) fprintf(stderr, "%s: status %d (%s)\n", what, st, msg);
   ASSERT(st == TT_ECORRUPT);
-  ASSERT(!s && !a && !x && !nx && msg[0]);
+  ASSERT(!s && !x && !nx && msg[0]);
   return 0;
 }
 
@@ -629,10 +614,10 @@ int test_io_ckpt_corrupt(void) {
   tt_sim *s;
   tt_activity *a;
   ASSERT(hydra_sim(3, 300, &s, &a) == 0);
-  run(s, a, 5);
+  run(s, 5);
   const char *path = OUT("io_corrupt.ckpt");
   char msg[256];
-  ASSERT_OK(tt_checkpoint_save(s, a, "xyz", 3, path, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_save(s, "xyz", 3, path, msg, sizeof msg));
   unsigned char *d;
   size_t n;
   ASSERT(read_bytes(path, &d, &n) == 0);
@@ -732,16 +717,14 @@ int test_io_ckpt_corrupt(void) {
   ASSERT(expect_corrupt(e, n, "ring") == 0);
   /* the untouched file still loads */
   tt_sim *t;
-  tt_activity *c;
   void *x;
   size_t nx;
   ASSERT(write_bytes(path, d, n) == 0);
-  ASSERT_OK(tt_checkpoint_load(path, &t, &c, &x, &nx, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_load(path, &t, &x, &nx, msg, sizeof msg));
   ASSERT(nx == 3 && memcmp(x, "xyz", 3) == 0);
   free(x);
-  tt_activity_free(c);
   tt_sim_free(t);
-  ASSERT(tt_checkpoint_load(OUT("io_no_such.ckpt"), &t, &c, &x, &nx, msg, sizeof msg) == TT_EIO);
+  ASSERT(tt_checkpoint_load(OUT("io_no_such.ckpt"), &t, &x, &nx, msg, sizeof msg) == TT_EIO);
   /* a file with an mt19937 generator (the format names the generator:
   ** any of GSL's loads, mt19937 and taus2 states are checked) loads with
   ** its state, and a state index out of range is refused */
@@ -750,11 +733,10 @@ int test_io_ckpt_corrupt(void) {
   gsl_rng_set(mt, 5);
   gsl_rng_free(s->rng);
   s->rng = mt;
-  ASSERT_OK(tt_checkpoint_save(s, a, "xyz", 3, path, msg, sizeof msg));
-  ASSERT_OK(tt_checkpoint_load(path, &t, &c, &x, &nx, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_save(s, "xyz", 3, path, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_load(path, &t, &x, &nx, msg, sizeof msg));
   ASSERT(t->rng->type == gsl_rng_mt19937 && gsl_rng_get(t->rng) == gsl_rng_get(s->rng));
   free(x);
-  tt_activity_free(c);
   tt_sim_free(t);
   free(d);
   ASSERT(read_bytes(path, &d, &n) == 0);
@@ -765,7 +747,6 @@ int test_io_ckpt_corrupt(void) {
   ASSERT(expect_corrupt(d, n, "mt19937 index") == 0);
   free(e);
   free(d);
-  tt_activity_free(a);
   tt_sim_free(s);
   return 0;
 }
@@ -857,7 +838,7 @@ int test_io_render(void) {
   tt_sim *s;
   tt_activity *a;
   ASSERT(hydra_sim(13, 2000, &s, &a) == 0);
-  run(s, a, 10);
+  run(s, 10);
   nv = s->m->nv;
   nf = s->m->nf;
   faces = malloc(sizeof(int) * 3 * (size_t)nf);
@@ -876,7 +857,7 @@ int test_io_render(void) {
   ASSERT(p.yellow > 0.005 && p.blue > 0.05);
   free(faces);
   const char *fv = OUT("io_render_frame.vtu");
-  ASSERT_OK(tt_vtu_write(s, a->state, NULL, fv, 0, msg, sizeof msg));
+  ASSERT_OK(tt_vtu_write(s, NULL, fv, 0, msg, sizeof msg));
   tt_vtu *f;
   ASSERT_OK(tt_vtu_read(fv, &f, msg, sizeof msg));
   o.label = "H";
@@ -891,7 +872,6 @@ int test_io_render(void) {
   ASSERT_OK(tt_render_png(f->nv, f->x, f->nf, f->faces, tt_vtu_find(f, "kappa", 0)->v, NULL, &o,
                           OUT("io_hydra_kappa.png"), msg, sizeof msg));
   tt_vtu_free(f);
-  tt_activity_free(a);
   tt_sim_free(s);
   cairo_debug_reset_static_data(); /* cairo's font caches, for the leak checker */
 #endif
@@ -914,11 +894,10 @@ static int expect_value(const unsigned char *d, size_t n, const char *tag, size_
   ASSERT(write_bytes(path, e, n) == 0);
   free(e);
   tt_sim *s;
-  tt_activity *a;
   void *xb;
   size_t nx;
   char msg[256] = "";
-  int st = tt_checkpoint_load(path, &s, &a, &xb, &nx, msg, sizeof msg);
+  int st = tt_checkpoint_load(path, &s, &xb, &nx, msg, sizeof msg);
   if (st != TT_ECORRUPT || !strstr(msg, name))
     fprintf(stderr, "%s = %g: status %d (%s)\n", name, x, st, msg);
   ASSERT(st == TT_ECORRUPT && strstr(msg, name));
@@ -929,10 +908,10 @@ int test_io_ckpt_values(void) {
   tt_sim *s;
   tt_activity *a;
   ASSERT(hydra_sim(3, 300, &s, &a) == 0);
-  run(s, a, 5);
+  run(s, 5);
   const char *path = OUT("io_values.ckpt");
   char msg[256];
-  ASSERT_OK(tt_checkpoint_save(s, a, "", 0, path, msg, sizeof msg));
+  ASSERT_OK(tt_checkpoint_save(s, "", 0, path, msg, sizeof msg));
   unsigned char *d;
   size_t n;
   ASSERT(read_bytes(path, &d, &n) == 0);
@@ -953,15 +932,12 @@ int test_io_ckpt_values(void) {
   ASSERT(expect_value(d, n, "ACTC", 8 * 2, nan, "activity values") == 0);
   /* and the file itself loads */
   tt_sim *t;
-  tt_activity *c;
   void *x;
   size_t nx;
-  ASSERT_OK(tt_checkpoint_load(path, &t, &c, &x, &nx, msg, sizeof msg));
-  tt_activity_free(c);
+  ASSERT_OK(tt_checkpoint_load(path, &t, &x, &nx, msg, sizeof msg));
   tt_sim_free(t);
   free(x);
   free(d);
-  tt_activity_free(a);
   tt_sim_free(s);
   return 0;
 }

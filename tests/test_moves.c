@@ -27,7 +27,7 @@ int test_moves_invariants_sweeps(void) {
   tt_sim *s;
   ASSERT_OK(sphere_sim(4, 7, 10.0, &s));
   for (int block = 0; block < 10; block++) {
-    tt_sweeps(s, 10000, NULL);
+    tt_sim_run(s, 10000, 0, NULL);
     ASSERT(fx_brute_check(s->m) == 0);
   }
   char msg[256];
@@ -75,7 +75,7 @@ int test_moves_energy_running(void) {
   s->v0 = 0.9 * tt_geom_volume(s->m);
   s->dp = 0.01;
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_VOLUME | TT_TERM_PRESSURE));
-  tt_sweeps(s, 10000, NULL);
+  tt_sim_run(s, 10000, 0, NULL);
   double e[TT_NENERGY];
   ASSERT_OK(tt_energy_full(s, e));
   for (int k = 0; k < TT_NENERGY; k++)
@@ -97,7 +97,7 @@ int test_moves_reversible(void) {
   s->v0 = tt_geom_volume(s->m);
   s->dp = 0.1;
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_VOLUME | TT_TERM_PRESSURE));
-  tt_sweeps(s, 200, NULL); /* a fluctuating start */
+  tt_sim_run(s, 200, 0, NULL); /* a fluctuating start */
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 99);
   int nv = s->m->nv, nf = s->m->nf, rejected = 0, shifts = 0, flips = 0;
@@ -155,9 +155,9 @@ int test_moves_seed(void) {
   ASSERT_OK(sphere_sim(6, 42, 10.0, &a));
   ASSERT_OK(sphere_sim(6, 42, 10.0, &b));
   ASSERT_OK(sphere_sim(6, 43, 10.0, &c));
-  tt_sweeps(a, 300, NULL);
-  tt_sweeps(b, 300, NULL);
-  tt_sweeps(c, 300, NULL);
+  tt_sim_run(a, 300, 0, NULL);
+  tt_sim_run(b, 300, 0, NULL);
+  tt_sim_run(c, 300, 0, NULL);
   size_t nx = sizeof(double) * 3 * (size_t)a->m->nv;
   ASSERT(memcmp(a->m->x, b->m->x, nx) == 0);
   ASSERT(memcmp(a->m->he_to, b->m->he_to, sizeof(int) * 2 * (size_t)a->m->ne) == 0);
@@ -206,11 +206,11 @@ int test_moves_temperature(void) {
   ASSERT_OK(sphere_sim(4, 9, 10.0, &s));
   s->beta = 1e6;
   double e0 = tt_sim_energy(s);
-  tt_sweeps(s, 200, NULL);
+  tt_sim_run(s, 200, 0, NULL);
   ASSERT(tt_sim_energy(s) <= e0 + 1e-9);
   s->beta = 1e-9;
   long a0 = s->acc[TT_MOVE_SHIFT], t0 = s->att[TT_MOVE_SHIFT];
-  tt_sweeps(s, 200, NULL);
+  tt_sim_run(s, 200, 0, NULL);
   double acc = (double)(s->acc[TT_MOVE_SHIFT] - a0) / (double)(s->att[TT_MOVE_SHIFT] - t0);
   printf("beta 1e-9: shift acceptance %.3f\n", acc);
   ASSERT(acc > 0.5);
@@ -237,7 +237,7 @@ static int clash_brute(const double *x, int n, const double p[3], int skip) {
 int test_moves_cells(void) {
   tt_sim *s;
   ASSERT_OK(sphere_sim(10, 5, 10.0, &s));
-  tt_sweeps(s, 100, NULL);
+  tt_sim_run(s, 100, 0, NULL);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_taus2);
   ASSERT(r);
   gsl_rng_set(r, 3);

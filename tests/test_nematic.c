@@ -203,7 +203,7 @@ static int full_model(int nu, unsigned long seed, tt_sim **out) {
 int test_nem_moves(void) {
   tt_sim *s;
   ASSERT_OK(full_model(6, 17, &s));
-  tt_sweeps(s, 300, NULL);
+  tt_sim_run(s, 300, 0, NULL);
   gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
   gsl_rng_set(r, 5);
   int nv = s->m->nv, nf = s->m->nf, undone[3] = {0, 0, 0}, rejected = 0;
@@ -254,7 +254,7 @@ int test_nem_moves(void) {
   free(d0);
   gsl_rng_free(r);
 
-  tt_sweeps(s, 10000, NULL);
+  tt_sim_run(s, 10000, 0, NULL);
   double drift = fx_energy_drift(s), worst = 0;
   for (int v = 0; v < nv; v++) {
     const double *n = s->dir + 3 * v, *N = s->g.vn + TT_VN * v;
@@ -342,7 +342,7 @@ int test_nem_off_costs_nothing(void) {
   ASSERT(s->dir && s->ea && s->ell);
   ASSERT_OK(tt_sim_set_terms(s, 0));
   ASSERT(!s->dir && !s->ea && !s->ell && !s->kpar && !s->c_perp);
-  tt_sweeps(s, 10, NULL);
+  tt_sim_run(s, 10, 0, NULL);
   ASSERT(s->att[TT_MOVE_ROTATE] == 0);
   ASSERT(s->e[TT_E_PAR] == 0 && s->e[TT_E_PERP] == 0 && s->e[TT_E_LL] == 0);
   tt_sim_free(s);

@@ -1254,6 +1254,7 @@ int test_phys_activity_exact(void) {
   }
   tt_activity *a;
   ASSERT_OK(tt_activity_new(s, zone, AC_N, &a));
+  ASSERT_OK(tt_sim_set_activity(s, a));
   a->n0plus = 7;
   a->f_switch = 0.25;
   double mu = a->mu, n0 = a->n0plus;
@@ -1316,11 +1317,11 @@ int test_phys_activity_exact(void) {
   double sn[NCHK] = {0}, sn2[NCHK] = {0}, c_on1 = 0, c_off1 = 0, c_onT = 0, c_offT = 0;
   double q_on1 = 0, q_off1 = 0, q_onT = 0, q_offT = 0;
   for (long run = 0; run < R; run++) {
-    for (int v = 0; v < AC_N; v++) ASSERT_OK(tt_activity_set(a, s, v, S0 >> v & 1));
+    for (int v = 0; v < AC_N; v++) ASSERT_OK(tt_activity_set(s, v, S0 >> v & 1));
     long long on0 = a->on, off0 = a->off;
     double x1 = 0, y1 = 0;
     for (int t = 1, c = 0; t <= T; t++) {
-      tt_activity_step(a, s);
+      tt_activity_step(s);
       if (t == 1) {
         x1 = (double)(a->on - on0);
         y1 = (double)(a->off - off0);
@@ -1362,7 +1363,6 @@ int test_phys_activity_exact(void) {
   free(P);
   free(Q);
   free(rate);
-  tt_activity_free(a);
   tt_sim_free(s);
   return 0;
 }

@@ -62,7 +62,7 @@ int test_split_invariants(void) {
     int n = s->m->nv, ne = s->m->ne;
     long sweeps = c == 0 ? 300 : 90;
     for (int block = 0; block < 3; block++) {
-      tt_sweeps(s, sweeps / 3, NULL);
+      tt_sim_run(s, sweeps / 3, 0, NULL);
       ASSERT(fx_brute_check(s->m) == 0);
       ASSERT(fx_energy_drift(s) < 1e-9);
       ASSERT(cells_true(s, 100 + (unsigned long)block) == 0);
@@ -92,7 +92,7 @@ int test_split_seed(void) {
   for (int i = 0; i < 3; i++) {
     ASSERT_OK(fx_sphere(10, 21, TT_TERM_ANISO | TT_TERM_LL, paper, &s[i]));
     if (i < 2) ASSERT_OK(tt_sim_set_threads(s[i], 2));
-    tt_sweeps(s[i], 40, NULL);
+    tt_sim_run(s[i], 40, 0, NULL);
   }
   ASSERT_OK(fx_snapshot(s[0], &snap));
   ASSERT(fx_snap_diff(s[1], &snap) == -1);
@@ -102,9 +102,9 @@ int test_split_seed(void) {
   ASSERT(tt_sim_set_threads(s[0], 0) == TT_EINVAL);
   ASSERT_OK(tt_sim_set_threads(s[0], 1));
   ASSERT(tt_sim_threads(s[0]) == 1);
-  tt_sweeps(s[0], 10, NULL);
+  tt_sim_run(s[0], 10, 0, NULL);
   ASSERT_OK(tt_sim_set_threads(s[0], 2));
-  tt_sweeps(s[0], 10, NULL);
+  tt_sim_run(s[0], 10, 0, NULL);
   ASSERT(fx_brute_check(s[0]->m) == 0);
   ASSERT(fx_energy_drift(s[0]) < 1e-9);
   ASSERT(cells_true(s[0], 7) == 0);
@@ -113,11 +113,11 @@ int test_split_seed(void) {
   ASSERT_OK(tt_sim_set_terms(s[0], TT_TERM_ANISO | TT_TERM_LL | TT_TERM_VOLUME));
   s[0]->kv = 100.0;
   tt_sim_refresh(s[0]);
-  tt_sweeps(s[0], 20, NULL);
+  tt_sim_run(s[0], 20, 0, NULL);
   ASSERT(fx_energy_drift(s[0]) < 1e-9);
   ASSERT(cells_true(s[0], 8) == 0);
   ASSERT_OK(tt_sim_set_terms(s[0], TT_TERM_ANISO | TT_TERM_LL));
-  tt_sweeps(s[0], 20, NULL);
+  tt_sim_run(s[0], 20, 0, NULL);
   ASSERT(fx_brute_check(s[0]->m) == 0);
   ASSERT(fx_energy_drift(s[0]) < 1e-9);
   ASSERT(cells_true(s[0], 9) == 0);
@@ -163,7 +163,7 @@ int test_split_equilibrium(void) {
     ASSERT_OK(fx_sphere(8, 31 + (unsigned long)t, TT_TERM_LL, (fx_coef){10.0, 0, 0, 0, 2.0}, &s));
     s->sigma = 0.12;
     ASSERT_OK(tt_sim_set_threads(s, t + 1));
-    tt_sweeps(s, WARM, NULL);
+    tt_sim_run(s, WARM, 0, NULL);
     double *q = x + (size_t)t * NQ * RUN;
     for (long i = 0; i < RUN; i++) {
       tt_sweep(s);

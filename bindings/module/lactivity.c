@@ -87,22 +87,19 @@ static int sim_activity(lua_State *L) {
   }
   tt_activity *a;
   int st = tt_activity_new(s, z, n, &a);
+  if (st == TT_OK) st = tt_sim_set_activity(s, a); /* the old zone goes back to c_perp 0 */
   if (st != TT_OK) return ltt_kernel_error(L, "activity", st);
-  if (u->act) { /* the old zone's vertices go back to c_perp 0 */
-    tt_activity_handover(u->act, s, a);
-    tt_activity_free(u->act);
-  }
-  u->act = a;
-  for (int v = 0; v < nv; v++) tt_activity_set_c_perp(a, s, v, c_perp);
-  st = tt_activity_set_params(a, &p);
-  if (st == TT_OK) st = tt_activity_activate(a, s, pick, eligible, (int)k0);
+  for (int v = 0; v < nv; v++) tt_activity_set_c_perp(s, v, c_perp);
+  st = tt_activity_set_params(s, &p);
+  if (st == TT_OK) st = tt_activity_activate(s, pick, eligible, (int)k0);
   if (st != TT_OK) return ltt_kernel_error(L, "activity", st);
   return 0;
 }
 
-static tt_activity *check_act(lua_State *L, ltt_sim *u) {
-  if (!u->act) luaL_error(L, "no activity (set one up with sim:activity)");
-  return u->act;
+/* the sim of u, which must have an activity */
+static tt_sim *check_act(lua_State *L, ltt_sim *u) {
+  if (!tt_activity_size(u->s)) luaL_error(L, "no activity (set one up with sim:activity)");
+  return u->s;
 }
 
 /*
@@ -114,21 +111,21 @@ static int sim_activity_set(lua_State *L) {
   static const char *const keys[] = {"fraction", "n0plus",   "c_perp", "c_on",
                                      "mu",       "f_switch", "local",  NULL};
   ltt_sim *u = check_sim(L, 1);
-  tt_activity *a = check_act(L, u);
+  tt_sim *s = check_act(L, u);
   ltt_opt_keys(L, 2, keys);
   tt_activity_params p;
-  tt_activity_get_params(a, &p);
-  int n = tt_activity_size(a);
+  tt_activity_get_params(s, &p);
+  int n = tt_activity_size(s);
   p.n0plus = opt_n0plus(L, 2, n, p.n0plus);
   int has_c;
   double c_perp = opt_c_perp(L, 2, 0, &has_c);
   p.mu = ltt_opt_number(L, 2, "mu", p.mu, 0, HUGE_VAL);
   p.f_switch = ltt_opt_number(L, 2, "f_switch", p.f_switch, 0, 1);
   p.local = ltt_opt_boolean(L, 2, "local", p.local);
-  int st = tt_activity_set_params(a, &p);
+  int st = tt_activity_set_params(s, &p);
   if (st != TT_OK) return ltt_kernel_error(L, "activity_set", st);
   if (has_c)
-    for (int v = 0, nv = tt_sim_nv(u->s); v < nv; v++) tt_activity_set_c_perp(a, u->s, v, c_perp);
+    for (int v = 0, nv = tt_sim_nv(s); v < nv; v++) tt_activity_set_c_perp(s, v, c_perp);
   return 0;
 }
 
@@ -139,20 +136,20 @@ static int sim_activity_set(lua_State *L) {
 */
 static int sim_activity_zone(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
-  tt_activity *a = check_act(L, u);
-  int nv = tt_sim_nv(u->s);
+  tt_sim *s = check_act(L, u);
+  int nv = tt_sim_nv(s);
   ltt_sel *sel = ltt_sel_check(L, 2, nv);
   if (sel->count == 0) return luaL_argerror(L, 2, "selects no vertex (at least 1 needed)");
   int *z = ltt_scratch_ints(L, sel->count);
   for (int v = 0, i = 0; v < nv; v++)
     if (sel->in[v]) z[i++] = v;
-  int st = tt_activity_set_zone(a, u->s, z, sel->count);
+  int st = tt_activity_set_zone(s, z, sel->count);
   if (st != TT_OK) return ltt_kernel_error(L, "activity_zone", st);
   tt_activity_params p;
-  tt_activity_get_params(a, &p);
-  if (p.n0plus > tt_activity_size(a)) {
-    p.n0plus = tt_activity_size(a);
-    tt_activity_set_params(a, &p);
+  tt_activity_get_params(s, &p);
+  if (p.n0plus > tt_activity_size(s)) {
+    p.n0plus = tt_activity_size(s);
+    tt_activity_set_params(s, &p);
   }
   return 0;
 }
@@ -163,17 +160,16 @@ static int sim_activity_zone(lua_State *L) {
 ** without activity
 */
 static int sim_activity_info(lua_State *L) {
-  ltt_sim *u = check_sim(L, 1);
-  tt_activity *a = u->act;
-  if (!a) {
+  tt_sim *s = check_sim(L, 1)->s;
+  if (!tt_activity_size(s)) {
     lua_pushnil(L);
     return 1;
   }
   tt_activity_params p;
-  tt_activity_get_params(a, &p);
-  int n = tt_activity_size(a), nplus = tt_activity_nplus(a);
+  tt_activity_get_params(s, &p);
+  int n = tt_activity_size(s), nplus = tt_activity_nplus(s);
   long long tries, on, off;
-  tt_activity_counters(a, &tries, &on, &off);
+  tt_activity_counters(s, &tries, &on, &off);
   lua_createtable(L, 0, 14);
   lua_pushinteger(L, n);
   lua_setfield(L, -2, "n");
@@ -211,11 +207,10 @@ static int sim_activity_info(lua_State *L) {
 ** the zone)
 */
 static int sim_activity_rates(lua_State *L) {
-  ltt_sim *u = check_sim(L, 1);
-  tt_activity *a = check_act(L, u);
-  int v = ltt_check_vertex(L, 2, tt_sim_nv(u->s));
-  lua_pushnumber(L, tt_activity_p_on(a, u->s, v));
-  lua_pushnumber(L, tt_activity_p_off(a, u->s, v));
+  tt_sim *s = check_act(L, check_sim(L, 1));
+  int v = ltt_check_vertex(L, 2, tt_sim_nv(s));
+  lua_pushnumber(L, tt_activity_p_on(s, v));
+  lua_pushnumber(L, tt_activity_p_off(s, v));
   return 2;
 }
 
@@ -224,17 +219,16 @@ static int sim_activity_rates(lua_State *L) {
 ** one must be in the zone)
 */
 static int sim_set_active(lua_State *L) {
-  ltt_sim *u = check_sim(L, 1);
-  tt_activity *a = check_act(L, u);
-  ltt_sel *sel = ltt_sel_check(L, 2, tt_sim_nv(u->s));
+  tt_sim *s = check_act(L, check_sim(L, 1));
+  ltt_sel *sel = ltt_sel_check(L, 2, tt_sim_nv(s));
   luaL_checktype(L, 3, LUA_TBOOLEAN);
   int on = lua_toboolean(L, 3);
   for (int v = 0; v < sel->nv; v++)
-    if (sel->in[v] && !tt_activity_member(a, v))
+    if (sel->in[v] && !tt_activity_member(s, v))
       return luaL_argerror(L, 2,
                            lua_pushfstring(L, "vertex %d is not in the activity zone", v + 1));
   for (int v = 0; v < sel->nv; v++)
-    if (sel->in[v]) tt_activity_set(a, u->s, v, on);
+    if (sel->in[v]) tt_activity_set(s, v, on);
   return 0;
 }
 
@@ -242,11 +236,10 @@ static int sim_set_active(lua_State *L) {
 ** sim:activity_step([n = 1]): n rounds of switching without sweeps
 */
 static int sim_activity_step(lua_State *L) {
-  ltt_sim *u = check_sim(L, 1);
-  tt_activity *a = check_act(L, u);
+  tt_sim *s = check_act(L, check_sim(L, 1));
   lua_Integer n = luaL_optinteger(L, 2, 1);
   luaL_argcheck(L, n >= 0, 2, "round count must be in [0, inf)");
-  for (lua_Integer i = 0; i < n; i++) tt_activity_step(a, u->s);
+  for (lua_Integer i = 0; i < n; i++) tt_activity_step(s);
   return 0;
 }
 

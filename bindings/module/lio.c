@@ -60,8 +60,7 @@ static int sim_write_vtu(lua_State *L) {
     if (tt_face_charges(u->s, q, NULL) != TT_OK) q = NULL; /* degenerate: zeros written */
   }
   char msg[MSG];
-  int st = tt_vtu_write(u->s, u->act ? tt_activity_states(u->act) : NULL, q, path, ascii, msg,
-                        sizeof msg);
+  int st = tt_vtu_write(u->s, q, path, ascii, msg, sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;
@@ -117,7 +116,7 @@ static int sim_checkpoint(lua_State *L) {
     tt_sim_set_weights(u->s, u->wout);
   }
   char msg[MSG];
-  int st = tt_checkpoint_save(u->s, u->act, blob, n, path, msg, sizeof msg);
+  int st = tt_checkpoint_save(u->s, blob, n, path, msg, sizeof msg);
   if (u->running) tt_sim_set_weights(u->s, w);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
@@ -138,34 +137,28 @@ static int sim_restore(lua_State *L) {
   if (u->running) return luaL_error(L, "restore: cannot restore a sim while it runs a stage");
   ltt_sim_unlocked(L, u, "restore");
   tt_sim *s;
-  tt_activity *a;
   void *extra;
   size_t nextra;
   char msg[MSG];
-  if (tt_checkpoint_load(path, &s, &a, &extra, &nextra, msg, sizeof msg) != TT_OK)
-    return fail(L, msg);
+  if (tt_checkpoint_load(path, &s, &extra, &nextra, msg, sizeof msg) != TT_OK) return fail(L, msg);
   if (tt_sim_nv(s) != tt_sim_nv(u->s)) {
     lua_pushnil(L);
     lua_pushfstring(L, "%s: the checkpoint holds %d vertices, this sim %d", path, tt_sim_nv(s),
                     tt_sim_nv(u->s));
-    tt_activity_free(a);
     tt_sim_free(s);
     free(extra);
     return 2;
   }
   int st = tt_sim_set_threads(s, tt_sim_threads(u->s)); /* a setting of the host's run */
   if (st != TT_OK) {
-    tt_activity_free(a);
     tt_sim_free(s);
     free(extra);
     lua_pushnil(L);
     lua_pushfstring(L, "%s: cannot start the second thread: %s", path, tt_strerror(st));
     return 2;
   }
-  tt_activity_free(u->act);
   tt_sim_free(u->s);
   u->s = s;
-  u->act = a;
   lua_pushlstring(L, extra ? extra : "", extra ? nextra : 0); /* (leaks extra on ENOMEM) */
   free(extra);
   return 1;
@@ -274,9 +267,9 @@ static int sim_render(lua_State *L) {
     o.label = color_names[color];
   }
   char msg[MSG];
-  int st = tt_render_png(nv, tt_sim_positions(s), nf, faces, scalar,
-                         color == C_ACTIVITY && u->act ? tt_activity_states(u->act) : NULL, &o,
-                         path, msg, sizeof msg);
+  int st =
+      tt_render_png(nv, tt_sim_positions(s), nf, faces, scalar,
+                    color == C_ACTIVITY ? tt_activity_states(s) : NULL, &o, path, msg, sizeof msg);
   if (st != TT_OK) return fail(L, msg);
   lua_pushboolean(L, 1);
   return 1;

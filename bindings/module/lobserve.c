@@ -97,11 +97,11 @@ static int sim_clusters(lua_State *L) {
     push_clusters(L, s, sel->in);
     return 1;
   }
-  if (!ls->act) {
+  if (!tt_activity_size(s)) {
     lua_pushnil(L);
     return 1;
   }
-  push_clusters(L, s, tt_activity_states(ls->act));
+  push_clusters(L, s, tt_activity_states(s));
   return 1;
 }
 
@@ -248,8 +248,8 @@ static int sim_observe(lua_State *L) {
       set_int(L, "apex_faces", apex_nf);
     }
   }
-  if (ls->act) {
-    push_clusters(L, s, tt_activity_states(ls->act));
+  if (tt_activity_size(s)) {
+    push_clusters(L, s, tt_activity_states(s));
     lua_setfield(L, res, "clusters");
   }
   return 1;

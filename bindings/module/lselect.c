@@ -196,8 +196,7 @@ static int sim_pinned(lua_State *L) {
 static int sim_active(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
   ltt_sel *sel = ltt_sel_push(L, tt_sim_nv(u->s));
-  if (u->act)
-    for (int v = 0; v < sel->nv; v++) sel->in[v] = (unsigned char)tt_activity_active(u->act, v);
+  for (int v = 0; v < sel->nv; v++) sel->in[v] = (unsigned char)tt_activity_active(u->s, v);
   ltt_sel_recount(sel);
   return 1;
 }

@@ -46,7 +46,6 @@ void ltt_sim_unlocked(lua_State *L, const ltt_sim *u, const char *what) {
 static ltt_sim *push_sim(lua_State *L) {
   ltt_sim *u = lua_newuserdatauv(L, sizeof *u, 1);
   u->s = NULL;
-  u->act = NULL;
   u->running = 0;
   u->busy = 0;
   luaL_setmetatable(L, LTT_SIM);
@@ -145,8 +144,6 @@ static int sim_close(lua_State *L) {
     return luaL_error(L,
                       "cannot close a sim inside a callback of its where or "
                       "set_directors");
-  tt_activity_free(u->act);
-  u->act = NULL;
   tt_sim_free(u->s);
   u->s = NULL;
   return 0;
@@ -212,7 +209,7 @@ static int sim_set_terms(lua_State *L) {
   unsigned terms = 0;
   for (int i = 0; i < nt; i++)
     if (ltt_opt_boolean(L, 2, t[i].name, 0)) terms |= t[i].bit;
-  if (u->act && !(terms & TT_TERM_ANISO))
+  if (tt_activity_size(u->s) && !(terms & TT_TERM_ANISO))
     return luaL_argerror(L, 2, "the activity needs the 'aniso' term");
   int st = tt_sim_set_terms(u->s, terms);
   if (st != TT_OK) return ltt_kernel_error(L, "set_terms", st);
@@ -370,13 +367,13 @@ static int sim_set_vertex(lua_State *L) {
   }
   if (ltt_opt_has(L, 3, "label")) p.has |= TT_SET_LABEL;
   p.label = (int)ltt_opt_integer(L, 3, "label", 0, -2147483647, 2147483647);
-  if ((p.has & TT_SET_C_PERP_ON) && !u->act)
+  if ((p.has & TT_SET_C_PERP_ON) && !tt_activity_size(s))
     return luaL_argerror(
         L, 3, lua_pushfstring(L, "option '%s' needs an activity (sim:activity)", given[5]));
-  int st = tt_sim_set_vertices(s, u->act, sel->in, &p);
+  int st = tt_sim_set_vertices(s, sel->in, &p);
   if (st == TT_EOWNED) /* the kernel refuses: name the first such vertex */
     for (int v = 0; v < nv; v++)
-      if (sel->in[v] && tt_activity_member(u->act, v))
+      if (sel->in[v] && tt_activity_member(s, v))
         return luaL_argerror(
             L, 3,
             lua_pushfstring(L, "option '%s': vertex %d is in the activity zone (set %s instead)",
@@ -404,7 +401,7 @@ const char *ltt_tag_name(const tt_sim *s, int v) {
 static int sim_values(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
-  tt_activity *a = u->act;
+  int a = tt_activity_size(s) > 0;
   int which = luaL_checkoption(L, 2, NULL, value_names);
   const char *name = value_names[which];
   if (which >= 12) which -= 9; /* cpar, cperp, c_on: c_par, c_perp, c_perp_on */
@@ -416,12 +413,12 @@ static int sim_values(lua_State *L) {
   lua_createtable(L, nv, 0);
   for (int v = 0; v < nv; v++) {
     switch (which) {
-      case 5: lua_pushnumber(L, tt_activity_c_perp(a, v)); break;
+      case 5: lua_pushnumber(L, tt_activity_c_perp(s, v)); break;
       case 6: lua_pushinteger(L, tt_sim_label(s, v)); break;
       case 7: lua_pushstring(L, ltt_tag_name(s, v)); break;
       case 8: lua_pushboolean(L, tt_sim_pinned(s, v)); break;
-      case 9: lua_pushboolean(L, a && tt_activity_active(a, v)); break;
-      case 10: lua_pushboolean(L, a && tt_activity_member(a, v)); break;
+      case 9: lua_pushboolean(L, tt_activity_active(s, v)); break;
+      case 10: lua_pushboolean(L, tt_activity_member(s, v)); break;
       case 11: lua_pushinteger(L, tt_sim_degree(s, v)); break;
       default: lua_pushnumber(L, tt_sim_param(s, which, v)); break;
     }
@@ -440,7 +437,6 @@ static int sim_values(lua_State *L) {
 static int sim_vertex(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
   tt_sim *s = u->s;
-  tt_activity *a = u->act;
   int v = ltt_check_vertex(L, 2, tt_sim_nv(s));
   const double *x = tt_sim_positions(s) + 3 * v;
   double n[3], area = tt_sim_normal(s, v, n);
@@ -480,14 +476,14 @@ static int sim_vertex(lua_State *L) {
     ltt_set_vec(L, "director", tt_sim_directors(s) + 3 * v);
     ltt_set_vec(L, "frozen", tt_sim_frozen(s) + 3 * v);
   }
-  if (a) {
-    lua_pushboolean(L, tt_activity_member(a, v));
+  if (tt_activity_size(s)) {
+    lua_pushboolean(L, tt_activity_member(s, v));
     lua_setfield(L, -2, "member");
-    lua_pushboolean(L, tt_activity_active(a, v));
+    lua_pushboolean(L, tt_activity_active(s, v));
     lua_setfield(L, -2, "active");
-    lua_pushnumber(L, tt_activity_c_perp(a, v));
+    lua_pushnumber(L, tt_activity_c_perp(s, v));
     lua_setfield(L, -2, "c_perp_on");
-    lua_pushnumber(L, tt_activity_c_perp(a, v));
+    lua_pushnumber(L, tt_activity_c_perp(s, v));
     lua_setfield(L, -2, "c_on");
   }
   return 1;
@@ -599,7 +595,7 @@ static int sim_acceptance(lua_State *L) {
 static int sim_reset_counters(lua_State *L) {
   ltt_sim *u = check_sim(L, 1);
   tt_sim_reset_counters(u->s);
-  if (u->act) tt_activity_reset_counters(u->act);
+  tt_activity_reset_counters(u->s);
   return 0;
 }
 

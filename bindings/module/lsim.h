@@ -1,7 +1,7 @@
 /*
 ** lsim.h: the "tentacle.Sim" type (lsim.c). A Sim owns one kernel
-** simulation (tt_sim) and at most one activity (tt_activity), both
-** reached only through the public kernel header.
+** simulation (tt_sim, which owns its activity), reached only through
+** the public kernel header.
 */
 #ifndef LSIM_H
 #define LSIM_H
@@ -16,7 +16,6 @@
 /* the userdata behind a "tentacle.Sim" */
 typedef struct ltt_sim {
   tt_sim *s;             /* NULL once closed */
-  tt_activity *act;      /* NULL without activity */
   int running;           /* a stage is in progress */
   int busy;              /* callbacks of where / set_directors in progress */
   double wout[TT_NMOVE]; /* during a stage: the move weights outside it */

@@ -147,8 +147,8 @@ static int sim_run(lua_State *L) {
   st.start = (long)ltt_opt_integer(L, 2, "start", 0, 0, st.sweeps);
   tt_sim_get_weights(s, st.w);
   ltt_opt_moves(L, 2, st.w);
-  st.activity = ltt_opt_boolean(L, 2, "activity", u->act != NULL);
-  if (st.activity && !u->act)
+  st.activity = ltt_opt_boolean(L, 2, "activity", tt_activity_size(s) > 0);
+  if (st.activity && !tt_activity_size(s))
     return luaL_argerror(L, 2, "option 'activity': no activity (set one up with sim:activity)");
   st.nhooks = 0;
   lua_pushcfunction(L, traceback); /* slot 3 */
@@ -200,8 +200,7 @@ static int sim_run(lua_State *L) {
   long done = st.start;
   int stop = 0;
   while (done < st.sweeps && !stop) {
-    if (tt_sweeps(s, 1, &ltt_interrupt) == 0) break;
-    if (st.activity) tt_activity_step(u->act, s);
+    if (tt_sim_run(s, 1, st.activity ? 0 : TT_RUN_NO_SWITCH, &ltt_interrupt) == 0) break;
     done++;
     double t = -1;
     for (int h = 0; h < st.nhooks && !stop; h++) {

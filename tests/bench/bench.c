@@ -70,7 +70,7 @@ static const bcase cases[] = {
 
 __attribute__((noinline)) long measured(tt_sim *s, long sweeps);
 __attribute__((noinline)) long measured(tt_sim *s, long sweeps) {
-  return tt_sweeps(s, sweeps, NULL);
+  return tt_sim_run(s, sweeps, 0, NULL);
 }
 
 static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
@@ -84,7 +84,7 @@ static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
   c->setup(s);
   int n = s->m->nv;
   bu_tune(s, quick ? 4 : 10, quick ? 20 : 50);
-  tt_sweeps(s, quick ? 20 : 100, NULL); /* warm up at the tuned steps */
+  tt_sim_run(s, quick ? 20 : 100, 0, NULL); /* warm up at the tuned steps */
   if (count) {
     long k = measured(s, COUNT_SWEEPS(n));
     printf("%-9s N=%-6d threads %d  counted sweeps %ld  vertices %d\n", c->name, n, threads, k, n);

@@ -46,7 +46,7 @@ static inline void bu_time_blocks(tt_sim *s, int nblk, long sweeps, double (*clo
   memcpy(t0, s->att, sizeof(long long) * TT_NMOVE);
   for (int r = 0; r < nblk; r++) {
     double t1 = clock();
-    tt_sweeps(s, sweeps, NULL);
+    tt_sim_run(s, sweeps, 0, NULL);
     t[r] = (clock() - t1) / (double)sweeps / n * 1e9;
   }
   qsort(t, (size_t)nblk, sizeof *t, bu_cmp_d);
@@ -60,7 +60,7 @@ static inline void bu_tune(tt_sim *s, int rounds, int sweeps) {
     long long a0[TT_NMOVE], t0[TT_NMOVE];
     memcpy(a0, s->acc, sizeof a0);
     memcpy(t0, s->att, sizeof t0);
-    tt_sweeps(s, sweeps, NULL);
+    tt_sim_run(s, sweeps, 0, NULL);
     double as = bu_rate(s, TT_MOVE_SHIFT, a0, t0);
     s->sigma *= as > 0.02 ? as / 0.5 : 0.5;
     if (s->sigma > 0.5) s->sigma = 0.5;

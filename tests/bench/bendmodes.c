@@ -59,17 +59,15 @@ int main(int argc, char **argv) {
     for (int f = 0; f < nfiles; f++) {
       char msg[256] = "";
       tt_sim *s;
-      tt_activity *a = NULL;
       void *extra = NULL;
       size_t nextra = 0;
-      st = tt_checkpoint_load(argv[3 + f], &s, &a, &extra, &nextra, msg, sizeof msg);
+      st = tt_checkpoint_load(argv[3 + f], &s, &extra, &nextra, msg, sizeof msg);
       if (st != TT_OK) {
         fprintf(stderr, "tt_bendmodes: %s: %s\n", argv[3 + f], msg[0] ? msg : tt_strerror(st));
         return 1;
       }
       st = add(s, 0, lmax, sum, lo, hi);
       free(extra);
-      tt_activity_free(a);
       tt_sim_free(s);
       if (st != TT_OK) {
         fprintf(stderr, "tt_bendmodes: %s: %s\n", argv[3 + f], tt_strerror(st));

@@ -114,19 +114,14 @@ static int setup(const pcase *c, int nu, unsigned long seed, run *r) {
     for (int v = 0; v < nv; v++) zone[v] = v;
     st = tt_activity_new(s, zone, nv, &r->a);
     free(zone);
-    if (st) return st;
+    if (st || (st = tt_sim_set_activity(s, r->a))) return st;
     r->a->n0plus = 0.9 * nv; /* the paper's N0+/N */
-    if ((st = tt_activity_randomize(r->a, s, (int)lround(0.9 * nv)))) return st;
+    if ((st = tt_activity_randomize(s, (int)lround(0.9 * nv)))) return st;
   }
   return TT_OK;
 }
 
-static void sweeps(run *r, long n) {
-  for (long i = 0; i < n; i++) {
-    tt_sweep(r->s);
-    if (r->a) tt_activity_step(r->a, r->s);
-  }
-}
+static void sweeps(run *r, long n) { tt_sim_run(r->s, n, 0, NULL); }
 
 int main(int argc, char **argv) {
   gsl_set_error_handler_off();
@@ -239,7 +234,6 @@ int main(int argc, char **argv) {
   if (csv) fclose(csv);
   free(ratio);
   for (int i = 0; i < NCASE; i++) {
-    tt_activity_free(r[i].a);
     tt_sim_free(r[i].s);
     free(r[i].t);
   }

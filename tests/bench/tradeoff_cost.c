@@ -23,7 +23,7 @@ void full_cost(const cfg *c, int nu) {
   tt_sim *s = icosphere_sim(nu, 3000 + (unsigned long)nu, &R);
   set_full(s, 1.0);
   bu_tune(s, c->quick ? 3 : 5, 20);
-  tt_sweeps(s, c->eq_sweeps / 4, NULL);
+  tt_sim_run(s, c->eq_sweeps / 4, 0, NULL);
   time_blocks(s, c->eq_sweeps / 10 > 0 ? c->eq_sweeps / 10 : 1, "full", 1);
   tt_sim_free(s);
 }

@@ -124,13 +124,13 @@ void cylinder_part(const cfg *c, int n_want, int parts) {
 
   set_kappa(s, 20.0);
   bu_tune(s, c->quick ? 3 : 5, 20);
-  tt_sweeps(s, c->eq_sweeps, NULL);
+  tt_sim_run(s, c->eq_sweeps, 0, NULL);
   /* fluctuated: against the mean distance r of the measured vertices from
   ** their axis */
   memset(&te, 0, sizeof te);
   double defs = 0;
   for (int i = 0; i < c->samples; i++) {
-    tt_sweeps(s, 10, NULL);
+    tt_sim_run(s, 10, 0, NULL);
     double ax[2], r;
     band_axis(s->m, &b, 1, ax, &r);
     tube_measure(s->m, &s->g, &b, r, &te, &def, en4);

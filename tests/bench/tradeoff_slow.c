@@ -41,7 +41,8 @@ void slow_case(const cfg *c, const char *what, int full, int activity) {
     for (int v = 0; v < nv; v++) zone[v] = v;
     int st = tt_activity_new(s, zone, nv, &a);
     free(zone);
-    if (st || (st = tt_activity_randomize(a, s, nv / 2))) die("activity", st);
+    if (st || (st = tt_sim_set_activity(s, a)) || (st = tt_activity_randomize(s, nv / 2)))
+      die("activity", st);
     a->n0plus = 0.5 * nv;
   }
   const char *res = "ok";
@@ -51,8 +52,7 @@ void slow_case(const cfg *c, const char *what, int full, int activity) {
   memcpy(t0, s->att, sizeof t0);
   double t1 = bu_cpu();
   for (long i = 0; i < c->slow_sweeps; i++) {
-    tt_sweep(s);
-    if (a) tt_activity_step(a, s);
+    tt_sim_run(s, 1, 0, NULL);
     if ((i + 1) % 25 == 0 && !all_finite(s)) {
       res = "FAIL: non-finite value";
       break;
@@ -74,6 +74,5 @@ void slow_case(const cfg *c, const char *what, int full, int activity) {
     }
   }
   progress("slow %s: %s", what, res);
-  tt_activity_free(a);
   tt_sim_free(s);
 }

@@ -122,7 +122,7 @@ void sphere_part(const cfg *c, int nu, int parts) {
     add_en("sphere bending E/(8 pi kappa)", "regular", n, s->e[TT_E_BEND] / 20.0, 8 * PI);
 
   bu_tune(s, c->quick ? 3 : 5, 20);
-  tt_sweeps(s, c->eq_sweeps / 2, NULL);
+  tt_sim_run(s, c->eq_sweeps / 2, 0, NULL);
   long blk = c->eq_sweeps / 10 > 0 ? c->eq_sweeps / 10 : 1;
   time_blocks(s, blk, "Helfrich", parts & P_COST);
   if (!(parts & (P_GEOM | P_ENERGY))) {
@@ -134,7 +134,7 @@ void sphere_part(const cfg *c, int nu, int parts) {
   errs ef = {0, 0, 0, 0, 0};
   double stein = 0, defs = 0;
   for (int i = 0; i < c->samples; i++) {
-    tt_sweeps(s, 10, NULL);
+    tt_sim_run(s, 10, 0, NULL);
     double rv = cbrt(3 * tt_geom_volume(s->m) / (4 * PI)), ah = 0;
     long nd = 0;
     for (int v = 0; v < n; v++) {

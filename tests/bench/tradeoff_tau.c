@@ -81,20 +81,14 @@ static void tau_point(const cfg *c, tt_sim *s, tt_activity *a, const char *model
   double *xe = malloc(sizeof(double) * (size_t)n),
          *xp = a ? malloc(sizeof(double) * (size_t)n) : NULL;
   if (!xe || (a && !xp)) die("tau", TT_ENOMEM);
-  for (long i = 0; i < c->tau_burn; i++) {
-    tt_sweep(s);
-    if (a) tt_activity_step(a, s);
-  }
+  tt_sim_run(s, c->tau_burn, 0, NULL);
   long long a0[TT_NMOVE], t0[TT_NMOVE];
   memcpy(a0, s->acc, sizeof a0);
   memcpy(t0, s->att, sizeof t0);
   double t1 = bu_cpu();
   for (long i = 0; i < n; i++) {
-    tt_sweep(s);
-    if (a) {
-      tt_activity_step(a, s);
-      xp[i] = a->nplus;
-    }
+    tt_sim_run(s, 1, 0, NULL);
+    if (a) xp[i] = a->nplus;
     xe[i] = tt_sim_energy(s);
   }
   double ts = (bu_cpu() - t1) / (double)n;
@@ -132,7 +126,7 @@ void tau_part(const cfg *c) {
   /* Helfrich, kappa 20 */
   tt_sim *s = icosphere_sim(c->tau_nu, 4000, &R);
   set_kappa(s, 20.0);
-  tt_sweeps(s, c->tau_eq, NULL);
+  tt_sim_run(s, c->tau_eq, 0, NULL);
   for (int i = 0; i < nsig; i++) {
     s->sigma = sig[i];
     tau_point(c, s, NULL, "Helfrich");
@@ -149,14 +143,11 @@ void tau_part(const cfg *c) {
   tt_activity *a;
   int st = tt_activity_new(s, zone, nv, &a);
   free(zone);
-  if (st) die("activity", st);
+  if (st || (st = tt_sim_set_activity(s, a))) die("activity", st);
   for (int v = 0; v < nv; v++) a->c_perp[v] = 1.0 / R;
   a->n0plus = 0.6 * nv;
-  if ((st = tt_activity_randomize(a, s, (int)lround(0.6 * nv)))) die("activity", st);
-  for (long i = 0; i < c->tau_eq; i++) {
-    tt_sweep(s);
-    tt_activity_step(a, s);
-  }
+  if ((st = tt_activity_randomize(s, (int)lround(0.6 * nv)))) die("activity", st);
+  tt_sim_run(s, c->tau_eq, 0, NULL);
   s->sigma_phi = 0.5;
   for (int i = 0; i < nsig; i++) {
     s->sigma = sig[i];
@@ -167,6 +158,5 @@ void tau_part(const cfg *c) {
     s->sigma_phi = phi[i];
     tau_point(c, s, a, "full+activity");
   }
-  tt_activity_free(a);
   tt_sim_free(s);
 }

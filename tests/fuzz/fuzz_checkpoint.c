@@ -42,13 +42,12 @@ static void try_load(const unsigned char *data, size_t size) {
   const char *path = fuzz_file(data, size, ".tt");
   if (!path) return;
   tt_sim *s = NULL;
-  tt_activity *a = NULL;
   void *x = NULL;
   size_t nx = 0;
   char msg[512] = "";
-  int st = tt_checkpoint_load(path, &s, &a, &x, &nx, msg, sizeof msg);
+  int st = tt_checkpoint_load(path, &s, &x, &nx, msg, sizeof msg);
   if (st != TT_OK) {
-    FUZZ_REQUIRE(!s && !a && !x && !nx, "a refused load left outputs set");
+    FUZZ_REQUIRE(!s && !x && !nx, "a refused load left outputs set");
     FUZZ_REQUIRE(msg[0] != 0, "a refused load gave no message");
     return;
   }
@@ -57,22 +56,20 @@ static void try_load(const unsigned char *data, size_t size) {
   FUZZ_REQUIRE(isfinite(tt_sim_energy(s)), "a loaded sim has a non-finite energy");
   char again[300];
   snprintf(again, sizeof again, "%s.again", path);
-  FUZZ_REQUIRE(tt_checkpoint_save(s, a, x, nx, again, msg, sizeof msg) == TT_OK,
+  FUZZ_REQUIRE(tt_checkpoint_save(s, x, nx, again, msg, sizeof msg) == TT_OK,
                "a loaded sim cannot be saved again");
   tt_sim *t = NULL;
-  tt_activity *b = NULL;
   void *y = NULL;
   size_t ny = 0;
-  FUZZ_REQUIRE(tt_checkpoint_load(again, &t, &b, &y, &ny, msg, sizeof msg) == TT_OK,
+  FUZZ_REQUIRE(tt_checkpoint_load(again, &t, &y, &ny, msg, sizeof msg) == TT_OK,
                "a saved loaded sim does not load again");
   FUZZ_REQUIRE(t->m->nv == s->m->nv && t->sweeps == s->sweeps && ny == nx &&
-                   (!nx || memcmp(x, y, nx) == 0) && tt_sim_energy(t) == tt_sim_energy(s),
+                   (!nx || memcmp(x, y, nx) == 0) && tt_sim_energy(t) == tt_sim_energy(s) &&
+                   (t->act ? t->act->n : 0) == (s->act ? s->act->n : 0),
                "the second load differs from the first");
   remove(again);
-  tt_activity_free(b);
   tt_sim_free(t);
   free(y);
-  tt_activity_free(a);
   tt_sim_free(s);
   free(x);
 }

@@ -27,7 +27,7 @@ int main(void) {
   }
   double e0 = tt_sim_energy(s),
          smooth = 8 * 3.14159265358979323846 * 10; /* kappa = 10, the default */
-  if (tt_sweeps(s, 20, NULL) != 20) {
+  if (tt_sim_run(s, 20, 0, NULL) != 20) {
     fprintf(stderr, "sweeps: fewer than 20\n");
     return 1;
   }

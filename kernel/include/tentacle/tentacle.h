@@ -6,10 +6,10 @@
 **
 ** Handles. tt_sim (the simulation: mesh, parameters, directors, energy
 ** caches, generator, move settings), tt_activity (the switching on a zone
-** of vertices) and tt_mesh (a surface, owned by a sim once given to it)
-** are opaque: a host reaches them only through the functions below. The
-** structs declared here are plain data (options and results) that the
-** caller owns.
+** of vertices) and tt_mesh (a surface) are opaque: a host reaches them
+** only through the functions below. A mesh and an activity are owned by
+** the sim they are given to. The structs declared here are plain data
+** (options and results) that the caller owns.
 **
 ** Indices are 0-based vertex, face and edge numbers. Functions that can
 ** fail return a status (TT_OK is 0, the others below; tt_strerror names
@@ -232,15 +232,13 @@ typedef struct tt_vertex_values {
 } tt_vertex_values;
 /*
 ** Set the values of p on every vertex v with in[v] nonzero (in: nv
-** bytes), then recompute the energy. a is the sim's activity (NULL when
-** it has none). The kernel's rules: an anisotropic parameter needs
-** TT_TERM_ANISO (TT_EINVAL), c_perp_on needs an activity (TT_EINVAL), and
-** the c_perp of an activity-zone vertex belongs to the activity: setting
-** it on a zone vertex is TT_EOWNED (set c_perp_on instead, which active
-** vertices take at once). Changes nothing on error.
+** bytes), then recompute the energy. The kernel's rules: an anisotropic
+** parameter needs TT_TERM_ANISO (TT_EINVAL), c_perp_on needs an activity
+** (TT_EINVAL), and the c_perp of an activity-zone vertex belongs to the
+** activity: setting it on a zone vertex is TT_EOWNED (set c_perp_on
+** instead, which active vertices take at once). Changes nothing on error.
 */
-int tt_sim_set_vertices(tt_sim *s, tt_activity *a, const unsigned char *in,
-                        const tt_vertex_values *p);
+int tt_sim_set_vertices(tt_sim *s, const unsigned char *in, const tt_vertex_values *p);
 
 /* Mark vertex v pinned or free. A pinned vertex keeps its position, its
 ** connectivity (no flip touches it) and, with directors, its frozen
@@ -276,9 +274,16 @@ enum { TT_HEAD_ASTER, TT_HEAD_RING, TT_HEAD_NONE };
 */
 int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts, int *n, int *bad);
 
-/* the Monte Carlo sweeps: n of them, stopping early when *cancel (may be
-** NULL) becomes nonzero between sweeps; the number done */
-long tt_sweeps(tt_sim *s, long n, const volatile int *cancel);
+/* what tt_sim_run leaves out of a step */
+#define TT_RUN_NO_SWITCH 1u /* the activity's switching round */
+/*
+** Run n steps of the model, stopping early when *cancel (may be NULL)
+** becomes nonzero between steps; the number done. A step is one Monte
+** Carlo sweep and then, when the sim has an activity
+** (tt_sim_set_activity) and flags hold no TT_RUN_NO_SWITCH, one round of
+** its switching (tt_activity_step).
+*/
+long tt_sim_run(tt_sim *s, long n, unsigned flags, const volatile int *cancel);
 long long tt_sim_sweeps(const tt_sim *s);
 /* move counters since the last reset */
 void tt_sim_counters(const tt_sim *s, long long attempts[TT_NMOVE], long long accepted[TT_NMOVE]);
@@ -314,51 +319,62 @@ const tt_term *tt_energy_terms(int *n);
 /* L(x) = 1 / (1 + e^x) for any x, without overflow: exactly 1 and 0 in the
 ** limits, never NaN for finite or infinite x (NaN in gives NaN out) */
 double tt_activity_logistic(double x);
-/* Create activity on zone (n distinct vertex indices), every vertex
-** inactive, c_perp = 1, n0plus = 0, mu = 10 / n, f_switch = 0.1, local = 1.
-** Sets c_perp = 0 on the zone. TT_EINVAL for an empty zone, bad index,
+/* Make an activity for s on zone (n distinct vertex indices): every
+** vertex inactive, c_perp = 1, n0plus = 0, mu = 10 / n, f_switch = 0.1,
+** local = 1. s is not changed: give the activity to it with
+** tt_sim_set_activity. TT_EINVAL for an empty zone, bad index,
 ** duplicate, or a sim without TT_TERM_ANISO. */
-int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out);
+int tt_activity_new(const tt_sim *s, const int *zone, int n, tt_activity **out);
+/* free an activity that was not given to a sim */
 void tt_activity_free(tt_activity *a);
-/* the old activity's zone vertices outside next's zone become inactive
-** (c_perp 0): call before replacing old by next */
-void tt_activity_handover(tt_activity *old, tt_sim *s, const tt_activity *next);
+/*
+** Give a to s, which owns it from then on (also on failure) and frees it
+** with itself; tt_sim_run runs its switching round after each sweep. The
+** zone of a gets c_perp 0; an activity s had before is replaced: its
+** zone's vertices outside a's zone become inactive (c_perp 0) and it is
+** freed. a NULL removes the activity (its zone's vertices get c_perp 0).
+** TT_EINVAL if a was made for a mesh of another size or s has no
+** TT_TERM_ANISO (s is then unchanged).
+*/
+int tt_sim_set_activity(tt_sim *s, tt_activity *a);
 
+/* The functions below act on the activity of s. Without one the queries
+** give 0 (tt_activity_states NULL) and the setters TT_EINVAL. */
 typedef struct tt_activity_params {
   double n0plus;   /* target N0+, in [0, N] (A0 = 2 N0+ - N) */
   double mu;       /* steepness of the global factor, >= 0 */
   double f_switch; /* fraction of the zone tried per sweep, in [0, 1] */
   int local;       /* 1: include n+/n, n-/n; 0: mean field */
 } tt_activity_params;
-void tt_activity_get_params(const tt_activity *a, tt_activity_params *p);
-int tt_activity_set_params(tt_activity *a, const tt_activity_params *p);
+void tt_activity_get_params(const tt_sim *s, tt_activity_params *p);
+int tt_activity_set_params(tt_sim *s, const tt_activity_params *p);
 
-int tt_activity_size(const tt_activity *a);  /* N */
-int tt_activity_nplus(const tt_activity *a); /* N+ */
-int tt_activity_member(const tt_activity *a, int v);
-int tt_activity_active(const tt_activity *a, int v);
-const unsigned char *tt_activity_states(const tt_activity *a); /* nv: 1 active */
+int tt_activity_size(const tt_sim *s);  /* N */
+int tt_activity_nplus(const tt_sim *s); /* N+ */
+int tt_activity_member(const tt_sim *s, int v);
+int tt_activity_active(const tt_sim *s, int v);
+const unsigned char *tt_activity_states(const tt_sim *s); /* nv: 1 active */
 /* the c_perp of v when active; setting it updates an active vertex's
 ** c_perp and energy at once */
-double tt_activity_c_perp(const tt_activity *a, int v);
-int tt_activity_set_c_perp(tt_activity *a, tt_sim *s, int v, double c);
-void tt_activity_counters(const tt_activity *a, long long *tries, long long *on, long long *off);
-void tt_activity_reset_counters(tt_activity *a);
+double tt_activity_c_perp(const tt_sim *s, int v);
+int tt_activity_set_c_perp(tt_sim *s, int v, double c);
+void tt_activity_counters(const tt_sim *s, long long *tries, long long *on, long long *off);
+void tt_activity_reset_counters(tt_sim *s);
 
 /* set one zone vertex active (1) or inactive (0); updates c_perp, energy */
-int tt_activity_set(tt_activity *a, tt_sim *s, int v, int active);
+int tt_activity_set(tt_sim *s, int v, int active);
 /* make k vertices of pool (npool zone vertices) active, a uniform
 ** k-subset drawn with the sim's generator (partial Fisher-Yates: pool is
 ** shuffled in place, the chosen ones first); the others keep their state */
-int tt_activity_activate(tt_activity *a, tt_sim *s, int *pool, int npool, int k);
+int tt_activity_activate(tt_sim *s, int *pool, int npool, int k);
 /* replace the zone (re-applying a geometric rule): vertices that leave
 ** become inactive (c_perp 0), vertices that join start inactive */
-int tt_activity_set_zone(tt_activity *a, tt_sim *s, const int *zone, int n);
+int tt_activity_set_zone(tt_sim *s, const int *zone, int n);
 /* switching probabilities of zone vertex v in the current state */
-double tt_activity_p_on(const tt_activity *a, const tt_sim *s, int v);
-double tt_activity_p_off(const tt_activity *a, const tt_sim *s, int v);
-/* one round of switching (call after each sweep) */
-void tt_activity_step(tt_activity *a, tt_sim *s);
+double tt_activity_p_on(const tt_sim *s, int v);
+double tt_activity_p_off(const tt_sim *s, int v);
+/* one round of switching (tt_sim_run does one after each sweep) */
+void tt_activity_step(tt_sim *s);
 
 /* ====================================================================== */
 /* analysis: charges, defects, tubes (docs/model.md section 7)             */
@@ -657,8 +673,8 @@ void tt_shape_power(const double *a, int lmax, double *p);
 /* 1 when binary output is zlib-compressed (the kernel has zlib), else 0 */
 int tt_vtu_compressed(void);
 /*
-** Write the current state of s to path. active (nv entries, may be NULL:
-** all 0) is the activity state; face_charge2 (nf entries, may be NULL:
+** Write the current state of s to path (activity: the states of its
+** activity, 0 without one); face_charge2 (nf entries, may be NULL:
 ** all 0) is each face's charge in half units (written as charge / 2, so
 ** 0, +-0.5). ascii nonzero writes inline ASCII arrays instead of
 ** appended binary. Point arrays: activity (UInt8), zone (Int32, the
@@ -668,8 +684,8 @@ int tt_vtu_compressed(void);
 ** without directors). Cell array: charge (Float64). Returns TT_OK,
 ** TT_ENOMEM or TT_EIO (msg says which file and why).
 */
-int tt_vtu_write(const tt_sim *s, const unsigned char *active, const signed char *face_charge2,
-                 const char *path, int ascii, char *msg, size_t msglen);
+int tt_vtu_write(const tt_sim *s, const signed char *face_charge2, const char *path, int ascii,
+                 char *msg, size_t msglen);
 /*
 ** Write the ParaView collection at path listing n frames: files[i] (as
 ** given, normally relative to the .pvd's directory) at timestep times[i]
@@ -707,25 +723,24 @@ void tt_vtu_free(tt_vtu *f);
 const tt_vtu_array *tt_vtu_find(const tt_vtu *f, const char *name, int cell);
 
 /*
-** Save s, its activity a (may be NULL) and the host's nextra bytes at
-** extra (may be NULL when nextra is 0) to path. TT_OK, TT_EINVAL (a does
-** not belong to a mesh of s's size), TT_ENOMEM or TT_EIO, with a message.
+** Save s (its activity included) and the host's nextra bytes at extra
+** (may be NULL when nextra is 0) to path. TT_OK, TT_EINVAL, TT_ENOMEM or
+** TT_EIO, with a message.
 */
-int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra, size_t nextra,
-                       const char *path, char *msg, size_t msglen);
-/*
-** Load path into a new sim *s, a new activity *a (NULL if the file has
-** none) and a malloc'd copy of the host's blob *extra (NULL when empty)
-** of *nextra bytes. a may be NULL when the caller has no use for activity
-** (a file that has one is then refused with TT_EINVAL); extra and nextra
-** may be NULL together to ignore the blob. The loaded sim continues
-** exactly as the saved one would have: same future random numbers, same
-** positions bit for bit. A truncated, corrupted or inconsistent file
-** gives TT_ECORRUPT with a message saying what was wrong (else TT_EIO,
-** TT_ENOMEM); on any error nothing is held and every output is NULL / 0.
-*/
-int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **extra, size_t *nextra,
+int tt_checkpoint_save(const tt_sim *s, const void *extra, size_t nextra, const char *path,
                        char *msg, size_t msglen);
+/*
+** Load path into a new sim *s (with its activity if the file has one)
+** and a malloc'd copy of the host's blob *extra (NULL when empty) of
+** *nextra bytes; extra and nextra may be NULL together to ignore the
+** blob. The loaded sim continues exactly as the saved one would have:
+** same future random numbers, same positions bit for bit. A truncated,
+** corrupted or inconsistent file gives TT_ECORRUPT with a message saying
+** what was wrong (else TT_EIO, TT_ENOMEM); on any error nothing is held
+** and every output is NULL / 0.
+*/
+int tt_checkpoint_load(const char *path, tt_sim **s, void **extra, size_t *nextra, char *msg,
+                       size_t msglen);
 
 /* PNG pictures of a surface given as plain arrays (cairo) */
 enum { TT_VIEW_FRONT, TT_VIEW_SIDE, TT_VIEW_TOP, TT_VIEW_ISO, TT_NVIEW };
