@@ -41,24 +41,47 @@ static void set_c_perp(tt_sim *s, int v, double c) {
   s->ea[2 * v + 1] = e[2];
 }
 
-/* TT_OK if zone holds n distinct indices of an nv-vertex mesh; mark
-** (nv bytes, zeroed by the caller) gets 1 for each */
-static int check_zone(const int *zone, int n, int nv, unsigned char *mark) {
-  if (!zone || n <= 0 || n > nv) return TT_EINVAL;
+/* TT_OK if zone holds n distinct indices of s's mesh, else the refusal
+** naming what is wrong; mark (nv bytes, zeroed by the caller) gets 1 for
+** each */
+static int check_zone(tt_sim *s, const int *zone, int n, unsigned char *mark) {
+  int nv = s->m->nv;
+  if (!zone || n <= 0 || n > nv)
+    return tt_sim_refuse(s, TT_EINVAL, "the zone must hold [1, %d] vertices, got %d", nv, n);
   for (int i = 0; i < n; i++) {
     int v = zone[i];
-    if (v < 0 || v >= nv || mark[v]) return TT_EINVAL;
+    if (v < 0 || v >= nv)
+      return tt_sim_refuse(s, TT_EINVAL, "zone vertex %d must be in [0, %d]", v, nv - 1);
+    if (mark[v]) return tt_sim_refuse(s, TT_EINVAL, "zone vertex %d is given twice", v);
     mark[v] = 1;
   }
   return TT_OK;
 }
 
-int tt_activity_new(const tt_sim *s, const int *zone, int n, tt_activity **out) {
+int tt_activity_put_params(tt_sim *s, tt_activity *a, const tt_activity_params *p) {
+  if (!(p->n0plus >= 0 && p->n0plus <= a->n))
+    return tt_sim_refuse(s, TT_EINVAL, "n0plus must be in [0, %d], got %g", a->n, p->n0plus);
+  if (!(p->mu >= 0) || !isfinite(p->mu))
+    return tt_sim_refuse(s, TT_EINVAL, "mu must be in [0, inf), got %g", p->mu);
+  if (!(p->f_switch >= 0 && p->f_switch <= 1))
+    return tt_sim_refuse(s, TT_EINVAL, "f_switch must be in [0, 1], got %g", p->f_switch);
+  if (p->local != 0 && p->local != 1)
+    return tt_sim_refuse(s, TT_EINVAL, "local must be 0 or 1, got %d", p->local);
+  a->n0plus = p->n0plus;
+  a->mu = p->mu;
+  a->f_switch = p->f_switch;
+  a->local = p->local;
+  return TT_OK;
+}
+
+int tt_activity_new(tt_sim *s, const int *zone, int n, const tt_activity_params *p,
+                    tt_activity **out) {
   *out = NULL;
-  if (!s || !(s->terms & TT_TERM_ANISO) || !s->c_perp || !s->ea) return TT_EINVAL;
+  if (!(s->terms & TT_TERM_ANISO) || !s->c_perp || !s->ea)
+    return tt_sim_refuse(s, TT_EINVAL, "the activity needs the anisotropic term");
   int nv = s->m->nv;
   tt_activity *a = calloc(1, sizeof *a);
-  if (!a) return TT_ENOMEM;
+  if (!a) return tt_sim_refuse(s, TT_ENOMEM, "no memory for the activity");
   a->nv = nv;
   a->member = calloc((size_t)nv, 1);
   a->state = calloc((size_t)nv, 1);
@@ -66,9 +89,9 @@ int tt_activity_new(const tt_sim *s, const int *zone, int n, tt_activity **out) 
   a->zone = malloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
   if (!a->member || !a->state || !a->c_perp || !a->zone) {
     tt_activity_free(a);
-    return TT_ENOMEM;
+    return tt_sim_refuse(s, TT_ENOMEM, "no memory for the activity");
   }
-  if (check_zone(zone, n, nv, a->member) != TT_OK) {
+  if (check_zone(s, zone, n, a->member) != TT_OK) {
     tt_activity_free(a);
     return TT_EINVAL;
   }
@@ -80,6 +103,10 @@ int tt_activity_new(const tt_sim *s, const int *zone, int n, tt_activity **out) 
   a->mu = 10.0 / n;
   a->f_switch = 0.1;
   a->local = 1;
+  if (p && tt_activity_put_params(s, a, p) != TT_OK) {
+    tt_activity_free(a);
+    return TT_EINVAL;
+  }
   *out = a;
   return TT_OK;
 }
@@ -96,8 +123,12 @@ static void set_state(tt_activity *a, tt_sim *s, int v, int active) {
 
 int tt_sim_set_activity(tt_sim *s, tt_activity *a) {
   if (a && (a->nv != s->m->nv || !(s->terms & TT_TERM_ANISO))) {
+    int nv = a->nv;
     tt_activity_free(a);
-    return TT_EINVAL;
+    if (nv != s->m->nv)
+      return tt_sim_refuse(s, TT_EINVAL, "the activity is for %d vertices, the sim has %d", nv,
+                           s->m->nv);
+    return tt_sim_refuse(s, TT_EINVAL, "the activity needs the anisotropic term");
   }
   if (a)
     for (int i = 0; i < a->n; i++) set_c_perp(s, a->zone[i], 0.0);
@@ -114,16 +145,20 @@ int tt_sim_set_activity(tt_sim *s, tt_activity *a) {
 
 int tt_activity_set(tt_sim *s, int v, int active) {
   tt_activity *a = s->act;
-  if (!a || v < 0 || v >= a->nv || !a->member[v]) return TT_EINVAL;
+  if (!a) return tt_sim_refuse(s, TT_EINVAL, "the sim has no activity");
+  if (v < 0 || v >= a->nv || !a->member[v])
+    return tt_sim_refuse(s, TT_EINVAL, "vertex %d is not in the activity zone", v);
   set_state(a, s, v, active);
   return TT_OK;
 }
 
 int tt_activity_randomize(tt_sim *s, int k) {
   tt_activity *a = s->act;
-  if (!a || k < 0 || k > a->n) return TT_EINVAL;
+  if (!a) return tt_sim_refuse(s, TT_EINVAL, "the sim has no activity");
+  if (k < 0 || k > a->n)
+    return tt_sim_refuse(s, TT_EINVAL, "the active count must be in [0, %d], got %d", a->n, k);
   int *pick = malloc(sizeof(int) * (size_t)a->n);
-  if (!pick) return TT_ENOMEM;
+  if (!pick) return tt_sim_refuse(s, TT_ENOMEM, "no memory for the draw");
   memcpy(pick, a->zone, sizeof(int) * (size_t)a->n);
   /* partial Fisher-Yates: the first k entries are a uniform k-subset */
   for (int i = 0; i < k; i++) {
@@ -139,15 +174,15 @@ int tt_activity_randomize(tt_sim *s, int k) {
 
 int tt_activity_set_zone(tt_sim *s, const int *zone, int n) {
   tt_activity *a = s->act;
-  if (!a) return TT_EINVAL;
+  if (!a) return tt_sim_refuse(s, TT_EINVAL, "the sim has no activity");
   unsigned char *mark = calloc((size_t)a->nv, 1);
   int *z = malloc(sizeof(int) * (size_t)(n > 0 ? n : 1));
   if (!mark || !z) {
     free(mark);
     free(z);
-    return TT_ENOMEM;
+    return tt_sim_refuse(s, TT_ENOMEM, "no memory for the zone");
   }
-  if (check_zone(zone, n, a->nv, mark) != TT_OK) {
+  if (check_zone(s, zone, n, mark) != TT_OK) {
     free(mark);
     free(z);
     return TT_EINVAL;

@@ -34,6 +34,10 @@ typedef struct tt_activity {
   long long tries, on, off; /* counters */
 } tt_activity;
 
+/* p into a's parameters, refused on s (TT_EINVAL, tt_sim_errmsg) when a
+** value is out of its domain */
+int tt_activity_put_params(tt_sim *s, tt_activity *a, const tt_activity_params *p);
+
 /* make exactly k zone vertices of s's activity active, chosen uniformly
 ** at random from the zone with the sim's generator, the rest inactive */
 int tt_activity_randomize(tt_sim *s, int k);

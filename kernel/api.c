@@ -88,10 +88,23 @@ void tt_sim_get_globals(const tt_sim *s, tt_sim_globals *g) {
 }
 
 int tt_sim_set_globals(tt_sim *s, const tt_sim_globals *g) {
-  if (!isfinite(g->eps_ll) || !(g->beta > 0) || !(g->kv >= 0) || !isfinite(g->kv) ||
-      !(g->v0 >= 0) || !isfinite(g->v0) || !isfinite(g->dp) || !(g->sigma > 0 && g->sigma <= 1) ||
-      !(g->sigma_phi > 0 && g->sigma_phi <= API_PI))
-    return TT_EINVAL;
+  if (!isfinite(g->eps_ll))
+    return tt_sim_refuse(s, TT_EINVAL, "eps_ll must be finite, got %g", g->eps_ll);
+  if (!(g->beta > 0) || !isfinite(g->beta)) /* beta = inf: 0 x inf in the acceptance */
+    return tt_sim_refuse(s, TT_EINVAL, "beta must be in (0, inf), got %g", g->beta);
+  if (!(g->kv >= 0) || !isfinite(g->kv))
+    return tt_sim_refuse(s, TT_EINVAL, "kv must be in [0, inf), got %g", g->kv);
+  /* a target volume is positive (the term divides by it); 0 leaves it
+  ** unset while the volume term is off */
+  if (!(g->v0 > 0 || (g->v0 == 0 && !(s->terms & TT_TERM_VOLUME))) || !isfinite(g->v0))
+    return tt_sim_refuse(s, TT_EINVAL,
+                         "v0 must be in (0, inf) (or 0: unset, without the volume term), got %g",
+                         g->v0);
+  if (!isfinite(g->dp)) return tt_sim_refuse(s, TT_EINVAL, "dp must be finite, got %g", g->dp);
+  if (!(g->sigma > 0 && g->sigma <= TT_SIGMA_MAX))
+    return tt_sim_refuse(s, TT_EINVAL, "sigma must be in (0, %g], got %g", TT_SIGMA_MAX, g->sigma);
+  if (!(g->sigma_phi > 0 && g->sigma_phi <= API_PI))
+    return tt_sim_refuse(s, TT_EINVAL, "sigma_phi must be in (0, pi], got %g", g->sigma_phi);
   s->eps_ll = g->eps_ll;
   s->beta = g->beta;
   s->kv = g->kv;
@@ -108,8 +121,11 @@ void tt_sim_get_weights(const tt_sim *s, double w[TT_NMOVE]) {
 }
 
 int tt_sim_set_weights(tt_sim *s, const double w[TT_NMOVE]) {
+  static const char *const name[TT_NMOVE] = {"shift", "rotate", "flip"};
   for (int k = 0; k < TT_NMOVE; k++)
-    if (!(w[k] >= 0 && w[k] <= 100)) return TT_EINVAL;
+    if (!(w[k] >= 0 && w[k] <= TT_WEIGHT_MAX))
+      return tt_sim_refuse(s, TT_EINVAL, "the %s weight must be in [0, %d], got %g", name[k],
+                           TT_WEIGHT_MAX, w[k]);
   memcpy(s->weight, w, sizeof s->weight);
   return TT_OK;
 }
@@ -149,21 +165,31 @@ int tt_sim_set_vertices(tt_sim *s, const unsigned char *in, const tt_vertex_valu
   const unsigned all = TT_SET_PARAM(TT_NPARAM) - 1u;
   const unsigned known = all | TT_SET_LABEL | TT_SET_C_PERP_ON;
   const unsigned aniso = all & ~TT_SET_PARAM(TT_PARAM_KAPPA);
+  static const char *const name[TT_NPARAM] = {"kappa", "kpar", "kperp", "c_par", "c_perp"};
   int nv = s->m->nv;
   const tt_activity *a = s->act;
-  if (!in || !p || (p->has & ~known)) return TT_EINVAL;
-  if ((p->has & aniso) && !s->kpar) return TT_EINVAL;
+  if (!in || !p) return tt_sim_refuse(s, TT_EINVAL, "no selection or no values");
+  if (p->has & ~known)
+    return tt_sim_refuse(s, TT_EINVAL, "unknown value bits 0x%x", p->has & ~known);
   for (int i = 0; i < TT_NPARAM; i++) {
     if (!(p->has & TT_SET_PARAM(i))) continue;
     double x = p->value[i];
-    if (!isfinite(x) || (i <= TT_PARAM_KPERP && x < 0)) return TT_EINVAL;
+    if ((TT_SET_PARAM(i) & aniso) && !s->kpar)
+      return tt_sim_refuse(s, TT_EINVAL, "%s needs the anisotropic term", name[i]);
+    if (i <= TT_PARAM_KPERP && !(x >= 0 && isfinite(x)))
+      return tt_sim_refuse(s, TT_EINVAL, "%s must be in [0, inf), got %g", name[i], x);
+    if (!isfinite(x)) return tt_sim_refuse(s, TT_EINVAL, "%s must be finite, got %g", name[i], x);
   }
-  if (p->has & TT_SET_C_PERP_ON)
-    if (!a || !isfinite(p->c_perp_on)) return TT_EINVAL;
+  if (p->has & TT_SET_C_PERP_ON) {
+    if (!a) return tt_sim_refuse(s, TT_EINVAL, "c_perp_on needs an activity");
+    if (!isfinite(p->c_perp_on))
+      return tt_sim_refuse(s, TT_EINVAL, "c_perp_on must be finite, got %g", p->c_perp_on);
+  }
   /* an activity-zone vertex's c_perp belongs to the activity */
   if (a && (p->has & TT_SET_PARAM(TT_PARAM_CPERP)))
     for (int v = 0; v < nv; v++)
-      if (in[v] && a->member[v]) return TT_EOWNED;
+      if (in[v] && a->member[v])
+        return tt_sim_refuse(s, TT_EOWNED, "c_perp of vertex %d belongs to the activity", v);
   double *arr[TT_NPARAM];
   for (int i = 0; i < TT_NPARAM; i++) arr[i] = param_array(s, i);
   for (int v = 0; v < nv; v++) {
@@ -210,17 +236,13 @@ void tt_activity_get_params(const tt_sim *s, tt_activity_params *p) {
   p->local = a ? a->local : 0;
 }
 
+/* the refusal of a call that needs an activity on a sim without one */
+static int no_activity(tt_sim *s) { return tt_sim_refuse(s, TT_EINVAL, "the sim has no activity"); }
+
 int tt_activity_set_params(tt_sim *s, const tt_activity_params *p) {
   tt_activity *a = s->act;
-  if (!a) return TT_EINVAL;
-  if (!(p->n0plus >= 0 && p->n0plus <= a->n) || !(p->mu >= 0) || !isfinite(p->mu) ||
-      !(p->f_switch >= 0 && p->f_switch <= 1) || (p->local != 0 && p->local != 1))
-    return TT_EINVAL;
-  a->n0plus = p->n0plus;
-  a->mu = p->mu;
-  a->f_switch = p->f_switch;
-  a->local = p->local;
-  return TT_OK;
+  if (!a) return no_activity(s);
+  return tt_activity_put_params(s, a, p);
 }
 
 int tt_activity_size(const tt_sim *s) { return s->act ? s->act->n : 0; }
@@ -232,7 +254,10 @@ double tt_activity_c_perp(const tt_sim *s, int v) { return s->act ? s->act->c_pe
 
 int tt_activity_set_c_perp(tt_sim *s, int v, double c) {
   tt_activity *a = s->act;
-  if (!a || v < 0 || v >= a->nv || !isfinite(c)) return TT_EINVAL;
+  if (!a) return no_activity(s);
+  if (v < 0 || v >= a->nv)
+    return tt_sim_refuse(s, TT_EINVAL, "vertex %d must be in [0, %d]", v, a->nv - 1);
+  if (!isfinite(c)) return tt_sim_refuse(s, TT_EINVAL, "c_perp_on must be finite, got %g", c);
   a->c_perp[v] = c;
   if (a->state[v]) tt_activity_set(s, v, 1);
   return TT_OK;
@@ -251,9 +276,14 @@ void tt_activity_reset_counters(tt_sim *s) {
 
 int tt_activity_activate(tt_sim *s, int *pool, int npool, int k) {
   tt_activity *a = s->act;
-  if (!a || npool < 0 || k < 0 || k > npool) return TT_EINVAL;
+  if (!a) return no_activity(s);
+  if (npool < 0) return tt_sim_refuse(s, TT_EINVAL, "a pool of %d vertices", npool);
+  if (k < 0 || k > npool)
+    return tt_sim_refuse(
+        s, TT_EINVAL, "the vertices to activate must be in [0, %d] (the pool), got %d", npool, k);
   for (int i = 0; i < npool; i++)
-    if (pool[i] < 0 || pool[i] >= a->nv || !a->member[pool[i]]) return TT_EINVAL;
+    if (pool[i] < 0 || pool[i] >= a->nv || !a->member[pool[i]])
+      return tt_sim_refuse(s, TT_EINVAL, "vertex %d of the pool is not in the zone", pool[i]);
   for (int i = 0; i < k; i++) { /* partial Fisher-Yates: a uniform k-subset */
     int j = i + (int)gsl_rng_uniform_int(s->rng, (unsigned long)(npool - i));
     int t = pool[i];

@@ -479,7 +479,7 @@ static int load_activity(loader *l, tt_sim *s) {
       return corrupt(l, "activity zone entry %lld out of range", (long long)i);
     }
   tt_activity *a;
-  st = tt_activity_new(s, z, (int)n, &a);
+  st = tt_activity_new(s, z, (int)n, NULL, &a);
   free(z);
   if (st == TT_EINVAL) return corrupt(l, "activity zone has duplicate vertices");
   if (st != TT_OK)

@@ -48,24 +48,29 @@ int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts
                 int *bad) {
   int nv = s->m->nv;
   if (bad) *bad = -1;
-  if (apex < 0 || apex >= nv || rings < 0 || !verts || !n) return TT_EINVAL;
+  if (!verts || !n) return tt_sim_refuse(s, TT_EINVAL, "no room for the head");
+  if (apex < 0 || apex >= nv)
+    return tt_sim_refuse(s, TT_EINVAL, "apex %d must be in [0, %d]", apex, nv - 1);
+  if (rings < 0) return tt_sim_refuse(s, TT_EINVAL, "rings must be >= 0, got %d", rings);
   if (pattern != TT_HEAD_ASTER && pattern != TT_HEAD_RING && pattern != TT_HEAD_NONE)
-    return TT_EINVAL;
-  if (pattern != TT_HEAD_NONE && !s->dir) return TT_EINVAL;
+    return tt_sim_refuse(s, TT_EINVAL, "unknown head pattern %d", pattern);
+  if (pattern != TT_HEAD_NONE && !s->dir)
+    return tt_sim_refuse(s, TT_EINVAL, "a head pattern needs a nematic term");
   int *dist = malloc(sizeof(int) * (size_t)nv);
-  if (!dist) return TT_ENOMEM;
+  if (!dist) return tt_sim_refuse(s, TT_ENOMEM, "no memory for the head");
   int nh = tt_mesh_rings(s->m, apex, rings, dist, verts);
   int st = TT_OK;
   if (pattern != TT_HEAD_NONE) {
     double *d = malloc(sizeof(double) * 3 * (size_t)nh);
     if (!d) {
       free(dist);
-      return TT_ENOMEM;
+      return tt_sim_refuse(s, TT_ENOMEM, "no memory for the head");
     }
     const double *xc = s->m->x + 3 * apex;
     for (int i = 1; i < nh && st == TT_OK; i++) { /* verts[0] is the apex */
       if (head_director(s, verts[i], xc, pattern, dist, d + 3 * i) != TT_OK) {
-        st = TT_EGEOM;
+        st = tt_sim_refuse(s, TT_EGEOM, "the head director of vertex %d lies along its normal",
+                           verts[i]);
         if (bad) *bad = verts[i];
       }
     }
@@ -73,7 +78,7 @@ int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts
     const double ex[3] = {1, 0, 0}, ey[3] = {0, 1, 0};
     if (st == TT_OK && tt_sim_tangent(s, apex, ex, d) != TT_OK &&
         tt_sim_tangent(s, apex, ey, d) != TT_OK) {
-      st = TT_EGEOM;
+      st = tt_sim_refuse(s, TT_EGEOM, "no tangent direction at the apex %d", apex);
       if (bad) *bad = apex;
     }
     if (st == TT_OK) {

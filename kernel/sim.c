@@ -101,14 +101,16 @@ size_t tt_sim_bytes(const tt_sim *s) {
 }
 
 int tt_sim_set_threads(tt_sim *s, int threads) {
-  if (threads != 1 && threads != 2) return TT_EINVAL;
+  if (threads != 1 && threads != 2)
+    return tt_sim_refuse(s, TT_EINVAL, "threads must be 1 or 2, got %d", threads);
   if (threads == 1) {
     tt_split_free(s->split);
     s->split = NULL;
     return TT_OK;
   }
   if (s->split) return TT_OK;
-  return tt_split_new(s, &s->split);
+  int st = tt_split_new(s, &s->split);
+  return st ? tt_sim_refuse(s, st, "cannot start the second thread: %s", tt_strerror(st)) : TT_OK;
 }
 
 int tt_sim_threads(const tt_sim *s) { return s->split ? 2 : 1; }
@@ -140,8 +142,10 @@ static void random_tangent(tt_sim *s, int v, double d[3]) {
 }
 
 int tt_sim_set_terms(tt_sim *s, unsigned terms) {
-  if (terms & ~TT_TERM_ALL) return TT_EINVAL;
-  if (s->act && !(terms & TT_TERM_ANISO)) return TT_EINVAL; /* the activity needs it */
+  if (terms & ~TT_TERM_ALL)
+    return tt_sim_refuse(s, TT_EINVAL, "unknown term bits 0x%x", terms & ~TT_TERM_ALL);
+  if (s->act && !(terms & TT_TERM_ANISO))
+    return tt_sim_refuse(s, TT_EINVAL, "the activity needs the anisotropic term");
   size_t nv = (size_t)s->m->nv, ne = (size_t)s->m->ne;
   int nem = (terms & TT_TERM_NEMATIC) != 0;
   if (nem && !s->dir) {
@@ -160,7 +164,7 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
       free(ell);
       free(pin);
       free(md);
-      return TT_ENOMEM;
+      return tt_sim_refuse(s, TT_ENOMEM, "no memory for the directors");
     }
     s->dir = dir;
     s->mdir = md;
@@ -192,11 +196,21 @@ int tt_sim_set_terms(tt_sim *s, unsigned terms) {
   s->terms = terms;
   s->vertex_energy = tt_energy_vertex_fn(terms);
   tt_energy_refresh(s);
+  if ((terms & TT_TERM_VOLUME) && !(s->v0 > 0)) { /* unset: the volume now */
+    s->v0 = s->volume;
+    tt_energy_refresh(s);
+  }
   return TT_OK;
 }
 
+/* TT_OK if v is a vertex of s, else the refusal naming it */
+static int check_vertex(tt_sim *s, int v) {
+  if (v >= 0 && v < s->m->nv) return TT_OK;
+  return tt_sim_refuse(s, TT_EINVAL, "vertex %d must be in [0, %d]", v, s->m->nv - 1);
+}
+
 int tt_sim_pin(tt_sim *s, int v, int pinned) {
-  if (v < 0 || v >= s->m->nv) return TT_EINVAL;
+  if (check_vertex(s, v)) return TT_EINVAL;
   s->pinned[v] = pinned != 0;
   if (pinned && s->dir) memcpy(s->pin_dir + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
   s->movable_stale = 1;
@@ -204,19 +218,22 @@ int tt_sim_pin(tt_sim *s, int v, int pinned) {
 }
 
 int tt_sim_set_director(tt_sim *s, int v, const double d[3]) {
-  if (!s->dir || v < 0 || v >= s->m->nv) return TT_EINVAL;
+  if (!s->dir) return tt_sim_refuse(s, TT_EINVAL, "directors need a nematic term");
+  if (check_vertex(s, v)) return TT_EINVAL;
   const double *n = s->g.vn + TT_VN * v;
   double p = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
   double r[3] = {d[0] - p * n[0], d[1] - p * n[1], d[2] - p * n[2]};
   double l = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  if (!(l > 1e-9)) return TT_EINVAL;
+  if (!(l > 1e-9))
+    return tt_sim_refuse(s, TT_EINVAL, "the director of vertex %d lies along its normal", v);
   for (int k = 0; k < 3; k++) s->dir[3 * v + k] = r[k] / l;
   if (s->pinned[v] || s->held[v]) memcpy(s->pin_dir + 3 * v, s->dir + 3 * v, sizeof(double) * 3);
   return TT_OK;
 }
 
 int tt_sim_hold(tt_sim *s, int v, const double p[3]) {
-  if (!s->dir || v < 0 || v >= s->m->nv) return TT_EINVAL;
+  if (!s->dir) return tt_sim_refuse(s, TT_EINVAL, "directors need a nematic term");
+  if (check_vertex(s, v)) return TT_EINVAL;
   if (!p) {
     s->held[v] = 0;
     return TT_OK;
@@ -226,7 +243,8 @@ int tt_sim_hold(tt_sim *s, int v, const double p[3]) {
   double t[3] = {p[0] - c * N[0], p[1] - c * N[1], p[2] - c * N[2]};
   double lt = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
   double l = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-  if (!(lt > 1e-6 * l) || !(lt > 1e-12)) return TT_EINVAL; /* as tt_sim_tangent */
+  if (!(lt > 1e-6 * l) || !(lt > 1e-12)) /* as tt_sim_tangent */
+    return tt_sim_refuse(s, TT_EINVAL, "the held direction of vertex %d lies along its normal", v);
   for (int k = 0; k < 3; k++) {
     s->pin_dir[3 * v + k] = p[k] / l;
     s->dir[3 * v + k] = t[k] / lt;

@@ -57,6 +57,7 @@ struct tt_sim {
   double kv, v0, dp;     /* volume modulus, target volume, pressure */
   double beta;           /* 1 / temperature (k_B T = 1 / beta) */
   tt_activity *act;      /* the switching (activity.h), owned, or NULL */
+  char errmsg[160];      /* why the last refused call refused (tt_sim_errmsg) */
 
   /* energy caches and running totals */
   double *eb;           /* nv: bending energy of each vertex */
@@ -88,6 +89,12 @@ struct tt_sim {
 
 /* rebuild the list of movable vertices if pins changed (sweeps do it) */
 void tt_sim_update_movable(tt_sim *s);
+/* write the message of a refusal (printf format) into s->errmsg; st */
+int tt_sim_refuse(tt_sim *s, int st, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
 
 /* declared in the public header: tt_sim_energy, tt_sim_volume */
 

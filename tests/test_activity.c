@@ -56,7 +56,7 @@ int test_activity_rates(void) {
   for (int v = 0; v < nv; v++)
     if (v != nb[4]) zone[n++] = v;
   tt_activity *a;
-  ASSERT_OK(tt_activity_new(s, zone, n, &a));
+  ASSERT_OK(tt_activity_new(s, zone, n, NULL, &a));
   ASSERT_OK(tt_sim_set_activity(s, a));
   ASSERT(a->n == nv - 1 && a->nplus == 0 && a->local == 1);
   ASSERT_REL(a->mu, 10.0 / n, 1e-15);
@@ -127,7 +127,7 @@ int test_activity_mean_field(void) {
   int *zone = malloc(sizeof(int) * (size_t)nv);
   for (int v = 0; v < nv; v++) zone[v] = v;
   tt_activity *a;
-  ASSERT_OK(tt_activity_new(s, zone, nv, &a));
+  ASSERT_OK(tt_activity_new(s, zone, nv, NULL, &a));
   ASSERT_OK(tt_sim_set_activity(s, a));
   double targets[2] = {0.3 * nv, 0.75 * nv};
   for (int t = 0; t < 2; t++) {
@@ -164,7 +164,7 @@ int test_activity_energy(void) {
   for (int v = 0; v < nv; v++)
     if (s->m->x[3 * v + 2] > -1.0) zone[n++] = v;
   tt_activity *a;
-  ASSERT_OK(tt_activity_new(s, zone, n, &a));
+  ASSERT_OK(tt_activity_new(s, zone, n, NULL, &a));
   ASSERT_OK(tt_sim_set_activity(s, a));
   for (int v = 0; v < nv; v++) a->c_perp[v] = 1.0 + 0.001 * v;
   a->n0plus = 0.6 * n;
@@ -202,13 +202,13 @@ int test_activity_rejects(void) {
   tt_activity *a = (tt_activity *)1;
   ASSERT_OK(nematic_sphere(2, 1, 0, &s)); /* no anisotropic term */
   int zone[3] = {0, 1, 2}, dup[3] = {0, 1, 1}, bad[2] = {0, 100000};
-  ASSERT(tt_activity_new(s, zone, 3, &a) == TT_EINVAL && a == NULL);
+  ASSERT(tt_activity_new(s, zone, 3, NULL, &a) == TT_EINVAL && a == NULL);
   ASSERT_OK(tt_sim_set_terms(s, TT_TERM_ANISO));
-  ASSERT(tt_activity_new(s, zone, 0, &a) == TT_EINVAL);
-  ASSERT(tt_activity_new(s, dup, 3, &a) == TT_EINVAL);
-  ASSERT(tt_activity_new(s, bad, 2, &a) == TT_EINVAL);
+  ASSERT(tt_activity_new(s, zone, 0, NULL, &a) == TT_EINVAL);
+  ASSERT(tt_activity_new(s, dup, 3, NULL, &a) == TT_EINVAL);
+  ASSERT(tt_activity_new(s, bad, 2, NULL, &a) == TT_EINVAL);
   ASSERT(tt_activity_set(s, 0, 1) == TT_EINVAL && tt_activity_size(s) == 0); /* none yet */
-  ASSERT_OK(tt_activity_new(s, zone, 3, &a));
+  ASSERT_OK(tt_activity_new(s, zone, 3, NULL, &a));
   ASSERT_OK(tt_sim_set_activity(s, a));
   ASSERT(tt_sim_set_terms(s, 0) == TT_EINVAL); /* the activity needs the term */
   ASSERT(tt_activity_randomize(s, 4) == TT_EINVAL);
@@ -237,7 +237,7 @@ int test_activity_owned(void) {
   tt_sim_refresh(s);
   int z1[4] = {0, 1, 2, 3}, z2[3] = {2, 3, 4};
   tt_activity *a, *b, *c;
-  ASSERT_OK(tt_activity_new(s, z1, 4, &a));
+  ASSERT_OK(tt_activity_new(s, z1, 4, NULL, &a));
   ASSERT(s->c_perp[0] == 0.5); /* making it changes nothing */
   ASSERT_OK(tt_sim_set_activity(s, a));
   for (int i = 0; i < 4; i++) ASSERT(s->c_perp[z1[i]] == 0.0);
@@ -247,13 +247,13 @@ int test_activity_owned(void) {
   ASSERT_OK(tt_activity_set(s, 1, 1));
   ASSERT_OK(tt_activity_set(s, 2, 1));
   ASSERT(s->c_perp[1] == 2.0 && s->c_perp[2] == 3.0 && tt_activity_nplus(s) == 2);
-  ASSERT_OK(tt_activity_new(s, z2, 3, &b));
+  ASSERT_OK(tt_activity_new(s, z2, 3, NULL, &b));
   ASSERT_OK(tt_sim_set_activity(s, b)); /* a is freed: 0, 1 leave, 2, 3 stay */
   ASSERT(s->c_perp[1] == 0.0 && s->c_perp[2] == 0.0 && s->c_perp[4] == 0.0);
   ASSERT(s->c_perp[5] == 0.5 && tt_activity_nplus(s) == 0 && tt_activity_size(s) == 3);
   ASSERT(!tt_activity_member(s, 0) && tt_activity_member(s, 4));
   ASSERT(fx_energy_drift(s) < 1e-12);
-  ASSERT_OK(tt_activity_new(t, z1, 4, &c));
+  ASSERT_OK(tt_activity_new(t, z1, 4, NULL, &c));
   ASSERT(tt_sim_set_activity(s, c) == TT_EINVAL); /* t's mesh: freed */
   ASSERT(tt_activity_size(s) == 3);
   ASSERT_OK(tt_activity_set(s, 3, 1));

@@ -361,7 +361,7 @@ int test_extreme_activity(void) {
     ASSERT(zone);
     for (int v = 0; v < nv; v++) zone[v] = v;
     tt_activity *a;
-    ASSERT_OK(tt_activity_new(s, zone, nv, &a));
+    ASSERT_OK(tt_activity_new(s, zone, nv, NULL, &a));
     ASSERT_OK(tt_sim_set_activity(s, a));
     free(zone);
     a->mu = mu[i & 1];
@@ -476,7 +476,7 @@ int test_extreme_icosahedron(void) {
   int zone[12];
   for (int v = 0; v < 12; v++) zone[v] = v;
   tt_activity *a;
-  ASSERT_OK(tt_activity_new(s, zone, 12, &a));
+  ASSERT_OK(tt_activity_new(s, zone, 12, NULL, &a));
   ASSERT_OK(tt_sim_set_activity(s, a));
   a->n0plus = 9;
   a->f_switch = 1.0;

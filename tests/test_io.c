@@ -86,7 +86,7 @@ static int hydra_sim(unsigned long seed, int n, tt_sim **out, tt_activity **act)
     ASSERT(zone);
     for (int v = 0; v < nv; v++)
       if (s->m->tag[v] == TT_TAG_CAP && !s->pinned[v]) zone[nz++] = v;
-    int st = tt_activity_new(s, zone, nz, act);
+    int st = tt_activity_new(s, zone, nz, NULL, act);
     free(zone);
     ASSERT_OK(st);
     ASSERT_OK(tt_sim_set_activity(s, *act));

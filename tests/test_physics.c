@@ -1253,7 +1253,7 @@ int test_phys_activity_exact(void) {
     deg[v] = __builtin_popcount(nbm[v]);
   }
   tt_activity *a;
-  ASSERT_OK(tt_activity_new(s, zone, AC_N, &a));
+  ASSERT_OK(tt_activity_new(s, zone, AC_N, NULL, &a));
   ASSERT_OK(tt_sim_set_activity(s, a));
   a->n0plus = 7;
   a->f_switch = 0.25;

@@ -11,6 +11,7 @@
 #include "lsel.h"
 #include "lsim.h"
 
+#include <limits.h>
 #include <math.h>
 
 #define check_sim ltt_sim_check
@@ -19,8 +20,8 @@
 static double opt_n0plus(lua_State *L, int arg, int n, double def) {
   int hf = ltt_opt_has(L, arg, "fraction"), hn = ltt_opt_has(L, arg, "n0plus");
   if (hf && hn) luaL_argerror(L, arg, "give 'fraction' or 'n0plus', not both");
-  if (hf) return n * ltt_opt_number(L, arg, "fraction", 0, 0, 1);
-  if (hn) return ltt_opt_number(L, arg, "n0plus", 0, 0, n);
+  if (hf) return n * ltt_opt_number(L, arg, "fraction", 0, -HUGE_VAL, HUGE_VAL);
+  if (hn) return ltt_opt_number(L, arg, "n0plus", 0, -HUGE_VAL, HUGE_VAL);
   return def;
 }
 
@@ -50,18 +51,15 @@ static int sim_activity(lua_State *L) {
   tt_sim *s = u->s;
   int nv = tt_sim_nv(s);
   ltt_opt_keys(L, 2, keys);
-  if (!(tt_sim_terms(s) & TT_TERM_ANISO))
-    return luaL_argerror(L, 2, "the activity needs the 'aniso' term (sim:set_terms)");
   ltt_sel *zone = ltt_opt_sel(L, 2, "zone", nv, 1);
-  if (zone->count == 0)
-    return luaL_argerror(L, 2, "option 'zone' selects no vertex (at least 1 needed)");
   int n = zone->count;
   tt_activity_params p;
-  p.n0plus = opt_n0plus(L, 2, n, -1);
-  if (p.n0plus < 0) return luaL_argerror(L, 2, "option 'fraction' or 'n0plus' is required");
+  if (!ltt_opt_has(L, 2, "fraction") && !ltt_opt_has(L, 2, "n0plus"))
+    return luaL_argerror(L, 2, "option 'fraction' or 'n0plus' is required");
+  p.n0plus = opt_n0plus(L, 2, n, 0);
   double c_perp = opt_c_perp(L, 2, 1.0, NULL);
-  p.mu = ltt_opt_number(L, 2, "mu", 10.0 / n, 0, HUGE_VAL);
-  p.f_switch = ltt_opt_number(L, 2, "f_switch", 0.1, 0, 1);
+  p.mu = ltt_opt_number(L, 2, "mu", 10.0 / n, -HUGE_VAL, HUGE_VAL);
+  p.f_switch = ltt_opt_number(L, 2, "f_switch", 0.1, -HUGE_VAL, HUGE_VAL);
   p.local = ltt_opt_boolean(L, 2, "local", 1);
   ltt_sel *ex = ltt_opt_sel(L, 2, "exclude", nv, 0);
   int eligible = 0;
@@ -71,14 +69,7 @@ static int sim_activity(lua_State *L) {
   lua_Integer k0 = (lua_Integer)floor(p.n0plus + 0.5);
   if (ltt_opt_has(L, 2, "initial_fraction"))
     k0 = (lua_Integer)floor(n * ltt_opt_number(L, 2, "initial_fraction", 0, 0, 1) + 0.5);
-  k0 = ltt_opt_integer(L, 2, "initial", k0, 0, n);
-  if (k0 > eligible)
-    return luaL_argerror(
-        L, 2,
-        lua_pushfstring(L,
-                        "%I initial active vertices but only %d zone vertices outside 'exclude' "
-                        "(initial must be in [0, %d])",
-                        k0, eligible, eligible));
+  k0 = ltt_opt_integer(L, 2, "initial", k0, INT_MIN, INT_MAX);
   int *z = ltt_scratch_ints(L, n), *pick = ltt_scratch_ints(L, eligible);
   for (int v = 0, i = 0, j = 0; v < nv; v++) {
     if (!zone->in[v]) continue;
@@ -86,13 +77,22 @@ static int sim_activity(lua_State *L) {
     if (!(ex && ex->in[v])) pick[j++] = v;
   }
   tt_activity *a;
-  int st = tt_activity_new(s, z, n, &a);
-  if (st == TT_OK) st = tt_sim_set_activity(s, a); /* the old zone goes back to c_perp 0 */
-  if (st != TT_OK) return ltt_kernel_error(L, "activity", st);
+  int st = tt_activity_new(s, z, n, &p, &a); /* the kernel checks the values */
+  if (st != TT_OK) return ltt_kernel_error(L, "activity", s, st);
+  if (k0 < 0 || k0 > eligible) { /* before the activity replaces the old one */
+    tt_activity_free(a);
+    return luaL_argerror(
+        L, 2,
+        lua_pushfstring(L,
+                        "%I initial active vertices but %d zone vertices outside 'exclude' "
+                        "(initial must be in [0, %d])",
+                        k0, eligible, eligible));
+  }
+  st = tt_sim_set_activity(s, a); /* the old zone goes back to c_perp 0 */
+  if (st != TT_OK) return ltt_kernel_error(L, "activity", s, st);
   for (int v = 0; v < nv; v++) tt_activity_set_c_perp(s, v, c_perp);
-  st = tt_activity_set_params(s, &p);
-  if (st == TT_OK) st = tt_activity_activate(s, pick, eligible, (int)k0);
-  if (st != TT_OK) return ltt_kernel_error(L, "activity", st);
+  st = tt_activity_activate(s, pick, eligible, (int)k0);
+  if (st != TT_OK) return ltt_kernel_error(L, "activity", s, st);
   return 0;
 }
 
@@ -119,11 +119,11 @@ static int sim_activity_set(lua_State *L) {
   p.n0plus = opt_n0plus(L, 2, n, p.n0plus);
   int has_c;
   double c_perp = opt_c_perp(L, 2, 0, &has_c);
-  p.mu = ltt_opt_number(L, 2, "mu", p.mu, 0, HUGE_VAL);
-  p.f_switch = ltt_opt_number(L, 2, "f_switch", p.f_switch, 0, 1);
+  p.mu = ltt_opt_number(L, 2, "mu", p.mu, -HUGE_VAL, HUGE_VAL);
+  p.f_switch = ltt_opt_number(L, 2, "f_switch", p.f_switch, -HUGE_VAL, HUGE_VAL);
   p.local = ltt_opt_boolean(L, 2, "local", p.local);
   int st = tt_activity_set_params(s, &p);
-  if (st != TT_OK) return ltt_kernel_error(L, "activity_set", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "activity_set", s, st);
   if (has_c)
     for (int v = 0, nv = tt_sim_nv(s); v < nv; v++) tt_activity_set_c_perp(s, v, c_perp);
   return 0;
@@ -139,12 +139,11 @@ static int sim_activity_zone(lua_State *L) {
   tt_sim *s = check_act(L, u);
   int nv = tt_sim_nv(s);
   ltt_sel *sel = ltt_sel_check(L, 2, nv);
-  if (sel->count == 0) return luaL_argerror(L, 2, "selects no vertex (at least 1 needed)");
   int *z = ltt_scratch_ints(L, sel->count);
   for (int v = 0, i = 0; v < nv; v++)
     if (sel->in[v]) z[i++] = v;
   int st = tt_activity_set_zone(s, z, sel->count);
-  if (st != TT_OK) return ltt_kernel_error(L, "activity_zone", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "activity_zone", s, st);
   tt_activity_params p;
   tt_activity_get_params(s, &p);
   if (p.n0plus > tt_activity_size(s)) {

@@ -161,14 +161,9 @@ static int sim_head(lua_State *L) {
   lua_pop(L, 1);
   int rings = (int)ltt_opt_integer(L, 2, "rings", 2, 0, 100);
   int pin = ltt_opt_boolean(L, 2, "pin", 1);
-  if (kinds[pattern] != TT_HEAD_NONE && !tt_sim_directors(s))
-    return luaL_argerror(L, 2, "patterns aster and ring need directors (a nematic term on)");
   int *head = ltt_scratch_ints(L, nv), nh = 0, bad = -1;
   int st = tt_sim_head(s, apex, rings, kinds[pattern], pin, head, &nh, &bad);
-  if (st == TT_EGEOM && bad == apex) return luaL_error(L, "head: no tangent direction at the apex");
-  if (st == TT_EGEOM)
-    return luaL_error(L, "head: director of vertex %d lies along its normal", bad + 1);
-  if (st != TT_OK) return ltt_kernel_error(L, "head", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "head", s, st);
   ltt_sel *sel = ltt_sel_push(L, nv);
   for (int i = 0; i < nh; i++) sel->in[head[i]] = 1;
   sel->count = nh;

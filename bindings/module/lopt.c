@@ -135,8 +135,9 @@ int ltt_check_vertex(lua_State *L, int arg, int nv) {
   return (int)(i - 1);
 }
 
-int ltt_kernel_error(lua_State *L, const char *what, int st) {
-  return luaL_error(L, "%s: %s", what, tt_strerror(st));
+int ltt_kernel_error(lua_State *L, const char *what, const tt_sim *s, int st) {
+  const char *m = s ? tt_sim_errmsg(s) : "";
+  return luaL_error(L, "%s: %s", what, m[0] ? m : tt_strerror(st));
 }
 
 int *ltt_scratch_ints(lua_State *L, int n) {
@@ -185,10 +186,10 @@ void ltt_opt_moves(lua_State *L, int arg, double w[TT_NMOVE]) {
       else if (!(w[i] > 0)) w[i] = 1;
     } else if (ty == LUA_TNUMBER) {
       double x = lua_tonumber(L, -1);
-      if (!(x >= 0 && x <= 100))
+      if (!(x >= 0 && x <= TT_WEIGHT_MAX)) /* a stage needs its weights before it starts */
         luaL_argerror(L, arg,
-                      lua_pushfstring(L, "move weight '%s' must be in [0, 100], got %f",
-                                      ltt_move_names[i], (lua_Number)x));
+                      lua_pushfstring(L, "move weight '%s' must be in [0, %d], got %f",
+                                      ltt_move_names[i], TT_WEIGHT_MAX, (lua_Number)x));
       w[i] = x;
     } else if (ty != LUA_TNIL) {
       luaL_argerror(L, arg,

@@ -47,7 +47,8 @@ const char *ltt_push_num(lua_State *L, double x);
 void ltt_set_vec(lua_State *L, const char *k, const double *x);
 /* n ints of scratch owned by the collector (pushed on the stack) */
 int *ltt_scratch_ints(lua_State *L, int n);
-/* raise "what: <the kernel's status message>" */
-int ltt_kernel_error(lua_State *L, const char *what, int st);
+/* raise "what: <why the kernel refused>": tt_sim_errmsg of s (NULL: a
+** builder without a sim, the status name) */
+int ltt_kernel_error(lua_State *L, const char *what, const tt_sim *s, int st);
 
 #endif

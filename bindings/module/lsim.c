@@ -11,6 +11,7 @@
 #include "lopt.h"
 #include "lsel.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -85,14 +86,14 @@ static int l_icosphere(lua_State *L) {
   static const char *const keys[] = {"nu", "seed", NULL};
   if (lua_isnoneornil(L, 1)) lua_settop(L, 0), lua_newtable(L);
   ltt_opt_keys(L, 1, keys);
-  int nu = (int)ltt_opt_integer(L, 1, "nu", 4, 1, 200);
+  int nu = (int)ltt_opt_integer(L, 1, "nu", 4, 1, TT_ICO_NU_MAX);
   unsigned long seed = (unsigned long)ltt_opt_integer(L, 1, "seed", 1, 0, (lua_Integer)SEED_MAX);
   ltt_sim *u = push_sim(L);
   tt_mesh *m;
   double radius;
   int st = tt_build_icosphere(nu, &m, &radius);
   if (st == TT_OK) st = tt_sim_new(m, seed, &u->s);
-  if (st != TT_OK) return ltt_kernel_error(L, "icosphere", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "icosphere", NULL, st);
   info_string(L, "builder", "icosphere");
   info_integer(L, "nu", nu);
   info_number(L, "radius", radius);
@@ -120,7 +121,7 @@ static int l_hydra(lua_State *L) {
   tt_mesh *m;
   int st = tt_build_hydra(&o, &m);
   if (st == TT_OK) st = tt_sim_new(m, seed, &u->s);
-  if (st != TT_OK) return ltt_kernel_error(L, "hydra", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "hydra", NULL, st);
   info_string(L, "builder", "hydra");
   info_integer(L, "n", o.n);
   info_number(L, "length_ratio", o.length_ratio);
@@ -209,17 +210,8 @@ static int sim_set_terms(lua_State *L) {
   unsigned terms = 0;
   for (int i = 0; i < nt; i++)
     if (ltt_opt_boolean(L, 2, t[i].name, 0)) terms |= t[i].bit;
-  if (tt_activity_size(u->s) && !(terms & TT_TERM_ANISO))
-    return luaL_argerror(L, 2, "the activity needs the 'aniso' term");
-  int st = tt_sim_set_terms(u->s, terms);
-  if (st != TT_OK) return ltt_kernel_error(L, "set_terms", st);
-  tt_sim_globals g;
-  tt_sim_get_globals(u->s, &g);
-  if ((terms & TT_TERM_VOLUME) && !(g.v0 > 0)) {
-    g.v0 = tt_sim_volume(u->s);
-    st = tt_sim_set_globals(u->s, &g);
-    if (st != TT_OK) return ltt_kernel_error(L, "set_terms", st);
-  }
+  int st = tt_sim_set_terms(u->s, terms); /* v0 unset: the volume now */
+  if (st != TT_OK) return ltt_kernel_error(L, "set_terms", u->s, st);
   return 0;
 }
 
@@ -258,23 +250,23 @@ static int sim_set(lua_State *L) {
   tt_sim_globals g;
   tt_sim_get_globals(s, &g);
   g.eps_ll = ltt_opt_number(L, 2, "eps_ll", g.eps_ll, -HUGE_VAL, HUGE_VAL);
-  g.beta = ltt_opt_pos(L, 2, "beta", g.beta, HUGE_VAL);
+  /* the kernel checks every value (tt_sim_errmsg names the one refused) */
+  g.beta = ltt_opt_number(L, 2, "beta", g.beta, -HUGE_VAL, HUGE_VAL);
   if (ltt_opt_has(L, 2, "temperature"))
-    g.beta = 1.0 / ltt_opt_pos(L, 2, "temperature", 1.0, HUGE_VAL);
-  g.kv = ltt_opt_number(L, 2, "kv", g.kv, 0, HUGE_VAL);
-  if (ltt_opt_has(L, 2, "v0")) g.v0 = ltt_opt_pos(L, 2, "v0", 1, HUGE_VAL);
+    g.beta = 1.0 / ltt_opt_number(L, 2, "temperature", 1.0, -HUGE_VAL, HUGE_VAL);
+  g.kv = ltt_opt_number(L, 2, "kv", g.kv, -HUGE_VAL, HUGE_VAL);
+  g.v0 = ltt_opt_number(L, 2, "v0", g.v0, -HUGE_VAL, HUGE_VAL);
   g.dp = ltt_opt_number(L, 2, "dp", g.dp, -HUGE_VAL, HUGE_VAL);
-  g.sigma = ltt_opt_pos(L, 2, "sigma", g.sigma, 1.0);
-  g.sigma_phi = ltt_opt_pos(L, 2, "sigma_phi", g.sigma_phi, LTT_PI);
+  g.sigma = ltt_opt_number(L, 2, "sigma", g.sigma, -HUGE_VAL, HUGE_VAL);
+  g.sigma_phi = ltt_opt_number(L, 2, "sigma_phi", g.sigma_phi, -HUGE_VAL, HUGE_VAL);
   double w[TT_NMOVE];
   tt_sim_get_weights(s, w);
   ltt_opt_moves(L, 2, w);
-  int threads = (int)ltt_opt_integer(L, 2, "threads", tt_sim_threads(s), 1, 2);
+  int threads = (int)ltt_opt_integer(L, 2, "threads", tt_sim_threads(s), INT_MIN, INT_MAX);
   int st = tt_sim_set_threads(s, threads);
-  if (st != TT_OK) return ltt_kernel_error(L, "sim:set{threads}", st);
-  st = tt_sim_set_weights(s, w);
+  if (st == TT_OK) st = tt_sim_set_weights(s, w);
   if (st == TT_OK) st = tt_sim_set_globals(s, &g); /* recomputes the energy */
-  if (st != TT_OK) return ltt_kernel_error(L, "sim:set", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "sim:set", s, st);
   return 0;
 }
 
@@ -347,16 +339,11 @@ static int sim_set_vertex(lua_State *L) {
   ltt_opt_keys(L, 3, keys);
   const char *given[6];
   for (int i = 0; i < 6; i++) given[i] = ltt_opt_alias(L, 3, vertex_keys[i], vertex_alias[i]);
-  for (int i = 1; i <= 4; i++)
-    if (!tt_sim_has_param(s, TT_PARAM_KPAR) && given[i])
-      return luaL_argerror(
-          L, 3, lua_pushfstring(L, "option '%s' needs the 'aniso' term (sim:set_terms)", given[i]));
   tt_vertex_values p;
   memset(&p, 0, sizeof p);
-  const double lo[6] = {0, 0, 0, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (int i = 0; i < 6; i++) {
+  for (int i = 0; i < 6; i++) { /* the kernel checks the values */
     if (!given[i]) continue;
-    double x = ltt_opt_number(L, 3, given[i], 0, lo[i], HUGE_VAL);
+    double x = ltt_opt_number(L, 3, given[i], 0, -HUGE_VAL, HUGE_VAL);
     if (i < TT_NPARAM) {
       p.has |= TT_SET_PARAM(i);
       p.value[i] = x;
@@ -367,18 +354,8 @@ static int sim_set_vertex(lua_State *L) {
   }
   if (ltt_opt_has(L, 3, "label")) p.has |= TT_SET_LABEL;
   p.label = (int)ltt_opt_integer(L, 3, "label", 0, -2147483647, 2147483647);
-  if ((p.has & TT_SET_C_PERP_ON) && !tt_activity_size(s))
-    return luaL_argerror(
-        L, 3, lua_pushfstring(L, "option '%s' needs an activity (sim:activity)", given[5]));
   int st = tt_sim_set_vertices(s, sel->in, &p);
-  if (st == TT_EOWNED) /* the kernel refuses: name the first such vertex */
-    for (int v = 0; v < nv; v++)
-      if (sel->in[v] && tt_activity_member(s, v))
-        return luaL_argerror(
-            L, 3,
-            lua_pushfstring(L, "option '%s': vertex %d is in the activity zone (set %s instead)",
-                            given[4], v + 1, given[4] == vertex_alias[4] ? "c_on" : "c_perp_on"));
-  if (st != TT_OK) return ltt_kernel_error(L, "set_vertex", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "set_vertex", s, st);
   return 0;
 }
 
@@ -538,7 +515,7 @@ static int sim_energy_full(lua_State *L) {
   tt_sim *s = check_sim(L, 1)->s;
   double e[TT_NENERGY];
   int st = tt_energy_full(s, e);
-  if (st != TT_OK) return ltt_kernel_error(L, "energy_full", st);
+  if (st != TT_OK) return ltt_kernel_error(L, "energy_full", NULL, st);
   push_energy(L, e);
   return 1;
 }

@@ -38,6 +38,23 @@ LTT_EXPORT int luaopen_tentacle(lua_State *L) {
   luaL_setfuncs(L, ltt_stage_funcs, 0);
   lua_pushliteral(L, TT_VERSION);
   lua_setfield(L, -2, "version");
+  /* the kernel's bounds a script needs before a call: its parameter
+  ** declarations (the kernel refuses values out of them itself) */
+  static const struct {
+    const char *name;
+    double value;
+  } limits[] = {{"hydra_n_min", TT_HYDRA_N_MIN},         {"hydra_n_max", TT_HYDRA_N_MAX},
+                {"hydra_ratio_min", TT_HYDRA_RATIO_MIN}, {"hydra_ratio_max", TT_HYDRA_RATIO_MAX},
+                {"ico_nu_max", TT_ICO_NU_MAX},           {"shape_lmax", TT_SHAPE_LMAX},
+                {"weight_max", TT_WEIGHT_MAX},           {"sigma_max", TT_SIGMA_MAX}};
+  lua_createtable(L, 0, (int)(sizeof limits / sizeof limits[0]));
+  for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++) {
+    if (limits[i].value == (lua_Integer)limits[i].value)
+      lua_pushinteger(L, (lua_Integer)limits[i].value);
+    else lua_pushnumber(L, limits[i].value);
+    lua_setfield(L, -2, limits[i].name);
+  }
+  lua_setfield(L, -2, "limits");
   ltt_params_open(L);
   ltt_io_open(L);
   return 1;

@@ -112,7 +112,7 @@ static int setup(const pcase *c, int nu, unsigned long seed, run *r) {
     int nv = s->m->nv, *zone = malloc(sizeof(int) * (size_t)nv);
     if (!zone) return TT_ENOMEM;
     for (int v = 0; v < nv; v++) zone[v] = v;
-    st = tt_activity_new(s, zone, nv, &r->a);
+    st = tt_activity_new(s, zone, nv, NULL, &r->a);
     free(zone);
     if (st || (st = tt_sim_set_activity(s, r->a))) return st;
     r->a->n0plus = 0.9 * nv; /* the paper's N0+/N */

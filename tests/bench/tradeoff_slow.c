@@ -39,7 +39,7 @@ void slow_case(const cfg *c, const char *what, int full, int activity) {
     int nv = s->m->nv, *zone = malloc(sizeof(int) * (size_t)nv);
     if (!zone) die("slow", TT_ENOMEM);
     for (int v = 0; v < nv; v++) zone[v] = v;
-    int st = tt_activity_new(s, zone, nv, &a);
+    int st = tt_activity_new(s, zone, nv, NULL, &a);
     free(zone);
     if (st || (st = tt_sim_set_activity(s, a)) || (st = tt_activity_randomize(s, nv / 2)))
       die("activity", st);

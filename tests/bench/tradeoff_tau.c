@@ -141,7 +141,7 @@ void tau_part(const cfg *c) {
   if (!zone) die("tau", TT_ENOMEM);
   for (int v = 0; v < nv; v++) zone[v] = v;
   tt_activity *a;
-  int st = tt_activity_new(s, zone, nv, &a);
+  int st = tt_activity_new(s, zone, nv, NULL, &a);
   free(zone);
   if (st || (st = tt_sim_set_activity(s, a))) die("activity", st);
   for (int v = 0; v < nv; v++) a->c_perp[v] = 1.0 / R;

@@ -28,8 +28,8 @@ describe("a sphere", function()
     assert.is_true(sim:check())
   end)
 
-  it("rejects a bad option by name", function()
+  it("rejects a bad value by name", function()
     assert.error_contains(function() sim:set{temperature = 0} end,
-      "bad argument #1 to 'set'", "option 'temperature' must be in (0, inf]")
+      "sim:set: beta must be in (0, inf), got inf")
   end)
 end)

@@ -28,7 +28,7 @@ describe("api", function()
     assert.are.equal("icosphere", ico:info().builder, "info builder")
     assert.is_truthy(ico:info().radius > 1, "info radius")
     assert.error_contains(function() tentacle.icosphere{nu = 0} end,
-      "bad argument #1 to 'icosphere' (option 'nu' must be in [1, 200], got 0)")
+      "bad argument #1 to 'icosphere' (option 'nu' must be in [1, 4096], got 0)")
     assert.error_contains(function() tentacle.icosphere{nx = 3} end,
       "bad argument #1 to 'icosphere' (unknown option 'nx')")
     assert.error_contains(function() tentacle.icosphere{nu = 2.5} end,
@@ -135,7 +135,7 @@ describe("api", function()
     -- terms and global parameters ------------------------------------------------
     assert.are.equal(false, sim:terms().aniso, "no aniso yet")
     assert.error_contains(function() sim:set_vertex(all, {kpar = 1}) end,
-      "option 'kpar' needs the 'aniso' term")
+      "set_vertex: kpar needs the anisotropic term")
     assert.error_contains(function() sim:values("kpar") end, "'kpar' needs the 'aniso' term")
     assert.are.equal(nil, sim:directors(), "no directors")
     assert.are.equal(nil, sim:director(1), "no director")
@@ -161,19 +161,19 @@ describe("api", function()
     sim:set{threads = 1}
     assert.are.equal(1, sim:get().threads, "serial again")
     assert.error_contains(function() sim:set{threads = 3} end,
-      "option 'threads' must be in [1, 2], got 3")
+      "sim:set: threads must be 1 or 2, got 3")
     assert.error_contains(function() sim:set{temperature = 0} end,
-      "bad argument #1 to 'set' (option 'temperature' must be in (0, inf], got 0")
+      "sim:set: beta must be in (0, inf), got inf")
     assert.error_contains(function() sim:set{temperature = -1} end,
-      "option 'temperature' must be in (0, inf]")
+      "sim:set: beta must be in (0, inf), got -1")
     assert.error_contains(function() sim:set{beta = 1, temperature = 1} end,
       "give 'beta' or 'temperature', not both")
-    assert.error_contains(function() sim:set{sigma = 2} end, "option 'sigma' must be in (0, 1]")
+    assert.error_contains(function() sim:set{sigma = 2} end, "sim:set: sigma must be in (0, 1], got 2")
     assert.error_contains(function() sim:set{moves = {flp = 1}} end,
       "bad argument #1 to 'set' (invalid move 'flp'")
     assert.error_contains(function() sim:set{moves = {flip = -1}} end,
       "move weight 'flip' must be in [0, 100]")
-    assert.error_contains(function() sim:set{kv = -1} end, "option 'kv' must be in [0, inf]")
+    assert.error_contains(function() sim:set{kv = -1} end, "sim:set: kv must be in [0, inf), got -1")
     assert.error_contains(function() sim:set{epsll = 1} end, "unknown option 'epsll'")
     sim:set{beta = 1, moves = {rotate = 1}}
     -- volume on with v0 unset takes the current volume
@@ -191,11 +191,11 @@ describe("api", function()
     assert.are.equal(100, kap[1], "body kappa")
     assert.are.equal(30, sim:values("kperp")[3], "kperp")
     assert.error_contains(function() sim:set_vertex(all, {kappa = -1}) end,
-      "bad argument #2 to 'set_vertex' (option 'kappa' must be in [0, inf], got -1")
+      "set_vertex: kappa must be in [0, inf), got -1")
     assert.error_contains(function() sim:set_vertex(all, {kperp = -0.5}) end,
-      "option 'kperp' must be in [0, inf]")
+      "set_vertex: kperp must be in [0, inf), got -0.5")
     assert.error_contains(function() sim:set_vertex(all, {c_on = 1}) end,
-      "option 'c_on' needs an activity")
+      "set_vertex: c_perp_on needs an activity")
     assert.error_contains(function() sim:set_vertex(all, {kapa = 1}) end, "unknown option 'kapa'")
     assert.error_contains(function() sim:set_vertex({}, {kappa = 1}) end,
       "bad argument #1 to 'set_vertex' (tentacle.Selection expected")
@@ -284,25 +284,25 @@ describe("api", function()
     -- activity ---------------------------------------------------------------------
     local zone = sim:tag("cap") - head
     assert.error_contains(function() ico:activity{zone = ico:all(), fraction = 0.5} end,
-      "the activity needs the 'aniso' term")
+      "activity: the activity needs the anisotropic term")
     assert.error_contains(function() sim:activity{zone = none, fraction = 0.5} end,
-      "option 'zone' selects no vertex (at least 1 needed)")
+      "activity: the zone must hold [1, " .. N .. "] vertices, got 0")
     assert.error_contains(function() sim:activity{fraction = 0.5} end,
       "option 'zone' (a selection) is required")
     assert.error_contains(function() sim:activity{zone = zone} end,
       "option 'fraction' or 'n0plus' is required")
     assert.error_contains(function() sim:activity{zone = zone, fraction = 1.5} end,
-      "option 'fraction' must be in [0, 1], got 1.5")
+      "activity: n0plus must be in [0, " .. #zone .. "], got " .. 1.5 * #zone)
     assert.error_contains(function() sim:activity{zone = zone, fraction = -0.1} end,
-      "option 'fraction' must be in [0, 1]")
+      "activity: n0plus must be in [0, " .. #zone .. "], got -")
     assert.error_contains(function() sim:activity{zone = zone, n0plus = #zone + 1} end,
-      "option 'n0plus' must be in [0, " .. #zone)
+      "activity: n0plus must be in [0, " .. #zone .. "], got " .. #zone + 1)
     assert.error_contains(function() sim:activity{zone = zone, fraction = 0.5, n0plus = 3} end,
       "not both")
     assert.error_contains(function() sim:activity{zone = zone, fraction = 0.5, mu = -1} end,
-      "option 'mu' must be in [0, inf]")
+      "activity: mu must be in [0, inf), got -1")
     assert.error_contains(function() sim:activity{zone = zone, fraction = 0.5, f_switch = 2} end,
-      "option 'f_switch' must be in [0, 1]")
+      "activity: f_switch must be in [0, 1], got 2")
     assert.error_contains(function() sim:activity{zone = zone, fraction = 1, exclude = zone - sim:rings(N, 3)} end,
       "initial must be in [0,")
     assert.error_contains(function() sim:activity{zone = zone, fraction = 0.5, zonee = 1} end,
@@ -330,7 +330,7 @@ describe("api", function()
       if cperp[i] ~= want then error("cperp " .. i .. " = " .. cperp[i] .. ", want " .. want) end
     end
     assert.error_contains(function() sim:set_vertex(zone, {cperp = 1}) end,
-      "is in the activity zone (set c_on instead)")
+      "set_vertex: c_perp of vertex " .. zone:indices()[1] - 1 .. " belongs to the activity")
     sim:set_vertex(cyl, {cperp = 0})  -- outside the zone: fine
     assert.error_contains(function() sim:set_active(head, true) end, "is not in the activity zone")
     assert.error_contains(function() sim:activity_rates(0) end, "vertex index must be in")
@@ -347,7 +347,7 @@ describe("api", function()
     end
     assert.are.equal(1.75, sim:values("c_perp_on")[a1], "values c_perp_on")
     assert.error_contains(function() sim:set_vertex(zone, {c_perp = 1}) end,
-      "option 'c_perp': vertex", "is in the activity zone (set c_perp_on instead)")
+      "belongs to the activity")
     assert.error_contains(function() sim:set_vertex(cyl, {c_perp = 0, cperp = 0}) end,
       "options 'c_perp' and 'cperp' name the same value: give one")
     sim:set_vertex(cyl, {c_par = 0.25})
@@ -361,14 +361,15 @@ describe("api", function()
     assert.are.equal(false, ai["local"], "local off")
     assert.near(0.6, ai.target, 1e-12, "target")
     assert.error_contains(function() sim:activity_set{mu = -1} end,
-      "option 'mu' must be in [0, inf]")
+      "activity_set: mu must be in [0, inf), got -1")
     assert.error_contains(function() sim:activity_set{c_o = 1} end, "unknown option 'c_o'")
     sim:activity_step(10)
     assert.are.equal(10 * math.floor(0.3 * #zone + 0.5), sim:activity_info().tries,
       "activity_step tries")
     assert.error_contains(function() sim:activity_step(-1) end, "round count must be in [0, inf)")
     local newzone = sim:tag("cap")  -- includes the head now
-    assert.error_contains(function() sim:activity_zone(none) end, "selects no vertex")
+    assert.error_contains(function() sim:activity_zone(none) end,
+      "activity_zone: the zone must hold [1, " .. N .. "] vertices, got 0")
     sim:activity_zone(newzone)
     assert.are.equal(#newzone, sim:activity_info().n, "zone replaced")
     assert.are.equal(0, #(sim:active() - newzone), "no active vertex outside the zone")

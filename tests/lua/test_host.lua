@@ -119,13 +119,13 @@ end}
     assert.is_truthy(out:find("broken.lua:4: bad sample", 1, true), "callback file:line\n" .. out)
     local _, ntb = out:gsub("stack traceback:", "")
     assert.are.equal(1, ntb, "one traceback")
-    -- an API misuse names the argument
+    -- a refused value names it and its domain
     f = io.open(script, "w")
     f:write('local t = require "tentacle"\nlocal s = t.icosphere{nu = 2}\ns:set{sigma = 5}\n')
     f:close()
     rc, out = tspec.sh(H .. " run " .. script)
     assert.is_truthy(rc == 1
-      and out:find("broken.lua:3: bad argument #1 to 'set' (option 'sigma' must be in (0, 1], got 5)", 1, true), out)
+      and out:find("broken.lua:3: sim:set: sigma must be in (0, 1], got 5", 1, true), out)
     -- syntax error, missing file
     f = io.open(script, "w") f:write("local x = = 1\n") f:close()
     rc, out = tspec.sh(H .. " run " .. script)

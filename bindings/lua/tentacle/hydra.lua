@@ -47,6 +47,7 @@ i.e. kpar x 2, kperp x 2, eps_ll x 1.5 here (20, 30, 6 -> 40, 60, 9).
 local tentacle = require "tentacle"
 local observe = require "tentacle.observe"
 local run = require "tentacle.run"
+local LIM = tentacle.limits  -- the kernel's bounds, for checks before a call
 
 local hydra = {}
 
@@ -60,8 +61,9 @@ hydra.LABEL = {cap = 2, body = 3, head = 5}
 local function shared()
   return {
     {"n", "integer", 4000, "vertices", "approximate vertex count of the body plan",
-     min = 200, max = 1000000},
-    {"length_ratio", "number", 1.5, "1", "cylinder length over radius", min = 0.25, max = 10},
+     min = LIM.hydra_n_min, max = LIM.hydra_n_max},
+    {"length_ratio", "number", 1.5, "1", "cylinder length over radius",
+     min = LIM.hydra_ratio_min, max = LIM.hydra_ratio_max},
     {"sweeps", "integer", 20000, "sweeps", "production sweeps (activity on)", min = 0},
     {"equilibrate", "integer", 1000, "sweeps", "sweeps before the activity starts", min = 0},
     {"sample_every", "integer", 100, "sweeps", "sampling interval of series.csv", min = 1},
@@ -93,7 +95,8 @@ local function shared()
      choices = {"held", "free"}},
     {"flips", "boolean", true, "", "link flips on (membrane fluidity)"},
     {"temperature", "number", 1, "kT", "temperature (beta = 1/T)", above = 0},
-    {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0, max = 1},
+    {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0,
+     max = LIM.sigma_max},
     {"sigma_phi", "number", 0.5, "rad", "half width of a director rotation", above = 0, max = PI},
     {"threads", "integer", 1, "", "1: serial sweeps; 2: each sweep in two halves on two threads",
      min = 1, max = 2},

@@ -58,6 +58,12 @@ typedef struct tt_sim tt_sim;
 typedef struct tt_activity tt_activity;
 typedef struct tt_mesh tt_mesh;
 
+/* Why the last call on s that failed refused, naming the value and its
+** domain ("sigma must be in (0, 1], got 2", "c_perp of vertex 17 belongs
+** to the activity"); "" before any failure. Every function taking a
+** non-const tt_sim writes it when it fails; a successful call leaves it. */
+const char *tt_sim_errmsg(const tt_sim *s);
+
 /* the largest vertex degree: room for a vertex's neighbours */
 #define TT_DEG_MAX 9
 
@@ -188,23 +194,29 @@ void tt_sim_curvature_along(const tt_sim *s, int v, const double d[3], double *h
 /* Switch the terms on (the set given; others off). Turning a nematic term
 ** on allocates directors (random tangent unit vectors from the sim's
 ** generator) and the anisotropic parameter arrays (zero); turning all
-** nematic terms off frees them. Recomputes every energy. */
+** nematic terms off frees them. Turning the volume term on with v0 unset
+** (0) sets v0 to the enclosed volume. Recomputes every energy. TT_EINVAL
+** for unknown bits, or for dropping TT_TERM_ANISO while the sim has an
+** activity. */
 int tt_sim_set_terms(tt_sim *s, unsigned terms);
 unsigned tt_sim_terms(const tt_sim *s);
 
 /* global coefficients and move sizes (plain data) */
+#define TT_SIGMA_MAX 1.0 /* the largest shift half width, a0 */
 typedef struct tt_sim_globals {
   double eps_ll;     /* Lebwohl-Lasher coupling (finite) */
-  double beta;       /* 1 / temperature, > 0 */
-  double kv, v0, dp; /* volume modulus >= 0, target volume >= 0, pressure */
-  double sigma;      /* shift half width, in (0, 1] a0 */
+  double beta;       /* 1 / temperature, in (0, inf) */
+  double kv, v0, dp; /* volume modulus >= 0, target volume > 0 (0: unset,
+                        only while the volume term is off), pressure */
+  double sigma;      /* shift half width, in (0, TT_SIGMA_MAX] a0 */
   double sigma_phi;  /* rotation half width, in (0, pi] rad */
 } tt_sim_globals;
 void tt_sim_get_globals(const tt_sim *s, tt_sim_globals *g);
 /* TT_EINVAL for a value out of its domain; recomputes the energy */
 int tt_sim_set_globals(tt_sim *s, const tt_sim_globals *g);
 /* move weights (attempts per sweep: shift and rotate per N, flip per edge,
-** each in [0, 100]); setting them leaves the energy caches alone */
+** each in [0, TT_WEIGHT_MAX]); setting them leaves the energy caches alone */
+#define TT_WEIGHT_MAX 100
 void tt_sim_get_weights(const tt_sim *s, double w[TT_NMOVE]);
 int tt_sim_set_weights(tt_sim *s, const double w[TT_NMOVE]);
 /* 1: serial sweeps (the default); 2: each sweep split in two halves that
@@ -328,12 +340,20 @@ const tt_term *tt_energy_terms(int *n);
 /* L(x) = 1 / (1 + e^x) for any x, without overflow: exactly 1 and 0 in the
 ** limits, never NaN for finite or infinite x (NaN in gives NaN out) */
 double tt_activity_logistic(double x);
+typedef struct tt_activity_params {
+  double n0plus;   /* target N0+, in [0, N] (A0 = 2 N0+ - N) */
+  double mu;       /* steepness of the global factor, >= 0 */
+  double f_switch; /* fraction of the zone tried per sweep, in [0, 1] */
+  int local;       /* 1: include n+/n, n-/n; 0: mean field */
+} tt_activity_params;
 /* Make an activity for s on zone (n distinct vertex indices): every
-** vertex inactive, c_perp = 1, n0plus = 0, mu = 10 / n, f_switch = 0.1,
-** local = 1. s is not changed: give the activity to it with
-** tt_sim_set_activity. TT_EINVAL for an empty zone, bad index,
-** duplicate, or a sim without TT_TERM_ANISO. */
-int tt_activity_new(const tt_sim *s, const int *zone, int n, tt_activity **out);
+** vertex inactive, c_perp = 1, the parameters p (NULL: n0plus = 0, mu =
+** 10 / n, f_switch = 0.1, local = 1). s is not changed: give the
+** activity to it with tt_sim_set_activity. TT_EINVAL for an empty zone,
+** bad index, duplicate, a parameter out of its domain, or a sim without
+** TT_TERM_ANISO. */
+int tt_activity_new(tt_sim *s, const int *zone, int n, const tt_activity_params *p,
+                    tt_activity **out);
 /* free an activity that was not given to a sim */
 void tt_activity_free(tt_activity *a);
 /*
@@ -349,12 +369,6 @@ int tt_sim_set_activity(tt_sim *s, tt_activity *a);
 
 /* The functions below act on the activity of s. Without one the queries
 ** give 0 (tt_activity_states NULL) and the setters TT_EINVAL. */
-typedef struct tt_activity_params {
-  double n0plus;   /* target N0+, in [0, N] (A0 = 2 N0+ - N) */
-  double mu;       /* steepness of the global factor, >= 0 */
-  double f_switch; /* fraction of the zone tried per sweep, in [0, 1] */
-  int local;       /* 1: include n+/n, n-/n; 0: mean field */
-} tt_activity_params;
 void tt_activity_get_params(const tt_sim *s, tt_activity_params *p);
 int tt_activity_set_params(tt_sim *s, const tt_activity_params *p);
 
