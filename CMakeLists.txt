@@ -1,5 +1,11 @@
 cmake_minimum_required(VERSION 3.18)
-project(tentacle VERSION 0.1.0 LANGUAGES C)
+# the version is the public header's (TT_VERSION_MAJOR, _MINOR, _PATCH)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/kernel/include/tentacle/tentacle.h tt_version_lines
+     REGEX "^#define TT_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*TT_VERSION_${part} ([0-9]+).*" "\\1" tt_version_${part} "${tt_version_lines}")
+endforeach()
+project(tentacle VERSION ${tt_version_MAJOR}.${tt_version_MINOR}.${tt_version_PATCH} LANGUAGES C)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -450,42 +450,61 @@ static double band_c1(int nv, const int *lab, const double *dist, const double *
   return cnt ? sum / cnt : 0;
 }
 
-int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd, tt_tube *out,
-             int max, int *n, int *vtube) {
-  if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 || (nd > 0 && !d) ||
-      !(o->c_ref > 0) || !(o->grow > 0) || !(o->seed >= o->grow) || !(o->aniso > 0) ||
-      o->smooth < 0 || o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0) ||
-      !(o->branch >= 0))
-    return TT_EINVAL;
+/* the scratch of tt_tubes, every array nv long (per vertex, or per
+** component or branch where said) */
+typedef struct {
+  double *cc;          /* smoothed c1, c2 (2 nv) */
+  double *buf;         /* the smoothing's scratch (12 nv), then: */
+  double *dist, *tiph; /* distance from the base; a branch's tip height */
+  int *lab;            /* component, then branch, of each vertex; -1: rest */
+  int *ntl;            /* set of the rest each rest vertex is in */
+  int *queue, *heap, *pos;
+  int *csize, *cadj;    /* per component: size; per set of the rest: the
+                           component it is a hole of, or -1 */
+  int *seed;            /* per component: -2 it has a base, else its
+                           flattest vertex */
+  int *uf, *tipv, *par; /* union-find of the branches, their tips, parents */
+  int *nlab, *bpar;     /* branch of each vertex; per branch: its parent */
+  unsigned char *flag;  /* a finished side branch */
+  an_key *key;
+  an_tube *tb;
+} tubes_work;
+
+static void tubes_free(tubes_work *w) {
+  free(w->cc);
+  free(w->buf);
+  free(w->lab); /* the block of every int array */
+  free(w->flag);
+  free(w->key);
+  free(w->tb);
+}
+
+static int tubes_alloc(tubes_work *w, int nv) {
+  size_t n = (size_t)nv;
+  memset(w, 0, sizeof *w);
+  w->cc = malloc(sizeof(double) * 2 * n);
+  w->buf = malloc(sizeof(double) * 12 * n);
+  int *b = w->lab = calloc(13 * n, sizeof(int));
+  w->flag = malloc(n);
+  w->key = malloc(sizeof(an_key) * n);
+  if (!w->cc || !w->buf || !b || !w->flag || !w->key) return TT_ENOMEM;
+  int **arr[12] = {&w->ntl,  &w->queue, &w->heap, &w->pos, &w->csize, &w->cadj,
+                   &w->seed, &w->uf,    &w->tipv, &w->par, &w->nlab,  &w->bpar};
+  for (int k = 0; k < 12; k++) *arr[k] = b + (size_t)(k + 1) * n;
+  /* the smoothing scratch, reused afterwards */
+  w->dist = w->buf;
+  w->tiph = w->buf + n;
+  return TT_OK;
+}
+
+/* candidates: the components of grow vertices that hold a seed
+** (hysteresis) into lab, the rest -1, holes joined to the component
+** around them; the number of components */
+static int tubes_candidates(const tt_sim *s, const tt_tube_opts *o, tubes_work *w) {
   const tt_mesh *m = s->m;
   const int nv = m->nv;
-  *n = 0;
-  double *cc = malloc(sizeof(double) * 2 * (size_t)nv);
-  double *buf = malloc(sizeof(double) * 12 * (size_t)nv);
-  int *lab = calloc((size_t)nv, sizeof(int));
-  int *ntl = malloc(sizeof(int) * (size_t)nv);
-  int *queue = malloc(sizeof(int) * (size_t)nv);
-  int *heap = malloc(sizeof(int) * (size_t)nv);
-  int *pos = malloc(sizeof(int) * (size_t)nv);
-  int *csize = malloc(sizeof(int) * (size_t)nv); /* per component */
-  int *cadj = malloc(sizeof(int) * (size_t)nv);
-  int *seed = malloc(sizeof(int) * (size_t)nv); /* per component */
-  int *uf = malloc(sizeof(int) * (size_t)nv);
-  int *tipv = malloc(sizeof(int) * (size_t)nv);
-  int *par = malloc(sizeof(int) * (size_t)nv);
-  int *nlab = malloc(sizeof(int) * (size_t)nv);
-  int *bpar = malloc(sizeof(int) * (size_t)nv); /* per branch */
-  unsigned char *flag = malloc((size_t)nv);
-  an_key *key = malloc(sizeof(an_key) * (size_t)nv);
-  an_tube *tb = NULL;
-  int st = TT_ENOMEM;
-  if (!cc || !buf || !lab || !ntl || !queue || !heap || !pos || !csize || !cadj || !seed || !uf ||
-      !tipv || !par || !nlab || !bpar || !flag || !key)
-    goto done;
-  /* the smoothing scratch, reused afterwards */
-  double *dist = buf, *tiph = buf + nv;
-  smoothed_principal(s, o->smooth, cc, buf);
-  /* hysteresis: components of grow vertices that hold a seed */
+  int *lab = w->lab, *ntl = w->ntl, *queue = w->queue, *csize = w->csize, *cadj = w->cadj;
+  const double *cc = w->cc;
   const double tseed = o->seed * o->c_ref, tgrow = o->grow * o->c_ref;
   for (int v = 0; v < nv; v++) lab[v] = cc[2 * v] > tgrow ? -2 : -1;
   int nt = 0;
@@ -540,10 +559,20 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd,
   }
   for (int v = 0; v < nv; v++)
     if (lab[v] == -1 && ntl[v] != body && cadj[ntl[v]] >= 0) lab[v] = cadj[ntl[v]];
-  /* Dijkstra from every base ring at once, each component on its own; a
-  ** component that touches no rest (the whole surface tubular) starts
-  ** from its flattest vertex */
-  tt_heap q = {heap, pos, 0, dist};
+  return nt;
+}
+
+/* distance from the base of each of the nt components: Dijkstra from
+** every base ring at once, each component on its own; a component that
+** touches no rest (the whole surface tubular) starts from its flattest
+** vertex (seed) */
+static void tubes_distance(const tt_sim *s, int nt, tubes_work *w) {
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  int *lab = w->lab, *seed = w->seed, *pos = w->pos;
+  double *dist = w->dist;
+  const double *cc = w->cc;
+  tt_heap q = {w->heap, pos, 0, dist};
   for (int c = 0; c < nt; c++) seed[c] = -1;
   for (int v = 0; v < nv; v++) {
     dist[v] = INFINITY;
@@ -570,10 +599,23 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd,
       tt_heap_push(&q, seed[c]);
     }
   tt_ring_dijkstra(m, lab, dist, &q);
-  /* branches: the superlevel sets of the distance grow from the tips
-  ** down; where two meet, the one with the lower tip ends there if it
-  ** stands at least o->branch / c_ref above the junction (a side tube,
-  ** whose parent is the other), else it joins the other (a bump) */
+}
+
+/* branches: the superlevel sets of the distance grow from the tips
+** down; where two meet, the one with the lower tip ends there if it
+** stands at least o->branch / c_ref above the junction (a side tube,
+** whose parent is the other), else it joins the other (a bump). Each
+** vertex's branch into nlab, each branch's parent into bpar; the number
+** of branches */
+static int tubes_branches(const tt_sim *s, const tt_tube_opts *o, tubes_work *w) {
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  const int *lab = w->lab;
+  int *uf = w->uf, *tipv = w->tipv, *par = w->par, *nlab = w->nlab, *bpar = w->bpar;
+  unsigned char *flag = w->flag;
+  const double *dist = w->dist;
+  double *tiph = w->tiph;
+  an_key *key = w->key;
   int nk0 = 0;
   for (int v = 0; v < nv; v++)
     if (lab[v] >= 0 && isfinite(dist[v])) {
@@ -627,14 +669,23 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd,
     if (uf[v] >= 0 && uf[v] != v) nlab[v] = nlab[uf_find(uf, v)];
   for (int v = 0; v < nv; v++)
     if (uf[v] == v) bpar[nlab[v]] = par[v] >= 0 ? nlab[uf_find(uf, par[v])] : -1;
-  /* Dijkstra again within each branch, from its base: its vertices next
-  ** to the rest or to its parent, or the component's seed for a main
-  ** branch that touches no rest */
+  return nbr;
+}
+
+/* Dijkstra again within each branch, from its base: its vertices next to
+** the rest or to its parent, or the component's seed for a main branch
+** that touches no rest; lab becomes the branch labels */
+static void tubes_branch_distance(const tt_sim *s, tubes_work *w) {
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  int *lab = w->lab, *pos = w->pos;
+  const int *nlab = w->nlab, *bpar = w->bpar, *seed = w->seed;
+  double *dist = w->dist;
+  tt_heap q = {w->heap, pos, 0, dist};
   for (int v = 0; v < nv; v++) {
     dist[v] = INFINITY;
     pos[v] = -1;
   }
-  q.n = 0;
   for (int v = 0; v < nv; v++) {
     int b = nlab[v];
     if (b < 0) continue;
@@ -650,11 +701,62 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd,
     }
   }
   for (int v = 0; v < nv; v++) lab[v] = nlab[v];
-  nt = nbr;
   tt_ring_dijkstra(m, lab, dist, &q);
-  /* per tube: base, length, tip, radius */
-  tb = calloc((size_t)(nt > 0 ? nt : 1), sizeof *tb);
-  if (!tb) goto done;
+}
+
+/* the measures of tube c (base, length and tip set): its radius_c1 and
+** radius over the band clear of neck and tip cap */
+static void tubes_radii(const tt_sim *s, const tubes_work *w, an_tube *t, int c) {
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  const int *lab = w->lab;
+  const double *dist = w->dist, *cc = w->cc;
+  double L = t->length;
+  double c1 = band_c1(nv, lab, dist, cc, c, 0, L), rc = c1 > 0 ? 1 / c1 : 0;
+  /* the band: clear of the neck (1.5 radii or 0.3 length from the base)
+  ** and of the tip's cap (1.7 radii, the cap's quarter circle being
+  ** 1.57); the radius it gives refines the band */
+  double t1 = fmax(0.3 * L, 1.5 * rc), t2 = L - 1.7 * rc;
+  for (int it = 0; it < 3 && t2 - t1 >= 1; it++) {
+    double cb = band_c1(nv, lab, dist, cc, c, t1, t2);
+    if (!(cb > 0)) break;
+    rc = 1 / cb;
+    t1 = fmax(0.3 * L, 1.5 * rc);
+    t2 = L - 1.7 * rc;
+  }
+  t->radius_c1 = rc;
+  t->radius = rc;
+  if (t2 - t1 >= 1) {
+    /* circumference in bins of about 1 a0; the median resists a neck or
+    ** a bulge reaching into the band */
+    int nb = (int)floor(t2 - t1);
+    if (nb > AN_NBIN) nb = AN_NBIN;
+    double wb = (t2 - t1) / nb, area[AN_NBIN];
+    for (int b = 0; b < nb; b++) area[b] = 0;
+    for (int f = 0; f < m->nf; f++) {
+      int h = m->f_he[f];
+      int a = tt_he_from(m, h), b = m->he_to[h], e = m->he_to[m->he_next[h]];
+      if (lab[a] != c || lab[b] != c || lab[e] != c) continue;
+      double dd[3] = {dist[a], dist[b], dist[e]};
+      if (!isfinite(dd[0]) || !isfinite(dd[1]) || !isfinite(dd[2])) continue;
+      double af = s->g.fn[TT_FN * f + 3];
+      for (int k = 0; k < nb; k++)
+        area[k] += af * (tri_cdf(dd, t1 + (k + 1) * wb) - tri_cdf(dd, t1 + k * wb));
+    }
+    qsort(area, (size_t)nb, sizeof area[0], an_dbl_cmp);
+    double med = nb % 2 ? area[nb / 2] : 0.5 * (area[nb / 2 - 1] + area[nb / 2]);
+    t->radius = med / wb / (2 * AN_PI);
+  }
+}
+
+/* per tube of the nt branches: base, length, tip, radii into w->tb */
+static int tubes_measure(const tt_sim *s, const tt_tube_opts *o, int nt, tubes_work *w) {
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  const int *lab = w->lab;
+  const double *dist = w->dist;
+  an_tube *tb = w->tb = calloc((size_t)(nt > 0 ? nt : 1), sizeof *tb);
+  if (!tb) return TT_ENOMEM;
   for (int c = 0; c < nt; c++) {
     tb[c].label = c;
     tb[c].tip = -1;
@@ -678,44 +780,20 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd,
     an_tube *t = &tb[c];
     if (!t->nbase || t->tip < 0 || t->nv < o->min_nv) continue;
     for (int k = 0; k < 3; k++) t->base[k] /= t->nbase;
-    double L = t->length;
-    double c1 = band_c1(nv, lab, dist, cc, c, 0, L), rc = c1 > 0 ? 1 / c1 : 0;
-    /* the band: clear of the neck (1.5 radii or 0.3 length from the base)
-    ** and of the tip's cap (1.7 radii, the cap's quarter circle being
-    ** 1.57); the radius it gives refines the band */
-    double t1 = fmax(0.3 * L, 1.5 * rc), t2 = L - 1.7 * rc;
-    for (int it = 0; it < 3 && t2 - t1 >= 1; it++) {
-      double cb = band_c1(nv, lab, dist, cc, c, t1, t2);
-      if (!(cb > 0)) break;
-      rc = 1 / cb;
-      t1 = fmax(0.3 * L, 1.5 * rc);
-      t2 = L - 1.7 * rc;
-    }
-    t->radius_c1 = rc;
-    t->radius = rc;
-    if (t2 - t1 >= 1) {
-      /* circumference in bins of about 1 a0; the median resists a neck
-      ** or a bulge reaching into the band */
-      int nb = (int)floor(t2 - t1);
-      if (nb > AN_NBIN) nb = AN_NBIN;
-      double w = (t2 - t1) / nb, area[AN_NBIN];
-      for (int b = 0; b < nb; b++) area[b] = 0;
-      for (int f = 0; f < m->nf; f++) {
-        int h = m->f_he[f];
-        int a = tt_he_from(m, h), b = m->he_to[h], e = m->he_to[m->he_next[h]];
-        if (lab[a] != c || lab[b] != c || lab[e] != c) continue;
-        double dd[3] = {dist[a], dist[b], dist[e]};
-        if (!isfinite(dd[0]) || !isfinite(dd[1]) || !isfinite(dd[2])) continue;
-        double af = s->g.fn[TT_FN * f + 3];
-        for (int k = 0; k < nb; k++)
-          area[k] += af * (tri_cdf(dd, t1 + (k + 1) * w) - tri_cdf(dd, t1 + k * w));
-      }
-      qsort(area, (size_t)nb, sizeof area[0], an_dbl_cmp);
-      double med = nb % 2 ? area[nb / 2] : 0.5 * (area[nb / 2 - 1] + area[nb / 2]);
-      t->radius = med / w / (2 * AN_PI);
-    }
+    tubes_radii(s, w, t, c);
   }
-  /* keep, order, report */
+  return TT_OK;
+}
+
+/* keep the tubes of the nt measured, longest first, and report them;
+** their number */
+static int tubes_report(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd, int nt,
+                        tubes_work *w, tt_tube *out, int max, int *vtube) {
+  const tt_mesh *m = s->m;
+  const int nv = m->nv;
+  const int *lab = w->lab, *bpar = w->bpar;
+  int *cadj = w->cadj; /* reused: a branch's index in the output, or -1 */
+  an_tube *tb = w->tb;
   int nk = 0;
   for (int c = 0; c < nt; c++) {
     an_tube *t = &tb[c];
@@ -748,26 +826,28 @@ int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd,
       if (dist3(d[k].x, u->base) <= reach) u->base_charge2 += d[k].charge2;
     }
   }
-  *n = nk;
-  st = TT_OK;
-done:
-  free(cc);
-  free(buf);
-  free(lab);
-  free(ntl);
-  free(queue);
-  free(heap);
-  free(pos);
-  free(csize);
-  free(cadj);
-  free(tb);
-  free(seed);
-  free(uf);
-  free(tipv);
-  free(par);
-  free(nlab);
-  free(bpar);
-  free(flag);
-  free(key);
+  return nk;
+}
+
+int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd, tt_tube *out,
+             int max, int *n, int *vtube) {
+  if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 || (nd > 0 && !d) ||
+      !(o->c_ref > 0) || !(o->grow > 0) || !(o->seed >= o->grow) || !(o->aniso > 0) ||
+      o->smooth < 0 || o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0) ||
+      !(o->branch >= 0))
+    return TT_EINVAL;
+  *n = 0;
+  tubes_work w;
+  int st = tubes_alloc(&w, s->m->nv);
+  if (st == TT_OK) {
+    smoothed_principal(s, o->smooth, w.cc, w.buf);
+    int nt = tubes_candidates(s, o, &w);
+    tubes_distance(s, nt, &w);
+    nt = tubes_branches(s, o, &w);
+    tubes_branch_distance(s, &w);
+    st = tubes_measure(s, o, nt, &w);
+    if (st == TT_OK) *n = tubes_report(s, o, d, nd, nt, &w, out, max, vtube);
+  }
+  tubes_free(&w);
   return st;
 }

@@ -67,7 +67,7 @@ void tt_sim_curvature_along(const tt_sim *s, int v, const double d[3], double *h
 
 unsigned tt_sim_terms(const tt_sim *s) { return s->terms; }
 
-long long tt_sim_sweeps(const tt_sim *s) { return s->sweeps; }
+long long tt_sim_sweep_count(const tt_sim *s) { return s->sweeps; }
 
 void tt_sim_energies(const tt_sim *s, double e[TT_NENERGY]) { memcpy(e, s->e, sizeof s->e); }
 

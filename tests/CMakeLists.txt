@@ -35,7 +35,8 @@ target_link_libraries(tt_bench PRIVATE tt_kernel_internal)
 # the VTK read-back of the frames runs when /usr/bin/python3 has vtk
 # (Debian python3-vtk9), after io_vtk_frames has written them.
 target_sources(tt_tests PRIVATE test_io.c)
-target_compile_definitions(tt_tests PRIVATE TT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(tt_tests PRIVATE TT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                           TT_PROJECT_VERSION="${PROJECT_VERSION}")
 # Frames grown by the protocols, kept as checkpoints (tests/data/README.md).
 target_compile_definitions(tt_tests PRIVATE TT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 execute_process(COMMAND /usr/bin/python3 -c "import vtk"

@@ -271,3 +271,12 @@ int test_api_errmsg(void) {
   tt_sim_free(p);
   return 0;
 }
+
+/* tt_version is the header's macros, as the CMake project's version */
+int test_api_version(void) {
+  char want[64];
+  snprintf(want, sizeof want, "%d.%d.%d", TT_VERSION_MAJOR, TT_VERSION_MINOR, TT_VERSION_PATCH);
+  ASSERT(strcmp(tt_version(), want) == 0);
+  ASSERT(strcmp(tt_version(), TT_PROJECT_VERSION) == 0);
+  return 0;
+}

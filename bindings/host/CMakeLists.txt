@@ -12,5 +12,4 @@ add_executable(tentacle tentacle.c host.c sweep.c ${CMAKE_CURRENT_BINARY_DIR}/sw
 target_include_directories(tentacle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ../module)
 target_include_directories(tentacle PRIVATE ${TT_LUA_INCLUDE})
 target_link_libraries(tentacle PRIVATE tt_kernel ${TT_LUA_LIBS} m)
-target_compile_definitions(tentacle PRIVATE TT_VERSION="${PROJECT_VERSION}")
 set_target_properties(tentacle PROPERTIES ENABLE_EXPORTS ON RUNTIME_OUTPUT_DIRECTORY ${TT_BINDINGS_OUT})

@@ -201,7 +201,7 @@ int main(int argc, char **argv) {
     return 0;
   }
   if (!strcmp(cmd, "--version") || !strcmp(cmd, "-v")) {
-    printf("tentacle %s (%s)\n", TT_VERSION, LUA_RELEASE);
+    printf("tentacle %s (%s)\n", tt_version(), LUA_RELEASE);
     return 0;
   }
   if (!strcmp(cmd, "render")) {

@@ -19,7 +19,6 @@ endforeach()
 add_library(tt_lua OBJECT ${tt_lua_sources})
 target_include_directories(tt_lua PUBLIC ${TT_LUA_INCLUDE})
 target_link_libraries(tt_lua PUBLIC tt_kernel)
-target_compile_definitions(tt_lua PRIVATE TT_VERSION="${PROJECT_VERSION}")
 set_target_properties(tt_lua PROPERTIES POSITION_INDEPENDENT_CODE ON
                       C_VISIBILITY_PRESET hidden)
 

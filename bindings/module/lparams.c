@@ -278,7 +278,7 @@ void ltt_params_open(lua_State *L) {
   luaL_setfuncs(L, prim, 0);
   lua_pushlightuserdata(L, &stop_token);
   lua_setfield(L, -2, "stop");
-  lua_pushliteral(L, TT_VERSION);
+  lua_pushstring(L, tt_version());
   lua_setfield(L, -2, "version");
   lua_pushvalue(L, j);
   load_chunk(L, tt_lparams_lua, tt_lparams_lua_size, "=lparams.lua", 2);

@@ -155,7 +155,7 @@ static int sim_tostring(lua_State *L) {
   if (!u->s) lua_pushliteral(L, "tentacle.Sim (closed)");
   else
     lua_pushfstring(L, "tentacle.Sim (%d vertices, %I sweeps, E = %f)", tt_sim_nv(u->s),
-                    (lua_Integer)tt_sim_sweeps(u->s), (lua_Number)tt_sim_energy(u->s));
+                    (lua_Integer)tt_sim_sweep_count(u->s), (lua_Number)tt_sim_energy(u->s));
   return 1;
 }
 
@@ -538,7 +538,7 @@ static int sim_volume(lua_State *L) {
 }
 
 static int sim_sweeps(lua_State *L) {
-  lua_pushinteger(L, (lua_Integer)tt_sim_sweeps(check_sim(L, 1)->s));
+  lua_pushinteger(L, (lua_Integer)tt_sim_sweep_count(check_sim(L, 1)->s));
   return 1;
 }
 

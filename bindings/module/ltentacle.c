@@ -36,7 +36,7 @@ LTT_EXPORT int luaopen_tentacle(lua_State *L) {
   lua_newtable(L);
   luaL_setfuncs(L, ltt_sim_funcs, 0);
   luaL_setfuncs(L, ltt_stage_funcs, 0);
-  lua_pushliteral(L, TT_VERSION);
+  lua_pushstring(L, tt_version());
   lua_setfield(L, -2, "version");
   /* the kernel's bounds a script needs before a call: its parameter
   ** declarations (the kernel refuses values out of them itself) */

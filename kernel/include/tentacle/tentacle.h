@@ -31,6 +31,13 @@
 
 #include <stddef.h>
 
+/* the version of this header (the CMake project's version is read from
+** here); tt_version gives the library's as "MAJOR.MINOR.PATCH" */
+#define TT_VERSION_MAJOR 0
+#define TT_VERSION_MINOR 1
+#define TT_VERSION_PATCH 0
+const char *tt_version(void);
+
 /* ====================================================================== */
 /* status codes                                                            */
 
@@ -154,7 +161,8 @@ int tt_mesh_rings(const tt_mesh *m, int v, int k, int *dist, int *queue);
 /* Take ownership of mesh m (also on failure) and build the state around
 ** it: kappa = 10 on every vertex, no other term, beta = 1, sigma = 0.1,
 ** sigma_phi = 0.5, weights 1, a gsl_rng_taus2 seeded with seed. The
-** mesh must pass tt_mesh_check with geometry on (else TT_EGEOM). */
+** mesh must pass every check of tt_sim_check (else TT_ETOPO or
+** TT_EGEOM). */
 int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out);
 void tt_sim_free(tt_sim *s);
 
@@ -305,7 +313,8 @@ int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts
 ** its switching (tt_activity_step).
 */
 long tt_sim_run(tt_sim *s, long n, unsigned flags, const volatile int *cancel);
-long long tt_sim_sweeps(const tt_sim *s);
+/* the sweeps done since the sim was made (kept across checkpoints) */
+long long tt_sim_sweep_count(const tt_sim *s);
 /* move counters since the last reset */
 void tt_sim_counters(const tt_sim *s, long long attempts[TT_NMOVE], long long accepted[TT_NMOVE]);
 void tt_sim_reset_counters(tt_sim *s);
