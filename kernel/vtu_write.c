@@ -191,14 +191,12 @@ enum {
   NPOINT_ARRAYS
 };
 
-int tt_vtu_write(const tt_sim *s, const tt_activity *a, const signed char *face_charge2,
-                 const char *path, int ascii, char *msg, size_t msglen) {
+int tt_vtu_write(const tt_sim *s, const signed char *face_charge2, const char *path, int ascii,
+                 char *msg, size_t msglen) {
   if (msg && msglen) msg[0] = 0;
   if (!s || !path) return tt_msg(msg, msglen, TT_EINVAL, "vtu: no sim or no path");
   const tt_mesh *m = s->m;
   size_t nv = (size_t)m->nv, nf = (size_t)m->nf;
-  if (a && (size_t)a->nv != nv)
-    return tt_msg(msg, msglen, TT_EINVAL, "%s: the activity belongs to another sim", path);
   unsigned char *act = calloc(2 * nv, 1), *member = act ? act + nv : NULL;
   double *f64 = malloc(sizeof(double) * nv * 12); /* kappa cperp H K c1 c2 dir[3] normal[3] */
   double *charge = malloc(sizeof(double) * nf);
@@ -211,10 +209,10 @@ int tt_vtu_write(const tt_sim *s, const tt_activity *a, const signed char *face_
     st = tt_msg(msg, msglen, TT_ENOMEM, "%s: out of memory", path);
     goto out;
   }
-  if (a)
+  if (s->act)
     for (size_t v = 0; v < nv; v++) {
-      act[v] = a->state[v] != 0;
-      member[v] = a->member[v] != 0;
+      act[v] = s->act->state[v] != 0;
+      member[v] = s->act->member[v] != 0;
     }
   double *kap = f64, *c_perp = f64 + nv, *hh = f64 + 2 * nv, *kk = f64 + 3 * nv;
   double *c1 = f64 + 4 * nv, *c2 = f64 + 5 * nv, *dir = f64 + 6 * nv, *nor = f64 + 9 * nv;
