@@ -6,10 +6,10 @@
 **
 ** Handles. tt_sim (the simulation: mesh, parameters, directors, energy
 ** caches, generator, move settings), tt_activity (the switching on a zone
-** of vertices) and tt_mesh (a surface, owned by a sim once given to it)
-** are opaque: a host reaches them only through the functions below. The
-** structs declared here are plain data (options and results) that the
-** caller owns.
+** of vertices) and tt_mesh (a surface) are opaque: a host reaches them
+** only through the functions below. A mesh and an activity are owned by
+** the sim they are given to. The structs declared here are plain data
+** (options and results) that the caller owns.
 **
 ** Indices are 0-based vertex, face and edge numbers. Functions that can
 ** fail return a status (TT_OK is 0, the others below; tt_strerror names
@@ -30,6 +30,13 @@
 #define TENTACLE_TENTACLE_H
 
 #include <stddef.h>
+
+/* the version of this header (the CMake project's version is read from
+** here); tt_version gives the library's as "MAJOR.MINOR.PATCH" */
+#define TT_VERSION_MAJOR 0
+#define TT_VERSION_MINOR 1
+#define TT_VERSION_PATCH 0
+const char *tt_version(void);
 
 /* ====================================================================== */
 /* status codes                                                            */
@@ -57,6 +64,12 @@ const char *tt_strerror(int status);
 typedef struct tt_sim tt_sim;
 typedef struct tt_activity tt_activity;
 typedef struct tt_mesh tt_mesh;
+
+/* Why the last call on s that failed refused, naming the value and its
+** domain ("sigma must be in (0, 1], got 2", "c_perp of vertex 17 belongs
+** to the activity"); "" before any failure. Every function taking a
+** non-const tt_sim writes it when it fails; a successful call leaves it. */
+const char *tt_sim_errmsg(const tt_sim *s);
 
 /* the largest vertex degree: room for a vertex's neighbours */
 #define TT_DEG_MAX 9
@@ -148,7 +161,8 @@ int tt_mesh_rings(const tt_mesh *m, int v, int k, int *dist, int *queue);
 /* Take ownership of mesh m (also on failure) and build the state around
 ** it: kappa = 10 on every vertex, no other term, beta = 1, sigma = 0.1,
 ** sigma_phi = 0.5, weights 1, a gsl_rng_taus2 seeded with seed. The
-** mesh must pass tt_mesh_check with geometry on (else TT_EGEOM). */
+** mesh must pass every check of tt_sim_check (else TT_ETOPO or
+** TT_EGEOM). */
 int tt_sim_new(tt_mesh *m, unsigned long seed, tt_sim **out);
 void tt_sim_free(tt_sim *s);
 
@@ -188,23 +202,29 @@ void tt_sim_curvature_along(const tt_sim *s, int v, const double d[3], double *h
 /* Switch the terms on (the set given; others off). Turning a nematic term
 ** on allocates directors (random tangent unit vectors from the sim's
 ** generator) and the anisotropic parameter arrays (zero); turning all
-** nematic terms off frees them. Recomputes every energy. */
+** nematic terms off frees them. Turning the volume term on with v0 unset
+** (0) sets v0 to the enclosed volume. Recomputes every energy. TT_EINVAL
+** for unknown bits, or for dropping TT_TERM_ANISO while the sim has an
+** activity. */
 int tt_sim_set_terms(tt_sim *s, unsigned terms);
 unsigned tt_sim_terms(const tt_sim *s);
 
 /* global coefficients and move sizes (plain data) */
+#define TT_SIGMA_MAX 1.0 /* the largest shift half width, a0 */
 typedef struct tt_sim_globals {
   double eps_ll;     /* Lebwohl-Lasher coupling (finite) */
-  double beta;       /* 1 / temperature, > 0 */
-  double kv, v0, dp; /* volume modulus >= 0, target volume >= 0, pressure */
-  double sigma;      /* shift half width, in (0, 1] a0 */
+  double beta;       /* 1 / temperature, in (0, inf) */
+  double kv, v0, dp; /* volume modulus >= 0, target volume > 0 (0: unset,
+                        only while the volume term is off), pressure */
+  double sigma;      /* shift half width, in (0, TT_SIGMA_MAX] a0 */
   double sigma_phi;  /* rotation half width, in (0, pi] rad */
 } tt_sim_globals;
 void tt_sim_get_globals(const tt_sim *s, tt_sim_globals *g);
 /* TT_EINVAL for a value out of its domain; recomputes the energy */
 int tt_sim_set_globals(tt_sim *s, const tt_sim_globals *g);
 /* move weights (attempts per sweep: shift and rotate per N, flip per edge,
-** each in [0, 100]); setting them leaves the energy caches alone */
+** each in [0, TT_WEIGHT_MAX]); setting them leaves the energy caches alone */
+#define TT_WEIGHT_MAX 100
 void tt_sim_get_weights(const tt_sim *s, double w[TT_NMOVE]);
 int tt_sim_set_weights(tt_sim *s, const double w[TT_NMOVE]);
 /* 1: serial sweeps (the default); 2: each sweep split in two halves that
@@ -233,15 +253,13 @@ typedef struct tt_vertex_values {
 } tt_vertex_values;
 /*
 ** Set the values of p on every vertex v with in[v] nonzero (in: nv
-** bytes), then recompute the energy. a is the sim's activity (NULL when
-** it has none). The kernel's rules: an anisotropic parameter needs
-** TT_TERM_ANISO (TT_EINVAL), c_perp_on needs an activity (TT_EINVAL), and
-** the c_perp of an activity-zone vertex belongs to the activity: setting
-** it on a zone vertex is TT_EOWNED (set c_perp_on instead, which active
-** vertices take at once). Changes nothing on error.
+** bytes), then recompute the energy. The kernel's rules: an anisotropic
+** parameter needs TT_TERM_ANISO (TT_EINVAL), c_perp_on needs an activity
+** (TT_EINVAL), and the c_perp of an activity-zone vertex belongs to the
+** activity: setting it on a zone vertex is TT_EOWNED (set c_perp_on
+** instead, which active vertices take at once). Changes nothing on error.
 */
-int tt_sim_set_vertices(tt_sim *s, tt_activity *a, const unsigned char *in,
-                        const tt_vertex_values *p);
+int tt_sim_set_vertices(tt_sim *s, const unsigned char *in, const tt_vertex_values *p);
 
 /* Mark vertex v pinned or free. A pinned vertex keeps its position, its
 ** connectivity (no flip touches it) and, with directors, its frozen
@@ -285,10 +303,18 @@ enum { TT_HEAD_ASTER, TT_HEAD_RING, TT_HEAD_NONE };
 */
 int tt_sim_head(tt_sim *s, int apex, int rings, int pattern, int pin, int *verts, int *n, int *bad);
 
-/* the Monte Carlo sweeps: n of them, stopping early when *cancel (may be
-** NULL) becomes nonzero between sweeps; the number done */
-long tt_sweeps(tt_sim *s, long n, const volatile int *cancel);
-long long tt_sim_sweeps(const tt_sim *s);
+/* what tt_sim_run leaves out of a step */
+#define TT_RUN_NO_SWITCH 1u /* the activity's switching round */
+/*
+** Run n steps of the model, stopping early when *cancel (may be NULL)
+** becomes nonzero between steps; the number done. A step is one Monte
+** Carlo sweep and then, when the sim has an activity
+** (tt_sim_set_activity) and flags hold no TT_RUN_NO_SWITCH, one round of
+** its switching (tt_activity_step).
+*/
+long tt_sim_run(tt_sim *s, long n, unsigned flags, const volatile int *cancel);
+/* the sweeps done since the sim was made (kept across checkpoints) */
+long long tt_sim_sweep_count(const tt_sim *s);
 /* move counters since the last reset */
 void tt_sim_counters(const tt_sim *s, long long attempts[TT_NMOVE], long long accepted[TT_NMOVE]);
 void tt_sim_reset_counters(tt_sim *s);
@@ -323,51 +349,64 @@ const tt_term *tt_energy_terms(int *n);
 /* L(x) = 1 / (1 + e^x) for any x, without overflow: exactly 1 and 0 in the
 ** limits, never NaN for finite or infinite x (NaN in gives NaN out) */
 double tt_activity_logistic(double x);
-/* Create activity on zone (n distinct vertex indices), every vertex
-** inactive, c_perp = 1, n0plus = 0, mu = 10 / n, f_switch = 0.1, local = 1.
-** Sets c_perp = 0 on the zone. TT_EINVAL for an empty zone, bad index,
-** duplicate, or a sim without TT_TERM_ANISO. */
-int tt_activity_new(tt_sim *s, const int *zone, int n, tt_activity **out);
-void tt_activity_free(tt_activity *a);
-/* the old activity's zone vertices outside next's zone become inactive
-** (c_perp 0): call before replacing old by next */
-void tt_activity_handover(tt_activity *old, tt_sim *s, const tt_activity *next);
-
 typedef struct tt_activity_params {
   double n0plus;   /* target N0+, in [0, N] (A0 = 2 N0+ - N) */
   double mu;       /* steepness of the global factor, >= 0 */
   double f_switch; /* fraction of the zone tried per sweep, in [0, 1] */
   int local;       /* 1: include n+/n, n-/n; 0: mean field */
 } tt_activity_params;
-void tt_activity_get_params(const tt_activity *a, tt_activity_params *p);
-int tt_activity_set_params(tt_activity *a, const tt_activity_params *p);
+/* Make an activity for s on zone (n distinct vertex indices): every
+** vertex inactive, c_perp = 1, the parameters p (NULL: n0plus = 0, mu =
+** 10 / n, f_switch = 0.1, local = 1). s is not changed: give the
+** activity to it with tt_sim_set_activity. TT_EINVAL for an empty zone,
+** bad index, duplicate, a parameter out of its domain, or a sim without
+** TT_TERM_ANISO. */
+int tt_activity_new(tt_sim *s, const int *zone, int n, const tt_activity_params *p,
+                    tt_activity **out);
+/* free an activity that was not given to a sim */
+void tt_activity_free(tt_activity *a);
+/*
+** Give a to s, which owns it from then on (also on failure) and frees it
+** with itself; tt_sim_run runs its switching round after each sweep. The
+** zone of a gets c_perp 0; an activity s had before is replaced: its
+** zone's vertices outside a's zone become inactive (c_perp 0) and it is
+** freed. a NULL removes the activity (its zone's vertices get c_perp 0).
+** TT_EINVAL if a was made for a mesh of another size or s has no
+** TT_TERM_ANISO (s is then unchanged).
+*/
+int tt_sim_set_activity(tt_sim *s, tt_activity *a);
 
-int tt_activity_size(const tt_activity *a);  /* N */
-int tt_activity_nplus(const tt_activity *a); /* N+ */
-int tt_activity_member(const tt_activity *a, int v);
-int tt_activity_active(const tt_activity *a, int v);
-const unsigned char *tt_activity_states(const tt_activity *a); /* nv: 1 active */
+/* The functions below act on the activity of s. Without one the queries
+** give 0 (tt_activity_states NULL) and the setters TT_EINVAL. */
+void tt_activity_get_params(const tt_sim *s, tt_activity_params *p);
+int tt_activity_set_params(tt_sim *s, const tt_activity_params *p);
+
+int tt_activity_size(const tt_sim *s);  /* N */
+int tt_activity_nplus(const tt_sim *s); /* N+ */
+int tt_activity_member(const tt_sim *s, int v);
+int tt_activity_active(const tt_sim *s, int v);
+const unsigned char *tt_activity_states(const tt_sim *s); /* nv: 1 active */
 /* the c_perp of v when active; setting it updates an active vertex's
 ** c_perp and energy at once */
-double tt_activity_c_perp(const tt_activity *a, int v);
-int tt_activity_set_c_perp(tt_activity *a, tt_sim *s, int v, double c);
-void tt_activity_counters(const tt_activity *a, long long *tries, long long *on, long long *off);
-void tt_activity_reset_counters(tt_activity *a);
+double tt_activity_c_perp(const tt_sim *s, int v);
+int tt_activity_set_c_perp(tt_sim *s, int v, double c);
+void tt_activity_counters(const tt_sim *s, long long *tries, long long *on, long long *off);
+void tt_activity_reset_counters(tt_sim *s);
 
 /* set one zone vertex active (1) or inactive (0); updates c_perp, energy */
-int tt_activity_set(tt_activity *a, tt_sim *s, int v, int active);
+int tt_activity_set(tt_sim *s, int v, int active);
 /* make k vertices of pool (npool zone vertices) active, a uniform
 ** k-subset drawn with the sim's generator (partial Fisher-Yates: pool is
 ** shuffled in place, the chosen ones first); the others keep their state */
-int tt_activity_activate(tt_activity *a, tt_sim *s, int *pool, int npool, int k);
+int tt_activity_activate(tt_sim *s, int *pool, int npool, int k);
 /* replace the zone (re-applying a geometric rule): vertices that leave
 ** become inactive (c_perp 0), vertices that join start inactive */
-int tt_activity_set_zone(tt_activity *a, tt_sim *s, const int *zone, int n);
+int tt_activity_set_zone(tt_sim *s, const int *zone, int n);
 /* switching probabilities of zone vertex v in the current state */
-double tt_activity_p_on(const tt_activity *a, const tt_sim *s, int v);
-double tt_activity_p_off(const tt_activity *a, const tt_sim *s, int v);
-/* one round of switching (call after each sweep) */
-void tt_activity_step(tt_activity *a, tt_sim *s);
+double tt_activity_p_on(const tt_sim *s, int v);
+double tt_activity_p_off(const tt_sim *s, int v);
+/* one round of switching (tt_sim_run does one after each sweep) */
+void tt_activity_step(tt_sim *s);
 
 /* ====================================================================== */
 /* analysis: charges, defects, tubes (docs/model.md section 7)             */
@@ -670,8 +709,8 @@ void tt_shape_power(const double *a, int lmax, double *p);
 /* 1 when binary output is zlib-compressed (the kernel has zlib), else 0 */
 int tt_vtu_compressed(void);
 /*
-** Write the current state of s to path. a (may be NULL: all 0) gives
-** the activity state and the activity zone; face_charge2 (nf entries, may be NULL:
+** Write the current state of s to path (activity and activity_zone: its
+** activity's states and zone, 0 without one); face_charge2 (nf entries, may be NULL:
 ** all 0) is each face's charge in half units (written as charge / 2, so
 ** 0, +-0.5). ascii nonzero writes inline ASCII arrays instead of
 ** appended binary. Point arrays: activity (UInt8), activity_zone (UInt8:
@@ -681,8 +720,8 @@ int tt_vtu_compressed(void);
 ** without directors). Cell array: charge (Float64). Returns TT_OK,
 ** TT_ENOMEM or TT_EIO (msg says which file and why).
 */
-int tt_vtu_write(const tt_sim *s, const tt_activity *a, const signed char *face_charge2,
-                 const char *path, int ascii, char *msg, size_t msglen);
+int tt_vtu_write(const tt_sim *s, const signed char *face_charge2, const char *path, int ascii,
+                 char *msg, size_t msglen);
 /*
 ** Write the ParaView collection at path listing n frames: files[i] (as
 ** given, normally relative to the .pvd's directory) at timestep times[i]
@@ -721,25 +760,24 @@ void tt_vtu_free(tt_vtu *f);
 const tt_vtu_array *tt_vtu_find(const tt_vtu *f, const char *name, int cell);
 
 /*
-** Save s, its activity a (may be NULL) and the host's nextra bytes at
-** extra (may be NULL when nextra is 0) to path. TT_OK, TT_EINVAL (a does
-** not belong to a mesh of s's size), TT_ENOMEM or TT_EIO, with a message.
+** Save s (its activity included) and the host's nextra bytes at extra
+** (may be NULL when nextra is 0) to path. TT_OK, TT_EINVAL, TT_ENOMEM or
+** TT_EIO, with a message.
 */
-int tt_checkpoint_save(const tt_sim *s, const tt_activity *a, const void *extra, size_t nextra,
-                       const char *path, char *msg, size_t msglen);
-/*
-** Load path into a new sim *s, a new activity *a (NULL if the file has
-** none) and a malloc'd copy of the host's blob *extra (NULL when empty)
-** of *nextra bytes. a may be NULL when the caller has no use for activity
-** (a file that has one is then refused with TT_EINVAL); extra and nextra
-** may be NULL together to ignore the blob. The loaded sim continues
-** exactly as the saved one would have: same future random numbers, same
-** positions bit for bit. A truncated, corrupted or inconsistent file
-** gives TT_ECORRUPT with a message saying what was wrong (else TT_EIO,
-** TT_ENOMEM); on any error nothing is held and every output is NULL / 0.
-*/
-int tt_checkpoint_load(const char *path, tt_sim **s, tt_activity **a, void **extra, size_t *nextra,
+int tt_checkpoint_save(const tt_sim *s, const void *extra, size_t nextra, const char *path,
                        char *msg, size_t msglen);
+/*
+** Load path into a new sim *s (with its activity if the file has one)
+** and a malloc'd copy of the host's blob *extra (NULL when empty) of
+** *nextra bytes; extra and nextra may be NULL together to ignore the
+** blob. The loaded sim continues exactly as the saved one would have:
+** same future random numbers, same positions bit for bit. A truncated,
+** corrupted or inconsistent file gives TT_ECORRUPT with a message saying
+** what was wrong (else TT_EIO, TT_ENOMEM); on any error nothing is held
+** and every output is NULL / 0.
+*/
+int tt_checkpoint_load(const char *path, tt_sim **s, void **extra, size_t *nextra, char *msg,
+                       size_t msglen);
 
 /* PNG pictures of a surface given as plain arrays (cairo) */
 enum { TT_VIEW_FRONT, TT_VIEW_SIDE, TT_VIEW_TOP, TT_VIEW_ISO, TT_NVIEW };
