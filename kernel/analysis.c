@@ -7,6 +7,7 @@
 ** freed on every path.
 */
 #include "analysis.h"
+#include "fileio.h"
 #include "ringdist.h"
 #include "status.h"
 
@@ -829,12 +830,28 @@ static int tubes_report(const tt_sim *s, const tt_tube_opts *o, const tt_defect 
   return nk;
 }
 
+int tt_tube_opts_check(const tt_tube_opts *o, char *msg, size_t msglen) {
+  if (msg && msglen) msg[0] = 0;
+  if (!(o->c_ref > 0)) return tt_msg(msg, msglen, TT_EINVAL, "c_ref must be > 0, got %g", o->c_ref);
+  if (!(o->grow > 0)) return tt_msg(msg, msglen, TT_EINVAL, "grow must be > 0, got %g", o->grow);
+  if (!(o->seed >= o->grow))
+    return tt_msg(msg, msglen, TT_EINVAL, "seed must be >= grow (%g), got %g", o->grow, o->seed);
+  if (!(o->aniso > 0)) return tt_msg(msg, msglen, TT_EINVAL, "aniso must be > 0, got %g", o->aniso);
+  if (o->smooth < 0 || o->smooth > 100)
+    return tt_msg(msg, msglen, TT_EINVAL, "smooth must be in [0, 100], got %d", o->smooth);
+  if (!(o->reach >= 0))
+    return tt_msg(msg, msglen, TT_EINVAL, "reach must be >= 0, got %g", o->reach);
+  if (!(o->min_aspect >= 0))
+    return tt_msg(msg, msglen, TT_EINVAL, "min_aspect must be >= 0, got %g", o->min_aspect);
+  if (!(o->branch >= 0))
+    return tt_msg(msg, msglen, TT_EINVAL, "branch must be >= 0, got %g", o->branch);
+  return TT_OK;
+}
+
 int tt_tubes(const tt_sim *s, const tt_tube_opts *o, const tt_defect *d, int nd, tt_tube *out,
              int max, int *n, int *vtube) {
   if (!s || !o || !n || max < 0 || (max > 0 && !out) || nd < 0 || (nd > 0 && !d) ||
-      !(o->c_ref > 0) || !(o->grow > 0) || !(o->seed >= o->grow) || !(o->aniso > 0) ||
-      o->smooth < 0 || o->smooth > 100 || !(o->reach >= 0) || !(o->min_aspect >= 0) ||
-      !(o->branch >= 0))
+      tt_tube_opts_check(o, NULL, 0) != TT_OK)
     return TT_EINVAL;
   *n = 0;
   tubes_work w;

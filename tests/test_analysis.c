@@ -1205,6 +1205,31 @@ int test_analysis_tubes_rejects(void) {
          o.min_nv == 20 && o.min_aspect == 1 && o.reach == 2 && o.branch == 2);
   ASSERT_OK(tt_tubes(s, &o, NULL, 0, NULL, 0, &n, NULL));
   ASSERT(n == 0);
+  /* every refusal of the options, with its message */
+  static const struct {
+    int field;
+    double x;
+    const char *msg;
+  } bad[] = {{0, 0, "c_ref must be > 0, got 0"},
+             {1, -1, "grow must be > 0, got -1"},
+             {2, 0.3, "seed must be >= grow (0.4), got 0.3"},
+             {3, 0, "aniso must be > 0, got 0"},
+             {4, 101, "smooth must be in [0, 100], got 101"},
+             {5, -1, "reach must be >= 0, got -1"},
+             {6, -2, "min_aspect must be >= 0, got -2"},
+             {7, -0.5, "branch must be >= 0, got -0.5"}};
+  char msg[160];
+  ASSERT_OK(tt_tube_opts_check(&o, msg, sizeof msg));
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    tt_tube_opts c = o;
+    double *f[8] = {&c.c_ref, &c.grow, &c.seed, &c.aniso, NULL, &c.reach, &c.min_aspect, &c.branch};
+    if (f[bad[i].field]) *f[bad[i].field] = bad[i].x;
+    else c.smooth = (int)bad[i].x;
+    ASSERT(tt_tube_opts_check(&c, msg, sizeof msg) == TT_EINVAL);
+    if (strcmp(msg, bad[i].msg) != 0) fprintf(stderr, "got \"%s\", want \"%s\"\n", msg, bad[i].msg);
+    ASSERT(strcmp(msg, bad[i].msg) == 0);
+    ASSERT(tt_tubes(s, &c, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);
+  }
   tt_tube_opts b = o;
   b.c_ref = 0;
   ASSERT(tt_tubes(s, &b, NULL, 0, t, 2, &n, NULL) == TT_EINVAL);

@@ -11,6 +11,7 @@
 #include "lopt.h"
 #include "lsim.h"
 
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -125,16 +126,18 @@ static int sim_defects(lua_State *L) {
 ** distance from the options table at arg (its keys already checked),
 ** over the defaults in *o and *link */
 void ltt_tube_opts(lua_State *L, int arg, tt_tube_opts *o, double *link) {
-  o->c_ref = ltt_opt_number(L, arg, "c_ref", o->c_ref, 1e-12, HUGE_VAL);
-  o->seed = ltt_opt_number(L, arg, "seed", o->seed, 0, HUGE_VAL);
-  o->aniso = ltt_opt_number(L, arg, "aniso", o->aniso, 0, HUGE_VAL);
-  o->grow = ltt_opt_number(L, arg, "grow", o->grow, 0, HUGE_VAL);
-  o->smooth = (int)ltt_opt_integer(L, arg, "smooth", o->smooth, 0, 100);
+  o->c_ref = ltt_opt_number(L, arg, "c_ref", o->c_ref, -HUGE_VAL, HUGE_VAL);
+  o->seed = ltt_opt_number(L, arg, "seed", o->seed, -HUGE_VAL, HUGE_VAL);
+  o->aniso = ltt_opt_number(L, arg, "aniso", o->aniso, -HUGE_VAL, HUGE_VAL);
+  o->grow = ltt_opt_number(L, arg, "grow", o->grow, -HUGE_VAL, HUGE_VAL);
+  o->smooth = (int)ltt_opt_integer(L, arg, "smooth", o->smooth, INT_MIN, INT_MAX);
   o->min_nv = (int)ltt_opt_integer(L, arg, "min_nv", o->min_nv, 1, 1 << 30);
-  o->min_aspect = ltt_opt_number(L, arg, "min_aspect", o->min_aspect, 0, HUGE_VAL);
-  o->reach = ltt_opt_number(L, arg, "reach", o->reach, 0, HUGE_VAL);
-  o->branch = ltt_opt_number(L, arg, "branch", o->branch, 0, HUGE_VAL);
+  o->min_aspect = ltt_opt_number(L, arg, "min_aspect", o->min_aspect, -HUGE_VAL, HUGE_VAL);
+  o->reach = ltt_opt_number(L, arg, "reach", o->reach, -HUGE_VAL, HUGE_VAL);
+  o->branch = ltt_opt_number(L, arg, "branch", o->branch, -HUGE_VAL, HUGE_VAL);
   *link = ltt_opt_number(L, arg, "link", *link, 1e-9, HUGE_VAL);
+  char msg[160]; /* the kernel checks the detector's options */
+  if (tt_tube_opts_check(o, msg, sizeof msg) != TT_OK) luaL_argerror(L, arg, msg);
 }
 
 /*

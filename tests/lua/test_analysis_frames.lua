@@ -37,6 +37,6 @@ describe("analysis_frames", function()
     -- without the branch split the network is one tube
     local one = sim:tubes{c_ref = 1, branch = 1e9}
     assert.are.equal(1, #one, "branch = 1e9: one tube")
-    assert.error_contains(function() sim:tubes{branch = -1} end, "option 'branch'")
+    assert.error_contains(function() sim:tubes{branch = -1} end, "branch must be >= 0, got -1")
   end)
 end)

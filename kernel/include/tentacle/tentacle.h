@@ -489,6 +489,10 @@ typedef struct tt_tube_opts {
                          in units of 1 / c_ref (2) */
 } tt_tube_opts;
 void tt_tube_defaults(tt_tube_opts *o);
+/* TT_OK if every option of o is in its domain (as tt_tubes says), else
+** TT_EINVAL with msg (may be NULL) naming it, e.g. "seed must be >= grow
+** (0.4), got 0.3" */
+int tt_tube_opts_check(const tt_tube_opts *o, char *msg, size_t msglen);
 
 typedef struct tt_tube {
   int nv;           /* vertices */
