@@ -2,7 +2,8 @@
 # The installed package, from outside the source tree (ctest install_*):
 #   run.sh BUILD_DIR SOURCE_DIR WORK_DIR host|lua|pkgconfig
 # installs BUILD_DIR into WORK_DIR/prefix (cmake --install), then
-#   host       runs a protocol by name with the installed PREFIX/bin/tentacle
+#   host       checks the pages --help names are installed, runs a protocol
+#              by name with the installed PREFIX/bin/tentacle
 #              from WORK_DIR (not the source tree), and a copied prefix too
 #              (a prefix can move)
 #   lua        requires tentacle and tentacle.run from stock lua5.4 with only
@@ -22,11 +23,23 @@ case $what in
     for f in bin/tentacle lib/lua/5.4/tentacle.so lib/pkgconfig/tentacle.pc \
              share/lua/5.4/tentacle/run.lua share/lua/5.4/tentacle/hydra.lua \
              share/lua/5.4/tentacle/writers/series.lua share/lua/5.4/tentacle/writers/observe.lua \
+             share/lua/5.4/tentacle/pictures.lua share/tentacle/tentacle-paraview.py \
              share/tentacle/protocols/aster.lua; do
       [ -e "$p/$f" ] || { echo "not installed: $f" >&2; exit 1; }
     done
+    # every page --help names is installed where it says
+    "$p/bin/tentacle" --help > help.txt
+    grep -q "documentation is in $p/share/doc/tentacle:" help.txt ||
+      { echo "--help does not name $p/share/doc/tentacle" >&2; exit 1; }
+    pages=$(grep -o -E '(README|docs/[a-z-]+)\.md' help.txt | sort -u)
+    [ "$(echo "$pages" | wc -l)" -ge 5 ] || { echo "--help names too few pages: $pages" >&2; exit 1; }
+    for f in $pages; do
+      [ -f "$p/share/doc/tentacle/$f" ] || { echo "--help names $f, not installed" >&2; exit 1; }
+    done
     "$p/bin/tentacle" run aster n=200 sweeps=20 equilibrate=10 sample_every=10 quiet=1 out=run
     grep -q '"complete": true' run/summary.json || { echo "aster: not complete" >&2; exit 1; }
+    "$p/bin/tentacle" plot run out=run/plot.svg >/dev/null 2>&1 ||
+      { command -v gnuplot >/dev/null && { echo "plot failed" >&2; exit 1; }; }
     rows=$(($(wc -l < run/series.csv) - 1))
     [ "$rows" = 3 ] || { echo "aster: $rows rows in series.csv, expected 3" >&2; exit 1; }
     # require takes the search path only, not the script's directory
