@@ -33,7 +33,7 @@ target_link_libraries(tt_bench PRIVATE tt_kernel_internal)
 
 # Frames, checkpoints and pictures (test_io.c) write into the build tree;
 # the VTK read-back of the frames runs when /usr/bin/python3 has vtk
-# (Debian python3-vtk9), after io_vtk_frames has written them.
+# (Debian python3-paraview or python3-vtk9), after io_vtk_frames has written them.
 target_sources(tt_tests PRIVATE test_io.c)
 target_compile_definitions(tt_tests PRIVATE TT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
                            TT_PROJECT_VERSION="${PROJECT_VERSION}")

@@ -32,7 +32,7 @@ describe("docs/python.md", function()
     assert.are.equal(3, #code, "three snippets: the standard library, pandas, VTK")
     if not os.execute(PY .. " -c 'import pandas, numpy, vtkmodules' 2>/dev/null") then
       assert.is_falsy(os.getenv("CI"), PY .. " cannot import pandas, numpy and vtk " ..
-                      "(Debian python3-pandas, python3-vtk9); scripts/setup installs them")
+                      "(Debian python3-pandas, python3-paraview); scripts/setup installs them")
       print("skip: " .. PY .. " cannot import pandas, numpy and vtk")
       return
     end

@@ -175,7 +175,7 @@ describe("rundir", function()
         "the final frame was compared\n" .. out)
       io.write(out)
     else
-      print("skip: /usr/bin/python3 cannot import vtk (Debian python3-vtk9)")
+      print("skip: /usr/bin/python3 cannot import vtk (Debian python3-paraview or python3-vtk9)")
     end
   end)
 end)
