@@ -7,7 +7,6 @@
 #include "vtu.h"
 #include "activity.h"
 #include "vtu_format.h"
-#include "activity.h"
 #include "geometry.h"
 #include "fileio.h"
 #include "status.h"

@@ -222,8 +222,8 @@ static int same_activity(const tt_activity *a, const tt_activity *b) {
 /* ---------------------------------------------------------------- */
 /* VTU                                                               */
 
-static int check_vtu(const tt_sim *s, const tt_activity *act, const signed char *q2,
-                     const char *path) {
+static int check_vtu(const tt_sim *s, const signed char *q2, const char *path) {
+  int act = tt_activity_states(s) != NULL;
   char msg[256];
   tt_vtu *f;
   int st = tt_vtu_read(path, &f, msg, sizeof msg);
@@ -259,8 +259,8 @@ static int check_vtu(const tt_sim *s, const tt_activity *act, const signed char 
   for (int v = 0; v < nv && ok; v++) {
     double h, k, a1, a2;
     tt_geom_principal(&s->g, m, v, &a1, &a2, NULL, NULL, &h, &k);
-    ok &= ac[v] == (act && act->state[v] ? 1 : 0);
-    ok &= az[v] == (act && act->member[v] ? 1 : 0);
+    ok &= ac[v] == (act && tt_activity_states(s)[v] ? 1 : 0);
+    ok &= az[v] == (act && tt_activity_member(s, v) ? 1 : 0);
     nzone += az[v] == 1;
     ok &= zo[v] == s->label[v] && pi[v] == s->pinned[v] && ka[v] == s->kappa[v];
     ok &= cp[v] == (s->c_perp ? s->c_perp[v] : 0.0);
@@ -271,7 +271,7 @@ static int check_vtu(const tt_sim *s, const tt_activity *act, const signed char 
     }
     if (!ok) fprintf(stderr, "%s: vertex %d differs\n", path, v);
   }
-  ASSERT(nzone == (act ? act->n : 0) && nzone < nv);
+  ASSERT(nzone == (act ? tt_activity_size(s) : 0) && nzone < nv);
   const tt_vtu_array *ch = tt_vtu_find(f, "charge", 1);
   ASSERT(ch && ch->ncomp == 1 && ch->cell);
   for (int i = 0; i < nf; i++) ok &= ch->v[i] == (q2 ? 0.5 * q2[i] : 0.0);
@@ -294,7 +294,7 @@ static int vtu_case(int ascii) {
   int st = tt_vtu_write(s, q2, path, ascii, msg, sizeof msg);
   if (st) fprintf(stderr, "%s\n", msg);
   ASSERT_OK(st);
-  int bad = check_vtu(s, a, q2, path);
+  int bad = check_vtu(s, q2, path);
   /* the header says what it is */
   unsigned char *d;
   size_t n;
@@ -312,7 +312,7 @@ static int vtu_case(int ascii) {
   ASSERT_OK(tt_sim_new(m, 3, &p));
   run(p, 3);
   ASSERT_OK(tt_vtu_write(p, NULL, path, ascii, msg, sizeof msg));
-  bad |= check_vtu(p, NULL, NULL, path);
+  bad |= check_vtu(p, NULL, path);
   tt_sim_free(p);
   free(q2);
   tt_sim_free(s);
