@@ -493,6 +493,10 @@ typedef struct tt_tube_opts {
                          in units of 1 / c_ref (2) */
 } tt_tube_opts;
 void tt_tube_defaults(tt_tube_opts *o);
+/* TT_OK if every option of o is in its domain (as tt_tubes says), else
+** TT_EINVAL with msg (may be NULL) naming it, e.g. "seed must be >= grow
+** (0.4), got 0.3" */
+int tt_tube_opts_check(const tt_tube_opts *o, char *msg, size_t msglen);
 
 typedef struct tt_tube {
   int nv;           /* vertices */
@@ -709,13 +713,14 @@ void tt_shape_power(const double *a, int lmax, double *p);
 /* 1 when binary output is zlib-compressed (the kernel has zlib), else 0 */
 int tt_vtu_compressed(void);
 /*
-** Write the current state of s to path (activity and activity_zone: its
-** activity's states and zone, 0 without one); face_charge2 (nf entries, may be NULL:
-** all 0) is each face's charge in half units (written as charge / 2, so
-** 0, +-0.5). ascii nonzero writes inline ASCII arrays instead of
-** appended binary. Point arrays: activity (UInt8), activity_zone (UInt8:
-** 1 for the activity zone's vertices), zone (Int32, the label), pinned (UInt8), kappa, cperp (the sim's c_perp, 0 without
-** directors; the array name is part of the file format), H, K, c1, c2
+** Write the current state of s to path; face_charge2 (nf entries, may
+** be NULL: all 0) is each face's charge in half units (written as
+** charge / 2, so 0, +-0.5). ascii nonzero writes inline ASCII arrays
+** instead of appended binary. Point arrays: activity (UInt8, the states
+** of the sim's activity, 0 without one), activity_zone (UInt8: 1 for
+** the activity zone's vertices), zone (Int32, the label), pinned
+** (UInt8), kappa, cperp (the sim's c_perp, 0 without directors; the
+** array name is part of the file format), H, K, c1, c2
 ** (Float64), director and normal (Float64, 3 components; director 0
 ** without directors). Cell array: charge (Float64). Returns TT_OK,
 ** TT_ENOMEM or TT_EIO (msg says which file and why).
