@@ -107,7 +107,8 @@ function run.params()
     {"checkpoint_seconds", "number", 600, "s", "also checkpoint after this much wall time (0: off)",
      min = 0, runtime = true},
     {"stop_after", "integer", 0, "sweeps",
-     "end this invocation after this many sweeps of the run, with a checkpoint (0: run to the end)",
+     "end this invocation once the run has done this many sweeps in all (counted from the " ..
+     "run's start, not this invocation's), with a checkpoint (0: run to the end)",
      min = 0, runtime = true},
     {"force", "boolean", false, "",
      "run even when the estimated disk use of the run exceeds the free disk", runtime = true},
