@@ -30,6 +30,15 @@ endforeach()
 # Benchmark program (prints figures; run by scripts/bench, not by ctest).
 add_executable(tt_bench bench/bench.c)
 target_link_libraries(tt_bench PRIVATE tt_kernel_internal)
+# The instruction counts against tests/bench/baseline.txt (callgrind on a
+# portable build of its own, ~5 min): label bench, which scripts/test
+# leaves out (ctest -LE bench); run it with ctest -L bench.
+find_program(TT_VALGRIND valgrind)
+if(TT_VALGRIND)
+  add_test(NAME bench_instructions
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/bench --instructions --check)
+  set_tests_properties(bench_instructions PROPERTIES LABELS bench TIMEOUT 1800)
+endif()
 
 # Frames, checkpoints and pictures (test_io.c) write into the build tree;
 # the VTK read-back of the frames runs when /usr/bin/python3 has vtk
