@@ -83,10 +83,10 @@ TT_HOT double edge1(tt_geom *g, const tt_mesh *m, int e) {
   double hh = sg * (0.5 * rr * sqrt(dd) * gi);
   double *q = g->ed + TT_ED * TT_IX(e);
   q[0] = s0 * hh;
-  q[1] = s1 * hh;
-  q[2] = s2 * hh;
-  q[3] = b0 * gi;
-  q[4] = b1 * gi;
+  q[1] = b0 * gi;
+  q[2] = s1 * hh;
+  q[3] = b1 * gi;
+  q[4] = s2 * hh;
   q[5] = b2 * gi;
   q[6] = sg;
   q[7] = c;
@@ -215,9 +215,9 @@ TT_HOT double edge4(tt_geom *g, const tt_mesh *m, const int *e) {
   double *ed = g->ed;
   double *q0 = ed + TT_ED * TT_IX(e[0]), *q1 = ed + TT_ED * TT_IX(e[1]);
   double *q2 = ed + TT_ED * TT_IX(e[2]), *q3 = ed + TT_ED * TT_IX(e[3]);
-  ROWS4(q0, q1, q2, q3, 0, _mm256_mul_pd(s0, hh), _mm256_mul_pd(s1, hh), _mm256_mul_pd(s2, hh),
-        _mm256_mul_pd(b0, gi));
-  ROWS4(q0, q1, q2, q3, 4, _mm256_mul_pd(b1, gi), _mm256_mul_pd(b2, gi), sg, c);
+  ROWS4(q0, q1, q2, q3, 0, _mm256_mul_pd(s0, hh), _mm256_mul_pd(b0, gi), _mm256_mul_pd(s1, hh),
+        _mm256_mul_pd(b1, gi));
+  ROWS4(q0, q1, q2, q3, 4, _mm256_mul_pd(s2, hh), _mm256_mul_pd(b2, gi), sg, c);
   __m128d lo = _mm_min_pd(_mm256_castpd256_pd128(c), _mm256_extractf128_pd(c, 1));
   return _mm_cvtsd_f64(_mm_min_sd(lo, _mm_unpackhi_pd(lo, lo)));
 }
@@ -339,9 +339,9 @@ void tt_geom_shape(const tt_geom *g, const tt_mesh *m, int v, double s[6]) {
   const int *r = TT_RING(m, v);
   for (int k = 0, d = m->deg[v]; k < d; k++) {
     const double *q = g->ed + TT_ED * (r[k] >> 1);
-    double w = nv[0] * q[0] + nv[1] * q[1] + nv[2] * q[2];
-    double nb = nv[0] * q[3] + nv[1] * q[4] + nv[2] * q[5];
-    double p0 = q[3] - nb * nv[0], p1 = q[4] - nb * nv[1], p2 = q[5] - nb * nv[2];
+    double w = nv[0] * q[0] + nv[1] * q[2] + nv[2] * q[4];
+    double nb = nv[0] * q[1] + nv[1] * q[3] + nv[2] * q[5];
+    double p0 = q[1] - nb * nv[0], p1 = q[3] - nb * nv[1], p2 = q[5] - nb * nv[2];
     s[0] += w * p0 * p0;
     s[1] += w * p1 * p1;
     s[2] += w * p2 * p2;

@@ -39,7 +39,9 @@
 
 /* layout of the cache rows */
 #define TT_FN 4 /* face:   n[3], area */
-#define TT_ED 8 /* edge:   h_e N_e[3], b_e[3], sign of h_e (+-1), N_f1.N_f2 */
+#define TT_ED \
+  8             /* edge:   h_e N_e and b_e interleaved (x, x, y, y, z, z), sign of h_e
+                   (+-1), N_f1.N_f2 */
 #define TT_VN 4 /* vertex: N_v[3], A_v */
 
 typedef struct tt_geom {
@@ -96,17 +98,76 @@ double tt_geom_edges(tt_geom *g, const tt_mesh *m, const int *e, int n);
 /* the normals and areas of vertices v[0..n-1] from the face rows */
 void tt_geom_vertices(tt_geom *g, const tt_mesh *m, const int *v, int n);
 
+/*
+** The terms of the traces for normal nv and edge row q, added to tr (and
+** par for the director n), as TT_DOT3 computes them. Without fused
+** multiply-add (a portable x86-64 build) w = N_v.h_e N_e and N_v.b_e go
+** side by side in two lanes (the row interleaves their components), the
+** same operations in the same order; with it, one at a time (fewer
+** instructions than the lanes' loads and extractions). tt_nv2_of makes
+** the lanes of a normal or director once per vertex.
+*/
+#if defined(__SSE2__) && !defined(__FMA__)
+#include <emmintrin.h>
+#define TT_FMA2(a, b, c) _mm_add_pd(_mm_mul_pd((a), (b)), (c))
+typedef struct tt_nv2 {
+  __m128d c0, c1, c2;
+} tt_nv2;
+static inline tt_nv2 tt_nv2_of(const double *n) {
+  tt_nv2 r = {_mm_set1_pd(n[0]), _mm_set1_pd(n[1]), _mm_set1_pd(n[2])};
+  return r;
+}
+/* (a.h_e N_e, a.b_e) for the lane pairs a of a vector */
+static inline __m128d tt_dot2(const tt_nv2 *a, const double *q) {
+  return TT_FMA2(a->c0, _mm_loadu_pd(q),
+                 TT_FMA2(a->c1, _mm_loadu_pd(q + 2), _mm_mul_pd(a->c2, _mm_loadu_pd(q + 4))));
+}
+#define TT_TR_ADD(nv2, q, tr)                            \
+  do {                                                   \
+    __m128d t_ = tt_dot2(&(nv2), (q));                   \
+    double w_ = _mm_cvtsd_f64(t_);                       \
+    double nb_ = _mm_cvtsd_f64(_mm_unpackhi_pd(t_, t_)); \
+    tr = TT_FMA(w_, TT_FMA(-nb_, nb_, 1.0), tr);         \
+  } while (0)
+#define TT_TR_PAR_ADD(nv2, n2, q, tr, par)                       \
+  do {                                                           \
+    __m128d t_ = tt_dot2(&(nv2), (q)), u_ = tt_dot2(&(n2), (q)); \
+    double w_ = _mm_cvtsd_f64(t_);                               \
+    double nb_ = _mm_cvtsd_f64(_mm_unpackhi_pd(t_, t_));         \
+    double db_ = _mm_cvtsd_f64(_mm_unpackhi_pd(u_, u_));         \
+    tr = TT_FMA(w_, TT_FMA(-nb_, nb_, 1.0), tr);                 \
+    par = TT_FMA(w_ * db_, db_, par);                            \
+  } while (0)
+#else
+typedef struct tt_nv2 {
+  double c0, c1, c2;
+} tt_nv2;
+static inline tt_nv2 tt_nv2_of(const double *n) {
+  tt_nv2 r = {n[0], n[1], n[2]};
+  return r;
+}
+#define TT_TR_ADD(nv2, q, tr)                                                   \
+  do {                                                                          \
+    double w_ = TT_DOT3((nv2).c0, (nv2).c1, (nv2).c2, (q)[0], (q)[2], (q)[4]);  \
+    double nb_ = TT_DOT3((nv2).c0, (nv2).c1, (nv2).c2, (q)[1], (q)[3], (q)[5]); \
+    tr = TT_FMA(w_, TT_FMA(-nb_, nb_, 1.0), tr);                                \
+  } while (0)
+#define TT_TR_PAR_ADD(nv2, n2, q, tr, par)                                      \
+  do {                                                                          \
+    double w_ = TT_DOT3((nv2).c0, (nv2).c1, (nv2).c2, (q)[0], (q)[2], (q)[4]);  \
+    double nb_ = TT_DOT3((nv2).c0, (nv2).c1, (nv2).c2, (q)[1], (q)[3], (q)[5]); \
+    double db_ = TT_DOT3((n2).c0, (n2).c1, (n2).c2, (q)[1], (q)[3], (q)[5]);    \
+    tr = TT_FMA(w_, TT_FMA(-nb_, nb_, 1.0), tr);                                \
+    par = TT_FMA(w_ * db_, db_, par);                                           \
+  } while (0)
+#endif
+
 /* sum_e (N_v.h_e N_e)(1 - (N_v.b_e)^2) at v: A_v tr S_v */
 TT_HOT double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
-  const double *nv = g->vn + TT_VN * TT_IX(v);
+  tt_nv2 nv = tt_nv2_of(g->vn + TT_VN * TT_IX(v));
   double tr = 0;
   const int *r = TT_RING(m, v);
-  for (int k = 0, d = m->deg[v]; k < d; k++) {
-    const double *q = g->ed + TT_ED * (TT_IX(r[k]) >> 1);
-    double w = TT_DOT3(nv[0], nv[1], nv[2], q[0], q[1], q[2]);
-    double nb = TT_DOT3(nv[0], nv[1], nv[2], q[3], q[4], q[5]);
-    tr = TT_FMA(w, TT_FMA(-nb, nb, 1.0), tr);
-  }
+  for (int k = 0, d = m->deg[v]; k < d; k++) TT_TR_ADD(nv, g->ed + TT_ED * (TT_IX(r[k]) >> 1), tr);
   return tr;
 }
 
@@ -114,17 +175,11 @@ TT_HOT double tt_geom_tr(const tt_geom *g, const tt_mesh *m, int v) {
 ** tangent director n */
 TT_HOT void tt_geom_tr_par(const tt_geom *g, const tt_mesh *m, int v, const double n[3], double *tr,
                            double *par) {
-  const double *nv = g->vn + TT_VN * TT_IX(v);
+  tt_nv2 nv = tt_nv2_of(g->vn + TT_VN * TT_IX(v)), n2 = tt_nv2_of(n);
   double t = 0, p = 0;
   const int *r = TT_RING(m, v);
-  for (int k = 0, d = m->deg[v]; k < d; k++) {
-    const double *q = g->ed + TT_ED * (TT_IX(r[k]) >> 1);
-    double w = TT_DOT3(nv[0], nv[1], nv[2], q[0], q[1], q[2]);
-    double nb = TT_DOT3(nv[0], nv[1], nv[2], q[3], q[4], q[5]);
-    double db = TT_DOT3(n[0], n[1], n[2], q[3], q[4], q[5]);
-    t = TT_FMA(w, TT_FMA(-nb, nb, 1.0), t);
-    p = TT_FMA(w * db, db, p);
-  }
+  for (int k = 0, d = m->deg[v]; k < d; k++)
+    TT_TR_PAR_ADD(nv, n2, g->ed + TT_ED * (TT_IX(r[k]) >> 1), t, p);
   *tr = t;
   *par = p;
 }
