@@ -7,14 +7,18 @@
 ** peak resident set of a process that ran that case alone: each timed
 ** case runs in a child process of its own). Not a test: it prints figures.
 **
-**   tt_bench [--quick] [--nu K] [--threads T] [--count] [case ...]
+**   tt_bench [--quick] [--nu K] [--threads T] [--count] [--cpu] [case ...]
 **     cases: helfrich, full (default: all); --nu K: only the icosphere of
 **     subdivision K (N = 10 K^2 + 2; default 14 and 28, N = 1962 and 7842);
 **     --threads T: only serial sweeps (1) or only split sweeps on two
 **     threads (2; default: both, serial first);
 **     --count: instead of timing, run COUNT_SWEEPS sweeps inside
 **     measured() (never in line) after the same tuning and warm-up, for an
-**     instruction count under callgrind (scripts/bench --instructions).
+**     instruction count under callgrind (scripts/bench --instructions);
+**     --cpu: time by the process's CPU clock instead of the wall clock
+**     (serial sweeps on a machine shared with other jobs: it leaves out
+**     the time the process waits for a core, not the cache the others
+**     take; with threads 2 it adds both threads).
 */
 #define _POSIX_C_SOURCE 200809L
 #include "benchutil.h"
@@ -73,6 +77,8 @@ __attribute__((noinline)) long measured(tt_sim *s, long sweeps) {
   return tt_sweeps(s, sweeps, NULL);
 }
 
+static int cpu_clock; /* --cpu */
+
 static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
   tt_mesh *m;
   int st = tt_build_icosphere(nu, &m, NULL);
@@ -94,15 +100,15 @@ static int run_case(const bcase *c, int nu, int threads, int quick, int count) {
   long sweeps = quick ? 10 : (n < 4000 ? 200 : 60);
   double t[5];
   long long a0[TT_NMOVE], t0[TT_NMOVE];
-  bu_time_blocks(s, 5, sweeps, bu_wall, t, a0, t0);
+  bu_time_blocks(s, 5, sweeps, cpu_clock ? bu_cpu : bu_wall, t, a0, t0);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   printf(
-      "%-9s N=%-6d threads %d  ns/vertex/sweep median %7.1f  min %7.1f  max %7.1f  "
+      "%-9s N=%-6d threads %d  ns/vertex/sweep (%s) median %7.1f  min %7.1f  max %7.1f  "
       "acc shift %.3f rot %.3f flip %.3f  sigma %.3f  kernel %4.0f B/vertex  peak RSS %ld KiB\n",
-      c->name, n, threads, t[2], t[0], t[4], bu_rate(s, TT_MOVE_SHIFT, a0, t0),
-      bu_rate(s, TT_MOVE_ROTATE, a0, t0), bu_rate(s, TT_MOVE_FLIP, a0, t0), s->sigma,
-      (double)tt_sim_bytes(s) / n, ru.ru_maxrss);
+      c->name, n, threads, cpu_clock ? "cpu" : "wall", t[2], t[0], t[4],
+      bu_rate(s, TT_MOVE_SHIFT, a0, t0), bu_rate(s, TT_MOVE_ROTATE, a0, t0),
+      bu_rate(s, TT_MOVE_FLIP, a0, t0), s->sigma, (double)tt_sim_bytes(s) / n, ru.ru_maxrss);
   tt_sim_free(s);
   return 0;
 }
@@ -146,6 +152,10 @@ int main(int argc, char **argv) {
     }
     if (strcmp(argv[a], "--count") == 0) {
       count = 1;
+      continue;
+    }
+    if (strcmp(argv[a], "--cpu") == 0) {
+      cpu_clock = 1;
       continue;
     }
     if (strcmp(argv[a], "--nu") == 0) {
