@@ -8,6 +8,11 @@
 
 #include <math.h>
 #include <stdlib.h>
+#if defined(__AVX__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 /* a linear hash, so the 27 neighbours of a cube are a few additions away */
 #define HX 73856093u
@@ -147,6 +152,52 @@ static inline __attribute__((always_inline)) int clash_exact(const tt_cells *c, 
   return hit;
 }
 
+/* whether a slot of bucket k other than skip passes the float filter
+** (distance^2 to q below lim): the slots four or eight at a time where
+** the processor has vector lanes, the same float operations */
+#if defined(__AVX__) && TT_SLOTS == 8
+static inline int bucket_near(const tt_bucket *k, float qx, float qy, float qz, float lim,
+                              int skip) {
+  __m256 dx = _mm256_sub_ps(_mm256_loadu_ps(k->x), _mm256_set1_ps(qx));
+  __m256 dy = _mm256_sub_ps(_mm256_loadu_ps(k->y), _mm256_set1_ps(qy));
+  __m256 dz = _mm256_sub_ps(_mm256_loadu_ps(k->z), _mm256_set1_ps(qz));
+  __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)),
+                            _mm256_mul_ps(dz, dz));
+  int close = _mm256_movemask_ps(_mm256_cmp_ps(d2, _mm256_set1_ps(lim), _CMP_LT_OQ));
+  if (!close) return 0;
+  for (int s = 0; s < TT_SLOTS; s++)
+    if ((close >> s & 1) && k->id[s] != skip) return 1;
+  return 0;
+}
+#elif defined(__SSE2__) && TT_SLOTS == 8
+static inline int bucket_near(const tt_bucket *k, float qx, float qy, float qz, float lim,
+                              int skip) {
+  __m128 x = _mm_set1_ps(qx), y = _mm_set1_ps(qy), z = _mm_set1_ps(qz), l = _mm_set1_ps(lim);
+  int close = 0;
+  for (int h = 0; h < TT_SLOTS; h += 4) {
+    __m128 dx = _mm_sub_ps(_mm_loadu_ps(k->x + h), x);
+    __m128 dy = _mm_sub_ps(_mm_loadu_ps(k->y + h), y);
+    __m128 dz = _mm_sub_ps(_mm_loadu_ps(k->z + h), z);
+    __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    close |= _mm_movemask_ps(_mm_cmplt_ps(d2, l)) << h;
+  }
+  if (!close) return 0;
+  for (int s = 0; s < TT_SLOTS; s++)
+    if ((close >> s & 1) && k->id[s] != skip) return 1;
+  return 0;
+}
+#else
+static inline int bucket_near(const tt_bucket *k, float qx, float qy, float qz, float lim,
+                              int skip) {
+  int any = 0;
+  for (int s = 0; s < TT_SLOTS; s++) {
+    float dx = k->x[s] - qx, dy = k->y[s] - qy, dz = k->z[s] - qz;
+    any |= (dx * dx + dy * dy + dz * dz < lim) & (k->id[s] != skip);
+  }
+  return any;
+}
+#endif
+
 /* (in line in both entry points, so the serial one has no side tests) */
 static inline __attribute__((always_inline)) int clash(const tt_cells *c, const double *x,
                                                        const double p[3], int skip,
@@ -178,12 +229,7 @@ static inline __attribute__((always_inline)) int clash(const tt_cells *c, const 
   unsigned near = 0;
   for (unsigned n = 0; n < 8; n++) {
     const tt_bucket *k = c->b + bs[n];
-    int any = c->head[bs[n]] >= 0;
-    for (int s = 0; s < TT_SLOTS; s++) {
-      float dx = k->x[s] - qx, dy = k->y[s] - qy, dz = k->z[s] - qz;
-      any |= (dx * dx + dy * dy + dz * dz < lim) & (k->id[s] != skip);
-    }
-    near |= (unsigned)any << n;
+    near |= (unsigned)(c->head[bs[n]] >= 0 || bucket_near(k, qx, qy, qz, lim, skip)) << n;
   }
   /* near: the buckets with a candidate; clashes are rare, so mostly none */
   int hit = 0;
