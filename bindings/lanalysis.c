@@ -9,6 +9,7 @@
 #include "lanalysis.h"
 
 #include "lopt.h"
+#include "lsel.h"
 #include "lsim.h"
 
 #include <math.h>
@@ -139,24 +140,27 @@ void ltt_tube_opts(lua_State *L, int arg, tt_tube_opts *o, double *link) {
 
 /*
 ** sim:tubes{c_ref = 1, seed = 0.6, aniso = 0.5, grow = 0.4, smooth = 1,
-** min_nv = 20, min_aspect = 1, reach = 2, branch = 2, link = 2.5} -> list
-** of tubes, longest first: {nv, nbase, length, radius, radius_c1, tip =
-** {x, y, z}, base = {x, y, z}, tip_vertex, parent, tip_charge,
-** base_charge} (lengths in a0; parent the index in this list of the tube
-** it branches off, nil when it stands on the body; charges in units, nil
-** without directors). The options are those of tt_tube_opts
+** min_nv = 20, min_aspect = 1, reach = 2, branch = 2, link = 2.5,
+** vertices = false} -> list of tubes, longest first: {nv, nbase, length,
+** radius, radius_c1, tip = {x, y, z}, base = {x, y, z}, tip_vertex,
+** parent, tip_charge, base_charge, and with vertices = true the tube's
+** vertices as a selection} (lengths in a0; parent the index in this list
+** of the tube it branches off, nil when it stands on the body; charges in
+** units, nil without directors). The options are those of tt_tube_opts
 ** (kernel/analysis.h); link is the defects' linking distance.
 */
 static int sim_tubes(lua_State *L) {
-  static const char *const keys[] = {"c_ref",      "seed",  "aniso",  "grow", "smooth", "min_nv",
-                                     "min_aspect", "reach", "branch", "link", NULL};
+  static const char *const keys[] = {"c_ref",      "seed",  "aniso",  "grow", "smooth",   "min_nv",
+                                     "min_aspect", "reach", "branch", "link", "vertices", NULL};
   tt_sim *s = ltt_sim_check(L, 1)->s;
   tt_tube_opts o;
   tt_tube_defaults(&o);
   double link = TT_DEFECT_LINK;
+  int with_vertices = 0;
   if (!lua_isnoneornil(L, 2)) {
     ltt_opt_keys(L, 2, keys);
     ltt_tube_opts(L, 2, &o, &link);
+    with_vertices = ltt_opt_boolean(L, 2, "vertices", 0);
   }
   lua_settop(L, 1);
   signed char *q;
@@ -166,8 +170,9 @@ static int sim_tubes(lua_State *L) {
   tt_defect *d = NULL;
   int nd = have ? defects(L, s, q, link, &d) : 0;
   tt_tube *t = scratch(L, sizeof(tt_tube) * MAXTUBE);
-  int n = 0;
-  int st = tt_tubes(s, &o, d, nd, t, MAXTUBE, &n, NULL);
+  int n = 0, nv = tt_sim_nv(s);
+  int *vt = with_vertices ? scratch(L, sizeof(int) * (size_t)nv) : NULL;
+  int st = tt_tubes(s, &o, d, nd, t, MAXTUBE, &n, vt);
   if (st != TT_OK) return luaL_error(L, "tubes: %s", tt_strerror(st));
   if (n > MAXTUBE) n = MAXTUBE;
   lua_createtable(L, n, 0);
@@ -196,6 +201,12 @@ static int sim_tubes(lua_State *L) {
       lua_setfield(L, -2, "tip_charge");
       lua_pushnumber(L, 0.5 * t[i].base_charge2);
       lua_setfield(L, -2, "base_charge");
+    }
+    if (vt) {
+      ltt_sel *sel = ltt_sel_push(L, nv);
+      for (int v = 0; v < nv; v++) sel->in[v] = vt[v] == i;
+      ltt_sel_recount(sel);
+      lua_setfield(L, -2, "vertices");
     }
     lua_rawseti(L, -2, i + 1);
   }

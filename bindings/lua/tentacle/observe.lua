@@ -18,6 +18,8 @@ measuring in C.
   observe.context(P, Z, out, keep) -> ctx: ctx:sample(sim, c_ref) ->
       observation, columns; ctx:rows() (the logs' row counts); ctx:close()
   observe.summary(ctx, sim, c_ref, out) -> the summary's observables
+  observe.tube_probe(sweep, reaches, st) -> the defects round each tube
+      at one state (probe rows); observe.probe_columns(reaches)
 
 Event rows (events.csv, one row per defect or tube taking part): sweep,
 event, group (rows of one event share it), role (born, died, present,
@@ -44,6 +46,8 @@ observe.COLUMNS = {"apex_charge", "clusters", "cluster_max", "gap_sd_deg", "even
 function observe.params()
   return {
     {"apex_reach", "number", 3.5, "a0", "radius of the apex's net charge (apex_charge)", min = 0},
+    {"defect_link", "number", 2.5, "a0",
+     "charged faces with centroids this close make one defect (sim:defects' link)", above = 0},
     {"track_match", "number", 3, "a0",
      "a defect keeps its id when one of its charge is this close at the next sample", above = 0},
     {"track_group", "number", 4, "a0",
@@ -417,7 +421,8 @@ function observe.context(P, Z, out, keep)
   function ctx:observe(s, c_ref)
     local f = frame(s, self.ref)
     return s:observe{c_ref = c_ref, centre = f and f.centre, axis = f and f.axis,
-                     apex = self.Z and self.Z.apex, apex_reach = self.P.apex_reach}, f
+                     apex = self.Z and self.Z.apex, apex_reach = self.P.apex_reach,
+                     link = self.P.defect_link}, f
   end
   function ctx:sample(s, c_ref)
     local r = self:observe(s, c_ref)
@@ -512,6 +517,94 @@ function observe.summary(ctx, sim, c_ref, out)
   S.events = kinds
   S.tube_births = observe.tube_births(rows, P.birth_window, P.birth_near)
   return S
+end
+
+-- the reach values of the probe (tube radii)
+observe.PROBE_REACHES = {1, 1.5, 2, 2.5, 3, 3.5, 4, 5, 6, 8}
+
+local function reach_key(r) return "region_q_" .. (string.format("%g", r):gsub("%.", "_")) end
+
+--[[ observe.probe_columns(reaches) -> the columns of observe.tube_probe's
+rows ]]
+function observe.probe_columns(reaches)
+  local c = {"sweep", "tube", "radius", "length", "base_x", "base_y", "base_z", "polar_deg"}
+  for _, r in ipairs(reaches) do c[#c + 1] = reach_key(r) end
+  for _, k in ipairs{"screening", "half_spacing", "minus1", "minus2"} do c[#c + 1] = k end
+  return c
+end
+
+--[[ observe.tube_probe(sweep, reaches, st) -> rows, one per tube of
+st.tubes (sim:tubes{vertices = true}: radius, length, base, vertices a
+selection; polar, if given, in rad), with st.faces (sim:faces()), st.q
+(sim:charges()), st.x (sim:positions()) and st.defects ({charge, x}):
+sweep, tube (index), radius, length, base_x, base_y, base_z, polar_deg,
+region_q_<r> for r in reaches (the net charge of the faces with a vertex
+in the tube, its tip included, and of the faces with no vertex in any
+tube whose centroid lies within r of its radii of its base centroid:
+each tube's disc on its own, overlaps counted for both), screening (the
+smallest r of reaches with region_q_<r> <= 0; nil if none), half_spacing
+(half the distance of its base to the nearest other tube's base, in its
+radii; nil alone), minus1, minus2 (the distances of the two nearest -1/2
+defects to its base, in its radii) ]]
+function observe.tube_probe(sweep, reaches, st)
+  local tubes, faces, q, x = st.tubes, st.faces, st.q, st.x
+  local owner = {}
+  for i, t in ipairs(tubes) do
+    for _, v in ipairs(t.vertices:indices()) do owner[v] = i end
+  end
+  local rows = {}
+  for i, t in ipairs(tubes) do
+    rows[i] = {sweep = sweep, tube = i, radius = t.radius, length = t.length,
+               base_x = t.base[1], base_y = t.base[2], base_z = t.base[3],
+               polar_deg = num_or_nil(t.polar, DEG)}
+    for _, r in ipairs(reaches) do rows[i][reach_key(r)] = 0 end
+  end
+  for f = 1, #q do
+    local qf = q[f]
+    if qf ~= 0 then
+      local a, b, c = faces[3 * f - 2], faces[3 * f - 1], faces[3 * f]
+      local mine = {}
+      for _, v in ipairs{a, b, c} do if owner[v] then mine[owner[v]] = true end end
+      if next(mine) then
+        for i in pairs(mine) do
+          for _, r in ipairs(reaches) do
+            local k = reach_key(r)
+            rows[i][k] = rows[i][k] + qf
+          end
+        end
+      else
+        local cx = {}
+        for k = 1, 3 do cx[k] = (x[3 * a - 3 + k] + x[3 * b - 3 + k] + x[3 * c - 3 + k]) / 3 end
+        for i, t in ipairs(tubes) do
+          local d = dist(cx, t.base) / t.radius
+          for _, r in ipairs(reaches) do
+            if d <= r then
+              local k = reach_key(r)
+              rows[i][k] = rows[i][k] + qf
+            end
+          end
+        end
+      end
+    end
+  end
+  for i, t in ipairs(tubes) do
+    local w = rows[i]
+    for _, r in ipairs(reaches) do
+      if w[reach_key(r)] <= 0 and not w.screening then w.screening = r end
+    end
+    local near = math.huge
+    for j, u in ipairs(tubes) do
+      if j ~= i then near = math.min(near, dist(t.base, u.base)) end
+    end
+    if near < math.huge then w.half_spacing = 0.5 * near / t.radius end
+    local d = {}
+    for _, def in ipairs(st.defects or {}) do
+      if def.charge == -0.5 then d[#d + 1] = dist(def.x, t.base) / t.radius end
+    end
+    table.sort(d)
+    w.minus1, w.minus2 = d[1], d[2]
+  end
+  return rows
 end
 
 return observe
