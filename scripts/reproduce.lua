@@ -505,8 +505,9 @@ local function esc(s) return (tostring(s):gsub("|", "\\|")) end
 
 w("# Reproduction of Mukherjee & Sain")
 w()
-w("Written by `scripts/reproduce` from the runs it made; every number below is")
-w("read from the runs' `summary.json` and `series.csv`. Do not edit by hand.")
+w("Written by `scripts/reproduce` from the runs it made (the last section by")
+w("`scripts/resolution`); every number below is read from the runs'")
+w("`summary.json` and `series.csv`. Do not edit by hand.")
 w()
 if quick then
   w("**This is a `--quick` run: few seeds and short, small runs. Its numbers are")
@@ -597,6 +598,19 @@ if made.overexpress or made.noflip then
   end
   if made.noflip then
     w("![no link flips](" .. made.noflip .. ")")
+    w()
+  end
+end
+
+-- the section scripts/resolution writes into the page (between its
+-- markers) is kept as it is
+do
+  local old = io.open(opt.doc, "r")
+  local text = old and old:read("a")
+  if old then old:close() end
+  local block = text and text:match("\n(<!%-%- resolution %-%->.-<!%-%- /resolution %-%->)")
+  if block then
+    w(block)
     w()
   end
 end

@@ -383,6 +383,16 @@ for _, r in ipairs(ran) do
 end
 row{"runs complete", table.concat(rl, "; ")}
 w("")
+for _, r in ipairs(ran) do
+  local names = {}
+  for _, t in ipairs(r.tasks) do names[#names + 1] = "`" .. t.name .. "`" end
+  table.sort(names)
+  w(string.format("Complete at n = %d: %s.", r.n, #names > 0 and table.concat(names, ", ") or "none"))
+  w("")
+end
+w("The tasks not listed did not run (or did not finish) here: the same command")
+w("continues them.")
+w("")
 w("Each cell keeps the physical shape of the n = " .. base .. " body: the lattice")
 w("spacing a0 shrinks as the body radius R_body grows, c_perp x R_body stays the")
 w("n = " .. base .. " value and every analysis length (apex_reach, the defect")
@@ -399,6 +409,7 @@ w("seeds where a list of per-tube values is pooled; mean +- sd (n = values).")
 w("The trunk's directors are held (`trunk_directors=held`) unless a row says")
 w("free.")
 w("")
+local verdict_at = #L + 1  -- the verdicts go here (written last, below)
 
 -- the table per resolution and claim
 local head = {"measure"}
@@ -519,7 +530,8 @@ w(direction("Neutral tubes (fraction of tube-samples with the screening radius i
 end))
 w(direction("Triplet nucleation (fraction of new tubes after a -1/2, +1, -1/2 birth)",
             function(n) return fraction_of(n, "triplets", "new_tubes") end))
-w(direction("The pinned head reads +1 (fraction of samples, aster and ring)", function(n)
+w(direction("The pinned head reads +1 (the reproduction's head verdict, now the observation " ..
+            "above; fraction of samples, aster and ring)", function(n)
   local H = {}
   for _, d in ipairs{"aster", "ring"} do
     for _, M in ipairs(C[n].held and C[n].held[d] or {}) do H[#H + 1] = M end
@@ -602,14 +614,44 @@ for _, n in ipairs(cells) do
   end
 end
 w("")
+do
+  local rising = {}
+  for _, n in ipairs(cells) do
+    for _, d in ipairs(DEFECTS) do
+      local l = C[n].held and C[n].held[d]
+      if l and #l > 0 then
+        local a, b = {}, {}
+        for _, M in ipairs(l) do
+          local k = #M.curve
+          local i0 = math.floor(k * 0.05)
+          local i = math.max(1, math.min(k, i0 + math.floor((k - i0) * 0.75 + 0.5)))
+          if M.curve[i] then a[#a + 1], b[#b + 1] = M.curve[i][2], M.curve[k][2] end
+        end
+        local sa, sb = stats(a), stats(b)
+        if sa.n > 0 and sb.mean - sa.mean >= 0.5 then
+          rising[#rising + 1] = string.format("n = %d %s (%.1f to %.1f)", n, LABEL[d], sa.mean,
+                                              sb.mean)
+        end
+      end
+    end
+  end
+  if #rising > 0 then
+    w("Not levelled: the mean count still rises by half a tube or more over the last")
+    w("quarter in " .. table.concat(rising, ", ") .. "; those counts are lower bounds")
+    w("and longer runs are needed there.")
+  else
+    w("Every cell's mean count changes by less than half a tube over the last quarter.")
+  end
+  w("")
+end
 if figure then
   w("## Defects over the cap, from the top")
   w("")
   w("![defect positions over the cap seen from the top, per resolution](" .. figure .. ")")
   w("")
   w("Last sample of the lowest seed of each cell, held trunk directors; x and y")
-  w("over R_body, the dashed circle the cap's rim; red diamonds +1, orange dots")
-  w("+1/2, blue triangles -1/2 (defects above 0.2 R_body below the rim), green")
+  w("over R_body, the dashed circle the cap's rim; red triangles +1, orange dots")
+  w("+1/2, blue inverted triangles -1/2 (defects above 0.2 R_body below the rim), green")
   w("circles the tube bases with the tube's radius.")
   w("")
 end
@@ -622,7 +664,114 @@ w("scripts/resolution --cells=4000,9000,16000   # with an n = 16000 cell")
 w("```")
 w("")
 
+-- ----------------------------------------------------------------------
+-- the verdicts per cell, for the page and the reproduction page
+
+local function verdicts(n)
+  local H = C[n].held or {}
+  local A = all(H)
+  local V = {}
+  local function add(claim, measured, verdict) V[#V + 1] = {claim, measured, verdict} end
+  -- tubes round the head in every scenario
+  local lo, some, parts = math.huge, false, {}
+  for _, d in ipairs(DEFECTS) do
+    local st = stats(over(H[d], function(M) return M.final_tubes end))
+    if st.n > 0 then
+      lo = math.min(lo, st.mean)
+      some = some or st.mean >= 1
+      parts[#parts + 1] = string.format("%s %.1f", LABEL[d], st.mean)
+    end
+  end
+  add("Several tubes grow round the head, with an aster, a ring or no defect there",
+      #parts > 0 and table.concat(parts, ", ") .. " tubes" or "(no run)",
+      #parts == 0 and "-" or lo >= 2 and "agrees" or some and "partly" or "disagrees")
+  local rc = {}
+  for _, x in ipairs(pooled(A, "radius")) do rc[#rc + 1] = x * radius(base) end
+  local st = stats(rc)
+  add("Tube radius is set by c_perp (radius x c_perp = 1)",
+      st.n > 0 and string.format("%.2f +- %.2f", st.mean, st.sd) or "(no tube)",
+      st.n == 0 and "-" or (st.mean >= 0.8 and st.mean <= 1.5) and "agrees" or
+      (st.mean >= 0.6 and st.mean <= 2) and "partly" or "disagrees")
+  local k, m = sum(A, "local_neutral"), #pooled(A, "half")
+  add("Each tube is charge neutral: two -1/2 near its base balance its +1 tip (screening " ..
+      "radius inside half the spacing)", frac(k, m) .. " tube-samples",
+      m == 0 and "-" or k >= 0.8 * m and "agrees" or k >= 0.5 * m and "partly" or "disagrees")
+  k, m = sum(A, "triplets"), sum(A, "new_tubes")
+  add("A new tube nucleates as a -1/2, +1, -1/2 triplet", frac(k, m) .. " new tubes",
+      m == 0 and "-" or k >= 0.5 * m and "agrees" or k > 0 and "partly" or "disagrees")
+  local P = {}
+  for _, d in ipairs{"aster", "ring"} do for _, M in ipairs(H[d] or {}) do P[#P + 1] = M end end
+  k, m = sum(P, "head_tubes"), sum(P, "probed")
+  add("Claim: no tube forms at the pinned head (aster, ring)",
+      frac(k, m) .. " tube-samples with a base within apex_reach",
+      m == 0 and "-" or k == 0 and "agrees" or k <= 0.05 * m and "partly" or "disagrees")
+  local a, b, c = sum(P, "apex_screened"), sum(P, "apex_plus"), sum(P, "apex_samples")
+  add("Observation (not a claim): the pinned +1 is screened by adjacent -1/2s",
+      string.format("net apex charge 0 or below in %s samples, +1 in %s", frac(a, c), frac(b, c)),
+      "observation")
+  return V
+end
+
+local main_lines = L
+L = {}
+w("## Verdicts per resolution")
+w("")
+do
+  local hh = {"the paper's claim"}
+  for _, n in ipairs(cells) do hh[#hh + 1] = "n = " .. n end
+  hh[#hh + 1] = "holds at"
+  row(hh)
+  local ss = {"---"}
+  for _ = 1, #cells + 1 do ss[#ss + 1] = "---" end
+  row(ss)
+  local per = {}
+  for _, n in ipairs(cells) do per[n] = verdicts(n) end
+  for i, v in ipairs(per[cells[1]]) do
+    local cols, at = {v[1]}, {}
+    for _, n in ipairs(cells) do
+      local x = per[n][i]
+      cols[#cols + 1] = x[2] .. (x[3] ~= "observation" and (" (**" .. x[3] .. "**)") or "")
+      if x[3] == "agrees" then at[#at + 1] = tostring(n) end
+    end
+    cols[#cols + 1] = per[cells[1]][i][3] == "observation" and "-" or
+                      (#at > 0 and ("n = " .. table.concat(at, ", ")) or "none of those run")
+    row(cols)
+  end
+end
+w("")
+w("Criteria: tubes: agrees if every scenario averages >= 2; radius: mean in")
+w("[0.8, 1.5] / c_perp; neutral: >= 80% of the tube-samples; triplet: >= half")
+w("of the new tubes; head: no tube base within apex_reach of the apex.")
+w("")
+local verdict_lines = L
+L = main_lines
+for i, x in ipairs(verdict_lines) do table.insert(L, verdict_at + i - 1, x) end
+
 local f = assert(io.open(opt.doc, "w"))
 f:write(table.concat(L, "\n"), "\n")
 f:close()
+-- the reproduction page's section on the resolution (non-quick runs):
+-- the verdicts, between markers that scripts/reproduce keeps
+if not quick and opt.reproduction then
+  local B = {"<!-- resolution -->", "## At a finer mesh, with the trunk's directors held", "",
+             "Written by `scripts/resolution` (" .. os.date("!%Y-%m-%d") .. "; the runs and the " ..
+             "measures in [resolution.md](resolution.md)). The runs above predate held trunk " ..
+             "directors (they ran as `trunk_directors=free` does now); these run at the " ..
+             "defaults, held, at n = " .. opt.cells:gsub(",", ", ") .. ".", ""}
+  for _, x in ipairs(verdict_lines) do
+    if not x:match("^## ") then B[#B + 1] = x end
+  end
+  B[#B + 1] = "<!-- /resolution -->"
+  local fr = io.open(opt.reproduction, "r")
+  local text = fr and fr:read("a") or ""
+  if fr then fr:close() end
+  local block = table.concat(B, "\n")
+  local s0, e0 = text:find("<!%-%- resolution %-%->.-<!%-%- /resolution %-%->")
+  if s0 then text = text:sub(1, s0 - 1) .. block .. text:sub(e0 + 1)
+  else text = text:gsub("\n*$", "\n\n") .. block .. "\n" end
+  local fw = assert(io.open(opt.reproduction .. ".tmp", "w"))
+  assert(fw:write(text))
+  assert(fw:close())
+  assert(os.rename(opt.reproduction .. ".tmp", opt.reproduction))
+end
 print("resolution: wrote " .. opt.doc .. (figure and (" and " .. opt.figures .. "/" .. figure) or ""))
