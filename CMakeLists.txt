@@ -1,5 +1,11 @@
 cmake_minimum_required(VERSION 3.18)
-project(tentacle VERSION 0.1.0 LANGUAGES C)
+# the version is the public header's (TT_VERSION_MAJOR, _MINOR, _PATCH)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/kernel/include/tentacle/tentacle.h tt_version_lines
+     REGEX "^#define TT_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*TT_VERSION_${part} ([0-9]+).*" "\\1" tt_version_${part} "${tt_version_lines}")
+endforeach()
+project(tentacle VERSION ${tt_version_MAJOR}.${tt_version_MINOR}.${tt_version_PATCH} LANGUAGES C)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -58,8 +64,10 @@ add_subdirectory(tests)
 # P/lib/pkgconfig/tentacle.pc       for pkg-config (relocatable: ${pcfiledir})
 # P/lib/lua/5.4/tentacle.so         the Lua C module (require "tentacle")
 # P/share/lua/5.4/tentacle/*.lua    the Lua modules (require "tentacle.run", ...)
+# P/share/lua/5.4/tentacle/writers/  the run's writers (require "tentacle.writers.frames")
 # P/share/tentacle/protocols/*.lua  the protocols (tentacle run aster)
-# P/share/doc/tentacle/             docs/
+# P/share/tentacle/tentacle-paraview.py  a run in ParaView (pvpython)
+# P/share/doc/tentacle/             README.md and docs/ (its links hold)
 # The host finds the Lua modules and protocols relative to its own place
 # (P/bin/..), so the prefix can move after installing.
 set(TT_INSTALL_LUA_CMOD lib/lua/5.4)
@@ -74,8 +82,19 @@ install(TARGETS tt_kernel ARCHIVE DESTINATION lib)
 install(FILES ${TT_INSTALL_HEADERS} DESTINATION include/tentacle)
 install(TARGETS tentacle_module LIBRARY DESTINATION ${TT_INSTALL_LUA_CMOD})
 install(FILES ${TT_LUA_MODULES} DESTINATION ${TT_INSTALL_LUA_LMOD})
+install(FILES ${TT_LUA_WRITERS} DESTINATION ${TT_INSTALL_LUA_LMOD}/writers)
 install(FILES ${TT_PROTOCOLS} DESTINATION share/tentacle/protocols)
-install(DIRECTORY docs/ DESTINATION share/doc/tentacle FILES_MATCHING PATTERN "*.md"
+install(FILES bindings/paraview/tentacle-paraview.py DESTINATION share/tentacle)
+# the documentation staged in the build tree as installed, so that the
+# built program's --help names pages that exist
+file(GLOB_RECURSE TT_DOCS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/docs
+     ${PROJECT_SOURCE_DIR}/docs/*.md ${PROJECT_SOURCE_DIR}/docs/*.png)
+configure_file(README.md ${TT_STAGE}/share/doc/tentacle/README.md COPYONLY)
+foreach(f ${TT_DOCS})
+  configure_file(docs/${f} ${TT_STAGE}/share/doc/tentacle/docs/${f} COPYONLY)
+endforeach()
+install(FILES README.md DESTINATION share/doc/tentacle)
+install(DIRECTORY docs/ DESTINATION share/doc/tentacle/docs FILES_MATCHING PATTERN "*.md"
         PATTERN "*.png")
 
 # tentacle.pc: the static kernel needs its dependencies on the link line,

@@ -2,7 +2,8 @@
 ** state.h: the simulation state. A tt_sim owns a mesh, its geometry
 ** caches, the hashed cell list, the random generator, the per-vertex
 ** parameters, the directors (only when a nematic term is on), the energy
-** caches with their running totals, and the move settings and counters.
+** caches with their running totals, the move settings and counters, and
+** the activity if it has one.
 ** This header is the bottom layer the energy (energy.h) and the moves
 ** (moves.h) build on; the life cycle and the setters, which need both,
 ** are one layer up in sim.h. state.c keeps what the state knows of itself
@@ -55,6 +56,8 @@ struct tt_sim {
   double eps_ll;         /* Lebwohl-Lasher coupling */
   double kv, v0, dp;     /* volume modulus, target volume, pressure */
   double beta;           /* 1 / temperature (k_B T = 1 / beta) */
+  tt_activity *act;      /* the switching (activity.h), owned, or NULL */
+  char errmsg[160];      /* why the last refused call refused (tt_sim_errmsg) */
 
   /* energy caches and running totals */
   double *eb;           /* nv: bending energy of each vertex */
@@ -86,6 +89,12 @@ struct tt_sim {
 
 /* rebuild the list of movable vertices if pins changed (sweeps do it) */
 void tt_sim_update_movable(tt_sim *s);
+/* write the message of a refusal (printf format) into s->errmsg; st */
+int tt_sim_refuse(tt_sim *s, int st, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
 
 /* declared in the public header: tt_sim_energy, tt_sim_volume */
 

@@ -33,9 +33,10 @@ target_link_libraries(tt_bench PRIVATE tt_kernel_internal)
 
 # Frames, checkpoints and pictures (test_io.c) write into the build tree;
 # the VTK read-back of the frames runs when /usr/bin/python3 has vtk
-# (Debian python3-vtk9), after io_vtk_frames has written them.
+# (Debian python3-paraview or python3-vtk9), after io_vtk_frames has written them.
 target_sources(tt_tests PRIVATE test_io.c)
-target_compile_definitions(tt_tests PRIVATE TT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(tt_tests PRIVATE TT_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+                           TT_PROJECT_VERSION="${PROJECT_VERSION}")
 # Frames grown by the protocols, kept as checkpoints (tests/data/README.md).
 target_compile_definitions(tt_tests PRIVATE TT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 execute_process(COMMAND /usr/bin/python3 -c "import vtk"
@@ -194,3 +195,14 @@ if(TT_CLANG_FORMAT)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(c_format PROPERTIES LABELS repo)
 endif()
+
+# The ParaView script on a small run, offscreen (pvpython under xvfb-run,
+# which Debian's ParaView needs): skipped with a message when either is
+# missing (Debian packages paraview, python3-paraview, xvfb).
+find_program(TT_PVPYTHON NAMES pvpython)
+find_program(TT_XVFB_RUN NAMES xvfb-run)
+add_test(NAME paraview_script
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh $<TARGET_FILE:tentacle>
+                 ${TT_STAGE}/share/tentacle/tentacle-paraview.py ${CMAKE_CURRENT_BINARY_DIR}/paraview-tmp
+                 "${TT_PVPYTHON}" "${TT_XVFB_RUN}")
+set_tests_properties(paraview_script PROPERTIES LABELS lua SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -13,8 +13,9 @@ run driver tentacle.run (require "tentacle.hydra").
       the zone selections (cap, body, head, zone) and the geometry
       (sim:info())
   hydra.run(sim, P, Z [, opts]) -> result: tentacle.run's run.run (the
-      default stages: equilibrate, then grow) with, under zones=geometry,
-      the re-zoning every rezone_every sweeps ahead of opts.hooks
+      default stages: equilibrate, then grow) with the observe writer
+      ahead of the standard ones and, under zones=geometry, the
+      re-zoning every rezone_every sweeps ahead of opts.hooks
 
 Body plan: a short cylinder (tag cylinder) capped by a hemisphere (cap,
 with the apex on top) and a nearly flat foot (foot). The body (cylinder
@@ -47,6 +48,7 @@ i.e. kpar x 2, kperp x 2, eps_ll x 1.5 here (20, 30, 6 -> 40, 60, 9).
 local tentacle = require "tentacle"
 local observe = require "tentacle.observe"
 local run = require "tentacle.run"
+local LIM = tentacle.limits  -- the kernel's bounds, for checks before a call
 
 local hydra = {}
 
@@ -60,8 +62,9 @@ hydra.LABEL = {cap = 2, body = 3, head = 5}
 local function shared()
   return {
     {"n", "integer", 4000, "vertices", "approximate vertex count of the body plan",
-     min = 200, max = 1000000},
-    {"length_ratio", "number", 1.5, "1", "cylinder length over radius", min = 0.25, max = 10},
+     min = LIM.hydra_n_min, max = LIM.hydra_n_max},
+    {"length_ratio", "number", 1.5, "1", "cylinder length over radius",
+     min = LIM.hydra_ratio_min, max = LIM.hydra_ratio_max},
     {"sweeps", "integer", 20000, "sweeps", "production sweeps (activity on)", min = 0},
     {"equilibrate", "integer", 1000, "sweeps", "sweeps before the activity starts", min = 0},
     {"sample_every", "integer", 100, "sweeps", "sampling interval of series.csv", min = 1},
@@ -93,7 +96,8 @@ local function shared()
      choices = {"held", "free"}},
     {"flips", "boolean", true, "", "link flips on (membrane fluidity)"},
     {"temperature", "number", 1, "kT", "temperature (beta = 1/T)", above = 0},
-    {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0, max = 1},
+    {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0,
+     max = LIM.sigma_max},
     {"sigma_phi", "number", 0.5, "rad", "half width of a director rotation", above = 0, max = PI},
     {"threads", "integer", 1, "", "1: serial sweeps; 2: each sweep in two halves on two threads",
      min = 1, max = 2},
@@ -264,15 +268,23 @@ local function rezone(sim, Z)
 end
 
 --[[ hydra.run(sim, P, Z [, opts]) -> result: run.run (tentacle.run) with
-zones=geometry's re-zoning every P.rezone_every sweeps, ahead of
-opts.hooks ]]
+the observe writer (tentacle.writers.observe: the body frame and apex of
+Z) ahead of run.standard_writers(P) and zones=geometry's re-zoning every
+P.rezone_every sweeps ahead of opts.hooks; opts as for run.run (params
+and writers are set here unless given) ]]
 function hydra.run(sim, P, Z, opts)
-  if P.zones ~= "geometry" then return run.run(sim, P, Z, opts) end
   local o = {}
   for k, v in pairs(opts or {}) do o[k] = v end
-  o.hooks = {{every = P.rezone_every, fn = function(s) rezone(s, Z) end}}
-  for _, h in ipairs(opts and opts.hooks or {}) do o.hooks[#o.hooks + 1] = h end
-  return run.run(sim, P, Z, o)
+  o.params = o.params or P
+  if not o.writers then
+    o.writers = run.standard_writers(P)
+    table.insert(o.writers, 1, require("tentacle.writers.observe")(P, Z))
+  end
+  if P.zones == "geometry" then
+    o.hooks = {{every = P.rezone_every, fn = function(s) rezone(s, Z) end}}
+    for _, h in ipairs(opts and opts.hooks or {}) do o.hooks[#o.hooks + 1] = h end
+  end
+  return run.run(sim, o)
 end
 
 return hydra
