@@ -74,7 +74,7 @@ describe("first use", function()
                               "that name (did you mean 'aster'?); the installed protocols (", 1,
                               true), out)
     assert.is_truthy(out:find("): aster, calibrate, nematic_shell, nodefect, noflip, " ..
-                              "overexpress, ring, spectrum, vesicle\n", 1, true), out)
+                              "overexpress, resolution, ring, spectrum, vesicle\n", 1, true), out)
     rc, out = tspec.sh(H .. " params xyzzy")
     assert.are.equal(1, rc, out)
     assert.is_truthy(out:find("no installed protocol of that name; the installed", 1, true),
