@@ -110,6 +110,10 @@ int tt_sim_set_threads(tt_sim *s, int threads) {
 
 int tt_sim_threads(const tt_sim *s) { return s->split ? 2 : 1; }
 
+/* the split sweep's side-1 generator is set from s->rng at each sweep
+** (split_sweep in moves.c): no other state to reseed */
+void tt_sim_reseed(tt_sim *s, unsigned long seed) { gsl_rng_set(s->rng, seed); }
+
 /* a random unit vector in the tangent plane of v */
 static void random_tangent(tt_sim *s, int v, double d[3]) {
   const double *n = s->g.vn + TT_VN * v;

@@ -82,6 +82,33 @@ int test_split_invariants(void) {
   return 0;
 }
 
+/* tt_sim_reseed: the generator continues as a fresh one of that seed;
+** split sweeps after the same reseed repeat bit for bit, after another
+** seed they differ */
+int test_split_reseed(void) {
+  tt_sim *s[3];
+  for (int i = 0; i < 3; i++) {
+    ASSERT_OK(fx_sphere(8, 21, TT_TERM_ANISO | TT_TERM_LL, paper, &s[i]));
+    ASSERT_OK(tt_sim_set_threads(s[i], 2));
+    tt_sweeps(s[i], 20, NULL);
+    tt_sim_reseed(s[i], i < 2 ? 5 : 6);
+  }
+  gsl_rng *r = gsl_rng_alloc(gsl_rng_taus2);
+  ASSERT(r != NULL);
+  gsl_rng_set(r, 6);
+  for (int k = 0; k < 4; k++) ASSERT(gsl_rng_get(s[2]->rng) == gsl_rng_get(r));
+  gsl_rng_free(r);
+  for (int i = 0; i < 3; i++) tt_sweeps(s[i], 20, NULL);
+  fx_snap snap;
+  ASSERT_OK(fx_snapshot(s[0], &snap));
+  ASSERT(fx_snap_diff(s[1], &snap) == -1);
+  ASSERT(fx_snap_diff(s[2], &snap) != -1);
+  fx_snap_free(&snap);
+  ASSERT(fx_energy_drift(s[0]) < 1e-9);
+  for (int i = 0; i < 3; i++) tt_sim_free(s[i]);
+  return 0;
+}
+
 /* the same seed gives the same trajectory bit for bit (whatever the
 ** threads' timing); a serial run from the same start differs; switching
 ** back to one thread and on again works, 3 threads are refused, and

@@ -603,6 +603,20 @@ static int sim_reset_counters(lua_State *L) {
   return 0;
 }
 
+/*
+** sim:reseed(seed): seed the random generator afresh (an integer in [0,
+** 2^32 - 1]); the state stays, the random numbers from here on are
+** seed's (a run branched from another's checkpoint)
+*/
+static int sim_reseed(lua_State *L) {
+  ltt_sim *u = check_sim(L, 1);
+  lua_Integer seed = luaL_checkinteger(L, 2);
+  luaL_argcheck(L, seed >= 0 && seed <= (lua_Integer)SEED_MAX, 2,
+                "seed must be in [0, 4294967295]");
+  tt_sim_reseed(u->s, (unsigned long)seed);
+  return 0;
+}
+
 static void push_flat(lua_State *L, const double *x, int n) {
   lua_createtable(L, n, 0);
   for (int i = 0; i < n; i++) {
@@ -763,6 +777,7 @@ const luaL_Reg ltt_sim_methods[] = {{"close", sim_close},
                                     {"sweeps", sim_sweeps},
                                     {"acceptance", sim_acceptance},
                                     {"reset_counters", sim_reset_counters},
+                                    {"reseed", sim_reseed},
                                     {"positions", sim_positions},
                                     {"directors", sim_directors},
                                     {"normals", sim_normals},

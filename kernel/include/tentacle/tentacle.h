@@ -214,6 +214,12 @@ int tt_sim_set_weights(tt_sim *s, const double w[TT_NMOVE]);
 ** cell list cannot be made. */
 int tt_sim_set_threads(tt_sim *s, int threads);
 int tt_sim_threads(const tt_sim *s);
+/* Seed the generator afresh, as tt_sim_new seeds a new sim: the state
+** stays, the random numbers from here on are those of seed (a run
+** branched from another's checkpoint with a seed of its own). The split
+** sweeps' second generator is drawn from this one each sweep, so it
+** follows. */
+void tt_sim_reseed(tt_sim *s, unsigned long seed);
 
 /* Per-vertex parameters. tt_sim_param: the value of parameter p
 ** (TT_PARAM_*) at v, NaN for an anisotropic one without TT_TERM_ANISO;
