@@ -30,7 +30,8 @@ local tentacle = require "tentacle"
 local P = tentacle.params{
   protocol = "nematic_shell",
   about = "a nematic on a rigid sphere annealed to its four +1/2 defects",
-  {"nu", "integer", 8, "1", "icosphere frequency (N = 10 nu^2 + 2)", min = 2, max = 100},
+  {"nu", "integer", 8, "1", "icosphere frequency (N = 10 nu^2 + 2)", min = 2, max = 100,
+   inherit = true},
   {"sweeps", "integer", 5000, "sweeps", "annealing sweeps (rotations only)", min = 1},
   {"steps", "integer", 20, "1", "stages of the beta ramp", min = 1},
   {"beta_start", "number", 0.5, "1/kT", "inverse temperature of the first stage", above = 0},

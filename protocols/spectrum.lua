@@ -28,7 +28,8 @@ local stats = require "tentacle.stats"
 local decl = {
   protocol = "spectrum",
   about = "shape fluctuation spectrum of a quasi-spherical vesicle (Helfrich, volume term)",
-  {"nu", "integer", 16, "1", "icosphere frequency (N = 10 nu^2 + 2)", min = 2, max = 100},
+  {"nu", "integer", 16, "1", "icosphere frequency (N = 10 nu^2 + 2)", min = 2, max = 100,
+   inherit = true},
   {"kappa", "number", 10, "kT", "bending rigidity", above = 0},
   {"kv", "number", 1000, "kT", "volume term K_V (V0 = the icosphere's volume)", above = 0},
   {"equilibrate", "integer", 50000, "sweeps", "sweeps before the measurement", min = 0},

@@ -14,7 +14,8 @@ local run = require "tentacle.run"
 local decl = {
   protocol = "vesicle",
   about = "a plain Helfrich sphere (isotropic bending only)",
-  {"nu", "integer", 8, "1", "icosphere frequency (N = 10 nu^2 + 2)", min = 1, max = 100},
+  {"nu", "integer", 8, "1", "icosphere frequency (N = 10 nu^2 + 2)", min = 1, max = 100,
+   inherit = true},
   {"kappa", "number", 10, "kT", "bending rigidity", min = 0},
   {"sweeps", "integer", 2000, "sweeps", "sweeps to run", min = 0},
   {"sample_every", "integer", 50, "sweeps", "sampling interval", min = 1},

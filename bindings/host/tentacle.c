@@ -40,6 +40,8 @@ static void usage(FILE *f) {
       f,
       "usage: %s run PROTOCOL.lua [name=value ...]   run a protocol\n"
       "       %s run PROTOCOL.lua resume=DIR             continue a run from DIR/checkpoint.tt\n"
+      "       %s run PROTOCOL.lua from=DIR/checkpoint.tt out=NEW [name=value ...]\n"
+      "                                             branch: a new run from DIR's state\n"
       "       %s params PROTOCOL.lua                 list its parameters\n"
       "       %s check PROTOCOL.lua [name=value ...] check the values, run nothing\n"
       "       %s sweep PROTOCOL.lua name=v1,v2 name=a:b:step seeds=1-5 out=DIR\n"
@@ -62,7 +64,7 @@ static void usage(FILE *f) {
       "  min= max= (colour range; each end not given is the data's)\n"
       "sweep: see docs/sweep.md\n",
       progname, progname, progname, progname, progname, progname, progname, progname, progname,
-      host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
+      progname, host_prefix() ? (*host_prefix() ? host_prefix() : "/") : "unknown");
 }
 
 /* tentacle render FRAME.vtu OUT.png [name=value ...]: 0 ok, 1 failed,

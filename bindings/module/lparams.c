@@ -266,7 +266,7 @@ void ltt_params_open(lua_State *L) {
   lua_setfield(L, mod, "write_json");
   lua_getfield(L, j, "read_json");
   lua_setfield(L, mod, "read_json");
-  /* lparams.lua(C, J): params, record, run_info */
+  /* lparams.lua(C, J): params, record, run_info, record_parent */
   lua_createtable(L, 0, 8);
   static const luaL_Reg prim[] = {{"host", p_host},
                                   {"mkdir", p_mkdir},
@@ -282,7 +282,7 @@ void ltt_params_open(lua_State *L) {
   lua_setfield(L, -2, "version");
   lua_pushvalue(L, j);
   load_chunk(L, tt_lparams_lua, tt_lparams_lua_size, "=lparams.lua", 2);
-  static const char *const names[] = {"params", "record", "run_info", NULL};
+  static const char *const names[] = {"params", "record", "run_info", "record_parent", NULL};
   for (int i = 0; names[i]; i++) {
     lua_getfield(L, -1, names[i]);
     lua_setfield(L, mod, names[i]);

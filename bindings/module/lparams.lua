@@ -91,8 +91,9 @@ local function check_range(d, v, name, ctx)
 end
 
 -- declaration entry e (number i) as {name, type, default, unit, doc,
--- min, max, above, choices, runtime}
-local NAMED = {min = true, max = true, above = true, choices = true, runtime = true}
+-- min, max, above, choices, runtime, inherit}
+local NAMED = {min = true, max = true, above = true, choices = true, runtime = true,
+               inherit = true}
 local function parse_decl(e, i)
   if type(e) ~= "table" then
     raise("params: entry %d must be a table {name, type, default, unit, description}", i)
@@ -100,7 +101,8 @@ local function parse_decl(e, i)
   for k in next, e do
     if not (math.type(k) == "integer" and k >= 1 and k <= 5) and
        not (type(k) == "string" and NAMED[k]) then
-      raise("params: entry %d: unknown field '%s' (fields: 1-5, min, max, above, choices, runtime)",
+      raise("params: entry %d: unknown field '%s' (fields: 1-5, min, max, above, choices, " ..
+            "runtime, inherit)",
             i, type(k) == "string" and k or type(k))
     end
   end
@@ -139,6 +141,11 @@ local function parse_decl(e, i)
     raise("params: '%s': 'runtime' must be a boolean", name)
   end
   d.runtime = runtime
+  local inherit = rawget(e, "inherit")
+  if inherit ~= nil and type(inherit) ~= "boolean" then
+    raise("params: '%s': 'inherit' must be a boolean", name)
+  end
+  d.inherit = inherit
   d.default = check_range(d, d.default, name, "params: default of ")
   return d
 end
@@ -217,6 +224,37 @@ local function names(decls, pick)
   return concat(t, ", ")
 end
 
+-- the values of dir's params.json (a run of protocol) into values: every
+-- declared parameter but out and the runtime ones; the record read.
+-- Errors start with ctx ("cannot resume from 'DIR'").
+local function load_run(dir, protocol, decls, values, ctx)
+  local old, why = J.read_json(dir .. "/params.json")
+  if old == nil then raise("%s: %s", ctx, why) end
+  if type(old) ~= "table" or old.protocol ~= protocol then
+    local p = type(old) == "table" and old.protocol
+    raise("%s: its params.json is of protocol '%s', not '%s'", ctx,
+          (type(p) == "string" or type(p) == "number") and tostring(p) or "?", protocol)
+  end
+  if type(old.params) ~= "table" then raise("%s: its params.json has no 'params'", ctx) end
+  for _, d in ipairs(decls) do
+    if d.name ~= "out" and not d.runtime then
+      local entry = old.params[d.name]
+      if type(entry) ~= "table" then
+        raise("%s: its params.json has no parameter '%s'", ctx, d.name)
+      end
+      local v = entry.value
+      if d.type == "integer" and math.type(v) == "float" and v >= -2^63 and v < 2^63 then
+        v = v >= 0 and math.floor(v) or math.ceil(v)
+      end
+      if not type_ok(v, d.type) then
+        raise("%s: parameter '%s' recorded as %s, not a %s", ctx, d.name, type(v), d.type)
+      end
+      values[d.name] = check_range(d, v, d.name, ctx .. ": its params.json: ")
+    end
+  end
+  return old
+end
+
 --[[ tentacle.params (docs/lua-api.md): the body, raising plain messages ]]
 local function params_body(spec)
   if type(spec) ~= "table" then
@@ -268,8 +306,13 @@ local function params_body(spec)
   local values = {}
   for _, d in ipairs(decls) do values[d.name] = d.default end
   local args = get_args()
-  local resume, overwrite, more
+  local resume, overwrite, more, from
   for _, a in ipairs(args) do
+    if a:sub(1, 5) == "from=" then
+      if from then raise("argument 'from' given twice") end
+      from = a:sub(6)
+      if from == "" then raise("argument 'from=DIR/checkpoint.tt': no checkpoint given") end
+    end
     if a:sub(1, 5) == "more=" then
       if more then raise("argument 'more' given twice") end
       more = parse_value(a:sub(6), "integer")
@@ -297,38 +340,31 @@ local function params_body(spec)
     raise("more=K extends a run: give it with resume=DIR (more=K continues DIR's last stage " ..
           "for K more sweeps)")
   end
+  if from and (resume or more) then
+    raise("from=CHECKPOINT starts a new run: it cannot be combined with %s",
+          resume and "resume=DIR" or "more=K")
+  end
   local old  -- the resumed run's params.json
   if resume then
-    local why
-    old, why = J.read_json(resume .. "/params.json")
-    if old == nil then raise("cannot resume from '%s': %s", resume, why) end
-    if type(old) ~= "table" or old.protocol ~= protocol then
-      local p = type(old) == "table" and old.protocol
-      raise("cannot resume from '%s': its params.json is of protocol '%s', not '%s'", resume,
-            (type(p) == "string" or type(p) == "number") and tostring(p) or "?", protocol)
-    end
-    if type(old.params) ~= "table" then
-      raise("cannot resume from '%s': its params.json has no 'params'", resume)
-    end
-    for _, d in ipairs(decls) do
-      if d.name ~= "out" and not d.runtime then
-        local entry = old.params[d.name]
-        if type(entry) ~= "table" then
-          raise("cannot resume from '%s': its params.json has no parameter '%s'", resume, d.name)
-        end
-        local v = entry.value
-        if d.type == "integer" and math.type(v) == "float" and v >= -2^63 and v < 2^63 then
-          v = v >= 0 and math.floor(v) or math.ceil(v)
-        end
-        if not type_ok(v, d.type) then
-          raise("cannot resume from '%s': parameter '%s' recorded as %s, not a %s", resume, d.name,
-                type(v), d.type)
-        end
-        values[d.name] = check_range(d, v, d.name,
-                                     format("cannot resume from '%s': its params.json: ", resume))
-      end
-    end
+    old = load_run(resume, protocol, decls, values, format("cannot resume from '%s'", resume))
     values.out = resume
+  end
+  -- a branch: the parent's values (and seed + 1) unless given
+  local parent, parent_values
+  if from then
+    local ctx = format("cannot branch from '%s'", from)
+    local f, why = io.open(from, "rb")
+    if not f then raise("%s: %s", ctx, why) end
+    f:close()
+    local dir = from:match("^(.*)/[^/]*$") or "."
+    if dir == "" then dir = "/" end
+    parent_values = {}
+    local rec = load_run(dir, protocol, decls, parent_values, ctx)
+    for k, v in pairs(parent_values) do values[k] = v end
+    if byname.seed and byname.seed.type == "integer" and math.type(values.seed) == "integer" then
+      values.seed = (values.seed + 1) % 4294967296
+    end
+    parent = {dir = dir, checkpoint = from, seed = parent_values.seed, started = rec.started}
   end
   -- the sweeps the resumed run's extensions added (params.json extended)
   local extended, total_more = {}, 0
@@ -342,12 +378,13 @@ local function params_body(spec)
   for _, a in ipairs(args) do
     local eq = a:find("=", 1, true)
     if not eq or eq == 1 then raise("argument '%s': expected name=value", a) end
-    if a:sub(1, 7) ~= "resume=" and a:sub(1, 10) ~= "overwrite=" and a:sub(1, 5) ~= "more=" then
+    if a:sub(1, 7) ~= "resume=" and a:sub(1, 10) ~= "overwrite=" and a:sub(1, 5) ~= "more=" and
+       a:sub(1, 5) ~= "from=" then
       local name, text = a:sub(1, eq - 1), a:sub(eq + 1)
       local d = byname[name]
       if not d then
-        raise("unknown parameter '%s' (known: %s; and resume=DIR, more=K, overwrite=1)", name,
-              names(decls))
+        raise("unknown parameter '%s' (known: %s; and resume=DIR, more=K, from=CHECKPOINT, " ..
+              "overwrite=1)", name, names(decls))
       end
       if resume and name == "sweeps" and d.type == "integer" then
         -- sweeps= on a resume: the run's schedule made longer (an extension)
@@ -370,6 +407,11 @@ local function params_body(spec)
         local v = parse_value(text, d.type)
         if v == nil then raise("parameter '%s': %s expected, got '%s'", name, d.type, text) end
         values[name] = check_range(d, v, name, "")
+        if from and d.inherit and values[name] ~= parent_values[name] then
+          raise("parameter '%s' cannot change in a branch (from=%s): it defines the mesh or " ..
+                "the state the branch takes from the checkpoint (%s there); start a new run " ..
+                "instead", name, from, tostring(parent_values[name]))
+        end
       end
       given[name] = true
     end
@@ -384,6 +426,9 @@ local function params_body(spec)
 
   -- the out directory and the record
   local out = values.out
+  if parent and (out == parent.dir or out:gsub("/+$", "") == parent.dir:gsub("/+$", "")) then
+    raise("a branch (from=%s) needs an out= of its own, not the parent's directory", from)
+  end
   local ok, why = C.mkdir(out)
   if not ok then raise("cannot create output directory '%s': %s", out, why) end
   C.lock(out)
@@ -411,10 +456,12 @@ local function params_body(spec)
     local resumed = type(old.resumed) == "table" and old.resumed or {}
     resumed[rawlen(resumed) + 1] = {at = when, args = args}
     r.resumed, r.resume = resumed, resume
+    parent = type(old.parent) == "table" and old.parent or nil  -- a branch resumed
     if #extended > 0 then r.extended = extended end
   else
     r.args, r.started = args, when
   end
+  r.parent = parent
   r.params = {}
   for _, d in ipairs(decls) do
     r.params[d.name] = {value = values[d.name], type = d.type, unit = d.unit, default = d.default,
@@ -424,6 +471,21 @@ local function params_body(spec)
   identity_t, record_t, more_t = id, r, total_more
   write_record()
   return values
+end
+
+--[[ tentacle.record_parent{name = value}: add to params.json's parent
+(a branch's: the run driver records the parent's sweep and identity
+once it has read the checkpoint) and rewrite it ]]
+local function record_parent(t)
+  if type(t) ~= "table" then
+    error(format("bad argument #1 to 'tentacle.record_parent' (table expected, got %s)",
+                 t == nil and "no value" or type(t)), 2)
+  end
+  if not (record_t and record_t.parent) then
+    error("record_parent: the run is not a branch (from=CHECKPOINT)", 2)
+  end
+  for k, v in pairs(t) do record_t.parent[k] = v end
+  write_record()
 end
 
 --[[
@@ -466,9 +528,10 @@ local function record(t)
 end
 
 --[[ tentacle.run_info() -> {protocol, file, version, seed, out, started,
-resume, identity, more, host} of the run declared by tentacle.params, or
-nil before it; more: the sweeps the run's extensions (resume=DIR more=K,
-params.json's extended) add to its last stage ]]
+resume, from, identity, more, host} of the run declared by
+tentacle.params, or nil before it; more: the sweeps the run's extensions
+(resume=DIR more=K, params.json's extended) add to its last stage; from:
+a branch's parent checkpoint (from=CHECKPOINT) ]]
 local function run_info()
   if not record_t then return nil end
   local info = {}
@@ -478,9 +541,10 @@ local function run_info()
   info.identity = {}
   for k, v in pairs(identity_t) do info.identity[k] = v end
   info.more = more_t
+  info.from = not record_t.resume and record_t.parent and record_t.parent.checkpoint or nil
   local host = C.host()
   info.host = host ~= nil and host.mode ~= nil
   return info
 end
 
-return {params = params, record = record, run_info = run_info}
+return {params = params, record = record, run_info = run_info, record_parent = record_parent}

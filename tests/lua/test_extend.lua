@@ -12,19 +12,7 @@ describe("extend", function()
   local tmp = E.tmp .. "/extend"
   os.execute("rm -rf " .. tspec.quote(tmp) .. " && mkdir -p " .. tspec.quote(tmp))
 
-  -- the state sections of a checkpoint (everything but the host's blob)
-  local function state(path)
-    local d = assert(tspec.read(path), path)
-    local nsect = string.unpack("=I4", d, 17)
-    local p, parts = 41, {}
-    for _ = 1, nsect do
-      local tag, es, n = string.unpack("=c4I4I8", d, p)
-      local bytes = es * n
-      if tag ~= "XTRA" then parts[#parts + 1] = d:sub(p, p + 15 + bytes) end
-      p = p + 16 + bytes + (8 - bytes % 8) % 8
-    end
-    return table.concat(parts)
-  end
+  local state = E.checkpoint_state  -- the state sections of a checkpoint
   local function ls(dir)
     local p = io.popen("ls " .. tspec.quote(dir))
     local t = p:read("a")

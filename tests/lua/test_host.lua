@@ -51,7 +51,7 @@ describe("host", function()
     end
     bad("foo=1",
       "unknown parameter 'foo' (known: nu, kappa, sweeps, sample_every, temperature, frame_every,",
-      "seed, out, quiet; and resume=DIR, more=K, overwrite=1)")
+      "seed, out, quiet; and resume=DIR, more=K, from=CHECKPOINT, overwrite=1)")
     -- a parameter mistake is one line (issue 16: no traceback)
     rc, out = tspec.sh(H .. " run " .. proto .. "vesicle.lua out=" .. tmp .. "/bad kapa=3")
     assert.are.equal(1, rc, "typo status")

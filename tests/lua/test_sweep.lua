@@ -38,20 +38,7 @@ describe("sweep", function()
       return {header = header, rows = rows}
     end
 
-    -- the state sections of a checkpoint (everything but the host's blob)
-    local function state(path)
-      local d = tspec.read(path)
-      assert.is_truthy(d and #d > 40, path .. " exists")
-      local nsect = string.unpack("=I4", d, 17)
-      local p, parts = 41, {}
-      for _ = 1, nsect do
-        local tag, es, n = string.unpack("=c4I4I8", d, p)
-        local bytes = es * n
-        if tag ~= "XTRA" then parts[#parts + 1] = d:sub(p, p + 15 + bytes) end
-        p = p + 16 + bytes + (8 - bytes % 8) % 8
-      end
-      return table.concat(parts)
-    end
+    local state = E.checkpoint_state  -- the state sections of a checkpoint
 
     -- 1. grid expansion (dry run: nothing written)
     local rc, out = sweep("'" .. E.src .. "/protocols/calibrate.lua' fraction=0.1:0.9:0.1 " ..

@@ -61,8 +61,9 @@ hydra.LABEL = {cap = 2, body = 3, head = 5}
 local function shared()
   return {
     {"n", "integer", 4000, "vertices", "approximate vertex count of the body plan",
-     min = 200, max = 1000000},
-    {"length_ratio", "number", 1.5, "1", "cylinder length over radius", min = 0.25, max = 10},
+     min = 200, max = 1000000, inherit = true},
+    {"length_ratio", "number", 1.5, "1", "cylinder length over radius", min = 0.25, max = 10,
+     inherit = true},
     {"sweeps", "integer", 20000, "sweeps", "production sweeps (activity on)", min = 0},
     {"equilibrate", "integer", 1000, "sweeps", "sweeps before the activity starts", min = 0},
     {"sample_every", "integer", 100, "sweeps", "sampling interval of series.csv", min = 1},
@@ -82,16 +83,16 @@ local function shared()
      min = 0, max = 1},
     {"local", "boolean", true, "", "include the neighbour factor n+/n (false: mean field)"},
     {"defect", "string", "aster", "", "pattern pinned at the head",
-     choices = {"aster", "ring", "none"}},
+     choices = {"aster", "ring", "none"}, inherit = true},
     {"zones", "string", "label", "", "zones travel with vertices (label) or follow z (geometry)",
-     choices = {"label", "geometry"}},
+     choices = {"label", "geometry"}, inherit = true},
     {"rezone_every", "integer", 100, "sweeps", "interval of re-applying the geometric zones",
      min = 1},
     {"cap_directors", "string", "random", "", "initial cap directors",
-     choices = {"random", "axial"}},
+     choices = {"random", "axial"}, inherit = true},
     {"trunk_directors", "string", "held", "",
      "body directors held (cylinder along the axis, foot aster) or free after the start",
-     choices = {"held", "free"}},
+     choices = {"held", "free"}, inherit = true},
     {"flips", "boolean", true, "", "link flips on (membrane fluidity)"},
     {"temperature", "number", 1, "kT", "temperature (beta = 1/T)", above = 0},
     {"sigma", "number", 0.1, "a0", "half width of a vertex shift", above = 0, max = 1},
@@ -279,6 +280,12 @@ function hydra.run(sim, P, Z, opts)
   end
   if P.zones == "geometry" then
     o.hooks = {{every = P.rezone_every, fn = function(s) rezone(s, Z) end}}
+    -- a branch: the zones of the parent's shape, at once
+    local on_branch = o.on_branch
+    o.on_branch = function(s)
+      rezone(s, Z)
+      if on_branch then on_branch(s) end
+    end
     for _, h in ipairs(opts and opts.hooks or {}) do o.hooks[#o.hooks + 1] = h end
   end
   return run.run(sim, o)

@@ -243,6 +243,77 @@ local function check_identity(pos, id, path)
   end
 end
 
+-- the parameters the protocol set on sim: its settings, terms, per-vertex
+-- values (c_perp, and the activity's c_perp_on) and the activity's
+-- parameters
+local function parameters(sim)
+  local p = {globals = sim:get(), terms = sim:terms(), values = {}, act = sim:activity_info()}
+  local names = {"kappa"}
+  if p.terms.aniso then
+    names = {"kappa", "kpar", "kperp", "c_par", "c_perp"}
+    if p.act then names[#names + 1] = "c_perp_on" end
+  end
+  for _, k in ipairs(names) do p.values[k] = sim:values(k) end
+  return p
+end
+
+-- the parameters p back on sim (restored from another run's checkpoint),
+-- each per-vertex value set on the group of vertices that share it
+local function apply_parameters(sim, p, path)
+  local now = sim:terms()
+  for k, on in pairs(p.terms) do
+    if now[k] ~= on then
+      tentacle.fatal(string.format("cannot branch from %s: its run has the %s term %s, this one " ..
+                                   "%s", path, k, now[k] and "on" or "off", on and "on" or "off"))
+    end
+  end
+  local act = sim:activity_info()
+  if (act ~= nil) ~= (p.act ~= nil) then
+    tentacle.fatal(string.format("cannot branch from %s: its run has %s activity, this one %s",
+                                 path, act and "an" or "no", p.act and "has" or "none"))
+  end
+  local g = p.globals
+  sim:set{eps_ll = g.eps_ll, beta = g.beta, kv = g.kv, v0 = g.v0 > 0 and g.v0 or nil, dp = g.dp,
+          sigma = g.sigma, sigma_phi = g.sigma_phi, moves = g.moves, threads = g.threads}
+  local member = act and sim:values("member")
+  for k, list in pairs(p.values) do
+    local groups, order = {}, {}
+    for i, x in ipairs(list) do
+      -- c_perp belongs to the activity in its zone (its c_perp_on, set)
+      if not (k == "c_perp" and member and member[i]) then
+        if not groups[x] then groups[x] = {} order[#order + 1] = x end
+        local grp = groups[x]
+        grp[#grp + 1] = i
+      end
+    end
+    for _, x in ipairs(order) do sim:set_vertex(sim:select(groups[x]), {[k] = x}) end
+  end
+  if act then
+    sim:activity_set{n0plus = math.min(p.act.n0plus, act.n), mu = p.act.mu,
+                     f_switch = p.act.f_switch, ["local"] = p.act["local"]}
+  end
+end
+
+-- a branch (from=CHECKPOINT): the parent's state (sim:restore) with the
+-- parameters the protocol set on sim from P, the generator seeded with
+-- P.seed and the counters zeroed; params.json's parent gets the sweep and
+-- the identity of the parent's run
+local function branch(sim, P, path, opts)
+  local p = parameters(sim)
+  local blob, err = sim:restore(path)
+  if not blob then tentacle.fatal("cannot branch: " .. err) end
+  local parent = decode_position(blob, path)
+  apply_parameters(sim, p, path)
+  sim:reseed(P.seed)
+  sim:reset_counters()
+  if opts.on_branch then opts.on_branch(sim) end
+  local id = {}
+  for k, v in pairs(parent) do
+    if k:sub(1, 3) == "id_" then id[k:sub(4)] = v end
+  end
+  tentacle.record_parent{sweep = sim:sweeps(), identity = id}
+end
+
 function run.fmt_time(t)
   if not (t >= 0 and t < 1e9) then return "?" end
   t = math.floor(t + 0.5)
@@ -297,7 +368,9 @@ its last frame and before the checkpoint that passes to the next one),
 state (a table of the protocol's own: string keys, booleans, numbers or
 one-line strings; kept in every checkpoint and, on resume=, filled back
 in place with what the checkpoint kept before anything runs, so a
-hook's flags survive), quiet, c_ref (the tube detector's curvature:
+hook's flags survive), on_branch(sim) (a branch, from=CHECKPOINT
+(tentacle.run_info().from): the sim holds the parent's state with this
+run's parameters, before anything runs), quiet, c_ref (the tube detector's curvature:
 default P.c_perp when positive, else 1). The loop reads P.sample_every,
 P.stop_after and P.quiet. With resume=DIR (tentacle.run_info().resume) the sim, rebuilt by
 the script, is replaced by the checkpoint in out (required when out is
@@ -308,7 +381,12 @@ extended run (resume=DIR more=K, or sweeps= larger than recorded:
 tentacle.run_info().more) has its last stage longer by the extensions,
 and a finished one continues it, as a run given the longer schedule from
 the start would (its frame at the old end, off the frame_every grid,
-removed; on_stage_end of the last stage runs again at the new end).
+removed; on_stage_end of the last stage runs again at the new end). A
+branch (from=CHECKPOINT) restores another run's state (positions,
+connectivity, directors, pins and held directors, activity states, sweep
+count), puts back the parameters the script set on the sim (settings,
+per-vertex values, the activity's rates and N0+), seeds the generator
+with P.seed, zeroes the counters and runs its own stages from the start.
 
 A writer is a table of optional fields, called in the order of the list:
   key, state()           its checkpoint entry: state() (an integer, a
@@ -375,6 +453,8 @@ function run.run(sim, opts)
   end
   local sweeps_list = {}
   for i, st in ipairs(stages) do sweeps_list[i] = st.sweeps end
+
+  if info and info.from then branch(sim, P, info.from, opts) end
 
   -- where the run stands: fresh, or the checkpoint's position
   local pos = {blob = BLOB_VERSION, stage = 1, k = 0, rows = 0, frames = {}, wall = 0.0,
