@@ -426,8 +426,20 @@ local function params_body(spec)
 
   -- the out directory and the record
   local out = values.out
-  if parent and (out == parent.dir or out:gsub("/+$", "") == parent.dir:gsub("/+$", "")) then
-    raise("a branch (from=%s) needs an out= of its own, not the parent's directory", from)
+  if parent then
+    -- the parent's directory under another name holds the same record
+    local function slurp(path)
+      local f = io.open(path, "rb")
+      if not f then return nil end
+      local t = f:read("a")
+      f:close()
+      return t
+    end
+    local mine = slurp(out .. "/params.json")
+    if out:gsub("/+$", "") == parent.dir:gsub("/+$", "") or
+       (mine and mine == slurp(parent.dir .. "/params.json")) then
+      raise("a branch (from=%s) needs an out= of its own, not the parent's directory", from)
+    end
   end
   local ok, why = C.mkdir(out)
   if not ok then raise("cannot create output directory '%s': %s", out, why) end

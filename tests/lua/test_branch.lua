@@ -148,6 +148,9 @@ describe("branch", function()
     refused("from=" .. parent .. "/none.tt out=" .. tmp .. "/r3",
             "cannot branch from '" .. parent .. "/none.tt': ")
     refused("from=" .. ckpt .. " out=" .. parent, "needs an out= of its own")
+    refused("from=" .. ckpt .. " overwrite=1 out=" .. tmp .. "/../branch/parent",
+            "needs an out= of its own")
+    assert.is_truthy(tspec.read(ckpt), "the parent's checkpoint is still there")
     refused("from=" .. ckpt .. " resume=" .. parent, "cannot be combined with resume=DIR")
     -- a truncated checkpoint beside its params.json
     local bad = tmp .. "/bad"
