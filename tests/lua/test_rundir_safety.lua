@@ -75,7 +75,14 @@ describe("rundir_safety", function()
     local dir = tmp .. "/locked"
     local pid = start(H .. " run '" .. proto .. "vesicle.lua' " .. long .. " out=" .. dir)
     assert.is_truthy(wait_for(dir .. "/checkpoint.tt"), "the long run checkpointed at its start")
-    local before = tspec.read(dir .. "/params.json")
+    -- its last record before the end: the estimate's rate, after its first second
+    local before
+    for _ = 1, 200 do
+      before = tspec.read(dir .. "/params.json")
+      if before and before:find('"sweeps_per_second"', 1, true) then break end
+      os.execute("sleep 0.05")
+    end
+    assert.is_truthy(before:find('"sweeps_per_second"', 1, true), "the long run's estimate")
     rc, out = run("vesicle", "nu=3 sweeps=10 quiet=1 overwrite=1 out=" .. dir)
     assert.are.equal(1, rc, "a second run is refused\n" .. out)
     assert.is_truthy(out:find("is in use by another run (pid " .. pid .. ")", 1, true),
