@@ -8,10 +8,10 @@ the stage loop and resume; the outputs are writers
       picture_size, picture_view, and the observables' settings of
       tentacle.observe); a protocol appends them to its own
   run.run(sim, {params =, out =, stages =, writers =, hooks =, quiet =,
-      on_sample =, summary =, on_stage_start =, on_stage_end =, state =,
-      c_ref =}) -> result
+      on_sample =, summary =, on_stage_start =, on_stage_end =, on_branch =,
+      state =, c_ref =}) -> result
       the stages (default: equilibrate with the activity off, then the
-      production run with it on), resume, and the writers (default
+      production run with it on), resume, branches (from=), and the writers (default
       run.standard_writers(P): series.csv, frames/ and run.pvd,
       checkpoint.tt, the progress line, summary.json and final.png)
   run.standard_writers(P) -> the default writers, in order
