@@ -115,6 +115,10 @@ int tt_sim_set_threads(tt_sim *s, int threads) {
 
 int tt_sim_threads(const tt_sim *s) { return s->split ? 2 : 1; }
 
+/* the split sweep's side-1 generator is set from s->rng at each sweep
+** (split_sweep in moves.c): no other state to reseed */
+void tt_sim_reseed(tt_sim *s, unsigned long seed) { gsl_rng_set(s->rng, seed); }
+
 long tt_sim_run(tt_sim *s, long n, unsigned flags, const volatile int *cancel) {
   long i = 0;
   for (; i < n; i++) {
