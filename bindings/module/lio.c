@@ -194,7 +194,7 @@ enum { C_ACTIVITY, C_H, C_K, C_C1, C_C2, C_KAPPA, C_CPERP, C_CHARGE };
 /* what a picture shows besides the colours */
 typedef struct render_req {
   int color;     /* C_* */
-  int defects;   /* markers at the charge clusters */
+  int defects;   /* markers at the charge clusters (-1: not given) */
   int directors; /* director lines */
   double link;   /* the clusters' linking distance, a0 */
 } render_req;
@@ -276,7 +276,7 @@ static void render_opts(lua_State *L, int arg, tt_render_opts *o, render_req *q)
   } else {
     lua_pop(L, 1);
   }
-  q->defects = ltt_opt_boolean(L, arg, "defects", 0);
+  q->defects = ltt_opt_has(L, arg, "defects") ? ltt_opt_boolean(L, arg, "defects", 0) : -1;
   q->directors = ltt_opt_boolean(L, arg, "directors", 0);
   q->link = ltt_opt_pos(L, arg, "link", TT_DEFECT_LINK, HUGE_VAL);
   o->dir_spacing = ltt_opt_number(L, arg, "spacing", o->dir_spacing, 2, 1000);
@@ -330,6 +330,7 @@ static int sim_render(lua_State *L) {
   tt_render_opts o;
   render_req q;
   render_opts(L, 3, &o, &q);
+  if (q.defects < 0) q.defects = 0; /* a sim: only when asked for */
   tt_sim *s = u->s;
   int nv = tt_sim_nv(s), nf = tt_sim_nf(s);
   int *faces = scratch(L, sizeof(int) * 3 * (size_t)nf);
@@ -396,7 +397,8 @@ static const tt_vtu_array *frame_array(const tt_vtu *f, const char *name, int ce
 ** The same picture from a .vtu frame (read with the kernel's reader; the
 ** colour arrays are the frame's: activity, H, K, c1, c2, kappa, cperp,
 ** and for charge its cell array, a third of each face's to its vertices;
-** defects cluster the cell charges, directors draw the director array).
+** defects cluster the cell charges, by default when the frame has them;
+** directors draw the director array).
 */
 static int l_render_vtu(lua_State *L) {
   const char *frame = luaL_checkstring(L, 1);
@@ -408,7 +410,9 @@ static int l_render_vtu(lua_State *L) {
   tt_vtu *f;
   if (tt_vtu_read(frame, &f, msg, sizeof msg) != TT_OK) return fail(L, msg);
   const tt_vtu_array *a = frame_array(f, color_names[q.color], q.color == C_CHARGE, 1);
+  /* a frame: markers when asked for, or by default when it has charges */
   const tt_vtu_array *qa = q.defects ? frame_array(f, "charge", 1, 1) : NULL;
+  if (q.defects < 0) q.defects = qa != NULL;
   const tt_vtu_array *da = q.directors ? frame_array(f, "director", 0, 3) : NULL;
   unsigned char *act = NULL;
   double *spread = NULL;

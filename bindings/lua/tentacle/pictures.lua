@@ -8,7 +8,8 @@ pictures.lua: the host's commands that look at a run (docs/pictures.md).
 
 Each command is M.<name>(args) -> exit status (0 ok, 1 failed, 2 bad
 arguments), messages on stderr. The library calls are M.caption(frame),
-M.frames(run_dir), M.camera(frame, opts) and M.series_plot(...).
+M.run_data(run_dir), M.frames(run_dir), M.camera(frame, opts) and
+M.plot_data(dir).
 ]]
 local tentacle = require "tentacle"
 local series = require "tentacle.series"
@@ -106,46 +107,47 @@ function M.caption_text(t)
   return head .. "\n" .. table.concat(parts, "  ")
 end
 
---[[ M.caption(frame) -> the caption of a run's frame: protocol and sweep,
-N+/N, tubes and total charge from the run's series.csv row of that sweep
-(the last row before it when there is none); nil for a frame outside a
-run directory. ]]
-function M.caption(frame)
-  local dir = dirname(dirname(frame))
+--[[ M.run_data(dir) -> {params =, rows =}: the run's params.json and
+series.csv rows (empty without one), read once for many captions; nil
+outside a run directory ]]
+function M.run_data(dir)
   local params = exists(dir .. "/params.json") and tentacle.read_json(dir .. "/params.json")
   if not params then return nil end
+  local rows = {}
+  if exists(dir .. "/series.csv") then
+    local ok, r = pcall(series.read, dir .. "/series.csv")
+    if ok then rows = r end
+  end
+  return {params = params, rows = rows}
+end
+
+--[[ M.caption(frame [, run]) -> the caption of a run's frame: protocol and
+sweep, N+/N, tubes and total charge from the run's series.csv row of that
+sweep (the last row before it when there is none); nil for a frame
+outside a run directory. run: M.run_data of its directory, when read. ]]
+function M.caption(frame, run)
+  run = run or M.run_data(dirname(dirname(frame)))
+  if not run then return nil end
   local sweep = frame_sweep(frame)
   local row = {}
-  if exists(dir .. "/series.csv") then
-    local ok, rows = pcall(series.read, dir .. "/series.csv")
-    for _, r in ipairs(ok and rows or {}) do
-      if type(r.sweep) == "number" and (sweep == nil or r.sweep <= sweep) then row = r end
-    end
-    if sweep == nil then sweep = row.sweep end
+  for _, r in ipairs(run.rows) do
+    if type(r.sweep) == "number" and (sweep == nil or r.sweep <= sweep) then row = r end
   end
-  return M.caption_text{protocol = params.protocol, sweep = sweep, fraction = row.fraction,
+  if sweep == nil then sweep = row.sweep end
+  return M.caption_text{protocol = run.params.protocol, sweep = sweep, fraction = row.fraction,
                         tubes = row.tubes, charge = row.charge}
 end
 
--- whether a frame carries directors and charges (the first bytes' names)
-local function frame_has(frame, name)
-  local f = io.open(frame, "rb")
-  if not f then return false end
-  local head = f:read(4096) or ""
-  f:close()
-  return head:find('Name="' .. name .. '"', 1, true) ~= nil
-end
-
 --[[ the options for tentacle.render_vtu from the command line's: a run's
-frame gets its caption unless caption= is given (caption=none: none),
-markers when it has charges unless defects=0 ]]
-local function picture(frame, o)
+frame gets its caption unless caption= is given (caption=none: none);
+render_vtu marks the defects of a frame with charges unless defects=0.
+run: M.run_data of the frame's run, when already read ]]
+local function picture(frame, o, run)
   local r = {}
   for k, v in pairs(o) do r[k] = v end
-  if r.caption == nil then r.caption = M.caption(frame)
+  if r.caption == nil then r.caption = M.caption(frame, run)
   elseif r.caption == "none" then r.caption = nil end
   if r.caption then r.caption = r.caption:gsub("\\n", "\n") end
-  if r.defects == nil then r.defects = frame_has(frame, "charge") end
   if r.legend == nil then r.legend = (r.color or "activity") == "activity" end
   return r
 end
@@ -250,8 +252,9 @@ function M.movie(args)
   local cam, cerr = M.camera(frames[#frames], pic)
   if not cam then say("movie", "%s", cerr) return 1 end
   local tty = tentacle.isatty()
+  local run = M.run_data(dir)
   for i, frame in ipairs(frames) do
-    local p = picture(frame, cam)
+    local p = picture(frame, cam, run)
     if o.caption == false then p.caption = nil end
     if o.defects ~= nil then p.defects = o.defects end
     local ok, done, msg = pcall(tentacle.render_vtu, frame, string.format("%s/%06d.png", pngs, i), p)
